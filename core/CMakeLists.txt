@@ -1,0 +1,10 @@
+# Header-only vocabulary shared by every module (Result, Error).
+add_library(gazelight_core INTERFACE)
+add_library(gazelight::core ALIAS gazelight_core)
+set_target_properties(gazelight_core PROPERTIES EXPORT_NAME core)
+target_include_directories(gazelight_core INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(gazelight_core INTERFACE cxx_std_20)
+install(TARGETS gazelight_core EXPORT gazelightTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

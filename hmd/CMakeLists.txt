@@ -1,0 +1,3 @@
+gazelight_add_module(hmd
+  SOURCES src/camera.cpp
+  PUBLIC_DEPS glm::glm gazelight::core)

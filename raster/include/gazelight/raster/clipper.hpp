@@ -1,0 +1,38 @@
+// Clipping of triangles in homogeneous clip space.
+//
+// Near (z = −w) and far (z = +w) are clipped exactly. x and y are clipped only against a guard band
+// at ±kGuardBand·w: anything inside it is rasterized and cut to the viewport by the pixel scissor,
+// which is exact and cheaper than clipping. With viewports up to kMaxViewportSize pixels at any
+// position inside a kMaxTargetSize target, the guard band keeps window coordinates inside
+// ±((kGuardBand + 1)/2 · 4096 + 4096) = ±22528 pixels < kMaxCoordinateSubpixels (32768 pixels),
+// the bound the edge-function bit budget needs (fixed_point.hpp). A static_assert checks it.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "gazelight/raster/fixed_point.hpp"
+#include "gazelight/raster/vertex.hpp"
+
+namespace gazelight::raster {
+
+/// Guard band half-width in NDC units.
+inline constexpr float kGuardBand = 8.0f;
+
+static_assert((kGuardBand + 1.0f) / 2.0f * kMaxViewportSize + kMaxTargetSize <
+                  static_cast<float>(kMaxCoordinateSubpixels >> kSubpixelBits),
+              "the guard band must keep window coordinates inside the edge-function bit budget");
+
+/// A convex polygon produced by clipping one triangle: at most 3 + 6 planes = 9 vertices.
+struct ClippedPolygon {
+  static constexpr size_t kMaxVertices = 9;
+  std::array<ClipVertex, kMaxVertices> vertices;
+  size_t count = 0;
+};
+
+/// Clips triangle (a, b, c) against near, far and the guard band. Attributes are interpolated
+/// linearly in clip space (which is perspective-correct). Returns false, with count 0, when nothing
+/// remains or when a vertex is not finite.
+bool clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, ClippedPolygon& out);
+
+}  // namespace gazelight::raster

@@ -1,0 +1,32 @@
+// Fixed-point formats of the rasterizer, defined once here.
+//
+// Window coordinates are snapped to signed integers with kSubpixelBits fractional bits (28.8). The
+// guard band (see clipper.hpp) and the maximum viewport bound every snapped coordinate by
+// kMaxCoordinateSubpixels, which fixes the bit budget of triangle setup:
+//   |x|, |y|             < 2^23   (kMaxCoordinateSubpixels, 32768 pixels)
+//   edge coefficients    < 2^24   (difference of two coordinates)
+//   edge function values < 2^49   (two products of 2^24 × 2^24 terms plus a constant)
+// so every edge function is evaluated exactly in int64_t, with 14 bits to spare.
+#pragma once
+
+#include <cstdint>
+
+namespace gazelight::raster {
+
+/// Fractional bits of a snapped window coordinate (1/256 pixel, as Mesa's llvmpipe).
+inline constexpr int kSubpixelBits = 8;
+/// One pixel in subpixel units.
+inline constexpr int32_t kSubpixelOne = 1 << kSubpixelBits;
+/// Offset of a pixel's sample point (its centre) from its corner, in subpixel units.
+inline constexpr int32_t kPixelCentre = kSubpixelOne / 2;
+/// Every snapped coordinate lies strictly inside ±kMaxCoordinateSubpixels.
+inline constexpr int32_t kMaxCoordinateSubpixels = 1 << 23;
+/// Largest viewport width or height, in pixels, that the guard band keeps inside the bit budget.
+inline constexpr int kMaxViewportSize = 4096;
+/// Largest render target dimension in pixels (a viewport may start anywhere inside it).
+inline constexpr int kMaxTargetSize = 4096;
+
+/// Maximum depth value stored in the 32-bit depth buffer (window depth 1.0).
+inline constexpr uint32_t kDepthMax = 0xFFFFFFFFu;
+
+}  // namespace gazelight::raster

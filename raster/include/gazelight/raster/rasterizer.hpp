@@ -1,0 +1,55 @@
+// Draw calls: clip, project, snap, set up and fill triangles into a RenderTarget.
+//
+// This is the reference (scalar) path and the specification of every output bit; faster paths must
+// reproduce it exactly. Stages, for each triangle:
+//   clip (clipper.hpp) → perspective divide → viewport (float) → snap to 28.8 fixed point
+//   (round to nearest) → cull by the sign of the integer area → integer edge functions evaluated at
+//   pixel centres with the top-left fill rule → depth test → perspective-correct interpolation of
+//   colour, secondary colour and texture coordinates → texture environment → secondary add → blend →
+//   store in the target's pixel format.
+// No heap allocation happens inside draw calls.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "gazelight/raster/render_state.hpp"
+#include "gazelight/raster/render_target.hpp"
+#include "gazelight/raster/vertex.hpp"
+
+namespace gazelight::raster {
+
+/// Counters a draw call adds to (for tests, benchmarks and frame reports).
+struct DrawStats {
+  uint64_t triangles_submitted = 0;
+  /// Dropped before setup: non-finite vertex, entirely outside near/far/guard band.
+  uint64_t triangles_clipped_away = 0;
+  uint64_t triangles_culled = 0;
+  /// Zero area after snapping.
+  uint64_t triangles_degenerate = 0;
+  /// Triangles that reached the fill stage (clipped polygons count once per fan triangle).
+  uint64_t triangles_rasterized = 0;
+  /// Fragments that passed the depth test and were written.
+  uint64_t fragments_written = 0;
+};
+
+/// Draws indexed triangles (three indices per triangle). Indices out of range skip the triangle and
+/// count it as clipped away. The viewport must lie within kMaxViewportSize and the target within
+/// kMaxTargetSize; a larger one draws nothing (see validate_target()).
+void draw_triangles(const RenderState& state, std::span<const ClipVertex> vertices,
+                    std::span<const uint32_t> indices, const RenderTarget& target,
+                    DrawStats* stats = nullptr);
+
+/// Draws non-indexed triangles: vertices 0,1,2, then 3,4,5, ...
+void draw_triangles(const RenderState& state, std::span<const ClipVertex> vertices,
+                    const RenderTarget& target, DrawStats* stats = nullptr);
+
+/// True when the target and the state's viewport are within the documented size limits.
+bool validate_target(const RenderState& state, const RenderTarget& target);
+
+/// Fills the colour buffer (optionally only the scissor rect) with `c`, like glClear.
+void clear_color(const RenderTarget& target, Rgba8 c, const PixelRect* rect = nullptr);
+/// Fills the depth buffer (optionally only the rect) with window depth `depth`.
+void clear_depth(const RenderTarget& target, double depth, const PixelRect* rect = nullptr);
+
+}  // namespace gazelight::raster

@@ -1,0 +1,68 @@
+// Per-draw render state: the fixed-function choices a draw call makes, as GL 1.x names them.
+#pragma once
+
+#include <cstdint>
+
+#include "gazelight/raster/texture.hpp"
+
+namespace gazelight::raster {
+
+/// GL's depth comparison functions; a fragment passes when `fragment FUNC stored` holds.
+enum class DepthFunc : uint8_t { kNever, kLess, kLequal, kEqual, kGreater, kGequal, kNotequal, kAlways };
+
+/// Which faces are discarded. Front faces are counter-clockwise on screen (GL's default glFrontFace).
+enum class CullMode : uint8_t { kNone, kBack, kFront };
+
+/// Framebuffer blending.
+enum class BlendMode : uint8_t {
+  kOff,
+  /// GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA.
+  kAlpha,
+  /// GL_ONE, GL_ONE (saturating).
+  kAdditive,
+};
+
+/// GL's texture environment modes for an RGBA texture (GL 1.5 table 3.22).
+enum class TexEnv : uint8_t {
+  /// C = Ct, A = At.
+  kReplace,
+  /// C = Cf·Ct, A = Af·At.
+  kModulate,
+  /// C = Cf·(1 − At) + Ct·At, A = Af.
+  kDecal,
+};
+
+/// A rectangle of pixels in a render target, origin at the top-left pixel.
+struct PixelRect {
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+};
+
+struct RenderState {
+  /// Where normalised device coordinates land: NDC (−1, +1) is the top-left corner of the rect.
+  PixelRect viewport;
+  /// GL's glDepthRange.
+  float depth_near = 0.0f;
+  float depth_far = 1.0f;
+  /// Pixels outside the scissor rect are never written (GL_SCISSOR_TEST).
+  bool scissor_enabled = false;
+  PixelRect scissor;
+
+  CullMode cull = CullMode::kNone;
+  bool depth_test = true;
+  DepthFunc depth_func = DepthFunc::kLess;
+  bool depth_write = true;
+  BlendMode blend = BlendMode::kOff;
+
+  /// Null disables texturing.
+  const Texture* texture = nullptr;
+  Sampler sampler;
+  TexEnv tex_env = TexEnv::kModulate;
+
+  /// Adds the interpolated secondary colour after texturing (GL_SEPARATE_SPECULAR_COLOR).
+  bool secondary_color = false;
+};
+
+}  // namespace gazelight::raster

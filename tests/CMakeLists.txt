@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# gazelight_add_test(NAME SOURCES ... LIBS ... [LABELS ...]): one GoogleTest binary, every test in it
+# registered with ctest.
+function(gazelight_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    GAZELIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GAZELIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gazelight_configure_target(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+if(GAZELIGHT_WITH_OSMESA)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+endif()
+
+add_subdirectory(support)
+add_subdirectory(raster)
+add_subdirectory(lighting)
+add_subdirectory(scene)
