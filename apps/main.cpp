@@ -12,8 +12,9 @@ int& exit_code() {
 
 int main(int argc, char** argv) {
   using namespace gazelight::apps;
-  CLI::App app{"gazelight: a fixed-point software rasterizer for head-mounted displays, with "
-               "view-dependent lighting"};
+  CLI::App app{
+      "gazelight: a fixed-point software rasterizer for head-mounted displays, with "
+      "view-dependent lighting"};
   app.require_subcommand(1);
   add_render_command(app);
   add_light_eval_command(app);

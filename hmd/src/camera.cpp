@@ -14,9 +14,13 @@ glm::mat4 Camera::projection_matrix() const {
   return glm::perspective(glm::radians(fov_y_deg), aspect, near_plane, far_plane);
 }
 
-glm::vec3 Camera::direction() const { return glm::normalize(orientation * glm::vec3(0.0f, 0.0f, -1.0f)); }
+glm::vec3 Camera::direction() const {
+  return glm::normalize(orientation * glm::vec3(0.0f, 0.0f, -1.0f));
+}
 
-glm::vec3 Camera::up() const { return glm::normalize(orientation * glm::vec3(0.0f, 1.0f, 0.0f)); }
+glm::vec3 Camera::up() const {
+  return glm::normalize(orientation * glm::vec3(0.0f, 1.0f, 0.0f));
+}
 
 glm::quat look_at_orientation(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& up) {
   const glm::vec3 forward = glm::normalize(target - eye);

@@ -3,12 +3,12 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
-#include <unistd.h>
 
 namespace gazelight::platform {
 namespace {

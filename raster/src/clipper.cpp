@@ -1,1 +1,120 @@
-// in progress
+#include "gazelight/raster/clipper.hpp"
+
+#include <cmath>
+
+namespace gazelight::raster {
+namespace {
+
+// The six clip planes as signed distances; a vertex is inside a plane where its distance is >= 0.
+enum Plane : int { kNear, kFar, kLeft, kRight, kBottom, kTop, kPlaneCount };
+
+float plane_distance(int plane, const glm::vec4& p) {
+  switch (plane) {
+    case kNear:
+      return p.z + p.w;
+    case kFar:
+      return p.w - p.z;
+    case kLeft:
+      return p.x + kGuardBand * p.w;
+    case kRight:
+      return kGuardBand * p.w - p.x;
+    case kBottom:
+      return p.y + kGuardBand * p.w;
+    default:
+      return kGuardBand * p.w - p.y;
+  }
+}
+
+unsigned outcode(const glm::vec4& p) {
+  unsigned code = 0;
+  for (int plane = 0; plane < kPlaneCount; ++plane) {
+    // `!(d >= 0)` also marks NaN distances as outside.
+    if (!(plane_distance(plane, p) >= 0.0f)) code |= 1u << plane;
+  }
+  return code;
+}
+
+bool finite(const glm::vec4& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w);
+}
+
+template <typename T>
+T mix(const T& from, const T& to, float t) {
+  return from + (to - from) * t;
+}
+
+// The point where edge inside → outside crosses the plane. Always parameterised from the inside
+// vertex, so the two triangles sharing a clipped edge compute the very same point (watertight).
+ClipVertex intersect(const ClipVertex& inside, const ClipVertex& outside, float d_inside, float d_outside) {
+  const float t = d_inside / (d_inside - d_outside);
+  ClipVertex v;
+  v.clip = mix(inside.clip, outside.clip, t);
+  v.color = mix(inside.color, outside.color, t);
+  v.secondary = mix(inside.secondary, outside.secondary, t);
+  v.uv = mix(inside.uv, outside.uv, t);
+  v.back_color = mix(inside.back_color, outside.back_color, t);
+  v.back_secondary = mix(inside.back_secondary, outside.back_secondary, t);
+  return v;
+}
+
+// One Sutherland–Hodgman pass: keeps the part of `in` on the inside of `plane`.
+size_t clip_against(int plane, const ClipVertex* in, size_t count, ClipVertex* out) {
+  size_t written = 0;
+  for (size_t i = 0; i < count; ++i) {
+    const ClipVertex& current = in[i];
+    const ClipVertex& next = in[(i + 1) % count];
+    const float d_current = plane_distance(plane, current.clip);
+    const float d_next = plane_distance(plane, next.clip);
+    const bool current_inside = d_current >= 0.0f;
+    const bool next_inside = d_next >= 0.0f;
+    if (current_inside) out[written++] = current;
+    if (current_inside != next_inside) {
+      out[written++] = current_inside ? intersect(current, next, d_current, d_next)
+                                      : intersect(next, current, d_next, d_current);
+    }
+  }
+  return written;
+}
+
+}  // namespace
+
+bool clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, ClippedPolygon& out) {
+  out.count = 0;
+  if (!finite(a.clip) || !finite(b.clip) || !finite(c.clip)) return false;
+  const unsigned code_a = outcode(a.clip);
+  const unsigned code_b = outcode(b.clip);
+  const unsigned code_c = outcode(c.clip);
+  out.vertices[0] = a;
+  out.vertices[1] = b;
+  out.vertices[2] = c;
+  if ((code_a | code_b | code_c) == 0) {
+    // Inside every plane implies w >= |z| >= 0; w == 0 is the degenerate point at the origin.
+    if (!(a.clip.w > 0.0f && b.clip.w > 0.0f && c.clip.w > 0.0f)) return false;
+    out.count = 3;
+    return true;
+  }
+  if ((code_a & code_b & code_c) != 0) return false;  // all three outside one plane
+
+  std::array<ClipVertex, ClippedPolygon::kMaxVertices> scratch;
+  ClipVertex* src = out.vertices.data();
+  ClipVertex* dst = scratch.data();
+  size_t count = 3;
+  const unsigned crossed = code_a | code_b | code_c;
+  for (int plane = 0; plane < kPlaneCount && count >= 3; ++plane) {
+    if ((crossed & (1u << plane)) == 0) continue;
+    count = clip_against(plane, src, count, dst);
+    std::swap(src, dst);
+  }
+  if (count < 3) return false;
+  for (size_t i = 0; i < count; ++i) {
+    // Rounding in the intersections can leave w at or below zero only for degenerate input.
+    if (!finite(src[i].clip) || !(src[i].clip.w > 0.0f)) return false;
+  }
+  if (src != out.vertices.data()) {
+    for (size_t i = 0; i < count; ++i) out.vertices[i] = src[i];
+  }
+  out.count = count;
+  return true;
+}
+
+}  // namespace gazelight::raster

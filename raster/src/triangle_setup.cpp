@@ -1,1 +1,125 @@
-// in progress
+#include "triangle_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gazelight/raster/fixed_point.hpp"
+
+namespace gazelight::raster::detail {
+namespace {
+
+struct SnappedVertex {
+  int32_t x = 0;  // 24.8 subpixels, y down
+  int32_t y = 0;
+  SetupVertex attributes;
+};
+
+int32_t snap(float window_coordinate) {
+  // Scaling by 2^8 is exact in float; rounding is to nearest, ties to even (the FPU default, as
+  // llvmpipe's lrintf). The clamp only guards against rounding drift beyond the guard band.
+  const float scaled = std::nearbyint(window_coordinate * static_cast<float>(kSubpixelOne));
+  constexpr auto kLimit = static_cast<float>(kMaxCoordinateSubpixels - 1);
+  return static_cast<int32_t>(std::clamp(scaled, -kLimit, kLimit));
+}
+
+SnappedVertex project(const RenderState& state, const ClipVertex& v, bool back_facing_colors) {
+  const float inverse_w = 1.0f / v.clip.w;
+  const float half_width = static_cast<float>(state.viewport.width) * 0.5f;
+  const float half_height = static_cast<float>(state.viewport.height) * 0.5f;
+  const float x_window =
+      v.clip.x * inverse_w * half_width + (static_cast<float>(state.viewport.x) + half_width);
+  // Window rows run top to bottom: NDC y = +1 is the top of the viewport.
+  const float y_window =
+      (static_cast<float>(state.viewport.y) + half_height) - v.clip.y * inverse_w * half_height;
+  const float z_ndc = v.clip.z * inverse_w;
+  const float depth_scale = (state.depth_far - state.depth_near) * 0.5f;
+  const float depth_offset = (state.depth_far + state.depth_near) * 0.5f;
+  SnappedVertex s;
+  s.x = snap(x_window);
+  s.y = snap(y_window);
+  s.attributes.depth = std::clamp(z_ndc * depth_scale + depth_offset, 0.0f, 1.0f);
+  s.attributes.q = inverse_w;
+  s.attributes.color = back_facing_colors ? v.back_color : v.color;
+  s.attributes.secondary = back_facing_colors ? v.back_secondary : v.secondary;
+  s.attributes.uv = v.uv;
+  return s;
+}
+
+int64_t cross(const SnappedVertex& a, const SnappedVertex& b, const SnappedVertex& c) {
+  return int64_t{b.x - a.x} * (c.y - a.y) - int64_t{c.x - a.x} * (b.y - a.y);
+}
+
+// Floor division of a subpixel coordinate minus the pixel-centre offset: the index of the last
+// pixel whose centre is <= coordinate.
+int last_centre_at_or_before(int32_t coordinate) {
+  const int32_t shifted = coordinate - kPixelCentre;
+  return shifted >= 0 ? shifted / kSubpixelOne : -((-shifted + kSubpixelOne - 1) / kSubpixelOne);
+}
+
+// Edge from a to b, evaluated at subpixel point (px, py).
+Edge make_edge(const SnappedVertex& a, const SnappedVertex& b, int64_t px, int64_t py) {
+  const int64_t dx = int64_t{b.x} - a.x;
+  const int64_t dy = int64_t{b.y} - a.y;
+  // Top-left rule in the y-down window: with the vertices ordered clockwise on screen (positive
+  // area below), a left edge runs upwards (dy < 0) and a top edge is horizontal running right.
+  const bool top_left = dy < 0 || (dy == 0 && dx > 0);
+  Edge e;
+  e.bias = top_left ? 0 : 1;
+  e.value = dx * (py - a.y) - dy * (px - a.x) - e.bias;
+  e.step_x = -dy * kSubpixelOne;
+  e.step_y = dx * kSubpixelOne;
+  return e;
+}
+
+}  // namespace
+
+SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const ClipVertex& a,
+                           const ClipVertex& b, const ClipVertex& c, TriangleSetup& out) {
+  // Facing needs the snapped positions; colours are picked after, so project positions first.
+  SnappedVertex v0 = project(state, a, false);
+  SnappedVertex v1 = project(state, b, false);
+  SnappedVertex v2 = project(state, c, false);
+  const int64_t area = cross(v0, v1, v2);
+  if (area == 0) return SetupResult::kDegenerate;
+  // GL's front faces are counter-clockwise with y up, which is a negative area with y down.
+  const bool front_facing = area < 0;
+  if ((state.cull == CullMode::kBack && !front_facing) || (state.cull == CullMode::kFront && front_facing)) {
+    return SetupResult::kCulled;
+  }
+  if (state.two_sided && !front_facing) {
+    v0.attributes.color = a.back_color;
+    v1.attributes.color = b.back_color;
+    v2.attributes.color = c.back_color;
+    v0.attributes.secondary = a.back_secondary;
+    v1.attributes.secondary = b.back_secondary;
+    v2.attributes.secondary = c.back_secondary;
+  }
+  if (area < 0) std::swap(v1, v2);  // make the area positive: interior is E > 0 for every edge
+
+  const int32_t min_x = std::min({v0.x, v1.x, v2.x});
+  const int32_t max_x = std::max({v0.x, v1.x, v2.x});
+  const int32_t min_y = std::min({v0.y, v1.y, v2.y});
+  const int32_t max_y = std::max({v0.y, v1.y, v2.y});
+  const int first_x = std::max(last_centre_at_or_before(min_x - 1) + 1, rect.x0);
+  const int last_x = std::min(last_centre_at_or_before(max_x), rect.x1 - 1);
+  const int first_y = std::max(last_centre_at_or_before(min_y - 1) + 1, rect.y0);
+  const int last_y = std::min(last_centre_at_or_before(max_y), rect.y1 - 1);
+  if (first_x > last_x || first_y > last_y) return SetupResult::kEmpty;
+
+  const int64_t px = int64_t{first_x} * kSubpixelOne + kPixelCentre;
+  const int64_t py = int64_t{first_y} * kSubpixelOne + kPixelCentre;
+  out.edges[0] = make_edge(v1, v2, px, py);
+  out.edges[1] = make_edge(v2, v0, px, py);
+  out.edges[2] = make_edge(v0, v1, px, py);
+  out.vertices[0] = v0.attributes;
+  out.vertices[1] = v1.attributes;
+  out.vertices[2] = v2.attributes;
+  out.double_area = area < 0 ? -area : area;
+  out.x = first_x;
+  out.y = first_y;
+  out.width = last_x - first_x + 1;
+  out.height = last_y - first_y + 1;
+  return SetupResult::kReady;
+}
+
+}  // namespace gazelight::raster::detail

@@ -10,8 +10,8 @@
 
 namespace gazelight::test {
 
-ImageDifference compare_rgba(std::span<const uint8_t> a, std::span<const uint8_t> b, int width,
-                             int height, int tolerance) {
+ImageDifference compare_rgba(std::span<const uint8_t> a, std::span<const uint8_t> b, int width, int height,
+                             int tolerance) {
   ImageDifference d;
   d.width = width;
   d.height = height;
@@ -37,8 +37,7 @@ ImageDifference compare_rgba(std::span<const uint8_t> a, std::span<const uint8_t
     d.max_channel_difference = std::max(d.max_channel_difference, worst);
   }
   const double mse = squared_error / (static_cast<double>(pixels) * 3.0);
-  d.psnr_db = mse == 0.0 ? std::numeric_limits<double>::infinity()
-                         : 10.0 * std::log10(255.0 * 255.0 / mse);
+  d.psnr_db = mse == 0.0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / mse);
   return d;
 }
 
@@ -48,8 +47,8 @@ std::string artefact_dir() {
   return dir;
 }
 
-std::string write_diff_png(const std::string& name, std::span<const uint8_t> a,
-                           std::span<const uint8_t> b, int width, int height) {
+std::string write_diff_png(const std::string& name, std::span<const uint8_t> a, std::span<const uint8_t> b,
+                           int width, int height) {
   std::vector<uint8_t> diff(static_cast<size_t>(width) * height * 4);
   for (size_t i = 0; i < diff.size() / 4; ++i) {
     int worst = 0;

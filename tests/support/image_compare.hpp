@@ -30,13 +30,13 @@ struct ImageDifference {
 };
 
 /// Compares two RGBA images of the same size (alpha ignored).
-ImageDifference compare_rgba(std::span<const uint8_t> a, std::span<const uint8_t> b, int width,
-                             int height, int tolerance = 0);
+ImageDifference compare_rgba(std::span<const uint8_t> a, std::span<const uint8_t> b, int width, int height,
+                             int tolerance = 0);
 
 /// Writes a PNG showing where two images differ: identical pixels dimmed grey, differing ones red
 /// scaled by the difference. Returns the path written.
-std::string write_diff_png(const std::string& name, std::span<const uint8_t> a,
-                           std::span<const uint8_t> b, int width, int height);
+std::string write_diff_png(const std::string& name, std::span<const uint8_t> a, std::span<const uint8_t> b,
+                           int width, int height);
 
 /// Directory for test artefacts (diff images, renders): <build>/test-output, created on demand.
 std::string artefact_dir();

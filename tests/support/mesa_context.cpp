@@ -7,15 +7,24 @@
 namespace gazelight::test {
 
 MesaContext::MesaContext(OSMesaContext context, int width, int height)
-    : context_(context), width_(width), height_(height),
-      buffer_(static_cast<size_t>(width) * height * 4) {}
+    : context_(context), width_(width), height_(height), buffer_(static_cast<size_t>(width) * height * 4) {}
 
-MesaContext::~MesaContext() { OSMesaDestroyContext(context_); }
+MesaContext::~MesaContext() {
+  OSMesaDestroyContext(context_);
+}
 
 Result<std::unique_ptr<MesaContext>> MesaContext::create(int width, int height) {
-  const int attributes[] = {OSMESA_FORMAT,     OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                            OSMESA_STENCIL_BITS, 0,         OSMESA_ACCUM_BITS, 0,
-                            OSMESA_PROFILE,    OSMESA_COMPAT_PROFILE, 0};
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_COMPAT_PROFILE,
+                            0};
   OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (context == nullptr) {
     return Error{"OSMesa: cannot create a compatibility context (is libosmesa6 installed?)"};

@@ -63,6 +63,8 @@ struct RenderState {
 
   /// Adds the interpolated secondary colour after texturing (GL_SEPARATE_SPECULAR_COLOR).
   bool secondary_color = false;
+  /// Back-facing triangles take ClipVertex::back_color and back_secondary (two-sided lighting).
+  bool two_sided = false;
 };
 
 }  // namespace gazelight::raster

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "gazelight/raster/fixed_point.hpp"
 #include "gazelight/raster/pixel_format.hpp"
 
 namespace gazelight::raster {

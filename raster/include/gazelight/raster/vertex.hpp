@@ -16,6 +16,10 @@ struct ClipVertex {
   glm::vec3 secondary{0.0f};
   /// Texture coordinates (s, t).
   glm::vec2 uv{0.0f};
+  /// Colours used instead of `color`/`secondary` on back-facing triangles when
+  /// RenderState::two_sided is set (GL's LIGHT_MODEL_TWO_SIDE: the back material's result).
+  glm::vec4 back_color{1.0f};
+  glm::vec3 back_secondary{0.0f};
 };
 
 }  // namespace gazelight::raster

@@ -1,0 +1,62 @@
+// Per-fragment operations (private to raster/): colour conversion, texture environment,
+// secondary colour, depth test and blending, all in exact 8-bit integer arithmetic.
+#pragma once
+
+#include <cstdint>
+
+#include "gazelight/raster/pixel_format.hpp"
+#include "gazelight/raster/render_state.hpp"
+
+namespace gazelight::raster::detail {
+
+/// round(a · b / 255) for a, b in [0, 255], exactly.
+constexpr uint8_t multiply_unorm8(uint32_t a, uint32_t b) {
+  const uint32_t product = a * b + 128u;
+  return static_cast<uint8_t>((product + (product >> 8)) >> 8);
+}
+
+/// round(x / 255) for x in [0, 255 · 255], exactly.
+constexpr uint8_t divide_by_255(uint32_t x) {
+  const uint32_t biased = x + 128u;
+  return static_cast<uint8_t>((biased + (biased >> 8)) >> 8);
+}
+
+/// A colour channel in [0, 1] (clamped; NaN reads 0) to an 8-bit value, rounded to nearest.
+inline uint8_t to_unorm8(float channel) {
+  const float clamped = channel > 0.0f ? (channel < 1.0f ? channel : 1.0f) : 0.0f;
+  return static_cast<uint8_t>(clamped * 255.0f + 0.5f);
+}
+
+/// GL's texture environment for an RGBA texture; `fragment` is the interpolated primary colour.
+Rgba8 apply_tex_env(TexEnv mode, Rgba8 fragment, Rgba8 texel);
+
+/// Adds the secondary colour (saturating), alpha unchanged.
+Rgba8 add_secondary(Rgba8 color, Rgba8 secondary);
+
+/// Blends `source` over `destination` with `mode` (kOff returns source).
+Rgba8 blend(BlendMode mode, Rgba8 source, Rgba8 destination);
+
+/// GL depth comparison of an incoming fragment with the stored value.
+inline bool depth_passes(DepthFunc func, uint32_t fragment, uint32_t stored) {
+  switch (func) {
+    case DepthFunc::kNever:
+      return false;
+    case DepthFunc::kLess:
+      return fragment < stored;
+    case DepthFunc::kLequal:
+      return fragment <= stored;
+    case DepthFunc::kEqual:
+      return fragment == stored;
+    case DepthFunc::kGreater:
+      return fragment > stored;
+    case DepthFunc::kGequal:
+      return fragment >= stored;
+    case DepthFunc::kNotequal:
+      return fragment != stored;
+    case DepthFunc::kAlways:
+      return true;
+  }
+  return false;
+}
+
+}  // namespace gazelight::raster::detail
