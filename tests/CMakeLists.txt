@@ -21,3 +21,12 @@ add_subdirectory(support)
 add_subdirectory(raster)
 add_subdirectory(lighting)
 add_subdirectory(scene)
+
+# find_package(gazelight) from an installed tree, as a user's own project does. Sanitizer builds
+# skip it: their static libraries need the sanitizer runtime at the consumer's link.
+if(NOT GAZELIGHT_SANITIZE)
+  add_test(NAME install.consumer_project
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -P ${PROJECT_SOURCE_DIR}/tests/consumer/run.cmake)
+  set_tests_properties(install.consumer_project PROPERTIES LABELS install TIMEOUT 300)
+endif()

@@ -60,11 +60,12 @@ int last_centre_at_or_before(int32_t coordinate) {
 Edge make_edge(const SnappedVertex& a, const SnappedVertex& b, int64_t px, int64_t py) {
   const int64_t dx = int64_t{b.x} - a.x;
   const int64_t dy = int64_t{b.y} - a.y;
-  // Top-left rule in the y-down window: with the vertices ordered clockwise on screen (positive
-  // area below), a left edge runs upwards (dy < 0) and a top edge is horizontal running right.
-  const bool top_left = dy < 0 || (dy == 0 && dx > 0);
+  // Fill rule: "bottom-left" as displayed, which is what Mesa's llvmpipe does for GL's bottom-up
+  // window (measured; see rasterizer.hpp). With the vertices ordered clockwise on screen (positive
+  // area below), a left edge runs upwards (dy < 0) and a bottom edge is horizontal running left.
+  const bool inclusive = dy < 0 || (dy == 0 && dx < 0);
   Edge e;
-  e.bias = top_left ? 0 : 1;
+  e.bias = inclusive ? 0 : 1;
   e.value = dx * (py - a.y) - dy * (px - a.x) - e.bias;
   e.step_x = -dy * kSubpixelOne;
   e.step_y = dx * kSubpixelOne;

@@ -19,7 +19,7 @@ struct ClipRect {
 
 /// One edge function E(X, Y) = dx·(Y − Ya) − dy·(X − Xa) in subpixel units, positive inside.
 /// `value` is E at the first pixel centre of the bounding box, biased by −1 for edges that are
-/// neither top nor left, so that a pixel is covered exactly when every biased value is >= 0.
+/// neither bottom nor left, so that a pixel is covered exactly when every biased value is >= 0.
 struct Edge {
   int64_t value = 0;
   /// Change of E for one pixel step right (−dy·256) and down (+dx·256).

@@ -4,10 +4,17 @@
 // reproduce it exactly. Stages, for each triangle:
 //   clip (clipper.hpp) → perspective divide → viewport (float) → snap to 28.8 fixed point
 //   (round to nearest) → cull by the sign of the integer area → integer edge functions evaluated at
-//   pixel centres with the top-left fill rule → depth test → perspective-correct interpolation of
+//   pixel centres with the fill rule below → depth test → perspective-correct interpolation of
 //   colour, secondary colour and texture coordinates → texture environment → secondary add → blend →
 //   store in the target's pixel format.
 // No heap allocation happens inside draw calls.
+//
+// Fill rule: a pixel is covered when its centre (x + ½, y + ½) is strictly inside the snapped
+// triangle, or lies exactly on a *left* edge (the triangle's interior to the edge's right) or on a
+// *bottom* edge (an exactly horizontal edge with the interior above it on screen): a bottom-left
+// rule as displayed. Mesa's llvmpipe applies a top-left rule to memory rows, and GL's window rows
+// run bottom-up, so on screen Mesa covers exactly these pixels too (measured). Triangles
+// sharing an edge never both cover, nor both miss, a centre on it (watertight).
 #pragma once
 
 #include <cstdint>
