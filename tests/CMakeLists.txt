@@ -18,6 +18,7 @@ if(GAZELIGHT_WITH_OSMESA)
 endif()
 
 add_subdirectory(support)
+add_subdirectory(alloc)
 add_subdirectory(raster)
 add_subdirectory(lighting)
 add_subdirectory(scene)
@@ -29,4 +30,12 @@ if(NOT GAZELIGHT_SANITIZE)
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -P ${PROJECT_SOURCE_DIR}/tests/consumer/run.cmake)
   set_tests_properties(install.consumer_project PROPERTIES LABELS install TIMEOUT 300)
+endif()
+
+# Style: clang-format and clang-tidy must be clean (release build only: the checks do not depend
+# on the build type).
+if(NOT GAZELIGHT_SANITIZE)
+  add_test(NAME lint.clang_format COMMAND ${PROJECT_SOURCE_DIR}/tools/lint.sh format)
+  add_test(NAME lint.clang_tidy COMMAND ${PROJECT_SOURCE_DIR}/tools/lint.sh tidy ${PROJECT_BINARY_DIR})
+  set_tests_properties(lint.clang_format lint.clang_tidy PROPERTIES LABELS lint TIMEOUT 900)
 endif()
