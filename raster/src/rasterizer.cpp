@@ -26,32 +26,42 @@ ClipRect writable_rect(const RenderState& state, const RenderTarget& target) {
   return rect;
 }
 
-// Window depth in [0, 1] to the stored integer: floor(z · 2^32) (exact: scaling by 2^32 is exact in
-// float), with 1.0 at kDepthMax.
+// Window depth to the stored integer: floor(z · 2^32) (exact: scaling by 2^32 is exact in float),
+// clamped to [0, kDepthMax]. Plane evaluation may land a rounding step outside [0, 1].
 uint32_t depth_to_stored(float depth) {
+  if (!(depth > 0.0f)) return 0;
   if (depth >= 1.0f) return kDepthMax;
   return static_cast<uint32_t>(depth * 4294967296.0f);
 }
 
-// Fills one set-up triangle. For each covered pixel centre the barycentric weights are the
-// unbiased edge values over the area, l_i = E_i / A (in float, exact 0 and 1 at the vertices);
-// depth is interpolated linearly in window space, every other attribute perspective-correctly
-// through b_i = l_i·q_i / Σ l_j·q_j. Operation order is fixed: faster paths reproduce it.
+// Offset of pixel index `pixel`'s centre from a subpixel anchor, in pixels. Exact: the subpixel
+// difference is below 2^24 and the scale is a power of two.
+float centre_offset(int pixel, int32_t anchor) {
+  constexpr float kToPixels = 1.0f / static_cast<float>(kSubpixelOne);
+  return static_cast<float>(static_cast<int32_t>(pixel * kSubpixelOne + kPixelCentre - anchor)) * kToPixels;
+}
+
+// Fills one set-up triangle. At each covered pixel centre every interpolant is its plane evaluated
+// as (f0 + dfdy·oy) + dfdx·ox (detail::Plane); depth is used as is, every other attribute is
+// perspective-corrected by one division: value = plane(a·q) · (1 / plane(q)). The operation order
+// is fixed: faster paths reproduce it exactly.
 void fill_triangle(const RenderState& state, const TriangleSetup& t, const RenderTarget& target,
                    DrawStats& stats) {
+  using detail::Interpolant;
   const ColorView& color = target.color;
   const bool use_depth = state.depth_test && target.depth.values != nullptr;
   const int bytes_per_px = bytes_per_pixel(color.format);
-  const auto area = static_cast<float>(t.double_area);
-  const detail::SetupVertex& v0 = t.vertices[0];
-  const detail::SetupVertex& v1 = t.vertices[1];
-  const detail::SetupVertex& v2 = t.vertices[2];
 
   int64_t row_e0 = t.edges[0].value;
   int64_t row_e1 = t.edges[1].value;
   int64_t row_e2 = t.edges[2].value;
   for (int row = 0; row < t.height; ++row) {
     const int y = t.y + row;
+    const float oy = centre_offset(y, t.anchor_y);
+    float row_base[detail::kInterpolantCount];
+    for (int i = 0; i < detail::kInterpolantCount; ++i) row_base[i] = t.planes[i].f0 + t.planes[i].dfdy * oy;
+    auto evaluate = [&](Interpolant i, float ox) { return row_base[i] + t.planes[i].dfdx * ox; };
+
     int64_t e0 = row_e0;
     int64_t e1 = row_e1;
     int64_t e2 = row_e2;
@@ -60,36 +70,31 @@ void fill_triangle(const RenderState& state, const TriangleSetup& t, const Rende
     for (int column = 0; column < t.width; ++column) {
       if ((e0 | e1 | e2) >= 0) {  // all three biased edge values non-negative
         const int x = t.x + column;
-        const float l0 = static_cast<float>(e0 + t.edges[0].bias) / area;
-        const float l1 = static_cast<float>(e1 + t.edges[1].bias) / area;
-        const float l2 = static_cast<float>(e2 + t.edges[2].bias) / area;
+        const float ox = centre_offset(x, t.anchor_x);
         bool passes = true;
         if (use_depth) {
-          const float z = l0 * v0.depth + l1 * v1.depth + l2 * v2.depth;
+          const float z = evaluate(detail::kDepth, ox);
           const uint32_t fragment_depth = depth_to_stored(z);
           passes = detail::depth_passes(state.depth_func, fragment_depth, depth_row[x]);
           if (passes && state.depth_write) depth_row[x] = fragment_depth;
         }
         if (passes) {
-          const float w0 = l0 * v0.q;
-          const float w1 = l1 * v1.q;
-          const float w2 = l2 * v2.q;
-          const float sum = w0 + w1 + w2;
-          const float b0 = w0 / sum;
-          const float b1 = w1 / sum;
-          const float b2 = w2 / sum;
-          const glm::vec4 c = v0.color * b0 + v1.color * b1 + v2.color * b2;
-          Rgba8 fragment{detail::to_unorm8(c.r), detail::to_unorm8(c.g), detail::to_unorm8(c.b),
-                         detail::to_unorm8(c.a)};
+          const float w = 1.0f / evaluate(detail::kQ, ox);
+          Rgba8 fragment{detail::to_unorm8(evaluate(detail::kColorR, ox) * w),
+                         detail::to_unorm8(evaluate(detail::kColorG, ox) * w),
+                         detail::to_unorm8(evaluate(detail::kColorB, ox) * w),
+                         detail::to_unorm8(evaluate(detail::kColorA, ox) * w)};
           if (state.texture != nullptr) {
-            const glm::vec2 uv = v0.uv * b0 + v1.uv * b1 + v2.uv * b2;
-            fragment = detail::apply_tex_env(state.tex_env, fragment,
-                                             sample(*state.texture, state.sampler, uv.x, uv.y));
+            const float s = evaluate(detail::kTexS, ox) * w;
+            const float tc = evaluate(detail::kTexT, ox) * w;
+            fragment =
+                detail::apply_tex_env(state.tex_env, fragment, sample(*state.texture, state.sampler, s, tc));
           }
           if (state.secondary_color) {
-            const glm::vec3 s = v0.secondary * b0 + v1.secondary * b1 + v2.secondary * b2;
-            fragment = detail::add_secondary(
-                fragment, {detail::to_unorm8(s.r), detail::to_unorm8(s.g), detail::to_unorm8(s.b), 0});
+            fragment = detail::add_secondary(fragment,
+                                             {detail::to_unorm8(evaluate(detail::kSecondaryR, ox) * w),
+                                              detail::to_unorm8(evaluate(detail::kSecondaryG, ox) * w),
+                                              detail::to_unorm8(evaluate(detail::kSecondaryB, ox) * w), 0});
           }
           uint8_t* pixel = color_row + static_cast<ptrdiff_t>(x) * bytes_per_px;
           if (state.blend != BlendMode::kOff) {

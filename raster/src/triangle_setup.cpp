@@ -11,7 +11,7 @@ namespace {
 struct SnappedVertex {
   int32_t x = 0;  // 24.8 subpixels, y down
   int32_t y = 0;
-  SetupVertex attributes;
+  float values[kInterpolantCount] = {};
 };
 
 int32_t snap(float window_coordinate) {
@@ -22,7 +22,8 @@ int32_t snap(float window_coordinate) {
   return static_cast<int32_t>(std::clamp(scaled, -kLimit, kLimit));
 }
 
-SnappedVertex project(const RenderState& state, const ClipVertex& v, bool back_facing_colors) {
+// Position, depth, q and texture coordinates of a vertex; colours are set by set_colors().
+SnappedVertex project(const RenderState& state, const ClipVertex& v) {
   const float inverse_w = 1.0f / v.clip.w;
   const float half_width = static_cast<float>(state.viewport.width) * 0.5f;
   const float half_height = static_cast<float>(state.viewport.height) * 0.5f;
@@ -37,12 +38,22 @@ SnappedVertex project(const RenderState& state, const ClipVertex& v, bool back_f
   SnappedVertex s;
   s.x = snap(x_window);
   s.y = snap(y_window);
-  s.attributes.depth = std::clamp(z_ndc * depth_scale + depth_offset, 0.0f, 1.0f);
-  s.attributes.q = inverse_w;
-  s.attributes.color = back_facing_colors ? v.back_color : v.color;
-  s.attributes.secondary = back_facing_colors ? v.back_secondary : v.secondary;
-  s.attributes.uv = v.uv;
+  s.values[kDepth] = std::clamp(z_ndc * depth_scale + depth_offset, 0.0f, 1.0f);
+  s.values[kQ] = inverse_w;
+  s.values[kTexS] = v.uv.x * inverse_w;
+  s.values[kTexT] = v.uv.y * inverse_w;
   return s;
+}
+
+void set_colors(SnappedVertex& s, const glm::vec4& color, const glm::vec3& secondary) {
+  const float q = s.values[kQ];
+  s.values[kColorR] = color.r * q;
+  s.values[kColorG] = color.g * q;
+  s.values[kColorB] = color.b * q;
+  s.values[kColorA] = color.a * q;
+  s.values[kSecondaryR] = secondary.r * q;
+  s.values[kSecondaryG] = secondary.g * q;
+  s.values[kSecondaryB] = secondary.b * q;
 }
 
 int64_t cross(const SnappedVertex& a, const SnappedVertex& b, const SnappedVertex& c) {
@@ -65,8 +76,7 @@ Edge make_edge(const SnappedVertex& a, const SnappedVertex& b, int64_t px, int64
   // area below), a left edge runs upwards (dy < 0) and a bottom edge is horizontal running left.
   const bool inclusive = dy < 0 || (dy == 0 && dx < 0);
   Edge e;
-  e.bias = inclusive ? 0 : 1;
-  e.value = dx * (py - a.y) - dy * (px - a.x) - e.bias;
+  e.value = dx * (py - a.y) - dy * (px - a.x) - (inclusive ? 0 : 1);
   e.step_x = -dy * kSubpixelOne;
   e.step_y = dx * kSubpixelOne;
   return e;
@@ -76,10 +86,9 @@ Edge make_edge(const SnappedVertex& a, const SnappedVertex& b, int64_t px, int64
 
 SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const ClipVertex& a,
                            const ClipVertex& b, const ClipVertex& c, TriangleSetup& out) {
-  // Facing needs the snapped positions; colours are picked after, so project positions first.
-  SnappedVertex v0 = project(state, a, false);
-  SnappedVertex v1 = project(state, b, false);
-  SnappedVertex v2 = project(state, c, false);
+  SnappedVertex v0 = project(state, a);
+  SnappedVertex v1 = project(state, b);
+  SnappedVertex v2 = project(state, c);
   const int64_t area = cross(v0, v1, v2);
   if (area == 0) return SetupResult::kDegenerate;
   // GL's front faces are counter-clockwise with y up, which is a negative area with y down.
@@ -87,14 +96,11 @@ SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const
   if ((state.cull == CullMode::kBack && !front_facing) || (state.cull == CullMode::kFront && front_facing)) {
     return SetupResult::kCulled;
   }
-  if (state.two_sided && !front_facing) {
-    v0.attributes.color = a.back_color;
-    v1.attributes.color = b.back_color;
-    v2.attributes.color = c.back_color;
-    v0.attributes.secondary = a.back_secondary;
-    v1.attributes.secondary = b.back_secondary;
-    v2.attributes.secondary = c.back_secondary;
-  }
+  // Two-sided lighting: back faces take the back material's colours (chosen by the snapped facing).
+  const bool back_colors = state.two_sided && !front_facing;
+  set_colors(v0, back_colors ? a.back_color : a.color, back_colors ? a.back_secondary : a.secondary);
+  set_colors(v1, back_colors ? b.back_color : b.color, back_colors ? b.back_secondary : b.secondary);
+  set_colors(v2, back_colors ? c.back_color : c.color, back_colors ? c.back_secondary : c.secondary);
   if (area < 0) std::swap(v1, v2);  // make the area positive: interior is E > 0 for every edge
 
   const int32_t min_x = std::min({v0.x, v1.x, v2.x});
@@ -112,10 +118,25 @@ SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const
   out.edges[0] = make_edge(v1, v2, px, py);
   out.edges[1] = make_edge(v2, v0, px, py);
   out.edges[2] = make_edge(v0, v1, px, py);
-  out.vertices[0] = v0.attributes;
-  out.vertices[1] = v1.attributes;
-  out.vertices[2] = v2.attributes;
-  out.double_area = area < 0 ? -area : area;
+
+  // Planes through the three vertices, in pixel units relative to vertex 0. Subpixel differences
+  // are below 2^24, so the conversions and the 2^-8 scaling are exact.
+  constexpr float kToPixels = 1.0f / static_cast<float>(kSubpixelOne);
+  const float x1 = static_cast<float>(v1.x - v0.x) * kToPixels;
+  const float y1 = static_cast<float>(v1.y - v0.y) * kToPixels;
+  const float x2 = static_cast<float>(v2.x - v0.x) * kToPixels;
+  const float y2 = static_cast<float>(v2.y - v0.y) * kToPixels;
+  const float inverse_determinant =
+      1.0f / (static_cast<float>(area < 0 ? -area : area) * (kToPixels * kToPixels));
+  for (int i = 0; i < kInterpolantCount; ++i) {
+    const float d1 = v1.values[i] - v0.values[i];
+    const float d2 = v2.values[i] - v0.values[i];
+    out.planes[i].f0 = v0.values[i];
+    out.planes[i].dfdx = (d1 * y2 - d2 * y1) * inverse_determinant;
+    out.planes[i].dfdy = (d2 * x1 - d1 * x2) * inverse_determinant;
+  }
+  out.anchor_x = v0.x;
+  out.anchor_y = v0.y;
   out.x = first_x;
   out.y = first_y;
   out.width = last_x - first_x + 1;

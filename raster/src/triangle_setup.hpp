@@ -25,25 +25,41 @@ struct Edge {
   /// Change of E for one pixel step right (−dy·256) and down (+dx·256).
   int64_t step_x = 0;
   int64_t step_y = 0;
-  /// 1 when the bias was applied (the unbiased value is value + bias).
-  int64_t bias = 0;
 };
 
-/// Per-vertex values the fill loop interpolates, with the perspective weight q = 1/w.
-struct SetupVertex {
-  float depth = 0.0f;  // window depth in [0, 1]
-  float q = 1.0f;
-  glm::vec4 color{1.0f};
-  glm::vec3 secondary{0.0f};
-  glm::vec2 uv{0.0f};
+/// An attribute's plane over the window: f(ox, oy) = (f0 + dfdy·oy) + dfdx·ox, where (ox, oy) is
+/// the pixel centre's offset from the triangle's first vertex, in pixels. The offsets are exact in
+/// float (they are integers of subpixels scaled by 2^−8), and the evaluation order is fixed, so
+/// every path that evaluates a plane gets the same bits.
+struct Plane {
+  float f0 = 0.0f;
+  float dfdx = 0.0f;
+  float dfdy = 0.0f;
+};
+
+/// The interpolated quantities: window depth (linear in the window); q = 1/w and every attribute
+/// multiplied by q (the perspective-correct value is the attribute plane over the q plane).
+enum Interpolant : int {
+  kDepth,
+  kQ,
+  kColorR,
+  kColorG,
+  kColorB,
+  kColorA,
+  kSecondaryR,
+  kSecondaryG,
+  kSecondaryB,
+  kTexS,
+  kTexT,
+  kInterpolantCount
 };
 
 struct TriangleSetup {
-  /// Edges opposite vertex 0, 1 and 2: their unbiased values are the barycentric numerators.
   Edge edges[3];
-  SetupVertex vertices[3];
-  /// Twice the triangle's area in subpixel units² (> 0: vertices are ordered so that it is).
-  int64_t double_area = 0;
+  Plane planes[kInterpolantCount];
+  /// The first vertex, in subpixels: the planes' origin.
+  int32_t anchor_x = 0;
+  int32_t anchor_y = 0;
   /// First pixel (top-left) and size of the bounding box clipped to the ClipRect.
   int x = 0;
   int y = 0;

@@ -2,11 +2,17 @@
 //
 // This is the reference (scalar) path and the specification of every output bit; faster paths must
 // reproduce it exactly. Stages, for each triangle:
-//   clip (clipper.hpp) → perspective divide → viewport (float) → snap to 28.8 fixed point
+//   clip (clipper.hpp) → perspective divide → viewport (float) → snap to 24.8 fixed point
 //   (round to nearest) → cull by the sign of the integer area → integer edge functions evaluated at
-//   pixel centres with the fill rule below → depth test → perspective-correct interpolation of
-//   colour, secondary colour and texture coordinates → texture environment → secondary add → blend →
-//   store in the target's pixel format.
+//   pixel centres with the fill rule below → depth test → interpolation → texture environment →
+//   secondary add → blend → store in the target's pixel format.
+//
+// Interpolation: every quantity f (window depth; q = 1/w; colour, secondary colour and texture
+// coordinates each multiplied by q) is a plane through the three snapped vertices, set up in float
+// relative to the triangle's first vertex, and evaluated at a pixel centre offset (ox, oy) pixels
+// from it as (f0 + dfdy·oy) + dfdx·ox. The offsets are exact; depth is exact at the first vertex and
+// linear in the window; attributes are perspective-correct: plane(a·q) · (1 / plane(q)).
+//
 // No heap allocation happens inside draw calls.
 //
 // Fill rule: a pixel is covered when its centre (x + ½, y + ½) is strictly inside the snapped
