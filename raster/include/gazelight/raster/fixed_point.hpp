@@ -1,6 +1,6 @@
 // Fixed-point formats of the rasterizer, defined once here.
 //
-// Window coordinates are snapped to signed integers with kSubpixelBits fractional bits (28.8). The
+// Window coordinates are snapped to signed integers with kSubpixelBits fractional bits (24.8 in an int32_t). The
 // guard band (see clipper.hpp) and the maximum viewport bound every snapped coordinate by
 // kMaxCoordinateSubpixels, which fixes the bit budget of triangle setup:
 //   |x|, |y|             < 2^23   (kMaxCoordinateSubpixels, 32768 pixels)
