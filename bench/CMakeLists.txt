@@ -8,3 +8,14 @@ endfunction()
 
 gazelight_add_bench(raster_bench SOURCES raster_bench.cpp LIBS gazelight::raster)
 gazelight_add_bench(lighting_bench SOURCES lighting_bench.cpp LIBS gazelight::lighting)
+gazelight_add_bench(vdl_bench SOURCES vdl_bench.cpp LIBS gazelight::lighting)
+
+add_library(gazelight_bench_scene STATIC reference_scene.cpp)
+target_include_directories(gazelight_bench_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gazelight_bench_scene PUBLIC glm::glm)
+gazelight_configure_target(gazelight_bench_scene)
+if(GAZELIGHT_WITH_OSMESA)
+  pkg_check_modules(OSMESA_BENCH REQUIRED IMPORTED_TARGET osmesa)
+  gazelight_add_bench(raster_mesa_bench SOURCES raster_mesa_bench.cpp
+                      LIBS gazelight::raster gazelight_bench_scene PkgConfig::OSMESA_BENCH)
+endif()

@@ -19,6 +19,7 @@ endif()
 
 add_subdirectory(support)
 add_subdirectory(alloc)
+add_subdirectory(equivalence)
 add_subdirectory(raster)
 add_subdirectory(lighting)
 add_subdirectory(scene)

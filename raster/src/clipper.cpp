@@ -34,8 +34,11 @@ unsigned outcode(const glm::vec4& p) {
   return code;
 }
 
+// x − x is 0 for every finite x and NaN for infinities and NaN (no fast-math here: the compiler
+// keeps the subtraction), which is cheaper than four isfinite() calls.
 bool finite(const glm::vec4& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w);
+  const glm::vec4 zero = p - p;
+  return zero.x == 0.0f && zero.y == 0.0f && zero.z == 0.0f && zero.w == 0.0f;
 }
 
 template <typename T>
@@ -78,28 +81,35 @@ size_t clip_against(int plane, const ClipVertex* in, size_t count, ClipVertex* o
 
 }  // namespace
 
+ClipClass classify_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) {
+  if (!finite(a) || !finite(b) || !finite(c)) return ClipClass::kOutside;
+  const unsigned code_a = outcode(a);
+  const unsigned code_b = outcode(b);
+  const unsigned code_c = outcode(c);
+  if ((code_a & code_b & code_c) != 0) return ClipClass::kOutside;  // all three outside one plane
+  if ((code_a | code_b | code_c) != 0) return ClipClass::kCrossing;
+  // Inside every plane implies w >= |z| >= 0; w == 0 is the degenerate point at the origin.
+  if (!(a.w > 0.0f && b.w > 0.0f && c.w > 0.0f)) return ClipClass::kOutside;
+  return ClipClass::kInside;
+}
+
 bool clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, ClippedPolygon& out) {
   out.count = 0;
-  if (!finite(a.clip) || !finite(b.clip) || !finite(c.clip)) return false;
-  const unsigned code_a = outcode(a.clip);
-  const unsigned code_b = outcode(b.clip);
-  const unsigned code_c = outcode(c.clip);
+  const ClipClass where = classify_triangle(a.clip, b.clip, c.clip);
+  if (where == ClipClass::kOutside) return false;
   out.vertices[0] = a;
   out.vertices[1] = b;
   out.vertices[2] = c;
-  if ((code_a | code_b | code_c) == 0) {
-    // Inside every plane implies w >= |z| >= 0; w == 0 is the degenerate point at the origin.
-    if (!(a.clip.w > 0.0f && b.clip.w > 0.0f && c.clip.w > 0.0f)) return false;
+  if (where == ClipClass::kInside) {
     out.count = 3;
     return true;
   }
-  if ((code_a & code_b & code_c) != 0) return false;  // all three outside one plane
+  const unsigned crossed = outcode(a.clip) | outcode(b.clip) | outcode(c.clip);
 
   std::array<ClipVertex, ClippedPolygon::kMaxVertices> scratch;
   ClipVertex* src = out.vertices.data();
   ClipVertex* dst = scratch.data();
   size_t count = 3;
-  const unsigned crossed = code_a | code_b | code_c;
   for (int plane = 0; plane < kPlaneCount && count >= 3; ++plane) {
     if ((crossed & (1u << plane)) == 0) continue;
     count = clip_against(plane, src, count, dst);

@@ -1,8 +1,9 @@
 #include "gazelight/raster/rasterizer.hpp"
 
 #include <algorithm>
+#include <cstring>
 
-#include "fragment.hpp"
+#include "fill.hpp"
 #include "gazelight/raster/clipper.hpp"
 #include "gazelight/raster/fixed_point.hpp"
 #include "triangle_setup.hpp"
@@ -26,119 +27,54 @@ ClipRect writable_rect(const RenderState& state, const RenderTarget& target) {
   return rect;
 }
 
-// Window depth to the stored integer: floor(z · 2^32) (exact: scaling by 2^32 is exact in float),
-// clamped to [0, kDepthMax]. Plane evaluation may land a rounding step outside [0, 1].
-uint32_t depth_to_stored(float depth) {
-  if (!(depth > 0.0f)) return 0;
-  if (depth >= 1.0f) return kDepthMax;
-  return static_cast<uint32_t>(depth * 4294967296.0f);
-}
-
-// Offset of pixel index `pixel`'s centre from a subpixel anchor, in pixels. Exact: the subpixel
-// difference is below 2^24 and the scale is a power of two.
-float centre_offset(int pixel, int32_t anchor) {
-  constexpr float kToPixels = 1.0f / static_cast<float>(kSubpixelOne);
-  return static_cast<float>(static_cast<int32_t>(pixel * kSubpixelOne + kPixelCentre - anchor)) * kToPixels;
-}
-
-// Fills one set-up triangle. At each covered pixel centre every interpolant is its plane evaluated
-// as (f0 + dfdy·oy) + dfdx·ox (detail::Plane); depth is used as is, every other attribute is
-// perspective-corrected by one division: value = plane(a·q) · (1 / plane(q)). The operation order
-// is fixed: faster paths reproduce it exactly.
-void fill_triangle(const RenderState& state, const TriangleSetup& t, const RenderTarget& target,
-                   DrawStats& stats) {
-  using detail::Interpolant;
-  const ColorView& color = target.color;
-  const bool use_depth = state.depth_test && target.depth.values != nullptr;
-  const int bytes_per_px = bytes_per_pixel(color.format);
-
-  int64_t row_e0 = t.edges[0].value;
-  int64_t row_e1 = t.edges[1].value;
-  int64_t row_e2 = t.edges[2].value;
-  for (int row = 0; row < t.height; ++row) {
-    const int y = t.y + row;
-    const float oy = centre_offset(y, t.anchor_y);
-    float row_base[detail::kInterpolantCount];
-    for (int i = 0; i < detail::kInterpolantCount; ++i) row_base[i] = t.planes[i].f0 + t.planes[i].dfdy * oy;
-    auto evaluate = [&](Interpolant i, float ox) { return row_base[i] + t.planes[i].dfdx * ox; };
-
-    int64_t e0 = row_e0;
-    int64_t e1 = row_e1;
-    int64_t e2 = row_e2;
-    uint8_t* color_row = color.row(y);
-    uint32_t* depth_row = use_depth ? target.depth.row(y) : nullptr;
-    for (int column = 0; column < t.width; ++column) {
-      if ((e0 | e1 | e2) >= 0) {  // all three biased edge values non-negative
-        const int x = t.x + column;
-        const float ox = centre_offset(x, t.anchor_x);
-        bool passes = true;
-        if (use_depth) {
-          const float z = evaluate(detail::kDepth, ox);
-          const uint32_t fragment_depth = depth_to_stored(z);
-          passes = detail::depth_passes(state.depth_func, fragment_depth, depth_row[x]);
-          if (passes && state.depth_write) depth_row[x] = fragment_depth;
-        }
-        if (passes) {
-          const float w = 1.0f / evaluate(detail::kQ, ox);
-          Rgba8 fragment{detail::to_unorm8(evaluate(detail::kColorR, ox) * w),
-                         detail::to_unorm8(evaluate(detail::kColorG, ox) * w),
-                         detail::to_unorm8(evaluate(detail::kColorB, ox) * w),
-                         detail::to_unorm8(evaluate(detail::kColorA, ox) * w)};
-          if (state.texture != nullptr) {
-            const float s = evaluate(detail::kTexS, ox) * w;
-            const float tc = evaluate(detail::kTexT, ox) * w;
-            fragment =
-                detail::apply_tex_env(state.tex_env, fragment, sample(*state.texture, state.sampler, s, tc));
-          }
-          if (state.secondary_color) {
-            fragment = detail::add_secondary(fragment,
-                                             {detail::to_unorm8(evaluate(detail::kSecondaryR, ox) * w),
-                                              detail::to_unorm8(evaluate(detail::kSecondaryG, ox) * w),
-                                              detail::to_unorm8(evaluate(detail::kSecondaryB, ox) * w), 0});
-          }
-          uint8_t* pixel = color_row + static_cast<ptrdiff_t>(x) * bytes_per_px;
-          if (state.blend != BlendMode::kOff) {
-            fragment = detail::blend(state.blend, fragment, load_pixel(color.format, pixel));
-          }
-          store_pixel(color.format, pixel, fragment);
-          ++stats.fragments_written;
-        }
+// Sets up and fills one triangle that lies inside the clip volume. Returns false when it was culled.
+bool rasterize(const RenderState& state, const ClipRect& rect, const ClipVertex& a, const ClipVertex& b,
+               const ClipVertex& c, const RenderTarget& target, DrawStats& stats) {
+  TriangleSetup setup;
+  switch (detail::setup_triangle(state, rect, a, b, c, setup)) {
+    case SetupResult::kCulled:
+      ++stats.triangles_culled;
+      return false;
+    case SetupResult::kDegenerate:
+      ++stats.triangles_degenerate;
+      return true;
+    case SetupResult::kEmpty:
+      return true;
+    case SetupResult::kReady:
+      ++stats.triangles_rasterized;
+      if (state.fill_path == FillPath::kScalar ||
+          !detail::fill_triangle_vector(state, setup, target, stats)) {
+        detail::fill_triangle_scalar(state, setup, target, stats);
       }
-      e0 += t.edges[0].step_x;
-      e1 += t.edges[1].step_x;
-      e2 += t.edges[2].step_x;
-    }
-    row_e0 += t.edges[0].step_y;
-    row_e1 += t.edges[1].step_y;
-    row_e2 += t.edges[2].step_y;
+      return true;
   }
+  return true;
 }
 
 void draw_one(const RenderState& state, const ClipRect& rect, const ClipVertex& a, const ClipVertex& b,
               const ClipVertex& c, const RenderTarget& target, DrawStats& stats) {
   ++stats.triangles_submitted;
+  switch (classify_triangle(a.clip, b.clip, c.clip)) {
+    case ClipClass::kOutside:
+      ++stats.triangles_clipped_away;
+      return;
+    case ClipClass::kInside:
+      rasterize(state, rect, a, b, c, target, stats);
+      return;
+    case ClipClass::kCrossing:
+      break;
+  }
   ClippedPolygon polygon;
   if (!clip_triangle(a, b, c, polygon)) {
     ++stats.triangles_clipped_away;
     return;
   }
-  // A clipped polygon is convex and keeps the triangle's orientation: fan it from vertex 0.
+  // A clipped polygon is convex and keeps the triangle's orientation: fan it from vertex 0. Every
+  // fan triangle has the same facing, so one culled means all are.
   for (size_t i = 1; i + 1 < polygon.count; ++i) {
-    TriangleSetup setup;
-    switch (detail::setup_triangle(state, rect, polygon.vertices[0], polygon.vertices[i],
-                                   polygon.vertices[i + 1], setup)) {
-      case SetupResult::kCulled:
-        ++stats.triangles_culled;
-        return;  // every fan triangle has the same facing
-      case SetupResult::kDegenerate:
-        ++stats.triangles_degenerate;
-        continue;
-      case SetupResult::kEmpty:
-        continue;
-      case SetupResult::kReady:
-        ++stats.triangles_rasterized;
-        fill_triangle(state, setup, target, stats);
-        continue;
+    if (!rasterize(state, rect, polygon.vertices[0], polygon.vertices[i], polygon.vertices[i + 1], target,
+                   stats)) {
+      return;
     }
   }
 }
@@ -197,11 +133,14 @@ void clear_color(const RenderTarget& target, Rgba8 c, const PixelRect* rect) {
   if (color.pixels == nullptr) return;
   ClipRect r{0, 0, color.width, color.height};
   if (rect != nullptr) r = intersect(r, *rect);
+  if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
+  // Store one row's pixels, then copy that row into the others.
   const int bpp = bytes_per_pixel(color.format);
-  for (int y = r.y0; y < r.y1; ++y) {
-    uint8_t* row = color.row(y);
-    for (int x = r.x0; x < r.x1; ++x) store_pixel(color.format, row + static_cast<ptrdiff_t>(x) * bpp, c);
-  }
+  uint8_t* first = color.row(r.y0) + static_cast<ptrdiff_t>(r.x0) * bpp;
+  for (int x = 0; x < r.x1 - r.x0; ++x) store_pixel(color.format, first + static_cast<ptrdiff_t>(x) * bpp, c);
+  const auto row_bytes = static_cast<size_t>(r.x1 - r.x0) * bpp;
+  for (int y = r.y0 + 1; y < r.y1; ++y)
+    std::memcpy(color.row(y) + static_cast<ptrdiff_t>(r.x0) * bpp, first, row_bytes);
 }
 
 void clear_depth(const RenderTarget& target, double depth, const PixelRect* rect) {

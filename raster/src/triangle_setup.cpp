@@ -128,13 +128,19 @@ SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const
   const float y2 = static_cast<float>(v2.y - v0.y) * kToPixels;
   const float inverse_determinant =
       1.0f / (static_cast<float>(area < 0 ? -area : area) * (kToPixels * kToPixels));
-  for (int i = 0; i < kInterpolantCount; ++i) {
-    const float d1 = v1.values[i] - v0.values[i];
-    const float d2 = v2.values[i] - v0.values[i];
-    out.planes[i].f0 = v0.values[i];
-    out.planes[i].dfdx = (d1 * y2 - d2 * y1) * inverse_determinant;
-    out.planes[i].dfdy = (d2 * x1 - d1 * x2) * inverse_determinant;
-  }
+  auto set_up_planes = [&](int first, int last) {
+    for (int i = first; i < last; ++i) {
+      const float d1 = v1.values[i] - v0.values[i];
+      const float d2 = v2.values[i] - v0.values[i];
+      out.planes[i].f0 = v0.values[i];
+      out.planes[i].dfdx = (d1 * y2 - d2 * y1) * inverse_determinant;
+      out.planes[i].dfdy = (d2 * x1 - d1 * x2) * inverse_determinant;
+    }
+  };
+  // Only the interpolants the state reads (the fill stage's compute_row_base() uses the same sets).
+  set_up_planes(kDepth, kColorA + 1);
+  if (state.secondary_color) set_up_planes(kSecondaryR, kSecondaryB + 1);
+  if (state.texture != nullptr) set_up_planes(kTexS, kTexT + 1);
   out.anchor_x = v0.x;
   out.anchor_y = v0.y;
   out.x = first_x;

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "gazelight/raster/fixed_point.hpp"
 #include "gazelight/raster/vertex.hpp"
@@ -29,6 +30,19 @@ struct ClippedPolygon {
   std::array<ClipVertex, kMaxVertices> vertices;
   size_t count = 0;
 };
+
+/// Where a triangle lies relative to the clip volume (near, far and the guard band).
+enum class ClipClass : uint8_t {
+  /// Entirely inside, with finite coordinates and w > 0: draw it as it is.
+  kInside,
+  /// Nothing to draw: entirely outside one plane, or not finite, or degenerate at w = 0.
+  kOutside,
+  /// Crosses a plane: clip_triangle() cuts it.
+  kCrossing,
+};
+
+/// Classifies triangle (a, b, c) by its vertices' outcodes, without clipping.
+ClipClass classify_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c);
 
 /// Clips triangle (a, b, c) against near, far and the guard band. Attributes are interpolated
 /// linearly in clip space (which is perspective-correct). Returns false, with count 0, when nothing

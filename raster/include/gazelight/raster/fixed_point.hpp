@@ -1,7 +1,7 @@
 // Fixed-point formats of the rasterizer, defined once here.
 //
-// Window coordinates are snapped to signed integers with kSubpixelBits fractional bits (24.8 in an int32_t). The
-// guard band (see clipper.hpp) and the maximum viewport bound every snapped coordinate by
+// Window coordinates are snapped to signed integers with kSubpixelBits fractional bits (24.8 in an int32_t).
+// The guard band (see clipper.hpp) and the maximum viewport bound every snapped coordinate by
 // kMaxCoordinateSubpixels, which fixes the bit budget of triangle setup:
 //   |x|, |y|             < 2^23   (kMaxCoordinateSubpixels, 32768 pixels)
 //   edge coefficients    < 2^24   (difference of two coordinates)

@@ -32,6 +32,14 @@ enum class TexEnv : uint8_t {
   kDecal,
 };
 
+/// Which implementation fills pixels. Both produce identical bits; the scalar one is the
+/// specification and stays selectable for checking the other.
+enum class FillPath : uint8_t {
+  kScalar,
+  /// Several pixels per step on the CPU's vector unit (4 lanes, 8 with AVX2).
+  kVector,
+};
+
 /// A rectangle of pixels in a render target, origin at the top-left pixel.
 struct PixelRect {
   int x = 0;
@@ -65,6 +73,8 @@ struct RenderState {
   bool secondary_color = false;
   /// Back-facing triangles take ClipVertex::back_color and back_secondary (two-sided lighting).
   bool two_sided = false;
+
+  FillPath fill_path = FillPath::kVector;
 };
 
 }  // namespace gazelight::raster
