@@ -1,2 +1,13 @@
-# placeholder until the lighting module lands
-gazelight_add_module(lighting SOURCES src/placeholder.cpp PUBLIC_DEPS glm::glm gazelight::core)
+# Per-vertex GL 1.x lighting: float (reference) and fixed-point (integer-only) paths.
+gazelight_add_module(lighting
+  SOURCES src/validation.cpp src/transform.cpp src/prepare.cpp src/batch.cpp src/float_kernel.cpp
+          src/fixed_kernel.cpp src/fixed_tables.cpp
+          src/view_dependent.cpp  # the view-dependent controllers (lead; docs/view-dependent-lighting.md)
+  PUBLIC_DEPS glm::glm gazelight::core)
+
+# The fixed kernel must not need an FPU: where the compiler can forbid FPU/SIMD registers, it does.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mgeneral-regs-only GAZELIGHT_HAS_GENERAL_REGS_ONLY)
+if(GAZELIGHT_HAS_GENERAL_REGS_ONLY)
+  set_source_files_properties(src/fixed_kernel.cpp PROPERTIES COMPILE_OPTIONS -mgeneral-regs-only)
+endif()

@@ -20,9 +20,13 @@ endif()
 add_subdirectory(support)
 add_subdirectory(alloc)
 add_subdirectory(equivalence)
+add_subdirectory(vdl)
 add_subdirectory(raster)
 add_subdirectory(lighting)
 add_subdirectory(scene)
+add_subdirectory(hmd)
+add_subdirectory(hil)
+add_subdirectory(tracking)
 
 # find_package(gazelight) from an installed tree, as a user's own project does. Sanitizer builds
 # skip it: their static libraries need the sanitizer runtime at the consumer's link.

@@ -41,17 +41,46 @@ bool finite(const glm::vec4& p) {
   return zero.x == 0.0f && zero.y == 0.0f && zero.z == 0.0f && zero.w == 0.0f;
 }
 
+// from·(1 − t) + to·t: unlike from + (to − from)·t it cannot overflow for finite inputs of opposite
+// sign near FLT_MAX.
 template <typename T>
 T mix(const T& from, const T& to, float t) {
-  return from + (to - from) * t;
+  return from * (1.0f - t) + to * t;
 }
 
-// The point where edge inside → outside crosses the plane. Always parameterised from the inside
+// Puts a clip-space point exactly on `plane`. Interpolation alone loses the plane's coordinate when
+// the outside vertex is huge (1e30 swamps kGuardBand·w in float); the other coordinates are kept.
+void snap_onto_plane(int plane, glm::vec4& p) {
+  switch (plane) {
+    case kNear:
+      p.z = -p.w;
+      return;
+    case kFar:
+      p.z = p.w;
+      return;
+    case kLeft:
+      p.x = -kGuardBand * p.w;
+      return;
+    case kRight:
+      p.x = kGuardBand * p.w;
+      return;
+    case kBottom:
+      p.y = -kGuardBand * p.w;
+      return;
+    default:
+      p.y = kGuardBand * p.w;
+      return;
+  }
+}
+
+// The point where edge inside → outside crosses `plane`. Always parameterised from the inside
 // vertex, so the two triangles sharing a clipped edge compute the very same point (watertight).
-ClipVertex intersect(const ClipVertex& inside, const ClipVertex& outside, float d_inside, float d_outside) {
+ClipVertex intersect(int plane, const ClipVertex& inside, const ClipVertex& outside, float d_inside,
+                     float d_outside) {
   const float t = d_inside / (d_inside - d_outside);
   ClipVertex v;
   v.clip = mix(inside.clip, outside.clip, t);
+  snap_onto_plane(plane, v.clip);
   v.color = mix(inside.color, outside.color, t);
   v.secondary = mix(inside.secondary, outside.secondary, t);
   v.uv = mix(inside.uv, outside.uv, t);
@@ -72,8 +101,8 @@ size_t clip_against(int plane, const ClipVertex* in, size_t count, ClipVertex* o
     const bool next_inside = d_next >= 0.0f;
     if (current_inside) out[written++] = current;
     if (current_inside != next_inside) {
-      out[written++] = current_inside ? intersect(current, next, d_current, d_next)
-                                      : intersect(next, current, d_next, d_current);
+      out[written++] = current_inside ? intersect(plane, current, next, d_current, d_next)
+                                      : intersect(plane, next, current, d_next, d_current);
     }
   }
   return written;

@@ -33,6 +33,7 @@ Rgba8 sample(const Texture& texture, const Sampler& sampler, float s, float t) {
   const int w = texture.width();
   const int h = texture.height();
   if (texture.empty()) return {255, 255, 255, 255};
+  if (!std::isfinite(s) || !std::isfinite(t)) return texture.texel(0, 0);
   if (sampler.filter == TextureFilter::kNearest) {
     const int x = wrap_index(static_cast<int>(std::floor(to_texel_space(s, w, 0.0f))), w, sampler.wrap_s);
     const int y = wrap_index(static_cast<int>(std::floor(to_texel_space(t, h, 0.0f))), h, sampler.wrap_t);

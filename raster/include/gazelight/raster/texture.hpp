@@ -38,8 +38,8 @@ struct Sampler {
 };
 
 /// Samples `texture` at (s, t). Nearest takes texel floor(s·W), floor(t·H); bilinear blends the four
-/// texels around (s·W − ½, t·H − ½) with 8-bit weights, rounding to nearest. Non-finite
-/// coordinates read texel (0, 0).
+/// texels around (s·W − ½, t·H − ½) with 8-bit weights, rounding to nearest. A non-finite s or t
+/// reads texel (0, 0); a finite coordinate beyond ±2^24 texels is treated as 0 along its axis.
 Rgba8 sample(const Texture& texture, const Sampler& sampler, float s, float t);
 
 }  // namespace gazelight::raster

@@ -1,0 +1,63 @@
+// The per-frame view-dependent controller loop: ns per light per frame for 1 … 100,000 lights.
+// Run pinned: taskset -c 1 build/release/bench/vdl_bench
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "gazelight/lighting/view_dependent.hpp"
+
+namespace gazelight::lighting {
+namespace {
+
+struct GazeLightArrays {
+  std::vector<GazeLightKind> kind;
+  std::vector<float> px, py, pz, dx, dy, dz, gain, dsc_min, factor, intensity;
+
+  explicit GazeLightArrays(size_t count) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> coordinate(-50.0f, 50.0f);
+    std::uniform_int_distribution<int> pick(0, 2);
+    for (size_t i = 0; i < count; ++i) {
+      kind.push_back(static_cast<GazeLightKind>(pick(rng)));
+      px.push_back(coordinate(rng)), py.push_back(coordinate(rng)), pz.push_back(coordinate(rng));
+      const glm::vec3 d =
+          glm::normalize(glm::vec3(coordinate(rng), coordinate(rng), coordinate(rng)) + 0.01f);
+      dx.push_back(d.x), dy.push_back(d.y), dz.push_back(d.z);
+      gain.push_back(1.0f), dsc_min.push_back(kDefaultDscMin);
+    }
+    factor.resize(count);
+    intensity.resize(count);
+  }
+};
+
+ViewerCamera moving_camera(int frame) {
+  ViewerCamera c;
+  const float yaw = 0.01f * static_cast<float>(frame);
+  c.direction = glm::normalize(glm::vec3(std::sin(yaw), 0.1f, -std::cos(yaw)));
+  c.view = glm::lookAt(c.position, c.position + c.direction, glm::vec3(0, 1, 0));
+  c.projection = glm::perspective(glm::radians(38.0f), 4.0f / 3.0f, 0.1f, 1000.0f);
+  return c;
+}
+
+void BM_GazeControllerLoop(benchmark::State& state) {
+  GazeLightArrays lights(static_cast<size_t>(state.range(0)));
+  const GazeLightsView view{lights.kind, lights.px, lights.py,   lights.pz,     lights.dx,
+                            lights.dy,   lights.dz, lights.gain, lights.dsc_min};
+  int frame = 0;
+  for (auto _ : state) {
+    evaluate_gaze_lights(moving_camera(frame++), view, {lights.factor, lights.intensity});
+    benchmark::DoNotOptimize(lights.intensity.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.counters["ns_per_light"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * state.range(0)),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_GazeControllerLoop)->Arg(1)->Arg(100)->Arg(10000)->Arg(100000);
+
+}  // namespace
+}  // namespace gazelight::lighting
