@@ -4,6 +4,9 @@
 # in the same order give the same bits on every path and every CPU. Fused multiply-add would change
 # rounding, so contraction is off everywhere.
 add_compile_options(-ffp-contract=off)
+# No code reads errno after a maths call; without errno, lrint() and sqrt() compile to single
+# instructions instead of library calls.
+add_compile_options(-fno-math-errno)
 
 if(GAZELIGHT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

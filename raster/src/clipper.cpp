@@ -26,16 +26,14 @@ float plane_distance(int plane, const glm::vec4& p) {
 }
 
 unsigned outcode(const glm::vec4& p) {
-  unsigned code = 0;
-  for (int plane = 0; plane < kPlaneCount; ++plane) {
-    // `!(d >= 0)` also marks NaN distances as outside.
-    if (!(plane_distance(plane, p) >= 0.0f)) code |= 1u << plane;
-  }
-  return code;
+  // The same distances as plane_distance(), written out so the compiler keeps them branch-free.
+  // `!(d >= 0)` also marks NaN distances as outside.
+  const float band = kGuardBand * p.w;
+  return (!(p.z + p.w >= 0.0f) ? 1u << kNear : 0u) | (!(p.w - p.z >= 0.0f) ? 1u << kFar : 0u) |
+         (!(p.x + band >= 0.0f) ? 1u << kLeft : 0u) | (!(band - p.x >= 0.0f) ? 1u << kRight : 0u) |
+         (!(p.y + band >= 0.0f) ? 1u << kBottom : 0u) | (!(band - p.y >= 0.0f) ? 1u << kTop : 0u);
 }
 
-// x − x is 0 for every finite x and NaN for infinities and NaN (no fast-math here: the compiler
-// keeps the subtraction), which is cheaper than four isfinite() calls.
 bool finite(const glm::vec4& p) {
   const glm::vec4 zero = p - p;
   return zero.x == 0.0f && zero.y == 0.0f && zero.z == 0.0f && zero.w == 0.0f;

@@ -15,11 +15,12 @@ struct SnappedVertex {
 };
 
 int32_t snap(float window_coordinate) {
-  // Scaling by 2^8 is exact in float; rounding is to nearest, ties to even (the FPU default, as
-  // llvmpipe's lrintf). The clamp only guards against rounding drift beyond the guard band.
-  const float scaled = std::nearbyint(window_coordinate * static_cast<float>(kSubpixelOne));
+  // Scaling by 2^8 is exact in float; lrint rounds to nearest, ties to even (the FPU default, as
+  // llvmpipe does) and compiles to one instruction with -fno-math-errno. The clamp only guards
+  // against rounding drift beyond the guard band.
   constexpr auto kLimit = static_cast<float>(kMaxCoordinateSubpixels - 1);
-  return static_cast<int32_t>(std::clamp(scaled, -kLimit, kLimit));
+  const float scaled = std::clamp(window_coordinate * static_cast<float>(kSubpixelOne), -kLimit, kLimit);
+  return static_cast<int32_t>(std::lrint(scaled));
 }
 
 // Position, depth, q and texture coordinates of a vertex; colours are set by set_colors().
