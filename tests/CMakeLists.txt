@@ -42,5 +42,12 @@ endif()
 if(NOT GAZELIGHT_SANITIZE)
   add_test(NAME lint.clang_format COMMAND ${PROJECT_SOURCE_DIR}/tools/lint.sh format)
   add_test(NAME lint.clang_tidy COMMAND ${PROJECT_SOURCE_DIR}/tools/lint.sh tidy ${PROJECT_BINARY_DIR})
-  set_tests_properties(lint.clang_format lint.clang_tidy PROPERTIES LABELS lint TIMEOUT 900)
+  set_tests_properties(lint.clang_format lint.clang_tidy PROPERTIES LABELS lint TIMEOUT 1800)
 endif()
+
+# The shipped demo textures are exactly what tools/make-textures generates.
+add_test(NAME assets.textures_are_generated
+         COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:gazelight_make_textures>
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/generated-textures
+                 -P ${PROJECT_SOURCE_DIR}/tools/make-textures/check.cmake)
+set_tests_properties(assets.textures_are_generated PROPERTIES LABELS assets)

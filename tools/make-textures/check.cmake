@@ -1,0 +1,27 @@
+# Regenerates the demo textures into WORK_DIR and requires them to equal the committed ones in
+# SOURCE_DIR/scenes/textures (so the shipped assets are exactly what the generator makes).
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+execute_process(COMMAND ${GENERATOR} ${WORK_DIR} RESULT_VARIABLE result OUTPUT_VARIABLE made)
+if(result)
+  message(FATAL_ERROR "gazelight_make_textures failed: ${result}")
+endif()
+string(REPLACE "\n" ";" made "${made}")
+set(count 0)
+foreach(path IN LISTS made)
+  if(path STREQUAL "")
+    continue()
+  endif()
+  get_filename_component(name ${path} NAME)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${path} ${SOURCE_DIR}/scenes/textures/${name}
+                  RESULT_VARIABLE different)
+  if(different)
+    message(FATAL_ERROR "scenes/textures/${name} differs from what gazelight_make_textures makes; "
+                        "regenerate with: build/release/tools/make-textures/gazelight_make_textures scenes/textures")
+  endif()
+  math(EXPR count "${count} + 1")
+endforeach()
+if(count LESS 7)
+  message(FATAL_ERROR "expected 7 generated textures, compared ${count}")
+endif()
+message(STATUS "${count} textures match")
