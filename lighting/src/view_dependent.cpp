@@ -152,4 +152,54 @@ float evaluate_luminous_objects(const ViewerCamera& camera, const LuminousObject
   return head_lamp;
 }
 
+void GazeLightSet::add(GazeLightKind light_kind, const glm::vec3& position, const glm::vec3& direction,
+                       float light_gain, float light_dsc_min) {
+  const glm::vec3 d = glm::normalize(direction);
+  kind.push_back(light_kind);
+  position_x.push_back(position.x), position_y.push_back(position.y), position_z.push_back(position.z);
+  direction_x.push_back(d.x), direction_y.push_back(d.y), direction_z.push_back(d.z);
+  gain.push_back(light_gain), dsc_min.push_back(light_dsc_min);
+  factor.push_back(0.0f), intensity.push_back(1.0f);
+}
+
+GazeLightsView GazeLightSet::inputs() const {
+  return {kind, position_x, position_y, position_z, direction_x, direction_y, direction_z, gain, dsc_min};
+}
+
+GazeResultsView GazeLightSet::results() {
+  return {factor, intensity};
+}
+
+void BeamLampSet::add(const glm::vec3& position, const glm::vec3& direction, float lamp_dist_min,
+                      float lamp_dist_max, float lamp_c0, float lamp_c1, float lamp_c2) {
+  const glm::vec3 d = glm::normalize(direction);
+  position_x.push_back(position.x), position_y.push_back(position.y), position_z.push_back(position.z);
+  direction_x.push_back(d.x), direction_y.push_back(d.y), direction_z.push_back(d.z);
+  dist_min.push_back(lamp_dist_min), dist_max.push_back(lamp_dist_max);
+  c0.push_back(lamp_c0), c1.push_back(lamp_c1), c2.push_back(lamp_c2);
+  distance_term.push_back(0.0f), angle_term.push_back(0.0f), intensity.push_back(lamp_c0);
+}
+
+BeamLampsView BeamLampSet::inputs() const {
+  return {position_x, position_y, position_z, direction_x, direction_y, direction_z,
+          dist_min,   dist_max,   c0,         c1,          c2};
+}
+
+BeamResultsView BeamLampSet::results() {
+  return {distance_term, angle_term, intensity};
+}
+
+void LuminousObjectSet::add(const glm::vec3& center, const glm::vec3& normal, float object_half_width,
+                            float object_half_height, float object_c1) {
+  const glm::vec3 n = glm::normalize(normal);
+  center_x.push_back(center.x), center_y.push_back(center.y), center_z.push_back(center.z);
+  normal_x.push_back(n.x), normal_y.push_back(n.y), normal_z.push_back(n.z);
+  half_width.push_back(object_half_width), half_height.push_back(object_half_height), c1.push_back(object_c1);
+  visible.push_back(0);
+}
+
+LuminousObjectsView LuminousObjectSet::inputs() const {
+  return {center_x, center_y, center_z, normal_x, normal_y, normal_z, half_width, half_height, c1};
+}
+
 }  // namespace gazelight::lighting

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <span>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -110,5 +111,47 @@ bool luminous_object_visible(const ViewerCamera& camera, const glm::vec3& center
 /// object's visibility.
 float evaluate_luminous_objects(const ViewerCamera& camera, const LuminousObjectsView& objects,
                                 std::span<unsigned char> visible = {});
+
+/// Owning structure-of-arrays storage for each controller kind, filled once at load time; their
+/// views feed the evaluate_* loops. Results live beside the inputs so a frame allocates nothing.
+struct GazeLightSet {
+  std::vector<GazeLightKind> kind;
+  std::vector<float> position_x, position_y, position_z;
+  std::vector<float> direction_x, direction_y, direction_z;
+  std::vector<float> gain, dsc_min;
+  std::vector<float> factor, intensity;
+
+  /// Appends a light; `direction` is normalised here.
+  void add(GazeLightKind light_kind, const glm::vec3& position, const glm::vec3& direction, float light_gain,
+           float light_dsc_min);
+  size_t size() const { return kind.size(); }
+  GazeLightsView inputs() const;
+  GazeResultsView results();
+};
+
+struct BeamLampSet {
+  std::vector<float> position_x, position_y, position_z;
+  std::vector<float> direction_x, direction_y, direction_z;
+  std::vector<float> dist_min, dist_max, c0, c1, c2;
+  std::vector<float> distance_term, angle_term, intensity;
+
+  void add(const glm::vec3& position, const glm::vec3& direction, float lamp_dist_min, float lamp_dist_max,
+           float lamp_c0, float lamp_c1, float lamp_c2);
+  size_t size() const { return position_x.size(); }
+  BeamLampsView inputs() const;
+  BeamResultsView results();
+};
+
+struct LuminousObjectSet {
+  std::vector<float> center_x, center_y, center_z;
+  std::vector<float> normal_x, normal_y, normal_z;
+  std::vector<float> half_width, half_height, c1;
+  std::vector<unsigned char> visible;
+
+  void add(const glm::vec3& center, const glm::vec3& normal, float object_half_width,
+           float object_half_height, float object_c1);
+  size_t size() const { return center_x.size(); }
+  LuminousObjectsView inputs() const;
+};
 
 }  // namespace gazelight::lighting

@@ -1,0 +1,90 @@
+// `gazelight vdl-eval` end to end: the built binary, JSON in, JSON out, exit codes.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+CliRun run_vdl_eval(const std::string& input) {
+  const std::string dir = std::string(GAZELIGHT_BINARY_DIR) + "/test-output";
+  std::system(("mkdir -p " + dir).c_str());
+  const std::string in_path = dir + "/vdl-eval-input.json";
+  const std::string err_path = dir + "/vdl-eval-stderr.txt";
+  std::ofstream(in_path) << input;
+  const std::string command = std::string(GAZELIGHT_CLI) + " vdl-eval < " + in_path + " 2> " + err_path;
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_path);
+  run.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
+  return run;
+}
+
+TEST(VdlEvalCli, EvaluatesEveryControllerKind) {
+  const CliRun run = run_vdl_eval(R"({
+    "camera": {"position": [0, 1.7, 0], "direction": [0, 0, -2], "up": [0, 1, 0], "fov_y": 40, "aspect": 1.333},
+    "lights": [
+      {"kind": "directional", "direction": [0, 0, 1], "controller": {"type": "gaze", "gain": 3}},
+      {"kind": "point", "position": [10, 1.7, -10]},
+      {"kind": "spot", "position": [0, 1.7, -30], "direction": [0, 0, 1],
+       "controller": {"type": "beam", "dist_min": 1, "dist_max": 10, "c0": 5, "c1": 5, "c2": 6}}],
+    "luminous": [{"center": [0, 1.7, -4], "normal": [0, 0, 1], "half_size": [0.6, 0.4], "c1": 5},
+                 {"center": [0, 1.7, 4], "normal": [0, 0, -1]}]})");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json out = nlohmann::json::parse(run.out);
+  ASSERT_EQ(out["lights"].size(), 3u);
+  EXPECT_NEAR(out["lights"][0]["factor"].get<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(out["lights"][0]["intensity"].get<double>(), 4.0, 1e-6);
+  // 45° off axis: dsc = 1, factor = tan 7.5°.
+  EXPECT_NEAR(out["lights"][1]["factor"].get<double>(), std::tan(7.5 * M_PI / 180.0), 1e-5);
+  EXPECT_NEAR(out["lights"][2]["D"].get<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(out["lights"][2]["A"].get<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(out["lights"][2]["intensity"].get<double>(), 16.0, 1e-5);
+  // The screen behind the viewer is invisible: only the one in front counts.
+  EXPECT_NEAR(out["head_lamp"].get<double>(), 5.0, 1e-5);
+}
+
+TEST(VdlEvalCli, DefaultsFillMissingKeys) {
+  const CliRun run = run_vdl_eval(R"({"lights": [{"position": [0, 0, -3]}]})");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json out = nlohmann::json::parse(run.out);
+  EXPECT_NEAR(out["lights"][0]["intensity"].get<double>(), 2.0, 1e-6);  // default gain 1, on axis
+  EXPECT_NEAR(out["head_lamp"].get<double>(), 0.0, 0.0);
+}
+
+TEST(VdlEvalCli, BadInputExitsTwoNamingThePlace) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"camera": {"direction": [0, 0, 0]}})", "/camera/direction"},
+      {R"({"lights": [{"kind": "laser"}]})", "/lights/0/kind"},
+      {R"({"lights": [{"controller": {"type": "beam", "dist_min": 4, "dist_max": 2}}]})",
+       "/lights/0/controller/dist_max"},
+      {R"({"luminous": [{"normal": [0, 0, 0]}]})", "/luminous/0/normal"},
+      {R"({"luminous": [{"half_size": [0, 1]}]})", "/luminous/0/half_size"},
+      {R"({"lightz": []})", "lightz"},
+      {R"({"lights": [)", "<stdin>"},
+  };
+  for (const auto& [input, expected] : cases) {
+    const CliRun run = run_vdl_eval(input);
+    EXPECT_EQ(run.exit_code, 2) << input;
+    EXPECT_NE(run.err.find(expected), std::string::npos) << input << " → " << run.err;
+    EXPECT_TRUE(run.out.empty()) << input;
+  }
+}
+
+}  // namespace
