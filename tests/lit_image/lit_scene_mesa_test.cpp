@@ -1,0 +1,125 @@
+// The lit demo scene (scenes/lit-demo.json) rendered by gazelight and by Mesa's fixed-function GL
+// (OSMesa) at 640×480, with the same geometry, camera, lights and materials. Requires at least 99%
+// of pixels within 2/255 and PSNR >= 35 dB; prints the measured numbers and writes a diff image.
+#include <GL/gl.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gazelight/scene/scene_loader.hpp"
+#include "gazelight/scene/scene_renderer.hpp"
+#include "image_compare.hpp"
+#include "mesa_context.hpp"
+
+namespace gazelight {
+namespace {
+
+constexpr int kWidth = 640;
+constexpr int kHeight = 480;
+
+void set_light(GLenum id, const lighting::Light& light) {
+  glEnable(id);
+  glLightfv(id, GL_AMBIENT, glm::value_ptr(light.ambient));
+  glLightfv(id, GL_DIFFUSE, glm::value_ptr(light.diffuse));
+  glLightfv(id, GL_SPECULAR, glm::value_ptr(light.specular));
+  glLightfv(id, GL_POSITION, glm::value_ptr(light.position));  // transformed by the current modelview
+  glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(light.spot_direction));
+  glLightf(id, GL_SPOT_EXPONENT, light.spot_exponent);
+  glLightf(id, GL_SPOT_CUTOFF, light.spot_cutoff);
+  glLightf(id, GL_CONSTANT_ATTENUATION, light.constant_attenuation);
+  glLightf(id, GL_LINEAR_ATTENUATION, light.linear_attenuation);
+  glLightf(id, GL_QUADRATIC_ATTENUATION, light.quadratic_attenuation);
+}
+
+void set_material(GLenum face, const lighting::MaterialFace& m) {
+  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient));
+  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse));
+  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular));
+  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission));
+  glMaterialf(face, GL_SHININESS, m.shininess);
+}
+
+std::vector<uint8_t> render_with_mesa(const scene::Scene& scene) {
+  Result<std::unique_ptr<test::MesaContext>> context = test::MesaContext::create(kWidth, kHeight);
+  EXPECT_TRUE(context.ok()) << context.error().message;
+  if (!context) return {};
+  const hmd::Camera camera = scene.camera.camera(static_cast<float>(kWidth) / kHeight);
+  glViewport(0, 0, kWidth, kHeight);
+  glDisable(GL_DITHER);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glShadeModel(GL_SMOOTH);
+  glEnable(GL_NORMALIZE);
+  glClearColor(scene.background.r, scene.background.g, scene.background.b, scene.background.a);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixf(glm::value_ptr(camera.projection_matrix()));
+  glMatrixMode(GL_MODELVIEW);
+  const glm::mat4 view = camera.view_matrix();
+  glLoadMatrixf(glm::value_ptr(view));
+  const lighting::LightModel model = scene.lighting.light_model.value_or(lighting::LightModel{});
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(model.ambient));
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? 1 : 0);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? 1 : 0);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, model.color_control == lighting::ColorControl::kSeparateSpecular
+                                                  ? GL_SEPARATE_SPECULAR_COLOR
+                                                  : GL_SINGLE_COLOR);
+  EXPECT_LE(scene.lighting.lights.size(), 8u) << "GL has 8 lights";
+  for (size_t i = 0; i < scene.lighting.lights.size(); ++i) {
+    set_light(GL_LIGHT0 + static_cast<GLenum>(i), scene.lighting.lights[i]);
+  }
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  for (const scene::SceneObject& object : scene.objects) {
+    EXPECT_TRUE(object.material.has_value()) << "the comparison scene lights every object";
+    EXPECT_EQ(object.texture.texture, -1) << "the comparison scene has no textures";
+    const scene::Mesh& mesh = scene.meshes[object.mesh];
+    glLoadMatrixf(glm::value_ptr(view * object.transform.matrix()));
+    glEnable(GL_LIGHTING);
+    set_material(GL_FRONT, object.material->front);
+    set_material(GL_BACK, object.material->back);
+    if (object.render.cull == raster::CullMode::kNone) {
+      glDisable(GL_CULL_FACE);
+    } else {
+      glEnable(GL_CULL_FACE);
+      glCullFace(object.render.cull == raster::CullMode::kBack ? GL_BACK : GL_FRONT);
+    }
+    glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+    glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT,
+                   mesh.indices.data());
+  }
+  return (*context)->read_rgba_top_down();
+}
+
+TEST(LitSceneAgainstMesa, DemoSceneMatchesWithinTolerance) {
+  Result<scene::Scene> scene = scene::load_scene(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/lit-demo.json");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+
+  raster::ColorBuffer color(kWidth, kHeight, raster::PixelFormat::kRgba8888);
+  raster::DepthBuffer depth(kWidth, kHeight);
+  scene::SceneRenderer renderer(*scene);
+  renderer.render(scene->camera.camera(static_cast<float>(kWidth) / kHeight),
+                  raster::RenderTarget{color.view(), depth.view()});
+  const std::vector<uint8_t> ours = test::to_rgba(color);
+  const std::vector<uint8_t> mesa = render_with_mesa(*scene);
+  ASSERT_EQ(mesa.size(), ours.size());
+
+  const test::ImageDifference d = test::compare_rgba(ours, mesa, kWidth, kHeight, 2);
+  const double within = d.fraction_within_tolerance();
+  std::printf(
+      "lit demo vs Mesa: %.4f%% of pixels within 2/255, %lld pixels differ at all, %lld beyond 2/255, "
+      "max difference %d, PSNR %.2f dB\n",
+      100.0 * within, static_cast<long long>(d.differing_pixels),
+      static_cast<long long>(static_cast<int64_t>(kWidth) * kHeight - d.pixels_within_tolerance),
+      d.max_channel_difference, d.psnr_db);
+  const std::string diff = test::write_diff_png("lit-demo-vs-mesa", ours, mesa, kWidth, kHeight);
+  EXPECT_GE(within, 0.99) << "diff image: " << diff;
+  EXPECT_GE(d.psnr_db, 35.0) << "diff image: " << diff;
+}
+
+}  // namespace
+}  // namespace gazelight
