@@ -19,38 +19,46 @@ float distance_to_screen_centre(const glm::mat4& view, const glm::vec3& world_po
   return std::hypot(p.x, p.y) / -p.z;
 }
 
-namespace {
-
-// 1/dsc normalised by the foveal radius: 1 inside the fovea, falling off as 1/dsc outside it.
-float foveal_factor(const glm::mat4& view, const glm::vec3& position, float dsc_min) {
-  const float dsc = distance_to_screen_centre(view, position);
-  if (dsc < 0.0f) return 0.0f;
-  return dsc_min / std::max(dsc, dsc_min);
-}
-
-}  // namespace
-
 void evaluate_gaze_lights(const ViewerCamera& camera, const GazeLightsView& lights,
                           const GazeResultsView& results) {
+  // Written branch-free over plain arrays so the compiler vectorises it: every light computes both
+  // terms and its kind selects which apply.
   const size_t count = lights.kind.size();
+  const GazeLightKind* __restrict kind = lights.kind.data();
+  const float* __restrict px = lights.position_x.data();
+  const float* __restrict py = lights.position_y.data();
+  const float* __restrict pz = lights.position_z.data();
+  const float* __restrict dx = lights.direction_x.data();
+  const float* __restrict dy = lights.direction_y.data();
+  const float* __restrict dz = lights.direction_z.data();
+  const float* __restrict gain = lights.gain.data();
+  const float* __restrict dsc_min = lights.dsc_min.data();
+  float* __restrict factor_out = results.factor.data();
+  float* __restrict intensity_out = results.intensity.data();
+  // Rows x, y, z of the view matrix (GLM is column-major: m[column][row]).
+  const glm::mat4& m = camera.view;
+  const float r0x = m[0][0], r0y = m[1][0], r0z = m[2][0], r0w = m[3][0];
+  const float r1x = m[0][1], r1y = m[1][1], r1z = m[2][1], r1w = m[3][1];
+  const float r2x = m[0][2], r2y = m[1][2], r2z = m[2][2], r2w = m[3][2];
+  const float cx = camera.direction.x, cy = camera.direction.y, cz = camera.direction.z;
   for (size_t i = 0; i < count; ++i) {
-    const glm::vec3 position(lights.position_x[i], lights.position_y[i], lights.position_z[i]);
-    const glm::vec3 direction(lights.direction_x[i], lights.direction_y[i], lights.direction_z[i]);
-    float factor = 0.0f;
-    switch (lights.kind[i]) {
-      case GazeLightKind::kDirectional:
-        factor = positive_dot(-direction, camera.direction);
-        break;
-      case GazeLightKind::kPoint:
-        factor = foveal_factor(camera.view, position, lights.dsc_min[i]);
-        break;
-      case GazeLightKind::kSpot:
-        factor = positive_dot(-direction, camera.direction) *
-                 foveal_factor(camera.view, position, lights.dsc_min[i]);
-        break;
-    }
-    results.factor[i] = factor;
-    results.intensity[i] = 1.0f + lights.gain[i] * factor;
+    const float x = r0x * px[i] + r0y * py[i] + r0z * pz[i] + r0w;
+    const float y = r1x * px[i] + r1y * py[i] + r1z * pz[i] + r1w;
+    const float z = r2x * px[i] + r2y * py[i] + r2z * pz[i] + r2w;
+    // dsc = hypot(x, y) / −z; factor_dsc = dsc_min / max(dsc, dsc_min) = dsc_min·(−z) / max(r, dsc_min·(−z)).
+    const float radius = std::sqrt(x * x + y * y);
+    // In front (z < 0): scaled_min > 0. Beside or behind: the max() keeps the divisor positive and
+    // the in_front mask zeroes the result.
+    const float scaled_min = dsc_min[i] * -z;
+    const float in_front = z < 0.0f ? 1.0f : 0.0f;
+    const float foveal = in_front * (scaled_min / std::max(std::max(radius, scaled_min), 1e-30f));
+    const float cosine = -(dx[i] * cx + dy[i] * cy + dz[i] * cz);
+    const float facing = std::min(std::max(cosine, 0.0f), 1.0f);
+    const float is_point = kind[i] == GazeLightKind::kPoint ? 1.0f : 0.0f;
+    const float is_directional = kind[i] == GazeLightKind::kDirectional ? 1.0f : 0.0f;
+    const float factor = (facing + is_point * (1.0f - facing)) * (foveal + is_directional * (1.0f - foveal));
+    factor_out[i] = factor;
+    intensity_out[i] = 1.0f + gain[i] * factor;
   }
 }
 
