@@ -7,15 +7,16 @@ mode=${1:?usage: tools/lint.sh format|tidy [BUILD_DIR]}
 build_dir=${2:-build/release}
 case "$mode" in
   format)
+    # Existing files only: a tracked file deleted in the working tree is not there to check.
     git ls-files -co --exclude-standard '*.cpp' '*.hpp' '*.h' | grep -v '^build/' |
-      xargs clang-format --dry-run --Werror
+      while read -r f; do [ -f "$f" ] && echo "$f"; done | xargs clang-format --dry-run --Werror
     echo "clang-format: clean"
     ;;
   tidy)
     [ -f "$build_dir/compile_commands.json" ] || { echo "no $build_dir/compile_commands.json" >&2; exit 2; }
     out=$(mktemp)
-    git ls-files -co --exclude-standard '*.cpp' | grep -E '^(raster|lighting|platform|hmd|scene|apps)/' |
-      xargs -P "$(nproc)" -n 4 clang-tidy --quiet -p "$build_dir" >"$out" 2>/dev/null || true
+    git ls-files -co --exclude-standard '*.cpp' | grep -E '^(raster|lighting|platform|hmd|scene|engine|apps)/' |
+      while read -r f; do [ -f "$f" ] && echo "$f"; done | xargs -P "$(nproc)" -n 4 clang-tidy --quiet -p "$build_dir" >"$out" 2>/dev/null || true
     if grep -E "(warning|error):" "$out"; then
       echo "clang-tidy: findings above" >&2
       rm -f "$out"
