@@ -1,0 +1,250 @@
+// Depth: the stored window depth, every comparison function, the write mask, clears and depth range.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "raster_test_helpers.hpp"
+
+namespace gazelight::raster::testing {
+namespace {
+
+constexpr int kSize = 16;
+
+// A quad covering the whole target at constant NDC depth.
+std::vector<ClipVertex> full_quad(double z_ndc, glm::vec4 color, double w = 1.0) {
+  const auto v = [&](double x, double y) { return window_vertex(x, y, kSize, kSize, color, z_ndc, w); };
+  return {v(0, 0), v(kSize, 0), v(kSize, kSize), v(0, 0), v(kSize, kSize), v(0, kSize)};
+}
+
+RenderState depth_state() {
+  RenderState state = plain_state(kSize, kSize);
+  state.depth_test = true;
+  state.depth_write = true;
+  return state;
+}
+
+bool gl_depth_passes(DepthFunc func, uint32_t fragment, uint32_t stored) {
+  switch (func) {
+    case DepthFunc::kNever:
+      return false;
+    case DepthFunc::kLess:
+      return fragment < stored;
+    case DepthFunc::kLequal:
+      return fragment <= stored;
+    case DepthFunc::kEqual:
+      return fragment == stored;
+    case DepthFunc::kGreater:
+      return fragment > stored;
+    case DepthFunc::kGequal:
+      return fragment >= stored;
+    case DepthFunc::kNotequal:
+      return fragment != stored;
+    case DepthFunc::kAlways:
+      return true;
+  }
+  return false;
+}
+
+const char* name(DepthFunc func) {
+  static const char* names[] = {"NEVER",   "LESS",   "LEQUAL",   "EQUAL",
+                                "GREATER", "GEQUAL", "NOTEQUAL", "ALWAYS"};
+  return names[static_cast<int>(func)];
+}
+
+TEST(Depth, DepthToFixedMatchesTheDocumentedScale) {
+  EXPECT_EQ(depth_to_fixed(0.0), 0u);
+  EXPECT_EQ(depth_to_fixed(1.0), kDepthMax);
+  EXPECT_EQ(depth_to_fixed(0.5), 0x80000000u);
+  EXPECT_EQ(depth_to_fixed(0.25), 0x40000000u);
+  EXPECT_EQ(depth_to_fixed(0.75), 0xC0000000u);
+  EXPECT_EQ(depth_to_fixed(-3.0), 0u) << "clamped";
+  EXPECT_EQ(depth_to_fixed(7.0), kDepthMax) << "clamped";
+  EXPECT_EQ(depth_to_fixed(std::nan("")), depth_to_fixed(std::nan(""))) << "NaN gives some fixed value";
+  // Monotonic over a sweep.
+  uint32_t previous = 0;
+  for (int i = 0; i <= 1000; ++i) {
+    const uint32_t d = depth_to_fixed(i / 1000.0);
+    EXPECT_GE(d, previous);
+    previous = d;
+  }
+}
+
+TEST(Depth, ClearFillsEveryValueOrOnlyTheRect) {
+  Canvas canvas(kSize, kSize);
+  clear_depth(canvas.target(), 0.25);
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      ASSERT_EQ(canvas.depth(x, y), 0x40000000u);
+    }
+  }
+  const PixelRect rect{3, 5, 4, 2};
+  clear_depth(canvas.target(), 1.0, &rect);
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      const bool inside = x >= 3 && x < 7 && y >= 5 && y < 7;
+      EXPECT_EQ(canvas.depth(x, y), inside ? kDepthMax : 0x40000000u) << x << "," << y;
+    }
+  }
+  EXPECT_TRUE(canvas.guards_intact());
+  DepthBuffer buffer(4, 3);
+  buffer.clear(0.5);
+  EXPECT_EQ(buffer.value(3, 2), 0x80000000u);
+  buffer.clear();
+  EXPECT_EQ(buffer.value(0, 0), kDepthMax);
+}
+
+// Vertices at pixel centres with dyadic depths: the stored value is exact, for w = 1 and w ≠ 1.
+TEST(Depth, ExactAtVerticesOnPixelCentres) {
+  for (double w : {1.0, 2.0, 0.5}) {
+    for (double z_ndc : {-1.0, -0.5, 0.0, 0.25, 0.5, 0.75}) {
+      Canvas canvas(kSize, kSize);
+      RenderState state = depth_state();
+      state.depth_func = DepthFunc::kAlways;
+      // The first vertex sits on centre (2.5, 12.5), where the vertical left edge meets the
+      // horizontal bottom edge (both inclusive under the bottom-left rule); the others differ in depth.
+      const std::vector<ClipVertex> tri = {
+          window_vertex(2.5, 12.5, kSize, kSize, glm::vec4(1), z_ndc, w),
+          window_vertex(14.5, 12.5, kSize, kSize, glm::vec4(1), 0.9, w * 2.0),
+          window_vertex(2.5, 0.5, kSize, kSize, glm::vec4(1), -0.9, w * 3.0)};
+      draw_triangles(state, tri, canvas.target());
+      EXPECT_EQ(canvas.depth(2, 12), expected_stored_depth(window_depth(z_ndc)))
+          << "z_ndc " << z_ndc << " w " << w;
+    }
+  }
+}
+
+TEST(Depth, FarPlaneStoresTheMaximum) {
+  Canvas canvas(kSize, kSize);
+  clear_depth(canvas.target(), 0.0);
+  RenderState state = depth_state();
+  state.depth_func = DepthFunc::kAlways;
+  draw_triangles(state, full_quad(1.0, glm::vec4(1)), canvas.target());
+  EXPECT_EQ(canvas.depth(5, 5), kDepthMax);
+  draw_triangles(state, full_quad(-1.0, glm::vec4(1)), canvas.target());
+  EXPECT_EQ(canvas.depth(5, 5), 0u);
+}
+
+TEST(Depth, DepthRangeMapsNdcLikeGlDepthRange) {
+  struct Case {
+    float near_value, far_value;
+    double z_ndc;
+  };
+  const Case cases[] = {{0.25f, 0.75f, -1.0}, {0.25f, 0.75f, 1.0}, {0.25f, 0.75f, 0.0},
+                        {1.0f, 0.0f, -1.0},   {1.0f, 0.0f, 0.5},   {0.5f, 0.5f, 0.75}};
+  for (const Case& c : cases) {
+    Canvas canvas(kSize, kSize);
+    RenderState state = depth_state();
+    state.depth_func = DepthFunc::kAlways;
+    state.depth_near = c.near_value;
+    state.depth_far = c.far_value;
+    draw_triangles(state, full_quad(c.z_ndc, glm::vec4(1)), canvas.target());
+    EXPECT_EQ(canvas.depth(7, 7), expected_stored_depth(window_depth(c.z_ndc, c.near_value, c.far_value)))
+        << "range " << c.near_value << ".." << c.far_value << " z_ndc " << c.z_ndc;
+  }
+}
+
+// Window depth is linear in screen space: check it across a sloped triangle against a double
+// evaluation of the plane, allowing float precision (2^-22 of the range).
+TEST(Depth, InterpolatedLinearlyInScreenSpace) {
+  Canvas canvas(kSize, kSize);
+  RenderState state = depth_state();
+  state.depth_func = DepthFunc::kAlways;
+  // Plane z_ndc = -0.75 + 0.05 x + 0.04 y through three vertices of a big triangle with varying w.
+  const auto z_at = [](double x, double y) { return -0.75 + 0.05 * x + 0.04 * y; };
+  const std::vector<ClipVertex> tri = {window_vertex(0, 0, kSize, kSize, glm::vec4(1), z_at(0, 0), 1.0),
+                                       window_vertex(32, 0, kSize, kSize, glm::vec4(1), z_at(32, 0), 3.0),
+                                       window_vertex(0, 32, kSize, kSize, glm::vec4(1), z_at(0, 32), 0.5)};
+  draw_triangles(state, tri, canvas.target());
+  int checked = 0;
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x + y < kSize; ++x) {
+      const double expected = window_depth(z_at(x + 0.5, y + 0.5)) * 4294967296.0;
+      EXPECT_NEAR(static_cast<double>(canvas.depth(x, y)), expected, 4294967296.0 / (1 << 22))
+          << x << "," << y;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+// Every function against stored 0.5 with fragments in front of, at and behind it.
+TEST(Depth, EveryFunctionComparesLikeGl) {
+  const glm::vec4 green{0, 1, 0, 1};
+  for (int f = 0; f <= static_cast<int>(DepthFunc::kAlways); ++f) {
+    const auto func = static_cast<DepthFunc>(f);
+    for (double z_ndc : {-0.5, 0.0, 0.5}) {  // window depth 0.25, 0.5, 0.75
+      Canvas canvas(kSize, kSize);
+      clear_color(canvas.target(), Rgba8{0, 0, 0, 255});
+      clear_depth(canvas.target(), 0.5);
+      RenderState state = depth_state();
+      state.depth_func = func;
+      DrawStats stats;
+      draw_triangles(state, full_quad(z_ndc, green), canvas.target(), &stats);
+      const uint32_t fragment = expected_stored_depth(window_depth(z_ndc));
+      const bool pass = gl_depth_passes(func, fragment, 0x80000000u);
+      const std::string what =
+          std::string(name(func)) + " with window depth " + std::to_string(window_depth(z_ndc));
+      EXPECT_EQ(canvas.count_pixels_not(Rgba8{0, 255, 0, 255}), pass ? 0 : kSize * kSize) << what;
+      EXPECT_EQ(canvas.depth(3, 9), pass ? fragment : 0x80000000u) << what;
+      EXPECT_EQ(stats.fragments_written, pass ? static_cast<uint64_t>(kSize * kSize) : 0u) << what;
+    }
+  }
+}
+
+TEST(Depth, WriteMaskOffKeepsTheBufferButStillTests) {
+  Canvas canvas(kSize, kSize);
+  clear_depth(canvas.target(), 0.5);
+  RenderState state = depth_state();
+  state.depth_write = false;
+  draw_triangles(state, full_quad(-0.5, glm::vec4(1, 0, 0, 1)), canvas.target());
+  EXPECT_EQ(canvas.count_pixels_not(Rgba8{255, 0, 0, 255}), 0) << "fragments in front pass";
+  EXPECT_EQ(canvas.depth(4, 4), 0x80000000u) << "but the depth buffer is not written";
+  draw_triangles(state, full_quad(0.5, glm::vec4(0, 0, 1, 1)), canvas.target());
+  EXPECT_EQ(canvas.count_pixels_not(Rgba8{255, 0, 0, 255}), 0) << "fragments behind still fail";
+}
+
+// GL: with the depth test disabled, fragments always pass and the depth buffer is not updated.
+TEST(Depth, DisabledTestPassesAndDoesNotWrite) {
+  Canvas canvas(kSize, kSize);
+  clear_depth(canvas.target(), 0.25);
+  RenderState state = depth_state();
+  state.depth_test = false;
+  state.depth_write = true;
+  draw_triangles(state, full_quad(0.5, glm::vec4(0, 1, 0, 1)), canvas.target());
+  EXPECT_EQ(canvas.count_pixels_not(Rgba8{0, 255, 0, 255}), 0);
+  EXPECT_EQ(canvas.depth(2, 2), 0x40000000u);
+}
+
+TEST(Depth, TargetWithoutDepthMemoryDrawsEverything) {
+  Canvas canvas(kSize, kSize, PixelFormat::kRgba8888, false);
+  const RenderState state = depth_state();
+  draw_triangles(state, full_quad(0.5, glm::vec4(0, 1, 0, 1)), canvas.target());
+  draw_triangles(state, full_quad(0.9, glm::vec4(0, 0, 1, 1)), canvas.target());
+  EXPECT_EQ(canvas.count_pixels_not(Rgba8{0, 0, 255, 255}), 0);
+  EXPECT_TRUE(canvas.guards_intact());
+}
+
+// Two interpenetrating quads: the nearer one wins pixel by pixel with LESS.
+TEST(Depth, InterpenetratingQuadsResolvePerPixel) {
+  Canvas canvas(kSize, kSize);
+  const RenderState state = depth_state();
+  const auto ramp = [](double z_left, double z_right, glm::vec4 c) {
+    const auto v = [&](double x, double y) {
+      return window_vertex(x, y, kSize, kSize, c, z_left + (z_right - z_left) * x / kSize);
+    };
+    return std::vector<ClipVertex>{v(0, 0), v(kSize, 0),     v(kSize, kSize),
+                                   v(0, 0), v(kSize, kSize), v(0, kSize)};
+  };
+  draw_triangles(state, ramp(-0.8, 0.8, glm::vec4(1, 0, 0, 1)), canvas.target());  // red nearer on the left
+  draw_triangles(state, ramp(0.79, -0.81, glm::vec4(0, 0, 1, 1)), canvas.target());
+  // The planes cross at x = 7.99..: pixel centres 0..7 red, 8..15 blue.
+  for (int x = 0; x < kSize; ++x) {
+    EXPECT_EQ(canvas.pixel(x, 5).r, x < 8 ? 255 : 0) << x;
+    EXPECT_EQ(canvas.pixel(x, 5).b, x < 8 ? 0 : 255) << x;
+  }
+}
+
+}  // namespace
+}  // namespace gazelight::raster::testing
