@@ -1,0 +1,44 @@
+// The concrete display backends behind open_display(), for callers that want their options
+// directly (tests, tools).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "gazelight/platform/display.hpp"
+
+namespace gazelight::platform {
+
+struct FbdevOptions {
+  std::string device = "/dev/fb0";
+  /// Ask the driver for the requested size, format and timing with FBIOPUT_VSCREENINFO. Off by
+  /// default: DRM's fbdev emulation accepts smaller modes without changing the scan-out.
+  bool set_mode = false;
+  /// Pan double-buffering: kAuto pans where the driver allows it, except on DRM's fbdev
+  /// emulation ("...drmfb"), whose shadow buffer was seen (QEMU screendumps, Debian's 6.1 kernel,
+  /// bochs) not to reach the screen when panned to the lower half; kForce pans wherever the
+  /// ioctls succeed; kOff always copies into a single buffer.
+  enum class Pan : uint8_t { kAuto, kForce, kOff };
+  Pan pan = Pan::kAuto;
+};
+Result<std::unique_ptr<DisplayBackend>> open_fbdev_display(const FbdevOptions& options,
+                                                           const DisplayRequest& request);
+
+struct KmsOptions {
+  std::string device = "/dev/dri/card0";
+  /// Connector name as DRM spells it ("HDMI-A-1", "Virtual-1"); the first connected when empty.
+  std::string connector;
+};
+Result<std::unique_ptr<DisplayBackend>> open_kms_display(const KmsOptions& options,
+                                                         const DisplayRequest& request);
+
+struct PngSinkOptions {
+  std::string directory;
+  /// Write frames 0, N, 2N, ... (1 writes every frame).
+  int every = 1;
+};
+/// Writes presented frames as DIR/frame-NNNNNN.png (RGBA); the directory is created.
+Result<std::unique_ptr<DisplayBackend>> open_png_sink(const PngSinkOptions& options,
+                                                      const DisplayRequest& request);
+
+}  // namespace gazelight::platform

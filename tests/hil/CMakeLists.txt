@@ -1,0 +1,80 @@
+# Hardware-in-the-loop tests: Debian's kernel under qemu-system-x86_64 (TCG) with real drivers
+# (bochs-drm, vfb; later vivid and the USB gadget stack). tests/hil/hil.py is the harness; see its
+# docstring and docs/hmd-setup.md.
+#
+# A guest binary is a GoogleTest program that runs inside the VM:
+#   gazelight_add_hil_guest(NAME SOURCES ... LIBS ... MODULES group... SUITES suite... [KERNEL_ARGS ...])
+# MODULES are hil.py's module groups to load; SUITES become one ctest test each (hil.NAME.SUITE)
+# that passes when that suite ran and passed in the guest. All guests share one boot (hil.boot).
+#
+# Sanitizer builds do not boot the VM: the guests would need the sanitizer runtime inside the
+# initramfs and run several times slower under TCG. The release build runs them.
+if(GAZELIGHT_SANITIZE)
+  return()
+endif()
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(GAZELIGHT_QEMU qemu-system-x86_64)
+if(NOT GAZELIGHT_QEMU)
+  message(FATAL_ERROR "qemu-system-x86_64 is needed for the HIL tests: run tools/install-deps.sh")
+endif()
+
+set(GAZELIGHT_HIL_CACHE "${PROJECT_BINARY_DIR}/hil-cache" CACHE PATH
+    "Where the HIL harness keeps Debian's kernel package (fetched with apt-get download)")
+set(HIL_OUT "${CMAKE_CURRENT_BINARY_DIR}/out")
+
+add_library(gazelight_hil_common STATIC common/hil_patterns.cpp guest/hil_channel.cpp)
+target_include_directories(gazelight_hil_common PUBLIC common guest)
+target_link_libraries(gazelight_hil_common PUBLIC gazelight::hmd gazelight::platform gazelight::raster)
+gazelight_configure_target(gazelight_hil_common)
+
+set(HIL_GUEST_ARGS "")
+set(HIL_SUITE_TESTS "")
+set(HIL_KERNEL_ARGS "")
+set(HIL_MODULE_GROUPS "")
+
+function(gazelight_add_hil_guest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;MODULES;SUITES;KERNEL_ARGS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE gazelight_hil_common ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  gazelight_configure_target(${name})
+  set(HIL_GUEST_ARGS ${HIL_GUEST_ARGS} --guest ${name}=$<TARGET_FILE:${name}> PARENT_SCOPE)
+  set(HIL_MODULE_GROUPS ${HIL_MODULE_GROUPS} ${ARG_MODULES} PARENT_SCOPE)
+  set(HIL_KERNEL_ARGS ${HIL_KERNEL_ARGS} ${ARG_KERNEL_ARGS} PARENT_SCOPE)
+  foreach(suite IN LISTS ARG_SUITES)
+    add_test(NAME hil.${name}.${suite}
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/hil.py check --log ${HIL_OUT}/console.log
+                     --suite ${suite})
+    set_tests_properties(hil.${name}.${suite} PROPERTIES LABELS hil FIXTURES_REQUIRED hil TIMEOUT 30)
+  endforeach()
+endfunction()
+
+# --- guests ----------------------------------------------------------------------------------
+pkg_check_modules(DRM REQUIRED IMPORTED_TARGET libdrm)
+gazelight_add_hil_guest(hil_display_guest
+  SOURCES guest/display_guest_test.cpp
+  LIBS PkgConfig::DRM
+  MODULES bochs vfb
+  SUITES FbdevBochs FbdevVfb KmsBochs PresentersKms
+  KERNEL_ARGS video=Virtual-1:1600x600)
+
+# --- the boot ------------------------------------------------------------------------------
+list(REMOVE_DUPLICATES HIL_MODULE_GROUPS)
+set(HIL_MODULE_ARGS "")
+foreach(group IN LISTS HIL_MODULE_GROUPS)
+  list(APPEND HIL_MODULE_ARGS --modules ${group})
+endforeach()
+string(JOIN " " HIL_APPEND ${HIL_KERNEL_ARGS})
+add_test(NAME hil.boot
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/hil.py boot --cache ${GAZELIGHT_HIL_CACHE}
+                 --out ${HIL_OUT} ${HIL_GUEST_ARGS} ${HIL_MODULE_ARGS} "--append=${HIL_APPEND}")
+set_tests_properties(hil.boot PROPERTIES LABELS hil FIXTURES_SETUP hil TIMEOUT 600)
+
+# Host side: the screendumps the guests asked for must equal the frames they rendered.
+add_executable(hil_screendump_check host/screendump_check_test.cpp)
+target_link_libraries(hil_screendump_check PRIVATE gazelight_hil_common gazelight_test_support GTest::gtest
+                                                   GTest::gtest_main)
+target_compile_definitions(hil_screendump_check PRIVATE GAZELIGHT_HIL_OUT="${HIL_OUT}")
+gazelight_configure_target(hil_screendump_check)
+add_test(NAME hil.screendumps COMMAND hil_screendump_check)
+set_tests_properties(hil.screendumps PROPERTIES LABELS hil FIXTURES_REQUIRED hil TIMEOUT 60)
