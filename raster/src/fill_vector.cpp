@@ -190,7 +190,10 @@ bool fill_triangle_vector(const RenderState& state, const TriangleSetup& t, cons
           simd::store(destination, reinterpret_cast<U32>(mask) ? pixels : old);
         } else {
           for (int i = 0; i < kLanes; ++i) {
-            if (mask[i]) std::memcpy(destination + i, &pixels[i], sizeof(uint32_t));
+            if (mask[i]) {
+              const uint32_t pixel = pixels[i];
+              std::memcpy(destination + i, &pixel, sizeof(uint32_t));
+            }
           }
         }
         continue;

@@ -24,8 +24,8 @@ constexpr uint8_t divide_by_255(uint32_t x) {
 /// A colour channel in [0, 1] (clamped; NaN reads 0) to an 8-bit value, rounded to nearest.
 inline uint8_t to_unorm8(float channel) {
   const float clamped = channel > 0.0f ? (channel < 1.0f ? channel : 1.0f) : 0.0f;
-  return static_cast<uint8_t>(clamped * 255.0f +
-                              0.5f);  // NOLINT(bugprone-incorrect-roundings): never negative
+  // NOLINTNEXTLINE(bugprone-incorrect-roundings): the value is never negative
+  return static_cast<uint8_t>(clamped * 255.0f + 0.5f);
 }
 
 /// GL's texture environment for an RGBA texture; `fragment` is the interpolated primary colour.
