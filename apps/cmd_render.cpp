@@ -1,3 +1,126 @@
-// placeholder until the render command lands
+// `gazelight render SCENE.json --out FILE.png`: renders one frame of a scene file headless.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "commands.hpp"
-namespace gazelight::apps { void add_render_command(CLI::App&) {} }
+#include "gazelight/lighting/batch.hpp"
+#include "gazelight/platform/image_io.hpp"
+#include "gazelight/raster/fixed_point.hpp"
+#include "gazelight/raster/pixel_format.hpp"
+#include "gazelight/raster/rasterizer.hpp"
+#include "gazelight/raster/render_target.hpp"
+#include "gazelight/scene/scene_loader.hpp"
+#include "gazelight/scene/scene_renderer.hpp"
+
+namespace gazelight::apps {
+namespace {
+
+struct RenderOptions {
+  std::string scene_path;
+  std::string out_path;
+  int width = 640;
+  int height = 480;
+  std::string format = "rgba8888";
+  std::string lighting = "float";
+};
+
+/// Reads the colour buffer back as 8-bit RGBA, through the buffer's own pixel format (so RGB565's
+/// quantisation shows), with alpha 255: a display shows the colour channels only.
+std::vector<uint8_t> displayed_rgba(const raster::ColorBuffer& buffer) {
+  std::vector<uint8_t> rgba(static_cast<size_t>(buffer.width()) * buffer.height() * 4);
+  size_t i = 0;
+  for (int y = 0; y < buffer.height(); ++y) {
+    for (int x = 0; x < buffer.width(); ++x) {
+      const raster::Rgba8 c = buffer.pixel(x, y);
+      rgba[i++] = c.r;
+      rgba[i++] = c.g;
+      rgba[i++] = c.b;
+      rgba[i++] = 255;
+    }
+  }
+  return rgba;
+}
+
+int run_render(const RenderOptions& options) {
+  const std::optional<raster::PixelFormat> format = raster::parse_pixel_format(options.format);
+  if (!format) {
+    std::fprintf(stderr, "gazelight render: --format %s: expected rgba8888, xrgb8888 or rgb565\n",
+                 options.format.c_str());
+    return kExitBadInput;
+  }
+  Result<scene::Scene> scene = scene::load_scene(options.scene_path);
+  if (!scene) {
+    std::fprintf(stderr, "gazelight render: %s\n", scene.error().message.c_str());
+    return kExitBadInput;
+  }
+
+  raster::ColorBuffer color(options.width, options.height, *format);
+  raster::DepthBuffer depth(options.width, options.height);
+  const raster::RenderTarget target{color.view(), depth.view()};
+  scene::SceneRenderer renderer(*scene);
+  renderer.set_lighting_path(options.lighting == "fixed" ? lighting::Path::kFixed : lighting::Path::kFloat);
+  raster::DrawStats stats;
+  const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+  renderer.render(scene->camera.camera(aspect), target, &stats);
+
+  const std::filesystem::path out(options.out_path);
+  std::error_code ec;
+  if (out.has_parent_path()) {
+    std::filesystem::create_directories(out.parent_path(), ec);
+    if (ec) {
+      std::fprintf(stderr, "gazelight render: %s: cannot create directory: %s\n",
+                   out.parent_path().string().c_str(), ec.message().c_str());
+      return kExitFailure;
+    }
+  }
+  if (Status written =
+          platform::write_png(options.out_path, options.width, options.height, displayed_rgba(color));
+      !written) {
+    std::fprintf(stderr, "gazelight render: %s\n", written.error().message.c_str());
+    return kExitFailure;
+  }
+  const std::string where = std::filesystem::absolute(out, ec).lexically_normal().string();
+  std::printf("wrote %s (%dx%d %s; %llu of %llu triangles drawn, %llu fragments)\n",
+              ec ? options.out_path.c_str() : where.c_str(), options.width, options.height,
+              options.format.c_str(), static_cast<unsigned long long>(stats.triangles_rasterized),
+              static_cast<unsigned long long>(stats.triangles_submitted),
+              static_cast<unsigned long long>(stats.fragments_written));
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* render = app.add_subcommand("render", "Render one frame of a scene file to a PNG image");
+  render->footer(
+      "The scene format is documented in docs/scene-format.md. The frame is drawn into a buffer of the "
+      "chosen\n"
+      "pixel format and converted to RGBA, so the PNG shows what that framebuffer would display.\n"
+      "Exit codes: 0 written, 1 could not write the output, 2 bad input (scene, asset files or options).\n"
+      "On failure no output file is left behind.");
+  render->add_option("scene", options->scene_path, "Scene file to render")->required();
+  render
+      ->add_option("--out,-o", options->out_path,
+                   "PNG file to write (atomically: temporary file + rename; missing directories are created)")
+      ->required();
+  render->add_option("--width", options->width, "Image width in pixels")
+      ->check(CLI::Range(1, raster::kMaxTargetSize))
+      ->capture_default_str();
+  render->add_option("--height", options->height, "Image height in pixels")
+      ->check(CLI::Range(1, raster::kMaxTargetSize))
+      ->capture_default_str();
+  render->add_option("--lighting", options->lighting, "Lighting implementation: float (reference) or fixed")
+      ->check(CLI::IsMember({"float", "fixed"}))
+      ->capture_default_str();
+  render->add_option("--format", options->format, "Framebuffer pixel format: rgba8888, xrgb8888 or rgb565")
+      ->check(CLI::IsMember({"rgba8888", "xrgb8888", "rgb565"}))
+      ->capture_default_str();
+  render->callback([options] { exit_code() = run_render(*options); });
+}
+
+}  // namespace gazelight::apps

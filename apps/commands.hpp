@@ -16,5 +16,10 @@ int& exit_code();
 
 void add_render_command(CLI::App& app);
 void add_light_eval_command(CLI::App& app);
+void add_vdl_eval_command(CLI::App& app);
+void add_track_command(CLI::App& app);
+void add_hmd_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_figure_command(CLI::App& app);
 
 }  // namespace gazelight::apps

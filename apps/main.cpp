@@ -10,7 +10,9 @@ int& exit_code() {
 }
 }  // namespace gazelight::apps
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace gazelight::apps;
   CLI::App app{
       "gazelight: a fixed-point software rasterizer for head-mounted displays, with "
@@ -18,6 +20,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   add_render_command(app);
   add_light_eval_command(app);
+  add_vdl_eval_command(app);
+  add_track_command(app);
+  add_hmd_command(app);
+  add_run_command(app);
+  add_figure_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -25,4 +32,18 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitBadInput;
   }
   return exit_code();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    // Subcommands report their own errors; anything escaping them is a bug, still not a crash.
+    std::fprintf(stderr, "gazelight: internal error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "gazelight: internal error: unknown exception\n");
+  }
+  return gazelight::apps::kExitFailure;
 }

@@ -19,3 +19,5 @@ if(GAZELIGHT_WITH_OSMESA)
   gazelight_add_bench(raster_mesa_bench SOURCES raster_mesa_bench.cpp
                       LIBS gazelight::raster gazelight_bench_scene PkgConfig::OSMESA_BENCH)
 endif()
+gazelight_add_bench(frame_bench SOURCES frame_bench.cpp LIBS gazelight::engine)
+target_compile_definitions(frame_bench PRIVATE GAZELIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

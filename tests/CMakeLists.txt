@@ -10,7 +10,10 @@ function(gazelight_add_test name)
   target_compile_definitions(${name} PRIVATE
     GAZELIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GAZELIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gazelight_configure_target(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  # A list passed through gtest_discover_tests' PROPERTIES must keep its semicolons escaped, or only
+  # the first label survives.
+  string(REPLACE ";" "\\;" labels "${ARG_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
 endfunction()
 
 if(GAZELIGHT_WITH_OSMESA)
@@ -28,6 +31,7 @@ add_subdirectory(scene)
 add_subdirectory(hmd)
 add_subdirectory(hil)
 add_subdirectory(tracking)
+add_subdirectory(engine)
 
 # find_package(gazelight) from an installed tree, as a user's own project does. Sanitizer builds
 # skip it: their static libraries need the sanitizer runtime at the consumer's link.

@@ -8,6 +8,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev            # Mesa's software GL: the reference for coverage and lighting tests
   clang-format clang-tidy
+  libdrm-dev                # the DRM/KMS display backend
+  qemu-system-x86 busybox-static python3   # HIL tests: Debian's kernel under QEMU (tests/hil)
 )
 
 missing=()

@@ -20,13 +20,6 @@
 #include "mesa_context.hpp"
 #include "raster_test_helpers.hpp"
 
-// libOSMesa keeps a few hundred bytes of per-context state allocated after OSMesaDestroyContext
-// (Mesa 22, Debian 12); LeakSanitizer reports them although gazelight frees everything it owns.
-// The hook is read by LeakSanitizer only when it is linked in (the asan build).
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libOSMesa.so\n";
-}
-
 namespace gazelight::raster::testing {
 namespace {
 

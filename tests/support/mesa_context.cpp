@@ -4,6 +4,14 @@
 
 #include <cstring>
 
+// libOSMesa keeps some state allocated after OSMesaDestroyContext (Mesa 22.3, Debian 12), which
+// LeakSanitizer would report against every test that renders with Mesa. Only allocations made inside
+// libOSMesa are suppressed; LeakSanitizer reads this hook in the sanitizer build only. It lives here,
+// with the context every Mesa test uses, so each test binary gets it exactly once.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n";
+}
+
 namespace gazelight::test {
 
 MesaContext::MesaContext(OSMesaContext context, int width, int height)

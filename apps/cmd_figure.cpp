@@ -1,0 +1,149 @@
+// `gazelight figure 3|5|6 --out DIR`: the paper's Figures 3, 5 and 6 as PNG panels, standard GL
+// lighting next to view-dependent lighting for the same frame (and a strip of all panels).
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "gazelight/engine/frame_loop.hpp"
+#include "gazelight/engine/frame_stats.hpp"
+#include "gazelight/platform/image_io.hpp"
+
+namespace gazelight::apps {
+namespace {
+
+constexpr int kPanelWidth = 320;
+constexpr int kPanelHeight = 240;
+
+struct FigureOptions {
+  int figure = 3;
+  std::string out_dir = "out/figures";
+  std::string scenes_dir = "scenes";
+};
+
+struct Panel {
+  std::string name;
+  double t = 0.0;
+  bool view_dependent = true;
+  hmd::Camera camera;
+};
+
+/// Time in [0, duration) at which the lamp (light 0) is brightest or dimmest for `camera`.
+double lamp_extreme_time(engine::FrameLoop& loop, const hmd::Camera& camera, bool brightest) {
+  raster::ColorBuffer color(4, 3, raster::PixelFormat::kRgba8888);
+  double best_t = 0.0;
+  float best = brightest ? -1e9f : 1e9f;
+  for (int i = 0; i < 200; ++i) {
+    const double t = loop.duration_s() * i / 200.0;
+    loop.set_view_dependent(true);
+    loop.update(t);
+    loop.render_eye(camera, {color.view(), {}}, {0, 0, 4, 3});
+    const float intensity = loop.light_intensity(0);
+    if (brightest ? intensity > best : intensity < best) best = intensity, best_t = t;
+  }
+  return best_t;
+}
+
+hmd::Camera looking_at(hmd::Camera camera, const glm::vec3& target) {
+  camera.orientation = hmd::look_at_orientation(camera.position, target, glm::vec3(0.0f, 1.0f, 0.0f));
+  return camera;
+}
+
+int write_panels(engine::FrameLoop& loop, const std::vector<Panel>& panels, const std::filesystem::path& dir,
+                 const std::string& prefix) {
+  raster::ColorBuffer color(kPanelWidth, kPanelHeight, raster::PixelFormat::kRgba8888);
+  raster::DepthBuffer depth(kPanelWidth, kPanelHeight);
+  const int strip_width = kPanelWidth * static_cast<int>(panels.size());
+  std::vector<uint8_t> strip(static_cast<size_t>(strip_width) * kPanelHeight * 4);
+  for (size_t p = 0; p < panels.size(); ++p) {
+    const Panel& panel = panels[p];
+    loop.set_view_dependent(panel.view_dependent);
+    loop.update(panel.t);
+    loop.render_eye(panel.camera, {color.view(), depth.view()}, {0, 0, kPanelWidth, kPanelHeight});
+    const std::vector<uint8_t> rgba = engine::displayed_rgba(color);
+    const std::string path = (dir / (prefix + "_" + panel.name + ".png")).string();
+    if (Status s = platform::write_png(path, kPanelWidth, kPanelHeight, rgba); !s.ok()) {
+      std::fprintf(stderr, "gazelight figure: %s\n", s.error().message.c_str());
+      return kExitFailure;
+    }
+    std::printf("wrote %s (t = %.2f s, %s, light 0 intensity %.2f, head lamp %.2f)\n", path.c_str(), panel.t,
+                panel.view_dependent ? "view-dependent" : "standard GL",
+                loop.scene().lighting.lights.empty() ? 0.0f : loop.light_intensity(0),
+                loop.head_lamp_intensity());
+    for (int y = 0; y < kPanelHeight; ++y) {
+      std::copy_n(rgba.begin() + static_cast<std::ptrdiff_t>(y) * kPanelWidth * 4, kPanelWidth * 4,
+                  strip.begin() + (static_cast<std::ptrdiff_t>(y) * strip_width +
+                                   static_cast<std::ptrdiff_t>(p) * kPanelWidth) *
+                                      4);
+    }
+  }
+  const std::string path = (dir / (prefix + ".png")).string();
+  if (Status s = platform::write_png(path, strip_width, kPanelHeight, strip); !s.ok()) {
+    std::fprintf(stderr, "gazelight figure: %s\n", s.error().message.c_str());
+    return kExitFailure;
+  }
+  std::printf("wrote %s (all panels, left to right)\n", path.c_str());
+  return kExitOk;
+}
+
+int run_figure(const FigureOptions& options) {
+  const bool helicopter = options.figure != 5;
+  const std::string scene = options.scenes_dir + (helicopter ? "/helicopter.json" : "/tv-room.json");
+  Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(scene);
+  if (!loaded.ok()) {
+    std::fprintf(stderr, "gazelight figure: %s\n", loaded.error().message.c_str());
+    return kExitBadInput;
+  }
+  engine::FrameLoop& loop = *loaded.value();
+  std::error_code ec;
+  std::filesystem::create_directories(options.out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "gazelight figure: %s: cannot create directory: %s\n", options.out_dir.c_str(),
+                 ec.message().c_str());
+    return kExitFailure;
+  }
+  const hmd::Camera base = loop.scene().camera.camera(static_cast<float>(kPanelWidth) / kPanelHeight);
+  std::vector<Panel> panels;
+  const std::string prefix = "figure" + std::to_string(options.figure);
+  if (options.figure == 5) {
+    panels = {{"standard", 0.0, false, base}, {"negative_light", 0.0, true, base}};
+  } else {
+    // Aim at the lamp where it faces the viewer, then find when it points away for that camera.
+    const double toward = lamp_extreme_time(loop, base, true);
+    loop.update(toward);
+    const glm::vec3 lamp(loop.light_world_position(0, glm::mat4(1.0f)));
+    if (options.figure == 3) {
+      const hmd::Camera at_lamp = looking_at(base, lamp);
+      const double away = lamp_extreme_time(loop, at_lamp, false);
+      panels = {{"away", away, true, at_lamp},
+                {"toward_standard", toward, false, at_lamp},
+                {"toward_amplified", toward, true, at_lamp}};
+    } else {
+      // The building and the helicopter in one view.
+      const hmd::Camera wide = looking_at(base, 0.5f * (lamp + glm::vec3(0.0f, 10.0f, 0.0f)));
+      panels = {{"standard", toward, false, wide}, {"amplified", toward, true, wide}};
+    }
+  }
+  return write_panels(loop, panels, options.out_dir, prefix);
+}
+
+}  // namespace
+
+void add_figure_command(CLI::App& app) {
+  auto options = std::make_shared<FigureOptions>();
+  CLI::App* figure = app.add_subcommand("figure", "Render the paper's Figure 3, 5 or 6 as PNG panels");
+  figure->footer(
+      "3: helicopter lamp away / at the viewer with standard GL lighting / at the viewer amplified.\n"
+      "5: TV room, standard lighting / with the negative head lamp.  6: helicopter and office building,\n"
+      "beam on the viewer, standard / amplified. Panels are 320x240; DIR/figureN.png holds them side by "
+      "side.");
+  figure->add_option("figure", options->figure, "Figure number")->required()->check(CLI::IsMember({3, 5, 6}));
+  figure->add_option("--out,-o", options->out_dir, "Output directory")->capture_default_str();
+  figure->add_option("--scenes", options->scenes_dir, "Directory holding helicopter.json and tv-room.json")
+      ->capture_default_str();
+  figure->callback([options] { exit_code() = run_figure(*options); });
+}
+
+}  // namespace gazelight::apps

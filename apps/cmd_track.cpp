@@ -1,0 +1,272 @@
+// `gazelight track`: live poses from a head tracker, and recording traces for replay.
+//   gazelight track show SOURCE [--json] [--count N] [--timeout S]
+//   gazelight track record SOURCE --out FILE (--count N | --seconds S) [--timeout S]
+// SOURCE is fob:DEVICE[,options] (docs/tracking.md) or replay:FILE[,speed=1|max].
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <gazelight/hmd/tracking/replay_tracker.hpp>
+#include <gazelight/hmd/tracking/trace.hpp>
+#include <gazelight/hmd/tracking/tracker.hpp>
+#include <gazelight/hmd/tracking/flock_of_birds_tracker.hpp>
+
+#include "commands.hpp"
+
+namespace gazelight::apps {
+namespace {
+
+using hmd::tracking::NextResult;
+using hmd::tracking::PoseSample;
+using hmd::tracking::Tracker;
+
+std::atomic<bool> g_interrupted{false};
+
+void on_interrupt(int /*signal*/) {
+  g_interrupted.store(true);
+}
+
+// Ctrl-C ends the loop normally, so the tracker's destructor puts the bird to sleep.
+class InterruptScope {
+ public:
+  InterruptScope() {
+    g_interrupted.store(false);
+    previous_ = std::signal(SIGINT, on_interrupt);
+  }
+  ~InterruptScope() { std::signal(SIGINT, previous_); }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  void (*previous_)(int) = nullptr;
+};
+
+struct OpenedSource {
+  std::unique_ptr<Tracker> tracker;
+  std::string error;
+  int exit_code = kExitOk;
+};
+
+OpenedSource open_source(const std::string& spec) {
+  OpenedSource opened;
+  const auto fail = [&](const std::string& message, int code) {
+    opened.error = message;
+    opened.exit_code = code;
+    return std::move(opened);
+  };
+  if (spec.rfind("fob:", 0) == 0) {
+    auto config = hmd::tracking::parse_flock_of_birds_spec(spec.substr(4));
+    if (!config) return fail(config.error().message, kExitBadInput);
+    auto tracker = hmd::tracking::FlockOfBirdsTracker::open(*config);
+    if (!tracker) return fail(tracker.error().message, kExitFailure);
+    opened.tracker = std::move(tracker.value());
+    return opened;
+  }
+  if (spec.rfind("replay:", 0) == 0) {
+    hmd::tracking::ReplayOptions options;
+    auto path = hmd::tracking::parse_replay_spec(spec.substr(7), options);
+    if (!path) return fail(path.error().message, kExitBadInput);
+    auto tracker = hmd::tracking::ReplayTracker::open(*path, options);
+    if (!tracker) return fail(tracker.error().message, kExitBadInput);
+    opened.tracker = std::move(tracker.value());
+    return opened;
+  }
+  return fail(
+      "unknown tracker source \"" + spec +
+          "\" (expected fob:DEVICE[,baud=38400,hemisphere=forward,range=ert,mode=pos-angles] or replay:FILE)",
+      kExitBadInput);
+}
+
+struct ShowOptions {
+  std::string source;
+  bool json = false;
+  long count = 0;  // 0: until interrupted
+  double timeout_s = 5.0;
+};
+
+struct RecordOptions {
+  std::string source;
+  std::string out;
+  long count = 0;
+  double seconds = 0.0;
+  double timeout_s = 5.0;
+};
+
+std::chrono::milliseconds wait_slice() {
+  return std::chrono::milliseconds(100);
+}
+
+// Waits for the next sample; false (with a message) when the source ended, failed or stayed quiet.
+bool next_sample(Tracker& tracker, PoseSample& out, double timeout_s, bool& ended, std::string& message) {
+  const double deadline = hmd::tracking::monotonic_seconds() + timeout_s;
+  while (!g_interrupted.load()) {
+    const NextResult result = tracker.next(out, wait_slice());
+    if (result == NextResult::sample) return true;
+    if (result == NextResult::ended) {
+      ended = true;
+      const std::string problem = tracker.last_problem();
+      if (tracker.health() == hmd::tracking::TrackerHealth::failed) message = problem;
+      return false;
+    }
+    if (hmd::tracking::monotonic_seconds() > deadline) {
+      message = tracker.source() + ": no sample for " + std::to_string(timeout_s) + " s (health " +
+                hmd::tracking::health_name(tracker.health()) + ")";
+      if (const std::string problem = tracker.last_problem(); !problem.empty()) message += ": " + problem;
+      return false;
+    }
+  }
+  return false;
+}
+
+int run_show(const ShowOptions& options) {
+  OpenedSource opened = open_source(options.source);
+  if (!opened.tracker) {
+    std::fprintf(stderr, "gazelight track show: %s\n", opened.error.c_str());
+    return opened.exit_code;
+  }
+  Tracker& tracker = *opened.tracker;
+  const InterruptScope interrupt_scope;
+  double first_time = 0.0;
+  double last_print = -1.0;
+  long shown = 0;
+  long since_print = 0;
+  for (long n = 0; options.count == 0 || n < options.count; ++n) {
+    PoseSample sample;
+    bool ended = false;
+    std::string message;
+    if (!next_sample(tracker, sample, options.timeout_s, ended, message)) {
+      if (g_interrupted.load()) break;
+      if (ended && message.empty()) {
+        if (options.count != 0)
+          std::fprintf(stderr, "gazelight track show: %s ended after %ld samples\n", tracker.source().c_str(),
+                       n);
+        break;
+      }
+      std::fprintf(stderr, "gazelight track show: %s\n", message.c_str());
+      return kExitFailure;
+    }
+    if (n == 0) first_time = sample.time_s;
+    const double t = sample.time_s - first_time;
+    if (options.json) {
+      std::printf("%s\n", hmd::tracking::format_sample_json(sample, t).c_str());
+      std::fflush(stdout);
+      ++shown;
+      continue;
+    }
+    // Human output: about ten lines a second, with the rate and the age of the newest sample.
+    ++since_print;
+    const double now = hmd::tracking::monotonic_seconds();
+    if (last_print >= 0.0 && now - last_print < 0.1 && n + 1 != options.count) continue;
+    const double rate = last_print >= 0.0 ? static_cast<double>(since_print) / (now - last_print) : 0.0;
+    const auto latest = tracker.latest(sample.sensor);
+    const double age_ms = latest ? (now - latest->time_s) * 1000.0 : 0.0;
+    const auto euler = hmd::tracking::euler_from_orientation(sample.orientation);
+    std::printf(
+        "t %9.3f s  sensor %d  pos %8.4f %8.4f %8.4f m  az %7.2f el %6.2f roll %7.2f deg  rate %6.1f Hz  "
+        "age %6.1f ms  faults %llu  %s\n",
+        t, sample.sensor, sample.position_m.x, sample.position_m.y, sample.position_m.z, euler.azimuth,
+        euler.elevation, euler.roll, rate, age_ms,
+        static_cast<unsigned long long>(tracker.counters().faults()),
+        hmd::tracking::health_name(tracker.health()));
+    std::fflush(stdout);
+    last_print = now;
+    since_print = 0;
+    ++shown;
+  }
+  return kExitOk;
+}
+
+int run_record(const RecordOptions& options) {
+  if ((options.count > 0) == (options.seconds > 0.0)) {
+    std::fprintf(stderr, "gazelight track record: give exactly one of --count N or --seconds S\n");
+    return kExitBadInput;
+  }
+  auto format = hmd::tracking::trace_format_for_path(options.out);
+  if (!format) {
+    std::fprintf(stderr, "gazelight track record: %s\n", format.error().message.c_str());
+    return kExitBadInput;
+  }
+  OpenedSource opened = open_source(options.source);
+  if (!opened.tracker) {
+    std::fprintf(stderr, "gazelight track record: %s\n", opened.error.c_str());
+    return opened.exit_code;
+  }
+  Tracker& tracker = *opened.tracker;
+  auto writer = hmd::tracking::TraceWriter::create(options.out, *format);
+  if (!writer) {
+    std::fprintf(stderr, "gazelight track record: %s\n", writer.error().message.c_str());
+    return kExitFailure;
+  }
+  const InterruptScope interrupt_scope;
+  const double started = hmd::tracking::monotonic_seconds();
+  double first_time = 0.0;
+  long recorded = 0;
+  for (;;) {
+    if (options.count > 0 && recorded >= options.count) break;
+    if (options.seconds > 0.0 &&
+        hmd::tracking::monotonic_seconds() - started > options.seconds + options.timeout_s) {
+      break;
+    }
+    PoseSample sample;
+    bool ended = false;
+    std::string message;
+    if (!next_sample(tracker, sample, options.timeout_s, ended, message)) {
+      if (g_interrupted.load() || (ended && message.empty())) break;
+      std::fprintf(stderr, "gazelight track record: %s (%ld samples kept in %s.partial)\n", message.c_str(),
+                   recorded, options.out.c_str());
+      return kExitFailure;
+    }
+    if (recorded == 0) first_time = sample.time_s;
+    const double t = sample.time_s - first_time;
+    if (options.seconds > 0.0 && t > options.seconds) break;
+    if (Status s = writer->append(sample, t); !s) {
+      std::fprintf(stderr, "gazelight track record: %s\n", s.error().message.c_str());
+      return kExitFailure;
+    }
+    ++recorded;
+  }
+  if (Status s = writer->finish(); !s) {
+    std::fprintf(stderr, "gazelight track record: %s\n", s.error().message.c_str());
+    return kExitFailure;
+  }
+  const auto counters = tracker.counters();
+  std::fprintf(stderr, "gazelight track record: %ld samples from %s to %s (faults %llu)\n", recorded,
+               tracker.source().c_str(), options.out.c_str(),
+               static_cast<unsigned long long>(counters.faults()));
+  return recorded > 0 ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+void add_track_command(CLI::App& app) {
+  CLI::App* track = app.add_subcommand("track", "Head trackers: show live poses, record traces for replay");
+  track->require_subcommand(1);
+  const char* source_help =
+      "fob:DEVICE[,baud=38400,hemisphere=forward,range=36|72|ert,mode=pos-angles|pos-quat|pos-matrix,birds=N,"
+      "report=stream|point] or replay:FILE[,speed=1|max]";
+
+  auto show_options = std::make_shared<ShowOptions>();
+  CLI::App* show =
+      track->add_subcommand("show", "Print live poses, the rate and the age of the newest sample");
+  show->add_option("SOURCE", show_options->source, source_help)->required();
+  show->add_flag("--json", show_options->json,
+                 "One JSON object a line: t, position, euler_deg, quaternion, faults");
+  show->add_option("--count", show_options->count, "Print N samples and exit")->check(CLI::PositiveNumber);
+  show->add_option("--timeout", show_options->timeout_s, "Fail after S seconds without a sample")
+      ->check(CLI::PositiveNumber);
+  show->callback([show_options] { exit_code() = run_show(*show_options); });
+
+  auto record_options = std::make_shared<RecordOptions>();
+  CLI::App* record = track->add_subcommand("record", "Record a trace file (.csv or .jsonl) for replay:FILE");
+  record->add_option("SOURCE", record_options->source, source_help)->required();
+  record->add_option("--out", record_options->out, "Trace file to write (.csv or .jsonl)")->required();
+  record->add_option("--count", record_options->count, "Record N samples")->check(CLI::PositiveNumber);
+  record->add_option("--seconds", record_options->seconds, "Record S seconds")->check(CLI::PositiveNumber);
+  record->add_option("--timeout", record_options->timeout_s, "Fail after S seconds without a sample")
+      ->check(CLI::PositiveNumber);
+  record->callback([record_options] { exit_code() = run_record(*record_options); });
+}
+
+}  // namespace gazelight::apps

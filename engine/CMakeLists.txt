@@ -1,0 +1,5 @@
+# The engine: the scene graph (node transforms, animation, attachments) and the per-frame loop that
+# runs the view-dependent light controllers per eye, lights and rasterizes a scene.
+gazelight_add_module(engine
+  SOURCES src/scene_graph.cpp src/frame_loop.cpp src/head_path.cpp src/frame_stats.cpp
+  PUBLIC_DEPS gazelight::scene gazelight::lighting gazelight::raster gazelight::hmd)

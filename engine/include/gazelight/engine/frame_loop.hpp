@@ -1,0 +1,122 @@
+// The per-frame loop of a view-dependent scene (docs/view-dependent-lighting.md, "Per frame"):
+//   update(t)          scene-graph transforms and animation, from t alone;
+//   render_eye(camera) per eye: the light controllers (one SoA loop per kind, against this eye's
+//                      camera), the lights moved to eye space with their effective colours
+//                      (base × intensity, recomputed every time), per-vertex lighting, rasterization.
+// All memory is allocated by create(); update() and render_eye() allocate nothing and throw nothing.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "gazelight/core/result.hpp"
+#include "gazelight/engine/head_path.hpp"
+#include "gazelight/engine/scene_graph.hpp"
+#include "gazelight/hmd/camera.hpp"
+#include "gazelight/lighting/batch.hpp"
+#include "gazelight/lighting/view_dependent.hpp"
+#include "gazelight/raster/rasterizer.hpp"
+#include "gazelight/raster/render_target.hpp"
+#include "gazelight/scene/scene.hpp"
+#include "gazelight/scene/scene_graph_desc.hpp"
+#include "gazelight/scene/scene_renderer.hpp"
+
+namespace gazelight::engine {
+
+/// Where one eye's frame time went, in milliseconds (added to by render_eye()).
+struct FrameTimings {
+  double controllers_ms = 0.0;
+  double lighting_ms = 0.0;
+  double raster_ms = 0.0;
+  double total_ms() const { return controllers_ms + lighting_ms + raster_ms; }
+};
+
+/// Where a scene light is attached.
+enum class LightParent : unsigned char { kWorld, kNode, kHead };
+
+class FrameLoop {
+ public:
+  /// Loads the scene file with its "scene_graph" section and head path.
+  static Result<std::unique_ptr<FrameLoop>> load(const std::string& path);
+  /// Validates the graph (unknown names, cycles, light indices, luminous objects that are not grids)
+  /// and allocates everything a frame needs.
+  static Result<std::unique_ptr<FrameLoop>> create(scene::Scene scene, const scene::SceneGraphDesc& desc);
+
+  /// Off: standard GL lighting (every controller intensity 1, no head lamp), for comparisons.
+  void set_view_dependent(bool enabled) { view_dependent_ = enabled; }
+  bool view_dependent() const { return view_dependent_; }
+
+  /// Evaluates the scene graph at t seconds.
+  void update(double t);
+
+  /// Renders `viewport` of `target` as seen by `camera` (clears it first). Adds to `timings`.
+  void render_eye(const hmd::Camera& camera, const raster::RenderTarget& target,
+                  const raster::PixelRect& viewport, FrameTimings* timings = nullptr,
+                  raster::DrawStats* stats = nullptr);
+
+  const scene::Scene& scene() const { return scene_; }
+  const SceneGraph& graph() const { return graph_; }
+  const HeadPath& head_path() const { return head_path_; }
+  /// Seconds the scene's head path (or "duration") lasts.
+  double duration_s() const { return duration_s_; }
+
+  /// Results of the last render_eye(): the intensity multiplier of scene light `light` (1 without
+  /// a controller), and the head lamp's intensity (Σ c1·A·D).
+  float light_intensity(size_t light) const { return intensity_[light]; }
+  float head_lamp_intensity() const { return head_lamp_intensity_; }
+  /// World position (w = 0: direction) and spot direction of a scene light for `camera_world`
+  /// (the camera → world matrix, used by head-attached lights), after update().
+  glm::vec4 light_world_position(size_t light, const glm::mat4& camera_world) const;
+  glm::vec3 light_world_direction(size_t light, const glm::mat4& camera_world) const;
+
+ private:
+  FrameLoop(scene::Scene scene, SceneGraph graph, HeadPath head_path);
+  Status configure(const scene::SceneGraphDesc& desc);
+  void run_controllers(const hmd::Camera& camera, const glm::mat4& view);
+  void draw_object(uint32_t object, const glm::mat4& view, const glm::mat4& projection,
+                   const raster::RenderTarget& target, const raster::PixelRect& viewport,
+                   FrameTimings& timings, raster::DrawStats* stats);
+  bool light_object(uint32_t object, const glm::mat4& modelview);
+  const glm::mat4& parent_world(size_t light, const glm::mat4& camera_world) const;
+
+  scene::Scene scene_;
+  SceneGraph graph_;
+  HeadPath head_path_;
+  double duration_s_ = 10.0;
+  bool view_dependent_ = true;
+
+  // Per scene light: attachment, controller slot (index into its set, −1 none).
+  std::vector<LightParent> light_parent_kind_;
+  std::vector<int> light_parent_node_;
+  std::vector<int> gaze_slot_, beam_slot_;
+  std::vector<float> intensity_;
+  lighting::GazeLightSet gaze_;
+  std::vector<uint32_t> gaze_light_;  // scene light of each gaze slot
+  lighting::BeamLampSet beams_;
+  std::vector<uint32_t> beam_light_;
+
+  // Luminous objects and the head lamp.
+  std::vector<uint8_t> luminous_;  // per object
+  std::vector<uint32_t> luminous_object_;
+  lighting::LuminousObjectSet luminous_set_;
+  bool has_head_lamp_ = false;
+  lighting::Light head_lamp_base_;
+  float head_lamp_intensity_ = 0.0f;
+
+  // Visible beams: per object, the scene light whose intensity scales its colour (−1 none).
+  std::vector<int> beam_of_object_;
+
+  // Per-frame scratch, sized by create().
+  glm::mat4 camera_world_{1.0f};
+  std::vector<lighting::Light> eye_lights_;
+  std::vector<scene::DrawItem> draw_order_;
+  std::vector<uint32_t> opaque_objects_, blended_objects_;
+  std::vector<glm::vec3> local_centres_;
+  std::vector<raster::ClipVertex> scratch_;
+  lighting::PreparedLighting prepared_;
+  scene::LightingScratch lit_;
+};
+
+}  // namespace gazelight::engine

@@ -1,0 +1,360 @@
+#include "gazelight/engine/frame_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+#include "gazelight/lighting/transform.hpp"
+#include "gazelight/scene/mesh.hpp"
+#include "gazelight/scene/scene_loader.hpp"
+
+namespace gazelight::engine {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double elapsed_ms(Clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+uint8_t to_byte(float channel) {
+  return static_cast<uint8_t>(std::lround(std::clamp(channel, 0.0f, 1.0f) * 255.0f));
+}
+
+lighting::Light scaled(const lighting::Light& base, float factor) {
+  lighting::Light light = base;
+  light.ambient = glm::vec4(glm::vec3(base.ambient) * factor, base.ambient.a);
+  light.diffuse = glm::vec4(glm::vec3(base.diffuse) * factor, base.diffuse.a);
+  light.specular = glm::vec4(glm::vec3(base.specular) * factor, base.specular.a);
+  return light;
+}
+
+}  // namespace
+
+FrameLoop::FrameLoop(scene::Scene scene, SceneGraph graph, HeadPath head_path)
+    : scene_(std::move(scene)), graph_(std::move(graph)), head_path_(std::move(head_path)) {}
+
+Result<std::unique_ptr<FrameLoop>> FrameLoop::load(const std::string& path) {
+  Result<scene::Scene> scene = scene::load_scene(path);
+  if (!scene.ok()) return scene.error();
+  Result<scene::SceneGraphDesc> desc = scene::load_scene_graph(path);
+  if (!desc.ok()) return desc.error();
+  return create(std::move(scene.value()), desc.value());
+}
+
+Result<std::unique_ptr<FrameLoop>> FrameLoop::create(scene::Scene scene, const scene::SceneGraphDesc& desc) {
+  Result<SceneGraph> graph = SceneGraph::build(scene, desc);
+  if (!graph.ok()) return graph.error();
+  Result<HeadPath> head = HeadPath::load(desc.head_path, scene.camera);
+  if (!head.ok()) return Error{scene.source_path + ": /scene_graph/head_path: " + head.error().message};
+  std::unique_ptr<FrameLoop> loop(
+      new FrameLoop(std::move(scene), std::move(graph.value()), std::move(head.value())));
+  if (Status status = loop->configure(desc); !status.ok()) return status.error();
+  return loop;
+}
+
+Status FrameLoop::configure(const scene::SceneGraphDesc& desc) {
+  const std::string& file = scene_.source_path;
+  const size_t light_count = scene_.lighting.lights.size();
+  const size_t object_count = scene_.objects.size();
+  duration_s_ = desc.duration_s.value_or(
+      head_path_.duration_s() > 0.0 ? static_cast<float>(head_path_.duration_s()) : 10.0f);
+  light_parent_kind_.assign(light_count, LightParent::kWorld);
+  light_parent_node_.assign(light_count, kWorldParent);
+  gaze_slot_.assign(light_count, -1);
+  beam_slot_.assign(light_count, -1);
+  intensity_.assign(light_count, 1.0f);
+  std::vector<bool> attached(light_count, false);
+  for (const scene::LightAttachmentDesc& a : desc.lights) {
+    if (a.light < 0 || static_cast<size_t>(a.light) >= light_count) {
+      return Error{file + ": " + a.json_path + "/light: the scene has " + std::to_string(light_count) +
+                   " lights, no light " + std::to_string(a.light)};
+    }
+    const auto light = static_cast<size_t>(a.light);
+    if (attached[light])
+      return Error{file + ": " + a.json_path + "/light: light " + std::to_string(light) +
+                   " is attached twice"};
+    attached[light] = true;
+    if (a.parent == "head") {
+      light_parent_kind_[light] = LightParent::kHead;
+    } else if (a.parent != "world") {
+      const int node = graph_.find(a.parent);
+      if (node < 0) return Error{file + ": " + a.json_path + "/parent: unknown node \"" + a.parent + "\""};
+      light_parent_kind_[light] = LightParent::kNode;
+      light_parent_node_[light] = node;
+    }
+    const lighting::Light& base = scene_.lighting.lights[light];
+    if (a.controller == scene::ControllerType::kGaze) {
+      const lighting::GazeLightKind kind = base.position.w == 0.0f     ? lighting::GazeLightKind::kDirectional
+                                           : base.spot_cutoff < 180.0f ? lighting::GazeLightKind::kSpot
+                                                                       : lighting::GazeLightKind::kPoint;
+      gaze_slot_[light] = static_cast<int>(gaze_.size());
+      gaze_light_.push_back(static_cast<uint32_t>(light));
+      gaze_.add(kind, glm::vec3(0.0f), glm::vec3(0.0f, 0.0f, -1.0f), a.gain, a.dsc_min);
+    } else if (a.controller == scene::ControllerType::kBeam) {
+      beam_slot_[light] = static_cast<int>(beams_.size());
+      beam_light_.push_back(static_cast<uint32_t>(light));
+      beams_.add(glm::vec3(0.0f), glm::vec3(0.0f, 0.0f, -1.0f), a.dist_min, a.dist_max, a.c0, a.c1, a.c2);
+    }
+  }
+
+  luminous_.assign(object_count, 0);
+  local_centres_.clear();
+  for (const scene::SceneObject& object : scene_.objects) {
+    local_centres_.push_back(scene::compute_bounds(scene_.meshes[object.mesh]).centre());
+  }
+  for (const scene::LuminousDesc& l : desc.luminous) {
+    const int node = graph_.find(l.object);
+    if (node < 0 || static_cast<size_t>(node) >= object_count) {
+      return Error{file + ": " + l.json_path + "/object: no object named \"" + l.object + "\""};
+    }
+    const scene::Bounds bounds =
+        scene::compute_bounds(scene_.meshes[scene_.objects[static_cast<size_t>(node)].mesh]);
+    if (bounds.max.y - bounds.min.y > 1e-6f || bounds.max.x - bounds.min.x <= 0.0f ||
+        bounds.max.z - bounds.min.z <= 0.0f) {
+      return Error{file + ": " + l.json_path + "/object: \"" + l.object +
+                   "\" is not a flat rectangle in its xz plane (use a grid primitive)"};
+    }
+    luminous_[static_cast<size_t>(node)] = 1;
+    luminous_object_.push_back(static_cast<uint32_t>(node));
+    luminous_set_.add(glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f), 1.0f, 1.0f, l.c1);
+  }
+  if (desc.head_lamp) {
+    has_head_lamp_ = true;
+    head_lamp_base_.ambient = desc.head_lamp->ambient;
+    head_lamp_base_.diffuse = desc.head_lamp->diffuse;
+    head_lamp_base_.specular = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    head_lamp_base_.position = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    head_lamp_base_.spot_direction = glm::vec3(0.0f, 0.0f, -1.0f);
+    head_lamp_base_.spot_cutoff =
+        desc.head_lamp->spot_cutoff_deg >= 90.0f ? 180.0f : desc.head_lamp->spot_cutoff_deg;
+    head_lamp_base_.spot_exponent = desc.head_lamp->spot_exponent;
+  }
+
+  beam_of_object_.assign(object_count, -1);
+  for (const scene::BeamVisualDesc& b : desc.beams) {
+    const int node = graph_.find(b.object);
+    if (node < 0 || static_cast<size_t>(node) >= object_count) {
+      return Error{file + ": " + b.json_path + "/object: no object named \"" + b.object + "\""};
+    }
+    if (static_cast<size_t>(b.light) >= light_count) {
+      return Error{file + ": " + b.json_path + "/light: no light " + std::to_string(b.light)};
+    }
+    beam_of_object_[static_cast<size_t>(node)] = b.light;
+  }
+
+  size_t largest_mesh = 0;
+  for (uint32_t i = 0; i < object_count; ++i) {
+    const scene::SceneObject& object = scene_.objects[i];
+    largest_mesh = std::max(largest_mesh, scene_.meshes[object.mesh].vertex_count());
+    (object.render.blend == raster::BlendMode::kOff ? opaque_objects_ : blended_objects_).push_back(i);
+  }
+  draw_order_.resize(object_count);
+  scratch_.resize(largest_mesh);
+  lit_.resize(largest_mesh);
+  eye_lights_.resize(light_count + (has_head_lamp_ ? 1 : 0));
+  // Validate the lights once (prepare() reuses its buffers afterwards, so frames allocate nothing).
+  lighting::SurfaceState surface;
+  surface.model = scene_.lighting.light_model.value_or(lighting::LightModel{});
+  for (size_t i = 0; i < light_count; ++i) eye_lights_[i] = scene_.lighting.lights[i];
+  if (has_head_lamp_) eye_lights_[light_count] = head_lamp_base_;
+  if (Status status = prepared_.prepare(surface, eye_lights_); !status.ok()) {
+    return Error{file + ": lights: " + status.error().message};
+  }
+  update(0.0);
+  return {};
+}
+
+void FrameLoop::update(double t) {
+  graph_.update(t);
+}
+
+const glm::mat4& FrameLoop::parent_world(size_t light, const glm::mat4& camera_world) const {
+  static const glm::mat4 kIdentity(1.0f);
+  switch (light_parent_kind_[light]) {
+    case LightParent::kNode:
+      return graph_.world(static_cast<size_t>(light_parent_node_[light]));
+    case LightParent::kHead:
+      return camera_world;
+    case LightParent::kWorld:
+      break;
+  }
+  return kIdentity;
+}
+
+glm::vec4 FrameLoop::light_world_position(size_t light, const glm::mat4& camera_world) const {
+  return parent_world(light, camera_world) * scene_.lighting.lights[light].position;
+}
+
+glm::vec3 FrameLoop::light_world_direction(size_t light, const glm::mat4& camera_world) const {
+  return glm::normalize(glm::mat3(parent_world(light, camera_world)) *
+                        scene_.lighting.lights[light].spot_direction);
+}
+
+void FrameLoop::run_controllers(const hmd::Camera& camera, const glm::mat4& view) {
+  const lighting::ViewerCamera viewer{camera.position, camera.direction(), view, camera.projection_matrix()};
+  // Gather the controlled lights' world positions and directions from their parents.
+  for (size_t k = 0; k < gaze_light_.size(); ++k) {
+    const size_t light = gaze_light_[k];
+    const glm::vec4 p = light_world_position(light, camera_world_);
+    const glm::vec3 d = gaze_.kind[k] == lighting::GazeLightKind::kDirectional
+                            ? glm::normalize(-glm::vec3(p))
+                            : light_world_direction(light, camera_world_);
+    gaze_.position_x[k] = p.x, gaze_.position_y[k] = p.y, gaze_.position_z[k] = p.z;
+    gaze_.direction_x[k] = d.x, gaze_.direction_y[k] = d.y, gaze_.direction_z[k] = d.z;
+  }
+  for (size_t k = 0; k < beam_light_.size(); ++k) {
+    const size_t light = beam_light_[k];
+    const glm::vec4 p = light_world_position(light, camera_world_);
+    const glm::vec3 d = light_world_direction(light, camera_world_);
+    beams_.position_x[k] = p.x, beams_.position_y[k] = p.y, beams_.position_z[k] = p.z;
+    beams_.direction_x[k] = d.x, beams_.direction_y[k] = d.y, beams_.direction_z[k] = d.z;
+  }
+  for (size_t k = 0; k < luminous_object_.size(); ++k) {
+    const glm::mat4& model = graph_.world(luminous_object_[k]);
+    const scene::Bounds bounds =
+        scene::compute_bounds(scene_.meshes[scene_.objects[luminous_object_[k]].mesh]);
+    const glm::vec3 centre(model * glm::vec4(bounds.centre(), 1.0f));
+    const glm::vec3 normal = glm::normalize(scene::normal_matrix(model) * glm::vec3(0.0f, 1.0f, 0.0f));
+    luminous_set_.center_x[k] = centre.x, luminous_set_.center_y[k] = centre.y,
+    luminous_set_.center_z[k] = centre.z;
+    luminous_set_.normal_x[k] = normal.x, luminous_set_.normal_y[k] = normal.y,
+    luminous_set_.normal_z[k] = normal.z;
+    luminous_set_.half_width[k] = 0.5f * glm::length(glm::vec3(model[0])) * (bounds.max.x - bounds.min.x);
+    luminous_set_.half_height[k] = 0.5f * glm::length(glm::vec3(model[2])) * (bounds.max.z - bounds.min.z);
+  }
+  std::fill(intensity_.begin(), intensity_.end(), 1.0f);
+  head_lamp_intensity_ = 0.0f;
+  if (!view_dependent_) return;
+  lighting::evaluate_gaze_lights(viewer, gaze_.inputs(), gaze_.results());
+  lighting::evaluate_beam_lamps(viewer, beams_.inputs(), beams_.results());
+  if (!luminous_object_.empty()) {
+    head_lamp_intensity_ =
+        lighting::evaluate_luminous_objects(viewer, luminous_set_.inputs(), luminous_set_.visible);
+  }
+  for (size_t k = 0; k < gaze_light_.size(); ++k) intensity_[gaze_light_[k]] = gaze_.intensity[k];
+  for (size_t k = 0; k < beam_light_.size(); ++k) intensity_[beam_light_[k]] = beams_.intensity[k];
+}
+
+void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget& target,
+                           const raster::PixelRect& viewport, FrameTimings* timings,
+                           raster::DrawStats* stats) {
+  FrameTimings local;
+  FrameTimings& t = timings != nullptr ? *timings : local;
+  const glm::mat4 view = camera.view_matrix();
+  const glm::mat4 projection = camera.projection_matrix();
+  camera_world_ = glm::inverse(view);
+
+  Clock::time_point start = Clock::now();
+  run_controllers(camera, view);
+  // Effective colours from the base ones every frame (nothing compounds), moved to eye space as
+  // glLight does with each light's parent modelview current.
+  const size_t light_count = scene_.lighting.lights.size();
+  for (size_t i = 0; i < light_count; ++i) {
+    const glm::mat4 modelview =
+        light_parent_kind_[i] == LightParent::kHead ? glm::mat4(1.0f) : view * parent_world(i, camera_world_);
+    eye_lights_[i] = lighting::light_to_eye(scaled(scene_.lighting.lights[i], intensity_[i]), modelview);
+  }
+  if (has_head_lamp_) eye_lights_[light_count] = scaled(head_lamp_base_, -head_lamp_intensity_);
+  t.controllers_ms += elapsed_ms(start);
+
+  start = Clock::now();
+  const glm::vec4& bg = scene_.background;
+  raster::clear_color(target, {to_byte(bg.r), to_byte(bg.g), to_byte(bg.b), to_byte(bg.a)}, &viewport);
+  if (target.depth.values != nullptr) raster::clear_depth(target, 1.0, &viewport);
+  size_t count = 0;
+  for (const uint32_t index : opaque_objects_) draw_order_[count++] = scene::DrawItem{index, 0.0f};
+  const size_t first_blended = count;
+  for (const uint32_t index : blended_objects_) {
+    const glm::vec3 offset =
+        glm::vec3(graph_.world(index) * glm::vec4(local_centres_[index], 1.0f)) - camera.position;
+    draw_order_[count++] = scene::DrawItem{index, glm::dot(offset, offset)};
+  }
+  scene::sort_back_to_front(std::span<scene::DrawItem>(draw_order_).subspan(first_blended));
+  t.raster_ms += elapsed_ms(start);
+  for (const scene::DrawItem& item : draw_order_)
+    draw_object(item.object, view, projection, target, viewport, t, stats);
+}
+
+bool FrameLoop::light_object(uint32_t index, const glm::mat4& modelview) {
+  const scene::SceneObject& object = scene_.objects[index];
+  const scene::Mesh& mesh = scene_.meshes[object.mesh];
+  const size_t n = mesh.vertex_count();
+  lighting::SurfaceState surface;
+  surface.model = scene_.lighting.light_model.value_or(lighting::LightModel{});
+  surface.material = *object.material;
+  if (!prepared_.prepare(surface, eye_lights_).ok()) return false;
+  for (size_t i = 0; i < n; ++i) {
+    const glm::vec4 eye = modelview * glm::vec4(mesh.positions[i], 1.0f);
+    lit_.x[i] = eye.x, lit_.y[i] = eye.y, lit_.z[i] = eye.z;
+    lit_.nx[i] = mesh.normals[i].x, lit_.ny[i] = mesh.normals[i].y, lit_.nz[i] = mesh.normals[i].z;
+  }
+  const lighting::NormalTransform normals =
+      lighting::NormalTransform::from_modelview(modelview, lighting::NormalMode::kNormalize);
+  auto first = [n](std::vector<float>& v) { return std::span<float>(v.data(), n); };
+  auto first_const = [n](const std::vector<float>& v) { return std::span<const float>(v.data(), n); };
+  lighting::VertexBatch in;
+  in.x = first_const(lit_.x), in.y = first_const(lit_.y), in.z = first_const(lit_.z);
+  in.nx = first_const(lit_.nx), in.ny = first_const(lit_.ny), in.nz = first_const(lit_.nz);
+  const lighting::LitBatch out{first(lit_.r),  first(lit_.g),  first(lit_.b), first(lit_.a),
+                               first(lit_.sr), first(lit_.sg), first(lit_.sb)};
+  return lighting::light_vertices(prepared_, lighting::Path::kFloat, normals, in, out);
+}
+
+void FrameLoop::draw_object(uint32_t index, const glm::mat4& view, const glm::mat4& projection,
+                            const raster::RenderTarget& target, const raster::PixelRect& viewport,
+                            FrameTimings& timings, raster::DrawStats* stats) {
+  const scene::SceneObject& object = scene_.objects[index];
+  const scene::Mesh& mesh = scene_.meshes[object.mesh];
+  const size_t n = mesh.vertex_count();
+  const glm::mat4 modelview = view * graph_.world(index);
+  const glm::mat4 model_view_projection = projection * modelview;
+
+  Clock::time_point start = Clock::now();
+  // Luminous objects are exempt from lighting (they are light sources, drawn as decals).
+  const bool lit = object.material.has_value() && luminous_[index] == 0 && light_object(index, modelview);
+  timings.lighting_ms += elapsed_ms(start);
+
+  start = Clock::now();
+  const int beam = beam_of_object_[index];
+  // A visible beam's brightness follows its lamp's intensity.
+  const glm::vec4 color =
+      beam >= 0 ? glm::vec4(glm::vec3(object.color) * intensity_[static_cast<size_t>(beam)],
+                            std::min(1.0f, object.color.a * intensity_[static_cast<size_t>(beam)]))
+                : object.color;
+  const bool per_vertex_color = !object.vertex_colors.empty() && beam < 0;
+  const glm::vec2 uv_scale = object.texture.uv_scale;
+  for (size_t i = 0; i < n; ++i) {
+    raster::ClipVertex& v = scratch_[i];
+    v.clip = model_view_projection * glm::vec4(mesh.positions[i], 1.0f);
+    if (lit) {
+      v.color = {lit_.r[i], lit_.g[i], lit_.b[i], lit_.a[i]};
+      v.secondary = {lit_.sr[i], lit_.sg[i], lit_.sb[i]};
+    } else {
+      v.color = per_vertex_color ? object.vertex_colors[i] : color;
+      v.secondary = glm::vec3(0.0f);
+    }
+    v.uv = mesh.uvs[i] * uv_scale;
+  }
+  raster::RenderState state;
+  state.viewport = viewport;
+  state.scissor_enabled = true;
+  state.scissor = viewport;
+  state.cull = object.render.cull;
+  state.blend = object.render.blend;
+  state.depth_test = object.render.depth_test;
+  state.depth_func = object.render.depth_func;
+  state.depth_write = object.render.depth_write;
+  if (object.texture.texture >= 0) {
+    state.texture = &scene_.textures[static_cast<size_t>(object.texture.texture)];
+    state.sampler = object.texture.sampler;
+    state.tex_env = object.texture.env;
+  }
+  raster::draw_triangles(state, std::span<const raster::ClipVertex>(scratch_.data(), n), mesh.indices, target,
+                         stats);
+  timings.raster_ms += elapsed_ms(start);
+}
+
+}  // namespace gazelight::engine

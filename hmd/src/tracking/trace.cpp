@@ -1,0 +1,379 @@
+#include "gazelight/hmd/tracking/trace.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+namespace gazelight::hmd::tracking {
+namespace {
+
+constexpr std::string_view kCsvColumns = "t,x,y,z,qw,qx,qy,qz";
+constexpr std::string_view kCsvColumnsWithSensor = "t,x,y,z,qw,qx,qy,qz,sensor,faults";
+
+std::string_view trim(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t\r");
+  if (first == std::string_view::npos) return {};
+  const auto last = text.find_last_not_of(" \t\r");
+  return text.substr(first, last - first + 1);
+}
+
+bool ends_with(std::string_view text, std::string_view suffix) {
+  return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
+}
+
+Error line_error(std::string_view name, std::size_t line, const std::string& what) {
+  return Error{std::string(name) + ":" + std::to_string(line) + ": " + what};
+}
+
+// Shared checks of one parsed sample: finite values, unit quaternion, time order.
+Status check_sample(PoseSample& sample, const PoseTrace& trace, std::string_view name, std::size_t line) {
+  const auto& p = sample.position_m;
+  const auto& q = sample.orientation;
+  const std::array<double, 8> values{sample.time_s, p.x, p.y, p.z, q.w, q.x, q.y, q.z};
+  if (!std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); })) {
+    return line_error(name, line, "value is not a finite number");
+  }
+  const double norm = glm::length(q);
+  if (std::abs(norm - 1.0) > 0.01) {
+    char text[96];
+    std::snprintf(text, sizeof text, "quaternion is not unit length (|q| = %.6g)", norm);
+    return line_error(name, line, text);
+  }
+  sample.orientation = glm::normalize(q);
+  if (sample.sensor < 0 || sample.sensor > 15) return line_error(name, line, "sensor must be 0 to 15");
+  if (!trace.samples.empty() && sample.time_s < trace.samples.back().time_s) {
+    return line_error(name, line,
+                      "time goes backwards (t = " + std::to_string(sample.time_s) + " after " +
+                          std::to_string(trace.samples.back().time_s) + ")");
+  }
+  return {};
+}
+
+Result<PoseTrace> parse_csv(std::string_view text, std::string_view name) {
+  PoseTrace trace;
+  std::size_t line_number = 0;
+  std::size_t columns = 0;  // 0 until the header line is seen
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    const std::string_view line = trim(text.substr(pos, end - pos));
+    pos = end + 1;
+    ++line_number;
+    if (line.empty() || line.front() == '#') continue;
+    if (columns == 0) {
+      std::string header(line);
+      header.erase(std::remove(header.begin(), header.end(), ' '), header.end());
+      if (header == kCsvColumns) {
+        columns = 8;
+      } else if (header == kCsvColumnsWithSensor) {
+        columns = 10;
+      } else {
+        return line_error(name, line_number,
+                          "expected the header line \"" + std::string(kCsvColumns) +
+                              "\" (optionally followed by "
+                              ",sensor,faults), got \"" +
+                              header + "\"");
+      }
+      continue;
+    }
+    std::array<double, 10> values{};
+    std::size_t count = 0;
+    std::size_t field_start = 0;
+    while (field_start <= line.size()) {
+      const std::size_t comma = std::min(line.find(',', field_start), line.size());
+      const std::string_view field = trim(line.substr(field_start, comma - field_start));
+      if (count == values.size()) {
+        ++count;
+        break;
+      }
+      double value = 0.0;
+      const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
+      if (field.empty() || ec != std::errc{} || ptr != field.data() + field.size()) {
+        return line_error(
+            name, line_number,
+            "field " + std::to_string(count + 1) + " is not a number: \"" + std::string(field) + "\"");
+      }
+      values[count++] = value;
+      field_start = comma + 1;
+    }
+    if (count != columns) {
+      return line_error(name, line_number,
+                        "expected " + std::to_string(columns) + " fields, got " + std::to_string(count) +
+                            (count < columns ? " (truncated line?)" : ""));
+    }
+    PoseSample sample;
+    sample.time_s = values[0];
+    sample.position_m = {values[1], values[2], values[3]};
+    sample.orientation = glm::dquat{values[4], values[5], values[6], values[7]};
+    if (columns == 10) {
+      if (values[8] != std::floor(values[8]) || values[9] < 0 || values[9] != std::floor(values[9])) {
+        return line_error(name, line_number, "sensor and faults must be whole numbers");
+      }
+      sample.sensor = static_cast<int>(values[8]);
+      sample.fault_count = static_cast<std::uint64_t>(values[9]);
+    }
+    if (Status s = check_sample(sample, trace, name, line_number); !s) return s.error();
+    trace.samples.push_back(sample);
+  }
+  if (columns == 0) return Error{std::string(name) + ": no header line \"" + std::string(kCsvColumns) + "\""};
+  if (trace.samples.empty()) return Error{std::string(name) + ": the trace has no samples"};
+  return trace;
+}
+
+Result<PoseTrace> parse_json_lines(std::string_view text, std::string_view name) {
+  PoseTrace trace;
+  std::size_t line_number = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    const std::string_view line = trim(text.substr(pos, end - pos));
+    pos = end + 1;
+    ++line_number;
+    if (line.empty() || line.front() == '#') continue;
+    nlohmann::json object;
+    try {
+      object = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::exception& e) {
+      return line_error(name, line_number, std::string("not a JSON object (truncated line?): ") + e.what());
+    }
+    try {
+      if (!object.is_object()) return line_error(name, line_number, "expected a JSON object");
+      PoseSample sample;
+      if (!object.contains("t") || !object["t"].is_number()) {
+        return line_error(name, line_number, "\"t\" must be a number (seconds)");
+      }
+      sample.time_s = object["t"].get<double>();
+      const auto numbers = [&](const char* key, std::size_t n, double* out) -> Status {
+        if (!object.contains(key) || !object[key].is_array() || object[key].size() != n ||
+            !std::all_of(object[key].begin(), object[key].end(),
+                         [](const nlohmann::json& v) { return v.is_number(); })) {
+          std::string what = "\"";
+          what += key;
+          what += "\" must be an array of " + std::to_string(n) + " numbers";
+          return line_error(name, line_number, what);
+        }
+        for (std::size_t i = 0; i < n; ++i) out[i] = object[key][i].get<double>();
+        return {};
+      };
+      std::array<double, 3> p{};
+      std::array<double, 4> q{};
+      if (Status s = numbers("position", 3, p.data()); !s) return s.error();
+      if (Status s = numbers("quaternion", 4, q.data()); !s) return s.error();
+      sample.position_m = {p[0], p[1], p[2]};
+      sample.orientation = glm::dquat{q[0], q[1], q[2], q[3]};
+      if (object.contains("sensor")) {
+        if (!object["sensor"].is_number_integer())
+          return line_error(name, line_number, "\"sensor\" must be an integer");
+        sample.sensor = object["sensor"].get<int>();
+      }
+      if (object.contains("faults")) {
+        if (!object["faults"].is_number_unsigned()) {
+          return line_error(name, line_number, "\"faults\" must be a non-negative integer");
+        }
+        sample.fault_count = object["faults"].get<std::uint64_t>();
+      }
+      if (Status s = check_sample(sample, trace, name, line_number); !s) return s.error();
+      trace.samples.push_back(sample);
+    } catch (const nlohmann::json::exception& e) {
+      return line_error(name, line_number, e.what());
+    }
+  }
+  if (trace.samples.empty()) return Error{std::string(name) + ": the trace has no samples"};
+  return trace;
+}
+
+void append_number(std::string& out, const char* format, double value) {
+  char text[48];
+  std::snprintf(text, sizeof text, format, value == 0.0 ? 0.0 : value);  // no "-0"
+  out += text;
+}
+
+}  // namespace
+
+Result<TraceFormat> trace_format_for_path(std::string_view path) {
+  if (ends_with(path, ".csv")) return TraceFormat::csv;
+  if (ends_with(path, ".jsonl") || ends_with(path, ".json") || ends_with(path, ".ndjson")) {
+    return TraceFormat::json_lines;
+  }
+  return Error{std::string(path) + ": unknown trace format (use a .csv or .jsonl file name)"};
+}
+
+PoseSample PoseTrace::sample_at(double t, int sensor) const {
+  const PoseSample* before = nullptr;
+  const PoseSample* after = nullptr;
+  // Traces are short (minutes at 100 Hz); binary search on time, then walk to the right sensor.
+  const auto first_after = std::upper_bound(samples.begin(), samples.end(), t,
+                                            [](double v, const PoseSample& s) { return v < s.time_s; });
+  for (auto it = first_after; it != samples.begin();) {
+    --it;
+    if (it->sensor == sensor) {
+      before = &*it;
+      break;
+    }
+  }
+  for (auto it = first_after; it != samples.end(); ++it) {
+    if (it->sensor == sensor) {
+      after = &*it;
+      break;
+    }
+  }
+  if (before == nullptr && after == nullptr) return PoseSample{t, {}, {}, sensor, 0};
+  if (before == nullptr || after == nullptr || after->time_s <= before->time_s) {
+    PoseSample held = before != nullptr ? *before : *after;
+    held.time_s = t;
+    return held;
+  }
+  const double u = (t - before->time_s) / (after->time_s - before->time_s);
+  PoseSample mixed = *before;
+  mixed.time_s = t;
+  mixed.position_m = glm::mix(before->position_m, after->position_m, u);
+  mixed.orientation = glm::normalize(glm::slerp(before->orientation, after->orientation, u));
+  return mixed;
+}
+
+Result<PoseTrace> parse_trace(std::string_view text, std::string_view name) {
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    const std::string_view line = trim(text.substr(pos, end - pos));
+    pos = end + 1;
+    if (line.empty() || line.front() == '#') continue;
+    return line.front() == '{' ? parse_json_lines(text, name) : parse_csv(text, name);
+  }
+  return Error{std::string(name) + ": the trace is empty"};
+}
+
+Result<PoseTrace> load_trace(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return Error{path + ": cannot open trace file: " + std::strerror(errno)};
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) return Error{path + ": read error"};
+  return parse_trace(text.str(), path);
+}
+
+std::string format_sample_json(const PoseSample& sample, double t) {
+  const EulerDegrees euler = euler_from_orientation(sample.orientation);
+  const glm::dquat q = sample.orientation.w < 0.0 ? -sample.orientation : sample.orientation;
+  std::string out;
+  out.reserve(200);
+  out += "{\"t\": ";
+  append_number(out, "%.6f", t);
+  out += ", \"position\": [";
+  append_number(out, "%.6f", sample.position_m.x);
+  out += ", ";
+  append_number(out, "%.6f", sample.position_m.y);
+  out += ", ";
+  append_number(out, "%.6f", sample.position_m.z);
+  out += "], \"euler_deg\": [";
+  append_number(out, "%.4f", euler.azimuth);
+  out += ", ";
+  append_number(out, "%.4f", euler.elevation);
+  out += ", ";
+  append_number(out, "%.4f", euler.roll);
+  out += "], \"quaternion\": [";
+  append_number(out, "%.7f", q.w);
+  out += ", ";
+  append_number(out, "%.7f", q.x);
+  out += ", ";
+  append_number(out, "%.7f", q.y);
+  out += ", ";
+  append_number(out, "%.7f", q.z);
+  out += "], \"faults\": " + std::to_string(sample.fault_count);
+  if (sample.sensor != 0) out += ", \"sensor\": " + std::to_string(sample.sensor);
+  out += "}";
+  return out;
+}
+
+std::string format_sample_csv(const PoseSample& sample, double t) {
+  const glm::dquat q = sample.orientation.w < 0.0 ? -sample.orientation : sample.orientation;
+  char text[256];
+  std::snprintf(text, sizeof text, "%.6f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f,%.7f,%d,%llu", t, sample.position_m.x,
+                sample.position_m.y, sample.position_m.z, q.w, q.x, q.y, q.z, sample.sensor,
+                static_cast<unsigned long long>(sample.fault_count));
+  return text;
+}
+
+std::string csv_trace_header() {
+  return "# gazelight head trace: t [s], position x y z [m] (x right, y up, z back), orientation quaternion\n"
+         "# w x y z (body to tracker frame), sensor index, cumulative fault count. See docs/tracking.md.\n" +
+         std::string(kCsvColumnsWithSensor) + "\n";
+}
+
+TraceWriter::TraceWriter(std::FILE* file, std::string path, TraceFormat format)
+    : file_(file), path_(std::move(path)), format_(format) {}
+
+TraceWriter::TraceWriter(TraceWriter&& other) noexcept
+    : file_(std::exchange(other.file_, nullptr)), path_(std::move(other.path_)), format_(other.format_) {}
+
+TraceWriter& TraceWriter::operator=(TraceWriter&& other) noexcept {
+  if (this != &other) {
+    if (file_ != nullptr) std::fclose(file_);
+    file_ = std::exchange(other.file_, nullptr);
+    path_ = std::move(other.path_);
+    format_ = other.format_;
+  }
+  return *this;
+}
+
+TraceWriter::~TraceWriter() {
+  // Not finished: leave the partial file for inspection rather than pretend it is complete.
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+Result<TraceWriter> TraceWriter::create(const std::string& path, TraceFormat format) {
+  const std::string partial = path + ".partial";
+  std::FILE* file = std::fopen(partial.c_str(), "wb");
+  if (file == nullptr) return Error{partial + ": cannot create trace file: " + std::strerror(errno)};
+  TraceWriter writer(file, path, format);
+  if (format == TraceFormat::csv) {
+    const std::string header = csv_trace_header();
+    if (std::fwrite(header.data(), 1, header.size(), file) != header.size()) {
+      return Error{partial + ": write failed: " + std::strerror(errno)};
+    }
+  }
+  return writer;
+}
+
+Status TraceWriter::append(const PoseSample& sample, double t) {
+  if (file_ == nullptr) return Error{path_ + ": trace writer is closed"};
+  std::string line =
+      format_ == TraceFormat::csv ? format_sample_csv(sample, t) : format_sample_json(sample, t);
+  line += '\n';
+  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {
+    return Error{path_ + ".partial: write failed: " + std::strerror(errno)};
+  }
+  return {};
+}
+
+Status TraceWriter::finish() {
+  if (file_ == nullptr) return Error{path_ + ": trace writer is closed"};
+  const bool flushed = std::fflush(file_) == 0;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  const std::string partial = path_ + ".partial";
+  if (!flushed || !closed) return Error{partial + ": write failed: " + std::strerror(errno)};
+  if (std::rename(partial.c_str(), path_.c_str()) != 0) {
+    return Error{path_ + ": cannot move " + partial + " into place: " + std::strerror(errno)};
+  }
+  return {};
+}
+
+Status save_trace(const PoseTrace& trace, const std::string& path, TraceFormat format) {
+  auto writer = TraceWriter::create(path, format);
+  if (!writer) return writer.error();
+  for (const PoseSample& sample : trace.samples) {
+    if (Status s = writer->append(sample, sample.time_s); !s) return s;
+  }
+  return writer->finish();
+}
+
+}  // namespace gazelight::hmd::tracking

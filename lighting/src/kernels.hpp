@@ -1,0 +1,35 @@
+// The two lighting kernels behind light_vertices(). Arrays are already checked to be n long.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "gazelight/lighting/batch.hpp"
+
+namespace gazelight::lighting::detail {
+
+void light_float(const PreparedLighting& prepared, const NormalTransform& normals, const VertexBatch& in,
+                 const LitBatch& out, size_t n);
+
+/// Everything the fixed kernel reads, with no float-typed value in it (the kernel's translation unit
+/// is compiled without FPU registers).
+struct FixedCall {
+  const FixedLight* lights;
+  size_t light_count;
+  const FixedSurface* surface;
+  bool local_viewer, two_side, separate_specular;
+  bool color_material;
+  uint8_t color_faces;  // Faces
+  uint8_t color_mode;   // ColorMaterialMode
+  /// The NormalTransform's matrix (column-major) as float bits, and its normalize flag.
+  uint32_t normal_matrix_bits[9];
+  bool normalize;
+  const float *x, *y, *z, *nx, *ny, *nz, *r, *g, *b, *a;
+  const uint8_t* back_facing;                                       // may be null
+  float *out_r, *out_g, *out_b, *out_a, *out_sr, *out_sg, *out_sb;  // secondary may be null
+  size_t n;
+};
+
+void light_fixed(const FixedCall& call);
+
+}  // namespace gazelight::lighting::detail

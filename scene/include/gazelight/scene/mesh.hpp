@@ -1,0 +1,48 @@
+// Triangle meshes as the scene module stores them: indexed, one normal and one texture coordinate
+// per vertex, in the object's local space.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace gazelight::scene {
+
+/// An indexed triangle mesh. Front faces are counter-clockwise seen from outside (GL's default
+/// glFrontFace), so back-face culling keeps the outside. Texture coordinates follow GL: t = 0 is the
+/// bottom of the image.
+struct Mesh {
+  std::vector<glm::vec3> positions;
+  /// Unit normals, one per position.
+  std::vector<glm::vec3> normals;
+  /// Texture coordinates (s, t), one per position.
+  std::vector<glm::vec2> uvs;
+  /// Three indices per triangle.
+  std::vector<uint32_t> indices;
+
+  size_t vertex_count() const { return positions.size(); }
+  size_t triangle_count() const { return indices.size() / 3; }
+};
+
+/// Axis-aligned bounding box.
+struct Bounds {
+  glm::vec3 min{0.0f};
+  glm::vec3 max{0.0f};
+  glm::vec3 centre() const { return (min + max) * 0.5f; }
+};
+
+/// Bounds of the mesh's positions (all zero for an empty mesh).
+Bounds compute_bounds(const Mesh& mesh);
+
+/// Replaces the mesh's normals with area-weighted averages of the normals of the triangles around
+/// each vertex. Vertices at the same position share one normal (so seams in texture coordinates do
+/// not show as creases). A vertex touched only by zero-area triangles gets (0, 0, 1).
+void compute_smooth_normals(Mesh& mesh);
+
+/// True when every attribute array matches the position count and every index is in range.
+bool is_consistent(const Mesh& mesh);
+
+}  // namespace gazelight::scene

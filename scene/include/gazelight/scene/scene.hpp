@@ -1,0 +1,101 @@
+// A loaded scene: camera, background, meshes, textures and the objects that draw them.
+// Produced by load_scene() (scene_loader.hpp), drawn by SceneRenderer (scene_renderer.hpp).
+// The format is documented in docs/scene-format.md.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "gazelight/hmd/camera.hpp"
+#include "gazelight/lighting/types.hpp"
+#include "gazelight/raster/render_state.hpp"
+#include "gazelight/raster/texture.hpp"
+#include "gazelight/scene/mesh.hpp"
+#include "gazelight/scene/transform.hpp"
+
+namespace gazelight::scene {
+
+/// The scene file's camera: a look-at pose and a perspective projection. The aspect ratio is not
+/// part of the scene; it comes from the render target.
+struct SceneCamera {
+  glm::vec3 position{0.0f, 0.0f, 5.0f};
+  glm::vec3 target{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  /// Vertical field of view in degrees, in (0, 180).
+  float fov_y_deg = 60.0f;
+  float near_plane = 0.1f;
+  float far_plane = 100.0f;
+
+  /// The hmd::Camera for a target of the given aspect ratio (width / height).
+  hmd::Camera camera(float aspect) const;
+};
+
+/// How an object is drawn; the raster::RenderState fields an object controls.
+struct ObjectRenderState {
+  raster::CullMode cull = raster::CullMode::kBack;
+  raster::BlendMode blend = raster::BlendMode::kOff;
+  bool depth_test = true;
+  raster::DepthFunc depth_func = raster::DepthFunc::kLess;
+  bool depth_write = true;
+};
+
+/// A texture as an object uses it.
+struct TextureBinding {
+  /// Index into Scene::textures; −1 when the object is not textured.
+  int texture = -1;
+  raster::Sampler sampler;
+  raster::TexEnv env = raster::TexEnv::kModulate;
+  /// Multiplies the mesh's texture coordinates (e.g. 8 repeats a texture 8 times across a grid).
+  glm::vec2 uv_scale{1.0f};
+};
+
+struct SceneObject {
+  /// Optional, unique within the scene when given (a later scene graph refers to objects by name).
+  std::string name;
+  /// Where the object was defined, e.g. "/objects/3", for messages.
+  std::string json_path;
+  /// Index into Scene::meshes (several objects may share one mesh, e.g. the same OBJ file).
+  uint32_t mesh = 0;
+  Transform transform;
+  /// Colour of every vertex (RGBA in [0, 1]) when vertex_colors is empty.
+  glm::vec4 color{1.0f};
+  /// Per-vertex colours, one per mesh vertex (the object colour already multiplied in), or empty.
+  std::vector<glm::vec4> vertex_colors;
+  TextureBinding texture;
+  ObjectRenderState render;
+  /// The object's GL material ("material"); absent for unlit objects. Parsed by lighting_json.hpp.
+  std::optional<lighting::Material> material;
+};
+
+/// The scene's lights ("lights", positions and directions in world coordinates) and GL light model
+/// ("light_model"), parsed by lighting_json.hpp. The renderer does not apply them yet: lighting is
+/// wired in by the lighting issue.
+struct SceneLighting {
+  std::vector<lighting::Light> lights;
+  std::optional<lighting::LightModel> light_model;
+};
+
+struct Scene {
+  /// The scene file as it was named to load_scene(); relative asset paths were resolved against
+  /// its directory.
+  std::string source_path;
+  SceneCamera camera;
+  /// Colour the target is cleared to (RGBA in [0, 1]).
+  glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
+  std::vector<Mesh> meshes;
+  /// Textures, rows flipped on load so that t = 0 is the bottom of the image (GL's convention).
+  std::vector<raster::Texture> textures;
+  std::vector<SceneObject> objects;
+  SceneLighting lighting;
+
+  /// True when the file asks for lighting (lights, a light model or a material on any object).
+  bool uses_lighting() const;
+};
+
+}  // namespace gazelight::scene

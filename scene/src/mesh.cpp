@@ -1,0 +1,66 @@
+#include "gazelight/scene/mesh.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/epsilon.hpp>
+#include <map>
+#include <tuple>
+
+namespace gazelight::scene {
+
+Bounds compute_bounds(const Mesh& mesh) {
+  Bounds bounds;
+  if (mesh.positions.empty()) {
+    return bounds;
+  }
+  bounds.min = bounds.max = mesh.positions.front();
+  for (const glm::vec3& p : mesh.positions) {
+    bounds.min = glm::min(bounds.min, p);
+    bounds.max = glm::max(bounds.max, p);
+  }
+  return bounds;
+}
+
+void compute_smooth_normals(Mesh& mesh) {
+  // Group vertices by exact position so that vertices duplicated for a texture seam share a normal.
+  auto key = [](const glm::vec3& p) { return std::make_tuple(p.x, p.y, p.z); };
+  std::map<std::tuple<float, float, float>, uint32_t> group_of_position;
+  std::vector<uint32_t> group(mesh.positions.size());
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    auto [it, inserted] =
+        group_of_position.emplace(key(mesh.positions[i]), static_cast<uint32_t>(group_of_position.size()));
+    group[i] = it->second;
+  }
+  std::vector<glm::vec3> sums(group_of_position.size(), glm::vec3(0.0f));
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const uint32_t a = mesh.indices[t];
+    const uint32_t b = mesh.indices[t + 1];
+    const uint32_t c = mesh.indices[t + 2];
+    // The cross product's length is twice the area: summing it weights each face by its area.
+    const glm::vec3 face =
+        glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+    sums[group[a]] += face;
+    sums[group[b]] += face;
+    sums[group[c]] += face;
+  }
+  mesh.normals.resize(mesh.positions.size());
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::vec3 sum = sums[group[i]];
+    const float length = glm::length(sum);
+    mesh.normals[i] = length > 0.0f ? sum / length : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
+}
+
+bool is_consistent(const Mesh& mesh) {
+  const size_t n = mesh.positions.size();
+  if (mesh.normals.size() != n || mesh.uvs.size() != n || mesh.indices.size() % 3 != 0) {
+    return false;
+  }
+  for (const uint32_t index : mesh.indices) {
+    if (index >= n) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace gazelight::scene

@@ -1,0 +1,170 @@
+// Parsing the scene file's "scene_graph" section (scene_graph_desc.hpp).
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gazelight/scene/scene_graph_desc.hpp"
+#include "json_reader.hpp"
+
+namespace gazelight::scene {
+namespace {
+
+using detail::json;
+using detail::ObjectReader;
+
+class SceneGraphParser {
+ public:
+  explicit SceneGraphParser(const std::string& path) : reader_(path), path_(path) {}
+
+  SceneGraphDesc parse(const json& root) {
+    SceneGraphDesc desc;
+    if (!root.is_object() || !root.contains("scene_graph")) return desc;
+    const ObjectReader top(reader_, root["scene_graph"], "/scene_graph",
+                           {"nodes", "lights", "luminous", "head_lamp", "beams", "head_path", "duration"});
+    for_each(top, "nodes", [&](const json& v, const std::string& p) { desc.nodes.push_back(node(v, p)); });
+    for_each(top, "lights", [&](const json& v, const std::string& p) { desc.lights.push_back(light(v, p)); });
+    for_each(top, "luminous", [&](const json& v, const std::string& p) {
+      const ObjectReader o(reader_, v, p, {"object", "c1"});
+      desc.luminous.push_back({name(o, "object"), o.number_or("c1", 5.0f, detail::kAnyCoordinate), p});
+    });
+    for_each(top, "beams", [&](const json& v, const std::string& p) {
+      const ObjectReader o(reader_, v, p, {"object", "light"});
+      desc.beams.push_back(
+          {name(o, "object"), reader_.integer(o.require("light"), o.path_of("light"), 0, 7), p});
+    });
+    if (const json* lamp = top.find("head_lamp")) {
+      const ObjectReader o(reader_, *lamp, top.path_of("head_lamp"),
+                           {"diffuse", "ambient", "spot_cutoff", "spot_exponent"});
+      HeadLampDesc h;
+      if (const json* c = o.find("diffuse")) h.diffuse = reader_.color(*c, o.path_of("diffuse"));
+      if (const json* c = o.find("ambient")) h.ambient = reader_.color(*c, o.path_of("ambient"));
+      h.spot_cutoff_deg = o.number_or("spot_cutoff", 90.0f, {0.0, 90.0});
+      h.spot_exponent = o.number_or("spot_exponent", 0.0f, {0.0, 128.0});
+      desc.head_lamp = h;
+    }
+    if (const json* head = top.find("head_path")) {
+      const std::string file = reader_.string(*head, top.path_of("head_path"));
+      if (file.empty()) reader_.fail(top.path_of("head_path"), "expected a file name, got an empty string");
+      desc.head_path = (std::filesystem::path(path_).parent_path() / file).string();
+    }
+    if (const json* duration = top.find("duration")) {
+      desc.duration_s = reader_.number(*duration, top.path_of("duration"), detail::kPositive);
+    }
+    return desc;
+  }
+
+ private:
+  template <typename Fn>
+  void for_each(const ObjectReader& top, std::string_view key, Fn&& fn) {
+    const json* array = top.find(key);
+    if (array == nullptr) return;
+    if (!array->is_array()) {
+      reader_.fail(top.path_of(key), "expected an array, got " + detail::describe(*array));
+    }
+    for (size_t i = 0; i < array->size(); ++i) fn((*array)[i], detail::child_path(top.path_of(key), i));
+  }
+
+  std::string name(const ObjectReader& o, std::string_view key) {
+    std::string value = reader_.string(o.require(key), o.path_of(key));
+    if (value.empty()) reader_.fail(o.path_of(key), "expected a non-empty name");
+    return value;
+  }
+
+  NodeDesc node(const json& value, const std::string& path) {
+    const ObjectReader o(reader_, value, path, {"name", "parent", "transform", "orbit", "spin"});
+    NodeDesc n;
+    n.json_path = path;
+    n.name = name(o, "name");
+    if (o.has("parent")) n.parent = name(o, "parent");
+    if (const json* t = o.find("transform")) {
+      const ObjectReader tr(reader_, *t, o.path_of("transform"), {"translate", "rotate_deg", "scale"});
+      if (const json* v = tr.find("translate"))
+        n.transform.translate = reader_.vec3(*v, tr.path_of("translate"), detail::kAnyCoordinate);
+      if (const json* v = tr.find("rotate_deg"))
+        n.transform.rotate_deg = reader_.vec3(*v, tr.path_of("rotate_deg"), detail::kAnyCoordinate);
+      if (const json* v = tr.find("scale"))
+        n.transform.scale = reader_.vec3(*v, tr.path_of("scale"), detail::kPositive);
+    }
+    if (const json* orbit = o.find("orbit")) {
+      const ObjectReader a(reader_, *orbit, o.path_of("orbit"),
+                           {"centre", "radius", "period", "height", "phase"});
+      OrbitAnimation anim;
+      if (const json* c = a.find("centre"))
+        anim.centre = reader_.vec3(*c, a.path_of("centre"), detail::kAnyCoordinate);
+      anim.radius = a.number_or("radius", 1.0f, {0.0, 1e6});
+      anim.period_s = a.number_or("period", 10.0f, detail::kPositive);
+      anim.height = a.number_or("height", 0.0f, detail::kAnyCoordinate);
+      anim.phase_deg = a.number_or("phase", 0.0f, detail::kAnyCoordinate);
+      n.orbit = anim;
+    }
+    if (const json* spin = o.find("spin")) {
+      const ObjectReader a(reader_, *spin, o.path_of("spin"), {"axis", "period", "phase"});
+      SpinAnimation anim;
+      if (const json* c = a.find("axis"))
+        anim.axis = reader_.vec3(*c, a.path_of("axis"), detail::kAnyCoordinate);
+      if (anim.axis == glm::vec3(0.0f)) reader_.fail(a.path_of("axis"), "expected a non-zero axis");
+      anim.period_s = a.number_or("period", 10.0f, {-1e6, 1e6});
+      if (anim.period_s == 0.0f) reader_.fail(a.path_of("period"), "expected a non-zero period");
+      anim.phase_deg = a.number_or("phase", 0.0f, detail::kAnyCoordinate);
+      n.spin = anim;
+    }
+    return n;
+  }
+
+  LightAttachmentDesc light(const json& value, const std::string& path) {
+    const ObjectReader o(reader_, value, path, {"light", "parent", "controller"});
+    LightAttachmentDesc l;
+    l.json_path = path;
+    l.light = reader_.integer(o.require("light"), o.path_of("light"), 0, 7);
+    if (o.has("parent")) l.parent = name(o, "parent");
+    if (const json* c = o.find("controller")) {
+      const std::string cpath = o.path_of("controller");
+      if (!c->is_object() || !c->contains("type")) reader_.fail(cpath, "expected an object with a \"type\"");
+      const std::string type = reader_.string((*c)["type"], detail::child_path(cpath, "type"));
+      if (type == "gaze") {
+        const ObjectReader g(reader_, *c, cpath, {"type", "gain", "dsc_min"});
+        l.controller = ControllerType::kGaze;
+        l.gain = g.number_or("gain", 1.0f, detail::kAnyCoordinate);
+        l.dsc_min = g.number_or("dsc_min", 0.13165249758739583f, detail::kPositive);
+      } else if (type == "beam") {
+        const ObjectReader b(reader_, *c, cpath, {"type", "dist_min", "dist_max", "c0", "c1", "c2"});
+        l.controller = ControllerType::kBeam;
+        l.dist_min = b.number_or("dist_min", 1.0f, {0.0, 1e6});
+        l.dist_max = b.number_or("dist_max", 10.0f, {0.0, 1e6});
+        if (l.dist_max < l.dist_min) reader_.fail(cpath, "dist_max is smaller than dist_min");
+        l.c0 = b.number_or("c0", 5.0f, detail::kAnyCoordinate);
+        l.c1 = b.number_or("c1", 5.0f, detail::kAnyCoordinate);
+        l.c2 = b.number_or("c2", 6.0f, detail::kAnyCoordinate);
+      } else {
+        reader_.fail(detail::child_path(cpath, "type"),
+                     "expected \"gaze\" or \"beam\", got \"" + type + "\"");
+      }
+    }
+    return l;
+  }
+
+  detail::JsonReader reader_;
+  std::string path_;
+};
+
+}  // namespace
+
+Result<SceneGraphDesc> parse_scene_graph(const std::string& text, const std::string& path) {
+  try {
+    return SceneGraphParser(path).parse(detail::parse_json_text(text, path));
+  } catch (const detail::LoadError& e) {
+    return Error{e.what()};
+  } catch (const std::exception& e) {
+    return Error{path + ": cannot load scene graph: " + e.what()};
+  }
+}
+
+Result<SceneGraphDesc> load_scene_graph(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return Error{path + ": cannot open scene file"};
+  std::ostringstream contents;
+  contents << file.rdbuf();
+  return parse_scene_graph(contents.str(), path);
+}
+
+}  // namespace gazelight::scene

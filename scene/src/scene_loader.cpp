@@ -1,0 +1,455 @@
+#include "gazelight/scene/scene_loader.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <map>
+#include <sstream>
+
+#include "gazelight/platform/image_io.hpp"
+#include "gazelight/scene/lighting_json.hpp"
+#include "gazelight/scene/obj_loader.hpp"
+#include "gazelight/scene/primitives.hpp"
+#include "json_reader.hpp"
+
+namespace gazelight::scene {
+namespace {
+
+using detail::json;
+using detail::JsonReader;
+using detail::kAnyCoordinate;
+using detail::kPositive;
+using detail::NumberRange;
+using detail::ObjectReader;
+
+/// Scene files larger than this are refused before reading (a scene is text; meshes live in OBJs).
+constexpr std::uintmax_t kMaxSceneFileBytes = 64u << 20;
+
+/// Angles may be any finite number of degrees within the general coordinate bound.
+constexpr NumberRange kFieldOfView{0.0, 180.0, true, true};
+
+enum class PrimitiveType { kBox, kSphere, kCylinder, kCone, kGrid };
+
+class SceneParser {
+ public:
+  explicit SceneParser(const std::string& path)
+      : reader_(path), base_directory_(std::filesystem::path(path).parent_path()) {
+    scene_.source_path = path;
+  }
+
+  Scene parse(const json& root) {
+    const ObjectReader top(reader_, root, "",
+                           {"version", "camera", "background", "objects", "lights", "light_model",
+                            "scene_graph"});  // "scene_graph": scene_graph_json.cpp
+    if (const json* version = top.find("version")) {
+      reader_.integer(*version, top.path_of("version"), 1, 1);
+    }
+    scene_.camera = parse_camera(top.require("camera"), top.path_of("camera"));
+    if (const json* background = top.find("background")) {
+      scene_.background = reader_.color(*background, top.path_of("background"));
+    }
+    const json& objects = top.require("objects");
+    if (!objects.is_array()) {
+      reader_.fail(top.path_of("objects"), "expected an array of objects, got " + detail::describe(objects));
+    }
+    for (size_t i = 0; i < objects.size(); ++i) {
+      parse_object(objects[i], detail::child_path(top.path_of("objects"), i));
+    }
+    // Lights and the light model are parsed by the lighting module's JSON reader (lighting_json.hpp).
+    if (const json* lights = top.find("lights")) {
+      if (!lights->is_array()) {
+        reader_.fail(top.path_of("lights"), "expected an array of lights, got " + detail::describe(*lights));
+      }
+      for (size_t i = 0; i < lights->size(); ++i) {
+        // As in GL, only the first light has white diffuse and specular colours by default.
+        scene_.lighting.lights.push_back(
+            checked(parse_light((*lights)[i], detail::child_path(top.path_of("lights"), i), i == 0)));
+      }
+    }
+    if (const json* light_model = top.find("light_model")) {
+      scene_.lighting.light_model = checked(parse_light_model(*light_model, top.path_of("light_model")));
+    }
+    return std::move(scene_);
+  }
+
+ private:
+  SceneCamera parse_camera(const json& value, const std::string& path) {
+    const ObjectReader camera(reader_, value, path, {"position", "target", "up", "fov_y_deg", "near", "far"});
+    SceneCamera result;
+    result.position = reader_.vec3(camera.require("position"), camera.path_of("position"), kAnyCoordinate);
+    result.target = reader_.vec3(camera.require("target"), camera.path_of("target"), kAnyCoordinate);
+    if (const json* up = camera.find("up")) {
+      result.up = reader_.vec3(*up, camera.path_of("up"), kAnyCoordinate);
+    }
+    result.fov_y_deg = camera.number_or("fov_y_deg", result.fov_y_deg, kFieldOfView);
+    result.near_plane = camera.number_or("near", result.near_plane, kPositive);
+    result.far_plane = camera.number_or("far", result.far_plane, kPositive);
+    if (!(result.far_plane > result.near_plane)) {
+      reader_.fail(camera.path_of("far"), "must be greater than near (" + std::to_string(result.near_plane) +
+                                              "), got " + std::to_string(result.far_plane));
+    }
+    const glm::vec3 forward = result.target - result.position;
+    if (glm::length(forward) < 1e-6f) {
+      reader_.fail(camera.path_of("target"), "must differ from the camera position");
+    }
+    if (glm::length(result.up) < 1e-6f ||
+        glm::length(glm::cross(glm::normalize(forward), glm::normalize(result.up))) < 1e-3f) {
+      reader_.fail(camera.path_of("up"),
+                   "must not be zero or parallel to the view direction (target − position)");
+    }
+    return result;
+  }
+
+  void parse_object(const json& value, const std::string& path) {
+    const ObjectReader object(reader_, value, path,
+                              {"name", "mesh", "primitive", "transform", "color", "vertex_colors", "texture",
+                               "render", "material"});
+    SceneObject result;
+    result.json_path = path;
+    if (const json* name = object.find("name")) {
+      result.name = reader_.string(*name, object.path_of("name"));
+      if (result.name.empty()) {
+        reader_.fail(object.path_of("name"), "expected a non-empty string");
+      }
+      const auto [it, inserted] = object_of_name_.emplace(result.name, path);
+      if (!inserted) {
+        reader_.fail(object.path_of("name"), "\"" + result.name + "\" is already the name of " + it->second);
+      }
+    }
+    const json* mesh = object.find("mesh");
+    const json* primitive = object.find("primitive");
+    if ((mesh == nullptr) == (primitive == nullptr)) {
+      reader_.fail(path, mesh == nullptr ? "needs either \"mesh\" (an OBJ file) or \"primitive\""
+                                         : "has both \"mesh\" and \"primitive\"; give one");
+    }
+    result.mesh = mesh != nullptr ? load_mesh_file(*mesh, object.path_of("mesh"))
+                                  : parse_primitive(*primitive, object.path_of("primitive"));
+    if (const json* transform = object.find("transform")) {
+      result.transform = parse_transform(*transform, object.path_of("transform"));
+    }
+    if (const json* color = object.find("color")) {
+      result.color = reader_.color(*color, object.path_of("color"));
+    }
+    if (const json* gradient = object.find("vertex_colors")) {
+      result.vertex_colors = parse_vertex_colors(*gradient, object.path_of("vertex_colors"),
+                                                 scene_.meshes[result.mesh], result.color);
+    }
+    if (const json* texture = object.find("texture")) {
+      result.texture = parse_texture(*texture, object.path_of("texture"));
+    }
+    if (const json* render = object.find("render")) {
+      result.render = parse_render(*render, object.path_of("render"));
+    }
+    if (const json* material = object.find("material")) {
+      result.material = parse_material(*material, object.path_of("material"));
+    }
+    scene_.objects.push_back(std::move(result));
+  }
+
+  /// The value of a lighting_json.hpp parser; its errors ("<JSON pointer>: <what>") get the file name.
+  template <typename T>
+  T checked(Result<T> result) const {
+    if (!result) {
+      throw detail::LoadError(reader_.file() + ": " + result.error().message);
+    }
+    return std::move(result).value();
+  }
+
+  /// A GL material: the front face's parameters, and optionally "back" for the back face (which
+  /// otherwise equals the front; two-sided lighting uses it).
+  lighting::Material parse_material(const json& value, const std::string& path) const {
+    lighting::Material material;
+    material.front = checked(parse_material_face(value, path, {"back"}));
+    material.back = material.front;
+    if (const auto back = value.find("back"); back != value.end()) {
+      material.back = checked(parse_material_face(*back, detail::child_path(path, "back")));
+    }
+    return material;
+  }
+
+  /// A number (the same for every component) or an array of N numbers.
+  template <int N>
+  glm::vec<N, float> number_or_vector(const json& value, const std::string& path, const NumberRange& range) {
+    if (value.is_number()) {
+      return glm::vec<N, float>(reader_.number(value, path, range));
+    }
+    if constexpr (N == 2) {
+      return reader_.vec2(value, path, range);
+    } else {
+      return reader_.vec3(value, path, range);
+    }
+  }
+
+  uint32_t parse_primitive(const json& value, const std::string& path) {
+    if (!value.is_object()) {
+      reader_.fail(path, "expected an object, got " + detail::describe(value));
+    }
+    if (!value.contains("type")) {
+      reader_.fail(path, "missing required key \"type\" (box, sphere, cylinder, cone or grid)");
+    }
+    const std::string type_path = detail::child_path(path, "type");
+    const PrimitiveType type = reader_.choice<PrimitiveType>(value["type"], type_path,
+                                                             {{"box", PrimitiveType::kBox},
+                                                              {"sphere", PrimitiveType::kSphere},
+                                                              {"cylinder", PrimitiveType::kCylinder},
+                                                              {"cone", PrimitiveType::kCone},
+                                                              {"grid", PrimitiveType::kGrid}});
+    Mesh mesh;
+    switch (type) {
+      case PrimitiveType::kBox: {
+        const ObjectReader box(reader_, value, path, {"type", "size"});
+        BoxParams params;
+        if (const json* size = box.find("size")) {
+          params.size = number_or_vector<3>(*size, box.path_of("size"), kPositive);
+        }
+        mesh = make_box(params);
+        break;
+      }
+      case PrimitiveType::kSphere: {
+        const ObjectReader sphere(reader_, value, path, {"type", "radius", "segments", "rings"});
+        SphereParams params;
+        params.radius = sphere.number_or("radius", params.radius, kPositive);
+        params.segments =
+            sphere.integer_or("segments", params.segments, kMinRoundSegments, kMaxRoundSegments);
+        params.rings = sphere.integer_or("rings", params.rings, kMinSphereRings, kMaxSphereRings);
+        mesh = make_sphere(params);
+        break;
+      }
+      case PrimitiveType::kCylinder: {
+        const ObjectReader cylinder(reader_, value, path, {"type", "radius", "height", "segments", "caps"});
+        CylinderParams params;
+        params.radius = cylinder.number_or("radius", params.radius, kPositive);
+        params.height = cylinder.number_or("height", params.height, kPositive);
+        params.segments =
+            cylinder.integer_or("segments", params.segments, kMinRoundSegments, kMaxRoundSegments);
+        params.caps = cylinder.boolean_or("caps", params.caps);
+        mesh = make_cylinder(params);
+        break;
+      }
+      case PrimitiveType::kCone: {
+        const ObjectReader cone(reader_, value, path, {"type", "radius", "height", "segments", "cap"});
+        ConeParams params;
+        params.radius = cone.number_or("radius", params.radius, kPositive);
+        params.height = cone.number_or("height", params.height, kPositive);
+        params.segments = cone.integer_or("segments", params.segments, kMinRoundSegments, kMaxRoundSegments);
+        params.cap = cone.boolean_or("cap", params.cap);
+        mesh = make_cone(params);
+        break;
+      }
+      case PrimitiveType::kGrid: {
+        const ObjectReader grid(reader_, value, path, {"type", "size", "segments"});
+        GridParams params;
+        if (const json* size = grid.find("size")) {
+          params.size = number_or_vector<2>(*size, grid.path_of("size"), kPositive);
+        }
+        if (const json* segments = grid.find("segments")) {
+          params.segments =
+              segments->is_array()
+                  ? reader_.ivec2(*segments, grid.path_of("segments"), kMinGridSegments, kMaxGridSegments)
+                  : glm::ivec2(reader_.integer(*segments, grid.path_of("segments"), kMinGridSegments,
+                                               kMaxGridSegments));
+        }
+        mesh = make_grid(params);
+        break;
+      }
+    }
+    scene_.meshes.push_back(std::move(mesh));
+    return static_cast<uint32_t>(scene_.meshes.size() - 1);
+  }
+
+  std::string resolve(const json& value, const std::string& path) const {
+    const std::string relative = reader_.string(value, path);
+    if (relative.empty()) {
+      reader_.fail(path, "expected a file name, got an empty string");
+    }
+    const std::filesystem::path file(relative);
+    return (file.is_absolute() ? file : base_directory_ / file).lexically_normal().string();
+  }
+
+  uint32_t load_mesh_file(const json& value, const std::string& path) {
+    const std::string file = resolve(value, path);
+    if (const auto it = mesh_of_file_.find(file); it != mesh_of_file_.end()) {
+      return it->second;
+    }
+    Result<Mesh> mesh = load_obj(file);
+    if (!mesh) {
+      reader_.fail(path, mesh.error().message);
+    }
+    scene_.meshes.push_back(std::move(mesh).value());
+    const auto index = static_cast<uint32_t>(scene_.meshes.size() - 1);
+    mesh_of_file_.emplace(file, index);
+    return index;
+  }
+
+  Transform parse_transform(const json& value, const std::string& path) {
+    const ObjectReader transform(reader_, value, path, {"translate", "rotate_deg", "scale"});
+    Transform result;
+    if (const json* translate = transform.find("translate")) {
+      result.translate = reader_.vec3(*translate, transform.path_of("translate"), kAnyCoordinate);
+    }
+    if (const json* rotate = transform.find("rotate_deg")) {
+      result.rotate_deg = reader_.vec3(*rotate, transform.path_of("rotate_deg"), kAnyCoordinate);
+    }
+    if (const json* scale = transform.find("scale")) {
+      // Positive only: a mirroring scale would turn front faces into back faces.
+      result.scale = number_or_vector<3>(*scale, transform.path_of("scale"), kPositive);
+    }
+    return result;
+  }
+
+  std::vector<glm::vec4> parse_vertex_colors(const json& value, const std::string& path, const Mesh& mesh,
+                                             const glm::vec4& object_color) {
+    const ObjectReader gradient(reader_, value, path, {"axis", "from", "to"});
+    int axis = 1;
+    if (const json* axis_value = gradient.find("axis")) {
+      axis = reader_.choice<int>(*axis_value, gradient.path_of("axis"), {{"x", 0}, {"y", 1}, {"z", 2}});
+    }
+    const glm::vec4 from = reader_.color(gradient.require("from"), gradient.path_of("from"));
+    const glm::vec4 to = reader_.color(gradient.require("to"), gradient.path_of("to"));
+    const Bounds bounds = compute_bounds(mesh);
+    const float extent = bounds.max[axis] - bounds.min[axis];
+    std::vector<glm::vec4> colors;
+    colors.reserve(mesh.vertex_count());
+    for (const glm::vec3& p : mesh.positions) {
+      const float t = extent > 0.0f ? (p[axis] - bounds.min[axis]) / extent : 0.0f;
+      colors.push_back(object_color * glm::mix(from, to, t));
+    }
+    return colors;
+  }
+
+  TextureBinding parse_texture(const json& value, const std::string& path) {
+    const ObjectReader texture(reader_, value, path, {"image", "filter", "wrap", "env", "uv_scale"});
+    TextureBinding result;
+    result.sampler.filter = raster::TextureFilter::kBilinear;
+    if (const json* filter = texture.find("filter")) {
+      result.sampler.filter = reader_.choice<raster::TextureFilter>(
+          *filter, texture.path_of("filter"),
+          {{"nearest", raster::TextureFilter::kNearest}, {"bilinear", raster::TextureFilter::kBilinear}});
+    }
+    if (const json* wrap = texture.find("wrap")) {
+      result.sampler.wrap_s = result.sampler.wrap_t = reader_.choice<raster::TextureWrap>(
+          *wrap, texture.path_of("wrap"),
+          {{"repeat", raster::TextureWrap::kRepeat}, {"clamp", raster::TextureWrap::kClampToEdge}});
+    }
+    if (const json* env = texture.find("env")) {
+      result.env = reader_.choice<raster::TexEnv>(*env, texture.path_of("env"),
+                                                  {{"replace", raster::TexEnv::kReplace},
+                                                   {"modulate", raster::TexEnv::kModulate},
+                                                   {"decal", raster::TexEnv::kDecal}});
+    }
+    if (const json* uv_scale = texture.find("uv_scale")) {
+      result.uv_scale = number_or_vector<2>(*uv_scale, texture.path_of("uv_scale"), kPositive);
+    }
+    // Last, so that mistakes in the cheap fields are reported without decoding the image first.
+    result.texture = static_cast<int>(load_texture(texture.require("image"), texture.path_of("image")));
+    return result;
+  }
+
+  uint32_t load_texture(const json& value, const std::string& path) {
+    const std::string file = resolve(value, path);
+    if (const auto it = texture_of_file_.find(file); it != texture_of_file_.end()) {
+      return it->second;
+    }
+    Result<platform::RgbaImage> image = platform::load_image(file);
+    if (!image) {
+      reader_.fail(path, image.error().message);
+    }
+    // Images are stored top row first; GL's t = 0 is the bottom row, so flip while copying.
+    const int width = image->width;
+    const int height = image->height;
+    std::vector<raster::Rgba8> texels(static_cast<size_t>(width) * height);
+    for (int y = 0; y < height; ++y) {
+      const uint8_t* row = image->rgba.data() + static_cast<size_t>(height - 1 - y) * width * 4;
+      for (int x = 0; x < width; ++x) {
+        texels[static_cast<size_t>(y) * width + x] = {row[x * 4], row[x * 4 + 1], row[x * 4 + 2],
+                                                      row[x * 4 + 3]};
+      }
+    }
+    scene_.textures.emplace_back(width, height, std::move(texels));
+    const auto index = static_cast<uint32_t>(scene_.textures.size() - 1);
+    texture_of_file_.emplace(file, index);
+    return index;
+  }
+
+  ObjectRenderState parse_render(const json& value, const std::string& path) {
+    const ObjectReader render(reader_, value, path,
+                              {"cull", "blend", "depth_test", "depth_func", "depth_write"});
+    ObjectRenderState result;
+    if (const json* cull = render.find("cull")) {
+      result.cull = reader_.choice<raster::CullMode>(*cull, render.path_of("cull"),
+                                                     {{"none", raster::CullMode::kNone},
+                                                      {"back", raster::CullMode::kBack},
+                                                      {"front", raster::CullMode::kFront}});
+    }
+    if (const json* blend = render.find("blend")) {
+      result.blend = reader_.choice<raster::BlendMode>(*blend, render.path_of("blend"),
+                                                       {{"off", raster::BlendMode::kOff},
+                                                        {"alpha", raster::BlendMode::kAlpha},
+                                                        {"additive", raster::BlendMode::kAdditive}});
+    }
+    result.depth_test = render.boolean_or("depth_test", result.depth_test);
+    if (const json* func = render.find("depth_func")) {
+      result.depth_func = reader_.choice<raster::DepthFunc>(*func, render.path_of("depth_func"),
+                                                            {{"never", raster::DepthFunc::kNever},
+                                                             {"less", raster::DepthFunc::kLess},
+                                                             {"lequal", raster::DepthFunc::kLequal},
+                                                             {"equal", raster::DepthFunc::kEqual},
+                                                             {"greater", raster::DepthFunc::kGreater},
+                                                             {"gequal", raster::DepthFunc::kGequal},
+                                                             {"notequal", raster::DepthFunc::kNotequal},
+                                                             {"always", raster::DepthFunc::kAlways}});
+    }
+    result.depth_write = render.boolean_or("depth_write", result.depth_write);
+    return result;
+  }
+
+  JsonReader reader_;
+  std::filesystem::path base_directory_;
+  Scene scene_;
+  std::map<std::string, uint32_t> mesh_of_file_;
+  std::map<std::string, uint32_t> texture_of_file_;
+  std::map<std::string, std::string> object_of_name_;
+};
+
+}  // namespace
+
+Result<Scene> parse_scene(const std::string& text, const std::string& path) {
+  try {
+    const json root = detail::parse_json_text(text, path);
+    return SceneParser(path).parse(root);
+  } catch (const detail::LoadError& e) {
+    return Error{e.what()};
+  } catch (const std::exception& e) {
+    // Not expected (every check above names its problem), but never let it escape.
+    return Error{path + ": cannot load scene: " + e.what()};
+  }
+}
+
+Result<Scene> load_scene(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) {
+    return Error{path + ": cannot open scene file: no such file"};
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    return Error{path + ": cannot open scene file: not a regular file"};
+  }
+  if (std::filesystem::file_size(path, ec) > kMaxSceneFileBytes) {
+    return Error{path + ": scene file is larger than " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB"};
+  }
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    return Error{path + ": cannot open scene file: " + std::strerror(errno)};
+  }
+  std::ostringstream contents;
+  contents << file.rdbuf();
+  if (file.bad()) {
+    return Error{path + ": cannot read scene file"};
+  }
+  return parse_scene(contents.str(), path);
+}
+
+}  // namespace gazelight::scene

@@ -1,0 +1,188 @@
+#include "gazelight/scene/scene_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "gazelight/lighting/transform.hpp"
+
+namespace gazelight::scene {
+namespace {
+
+uint8_t to_byte(float channel) {
+  return static_cast<uint8_t>(std::lround(std::clamp(channel, 0.0f, 1.0f) * 255.0f));
+}
+
+}  // namespace
+
+void LightingScratch::resize(size_t n) {
+  for (std::vector<float>* v :
+       {&x,  &y,  &z,  &nx,     &ny,     &nz,     &r,      &g,       &b,       &a,
+        &sr, &sg, &sb, &back_r, &back_g, &back_b, &back_a, &back_sr, &back_sg, &back_sb}) {
+    v->assign(n, 0.0f);
+  }
+  all_back_facing.assign(n, 1);
+}
+
+void sort_back_to_front(std::span<DrawItem> items) {
+  // std::sort (introsort) allocates nothing, unlike std::stable_sort; the index breaks ties.
+  std::sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
+    if (a.distance_squared != b.distance_squared) {
+      return a.distance_squared > b.distance_squared;
+    }
+    return a.object < b.object;
+  });
+}
+
+SceneRenderer::SceneRenderer(const Scene& scene) : scene_(scene) {
+  size_t largest_mesh = 0;
+  for (uint32_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& object = scene.objects[i];
+    const Mesh& mesh = scene.meshes[object.mesh];
+    const glm::mat4 model = object.transform.matrix();
+    model_matrices_.push_back(model);
+    world_centres_.emplace_back(model * glm::vec4(compute_bounds(mesh).centre(), 1.0f));
+    largest_mesh = std::max(largest_mesh, mesh.vertex_count());
+    (object.render.blend == raster::BlendMode::kOff ? opaque_objects_ : blended_objects_).push_back(i);
+  }
+  draw_order_.resize(scene.objects.size());
+  scratch_.resize(largest_mesh);
+  if (scene.uses_lighting()) {
+    prepared_.resize(scene.objects.size());
+    eye_lights_.resize(scene.lighting.lights.size());
+    lit_.resize(largest_mesh);
+  }
+}
+
+void SceneRenderer::render(const hmd::Camera& camera, const raster::RenderTarget& target,
+                           raster::DrawStats* stats) {
+  render(camera, target, raster::PixelRect{0, 0, target.color.width, target.color.height}, stats);
+}
+
+void SceneRenderer::render(const hmd::Camera& camera, const raster::RenderTarget& target,
+                           const raster::PixelRect& viewport, raster::DrawStats* stats) {
+  const glm::vec4& bg = scene_.background;
+  raster::clear_color(target, {to_byte(bg.r), to_byte(bg.g), to_byte(bg.b), to_byte(bg.a)}, &viewport);
+  if (target.depth.values != nullptr) {
+    raster::clear_depth(target, 1.0, &viewport);
+  }
+
+  size_t count = 0;
+  for (const uint32_t index : opaque_objects_) {
+    draw_order_[count++] = DrawItem{index, 0.0f};
+  }
+  const size_t first_blended = count;
+  for (const uint32_t index : blended_objects_) {
+    const glm::vec3 offset = world_centres_[index] - camera.position;
+    draw_order_[count++] = DrawItem{index, glm::dot(offset, offset)};
+  }
+  sort_back_to_front(std::span<DrawItem>(draw_order_).subspan(first_blended));
+
+  const glm::mat4 view = camera.view_matrix();
+  const glm::mat4 projection = camera.projection_matrix();
+  // Scene lights are fixed in the world: glLight with the view matrix current.
+  for (size_t i = 0; i < eye_lights_.size(); ++i) {
+    eye_lights_[i] = lighting::light_to_eye(scene_.lighting.lights[i], view);
+  }
+  for (const DrawItem& item : draw_order_) {
+    draw_object(item.object, view, projection, target, viewport, stats);
+  }
+}
+
+bool SceneRenderer::light_object(uint32_t index, const glm::mat4& modelview) {
+  const SceneObject& object = scene_.objects[index];
+  const Mesh& mesh = scene_.meshes[object.mesh];
+  const size_t n = mesh.vertex_count();
+  lighting::SurfaceState surface;
+  surface.model = scene_.lighting.light_model.value_or(lighting::LightModel{});
+  surface.material = *object.material;
+  if (!prepared_[index].prepare(surface, eye_lights_).ok()) return false;
+  for (size_t i = 0; i < n; ++i) {
+    const glm::vec4 eye = modelview * glm::vec4(mesh.positions[i], 1.0f);
+    lit_.x[i] = eye.x, lit_.y[i] = eye.y, lit_.z[i] = eye.z;
+    lit_.nx[i] = mesh.normals[i].x, lit_.ny[i] = mesh.normals[i].y, lit_.nz[i] = mesh.normals[i].z;
+  }
+  // Scene objects may be scaled, so normals are renormalised after the transform (GL_NORMALIZE).
+  const lighting::NormalTransform normals =
+      lighting::NormalTransform::from_modelview(modelview, lighting::NormalMode::kNormalize);
+  auto first = [n](std::vector<float>& v) { return std::span<float>(v.data(), n); };
+  auto first_const = [n](const std::vector<float>& v) { return std::span<const float>(v.data(), n); };
+  const lighting::VertexBatch front{first_const(lit_.x),
+                                    first_const(lit_.y),
+                                    first_const(lit_.z),
+                                    first_const(lit_.nx),
+                                    first_const(lit_.ny),
+                                    first_const(lit_.nz),
+                                    {},
+                                    {},
+                                    {},
+                                    {},
+                                    {}};
+  const lighting::LitBatch front_out{first(lit_.r),  first(lit_.g),  first(lit_.b), first(lit_.a),
+                                     first(lit_.sr), first(lit_.sg), first(lit_.sb)};
+  if (!lighting::light_vertices(prepared_[index], lighting_path_, normals, front, front_out)) return false;
+  if (surface.model.two_side) {
+    lighting::VertexBatch back = front;
+    back.back_facing = std::span<const uint8_t>(lit_.all_back_facing.data(), n);
+    const lighting::LitBatch back_out{first(lit_.back_r), first(lit_.back_g),  first(lit_.back_b),
+                                      first(lit_.back_a), first(lit_.back_sr), first(lit_.back_sg),
+                                      first(lit_.back_sb)};
+    if (!lighting::light_vertices(prepared_[index], lighting_path_, normals, back, back_out)) return false;
+  }
+  return true;
+}
+
+void SceneRenderer::draw_object(uint32_t index, const glm::mat4& view, const glm::mat4& projection,
+                                const raster::RenderTarget& target, const raster::PixelRect& viewport,
+                                raster::DrawStats* stats) {
+  const SceneObject& object = scene_.objects[index];
+  const Mesh& mesh = scene_.meshes[object.mesh];
+  const size_t n = mesh.vertex_count();
+  const glm::mat4 modelview = view * model_matrices_[index];
+  const glm::mat4 model_view_projection = projection * modelview;
+  const bool lit = object.material.has_value() && light_object(index, modelview);
+  const bool two_sided =
+      lit && scene_.lighting.light_model.has_value() && scene_.lighting.light_model->two_side;
+  const bool separate_specular =
+      lit && scene_.lighting.light_model.has_value() &&
+      scene_.lighting.light_model->color_control == lighting::ColorControl::kSeparateSpecular;
+  const bool per_vertex_color = !object.vertex_colors.empty();
+  const glm::vec2 uv_scale = object.texture.uv_scale;
+  for (size_t i = 0; i < n; ++i) {
+    raster::ClipVertex& v = scratch_[i];
+    v.clip = model_view_projection * glm::vec4(mesh.positions[i], 1.0f);
+    if (lit) {
+      v.color = {lit_.r[i], lit_.g[i], lit_.b[i], lit_.a[i]};
+      v.secondary = {lit_.sr[i], lit_.sg[i], lit_.sb[i]};
+      if (two_sided) {
+        v.back_color = {lit_.back_r[i], lit_.back_g[i], lit_.back_b[i], lit_.back_a[i]};
+        v.back_secondary = {lit_.back_sr[i], lit_.back_sg[i], lit_.back_sb[i]};
+      }
+    } else {
+      v.color = per_vertex_color ? object.vertex_colors[i] : object.color;
+      v.secondary = glm::vec3(0.0f);
+    }
+    v.uv = mesh.uvs[i] * uv_scale;
+  }
+
+  raster::RenderState state;
+  state.viewport = viewport;
+  state.scissor_enabled = true;  // confine the draw to the viewport (e.g. one eye of a side-by-side target)
+  state.scissor = viewport;
+  state.cull = object.render.cull;
+  state.blend = object.render.blend;
+  state.depth_test = object.render.depth_test;
+  state.depth_func = object.render.depth_func;
+  state.depth_write = object.render.depth_write;
+  state.two_sided = two_sided;
+  state.secondary_color = separate_specular;
+  if (object.texture.texture >= 0) {
+    state.texture = &scene_.textures[static_cast<size_t>(object.texture.texture)];
+    state.sampler = object.texture.sampler;
+    state.tex_env = object.texture.env;
+  }
+  raster::draw_triangles(state, std::span<const raster::ClipVertex>(scratch_.data(), n), mesh.indices, target,
+                         stats);
+}
+
+}  // namespace gazelight::scene

@@ -1,0 +1,6 @@
+gazelight_add_test(engine_test SOURCES scene_graph_test.cpp frame_loop_test.cpp
+                   LIBS gazelight::engine LABELS engine)
+if(NOT GAZELIGHT_SANITIZE)
+  gazelight_add_test(engine_allocation_test SOURCES frame_allocation_test.cpp
+                     LIBS gazelight::engine gazelight_allocation_counter LABELS engine alloc)
+endif()
