@@ -119,6 +119,7 @@ Status FrameLoop::configure(const scene::SceneGraphDesc& desc) {
     }
     luminous_[static_cast<size_t>(node)] = 1;
     luminous_object_.push_back(static_cast<uint32_t>(node));
+    luminous_bounds_.push_back(bounds);
     luminous_set_.add(glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f), 1.0f, 1.0f, l.c1);
   }
   if (desc.head_lamp) {
@@ -214,8 +215,7 @@ void FrameLoop::run_controllers(const hmd::Camera& camera, const glm::mat4& view
   }
   for (size_t k = 0; k < luminous_object_.size(); ++k) {
     const glm::mat4& model = graph_.world(luminous_object_[k]);
-    const scene::Bounds bounds =
-        scene::compute_bounds(scene_.meshes[scene_.objects[luminous_object_[k]].mesh]);
+    const scene::Bounds& bounds = luminous_bounds_[k];
     const glm::vec3 centre(model * glm::vec4(bounds.centre(), 1.0f));
     const glm::vec3 normal = glm::normalize(scene::normal_matrix(model) * glm::vec3(0.0f, 1.0f, 0.0f));
     luminous_set_.center_x[k] = centre.x, luminous_set_.center_y[k] = centre.y,

@@ -100,7 +100,10 @@ Result<SceneGraph> SceneGraph::build(const scene::Scene& scene, const scene::Sce
     if (node != kWorldParent && state[static_cast<size_t>(node)] == 1) {
       std::string names;
       for (const auto& [name, index] : graph.node_of_name_) {
-        if (state[static_cast<size_t>(index)] == 1) names += (names.empty() ? "\"" : ", \"") + name + "\"";
+        if (state[static_cast<size_t>(index)] != 1) continue;
+        names += names.empty() ? "\"" : ", \"";
+        names += name;
+        names += '"';
       }
       return Error{file + ": /scene_graph/nodes: the parents of " + names + " form a cycle"};
     }

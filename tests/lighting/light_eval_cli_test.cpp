@@ -28,8 +28,10 @@ std::string read_file(const fs::path& path) {
   return text.str();
 }
 
+// One directory per test: ctest runs the tests of this binary in parallel processes.
 fs::path work_dir() {
-  const fs::path dir = fs::path(testing::TempDir()) / "gazelight_light_eval_cli_test";
+  const fs::path dir = fs::path(testing::TempDir()) / "gazelight_light_eval_cli_test" /
+                       testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(dir);
   return dir;
 }

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -18,8 +19,10 @@ struct CliRun {
 };
 
 CliRun run_vdl_eval(const std::string& input) {
-  const std::string dir = std::string(GAZELIGHT_BINARY_DIR) + "/test-output";
-  std::system(("mkdir -p " + dir).c_str());
+  // One directory per test: ctest runs the tests of this binary in parallel processes.
+  const std::string dir = std::string(GAZELIGHT_BINARY_DIR) + "/test-output/vdl-eval-cli/" +
+                          testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::filesystem::create_directories(dir);
   const std::string in_path = dir + "/vdl-eval-input.json";
   const std::string err_path = dir + "/vdl-eval-stderr.txt";
   std::ofstream(in_path) << input;

@@ -100,6 +100,8 @@ class FrameLoop {
   // Luminous objects and the head lamp.
   std::vector<uint8_t> luminous_;  // per object
   std::vector<uint32_t> luminous_object_;
+  /// Local bounds of each luminous object's mesh (its rectangle before the transform).
+  std::vector<scene::Bounds> luminous_bounds_;
   lighting::LuminousObjectSet luminous_set_;
   bool has_head_lamp_ = false;
   lighting::Light head_lamp_base_;
