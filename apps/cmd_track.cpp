@@ -8,10 +8,10 @@
 #include <memory>
 #include <string>
 
+#include <gazelight/hmd/tracking/flock_of_birds_tracker.hpp>
 #include <gazelight/hmd/tracking/replay_tracker.hpp>
 #include <gazelight/hmd/tracking/trace.hpp>
 #include <gazelight/hmd/tracking/tracker.hpp>
-#include <gazelight/hmd/tracking/flock_of_birds_tracker.hpp>
 
 #include "commands.hpp"
 

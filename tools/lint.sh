@@ -15,6 +15,10 @@ case "$mode" in
   tidy)
     [ -f "$build_dir/compile_commands.json" ] || { echo "no $build_dir/compile_commands.json" >&2; exit 2; }
     out=$(mktemp)
+    # clang rejects libstdc++'s long double declarations under -mgeneral-regs-only (the fixed-point
+    # lighting kernel's no-FPU guard, which GCC honours): analyse that file without the flag.
+    database=$(mktemp -d)
+    sed 's/ -mgeneral-regs-only//g' "$build_dir/compile_commands.json" >"$database/compile_commands.json"
     git ls-files -co --exclude-standard '*.cpp' | grep -E '^(raster|lighting|platform|hmd|scene|engine|apps)/' |
       while read -r f; do [ -f "$f" ] && echo "$f"; done | xargs -P "$(nproc)" -n 4 clang-tidy --quiet -p "$build_dir" >"$out" 2>/dev/null || true
     if grep -E "(warning|error):" "$out"; then

@@ -34,6 +34,7 @@ constexpr double inverse_sqrt(double x) {  // x in [1, 4]
 }
 
 constexpr uint32_t to_q30(double v) {
+  // NOLINTNEXTLINE(bugprone-incorrect-roundings): table entries are never negative
   return static_cast<uint32_t>(v * 1073741824.0 + 0.5);
 }
 

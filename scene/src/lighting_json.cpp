@@ -90,11 +90,11 @@ Result<lighting::MaterialFace> parse_material_face(const nlohmann::json& node, c
     return s.error();
   }
   lighting::MaterialFace face;
-  for (Status s : {read_vector<4>(node, "ambient", path, &face.ambient.x),
-                   read_vector<4>(node, "diffuse", path, &face.diffuse.x),
-                   read_vector<4>(node, "specular", path, &face.specular.x),
-                   read_vector<4>(node, "emission", path, &face.emission.x),
-                   read_float(node, "shininess", path, face.shininess)}) {
+  for (const Status& s : {read_vector<4>(node, "ambient", path, &face.ambient.x),
+                          read_vector<4>(node, "diffuse", path, &face.diffuse.x),
+                          read_vector<4>(node, "specular", path, &face.specular.x),
+                          read_vector<4>(node, "emission", path, &face.emission.x),
+                          read_float(node, "shininess", path, face.shininess)}) {
     if (!s) return s.error();
   }
   if (Status s = lighting::validate_material_face(face, describe_object(node, path)); !s) return s.error();
@@ -110,10 +110,10 @@ Result<lighting::LightModel> parse_light_model(const nlohmann::json& node, const
   }
   lighting::LightModel model;
   bool separate = false;
-  for (Status s : {read_vector<4>(node, "ambient", path, &model.ambient.x),
-                   read_bool(node, "local_viewer", path, model.local_viewer),
-                   read_bool(node, "two_side", path, model.two_side),
-                   read_bool(node, "separate_specular", path, separate)}) {
+  for (const Status& s : {read_vector<4>(node, "ambient", path, &model.ambient.x),
+                          read_bool(node, "local_viewer", path, model.local_viewer),
+                          read_bool(node, "two_side", path, model.two_side),
+                          read_bool(node, "separate_specular", path, separate)}) {
     if (!s) return s.error();
   }
   model.color_control =
@@ -133,16 +133,16 @@ Result<lighting::Light> parse_light(const nlohmann::json& node, const std::strin
     return s.error();
   }
   lighting::Light light = lighting::Light::gl_default(is_light0);
-  for (Status s : {read_vector<4>(node, "ambient", path, &light.ambient.x),
-                   read_vector<4>(node, "diffuse", path, &light.diffuse.x),
-                   read_vector<4>(node, "specular", path, &light.specular.x),
-                   read_vector<4>(node, "position", path, &light.position.x),
-                   read_vector<3>(node, "spot_direction", path, &light.spot_direction.x),
-                   read_float(node, "spot_exponent", path, light.spot_exponent),
-                   read_float(node, "spot_cutoff", path, light.spot_cutoff),
-                   read_float(node, "constant_attenuation", path, light.constant_attenuation),
-                   read_float(node, "linear_attenuation", path, light.linear_attenuation),
-                   read_float(node, "quadratic_attenuation", path, light.quadratic_attenuation)}) {
+  for (const Status& s : {read_vector<4>(node, "ambient", path, &light.ambient.x),
+                          read_vector<4>(node, "diffuse", path, &light.diffuse.x),
+                          read_vector<4>(node, "specular", path, &light.specular.x),
+                          read_vector<4>(node, "position", path, &light.position.x),
+                          read_vector<3>(node, "spot_direction", path, &light.spot_direction.x),
+                          read_float(node, "spot_exponent", path, light.spot_exponent),
+                          read_float(node, "spot_cutoff", path, light.spot_cutoff),
+                          read_float(node, "constant_attenuation", path, light.constant_attenuation),
+                          read_float(node, "linear_attenuation", path, light.linear_attenuation),
+                          read_float(node, "quadratic_attenuation", path, light.quadratic_attenuation)}) {
     if (!s) return s.error();
   }
   if (Status s = lighting::validate_light(light, describe_object(node, path)); !s) return s.error();

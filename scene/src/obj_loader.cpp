@@ -248,9 +248,13 @@ Result<Mesh> parse_obj(const std::string& text, const std::string& name) {
   for (const tinyobj::shape_t& shape : shapes) {
     for (const tinyobj::index_t& index : shape.mesh.indices) {
       // The line check above guarantees these; stay safe if tinyobjloader disagrees.
+      // Texture coordinate and normal indices are -1 when a face vertex has none.
+      auto optional_out_of_range = [](int i, size_t count) {
+        return i < -1 || (i >= 0 && static_cast<size_t>(i) >= count);
+      };
       if (index.vertex_index < 0 || static_cast<size_t>(index.vertex_index) >= position_count ||
-          static_cast<size_t>(index.texcoord_index + 1) > texcoord_count ||
-          static_cast<size_t>(index.normal_index + 1) > normal_count) {
+          optional_out_of_range(index.texcoord_index, texcoord_count) ||
+          optional_out_of_range(index.normal_index, normal_count)) {
         return Error{name + ": cannot read OBJ: a face index is out of range"};
       }
       const IndexKey key{index.vertex_index, index.texcoord_index, index.normal_index};

@@ -364,8 +364,8 @@ class SceneParser {
     for (int y = 0; y < height; ++y) {
       const uint8_t* row = image->rgba.data() + static_cast<size_t>(height - 1 - y) * width * 4;
       for (int x = 0; x < width; ++x) {
-        texels[static_cast<size_t>(y) * width + x] = {row[x * 4], row[x * 4 + 1], row[x * 4 + 2],
-                                                      row[x * 4 + 3]};
+        const uint8_t* texel = row + static_cast<size_t>(x) * 4;
+        texels[static_cast<size_t>(y) * width + x] = {texel[0], texel[1], texel[2], texel[3]};
       }
     }
     scene_.textures.emplace_back(width, height, std::move(texels));
