@@ -20,7 +20,8 @@ case "$mode" in
     database=$(mktemp -d)
     sed 's/ -mgeneral-regs-only//g' "$build_dir/compile_commands.json" >"$database/compile_commands.json"
     git ls-files -co --exclude-standard '*.cpp' | grep -E '^(raster|lighting|platform|hmd|scene|engine|apps)/' |
-      while read -r f; do [ -f "$f" ] && echo "$f"; done | xargs -P "$(nproc)" -n 4 clang-tidy --quiet -p "$build_dir" >"$out" 2>/dev/null || true
+      while read -r f; do [ -f "$f" ] && echo "$f"; done | xargs -P "$(nproc)" -n 4 clang-tidy --quiet -p "$database" >"$out" 2>/dev/null || true
+    rm -rf "$database"
     if grep -E "(warning|error):" "$out"; then
       echo "clang-tidy: findings above" >&2
       rm -f "$out"
