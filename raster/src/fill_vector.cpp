@@ -65,28 +65,6 @@ U32 depth_to_stored(F32 depth) {
   return reinterpret_cast<U32>(depth >= 1.0f) ? simd::splat(kDepthMax) : stored;
 }
 
-I32 depth_passes(DepthFunc func, U32 fragment, U32 stored) {
-  switch (func) {
-    case DepthFunc::kNever:
-      return simd::splat(0);
-    case DepthFunc::kLess:
-      return fragment < stored;
-    case DepthFunc::kLequal:
-      return fragment <= stored;
-    case DepthFunc::kEqual:
-      return fragment == stored;
-    case DepthFunc::kGreater:
-      return fragment > stored;
-    case DepthFunc::kGequal:
-      return fragment >= stored;
-    case DepthFunc::kNotequal:
-      return fragment != stored;
-    case DepthFunc::kAlways:
-      return simd::splat(-1);
-  }
-  return simd::splat(0);
-}
-
 // Packs 8-bit channels into one 32-bit pixel per lane, for the two 4-byte formats.
 U32 pack(PixelFormat format, I32 r, I32 g, I32 b, I32 a) {
   const U32 ur = reinterpret_cast<U32>(r);

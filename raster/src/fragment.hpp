@@ -37,27 +37,30 @@ Rgba8 add_secondary(Rgba8 color, Rgba8 secondary);
 /// Blends `source` over `destination` with `mode` (kOff returns source).
 Rgba8 blend(BlendMode mode, Rgba8 source, Rgba8 destination);
 
-/// GL depth comparison of an incoming fragment with the stored value.
-inline bool depth_passes(DepthFunc func, uint32_t fragment, uint32_t stored) {
+/// GL depth comparison of an incoming fragment with the stored value, for one value (a bool) or for
+/// vector lanes (a lane mask): the one definition both fill paths use.
+template <typename Depth>
+auto depth_passes(DepthFunc func, Depth fragment, Depth stored) {
+  using Mask = decltype(fragment < stored);
   switch (func) {
     case DepthFunc::kNever:
-      return false;
+      return Mask(fragment != fragment);
     case DepthFunc::kLess:
-      return fragment < stored;
+      return Mask(fragment < stored);
     case DepthFunc::kLequal:
-      return fragment <= stored;
+      return Mask(fragment <= stored);
     case DepthFunc::kEqual:
-      return fragment == stored;
+      return Mask(fragment == stored);
     case DepthFunc::kGreater:
-      return fragment > stored;
+      return Mask(fragment > stored);
     case DepthFunc::kGequal:
-      return fragment >= stored;
+      return Mask(fragment >= stored);
     case DepthFunc::kNotequal:
-      return fragment != stored;
+      return Mask(fragment != stored);
     case DepthFunc::kAlways:
-      return true;
+      break;
   }
-  return false;
+  return Mask(fragment == fragment);
 }
 
 }  // namespace gazelight::raster::detail
