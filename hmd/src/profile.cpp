@@ -180,8 +180,8 @@ double pixels_per_degree(const HmdProfile& profile) {
 }
 
 const std::vector<HmdProfile>& builtin_profiles() {
-  static const std::vector<HmdProfile> profiles = make_builtins();
-  return profiles;
+  static const std::vector<HmdProfile> kProfiles = make_builtins();
+  return kProfiles;
 }
 
 Result<HmdProfile> find_profile(std::string_view name_or_path) {

@@ -8,12 +8,6 @@
 namespace gazelight::hmd::tracking {
 namespace {
 
-using hmd::tracking::BirdRecordFormat;
-using hmd::tracking::NextResult;
-using hmd::tracking::PoseSample;
-using hmd::tracking::TrackerCounters;
-using hmd::tracking::TrackerHealth;
-
 // Command bytes (Ascension Flock of Birds RS-232 commands; docs/tracking.md lists the sources).
 constexpr std::uint8_t kPoint = 'B';
 constexpr std::uint8_t kStream = '@';
