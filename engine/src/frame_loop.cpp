@@ -281,26 +281,11 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
 bool FrameLoop::light_object(uint32_t index, const glm::mat4& modelview) {
   const scene::SceneObject& object = scene_.objects[index];
   const scene::Mesh& mesh = scene_.meshes[object.mesh];
-  const size_t n = mesh.vertex_count();
   lighting::SurfaceState surface;
   surface.model = scene_.lighting.light_model.value_or(lighting::LightModel{});
   surface.material = *object.material;
   if (!prepared_.prepare(surface, eye_lights_).ok()) return false;
-  for (size_t i = 0; i < n; ++i) {
-    const glm::vec4 eye = modelview * glm::vec4(mesh.positions[i], 1.0f);
-    lit_.x[i] = eye.x, lit_.y[i] = eye.y, lit_.z[i] = eye.z;
-    lit_.nx[i] = mesh.normals[i].x, lit_.ny[i] = mesh.normals[i].y, lit_.nz[i] = mesh.normals[i].z;
-  }
-  const lighting::NormalTransform normals =
-      lighting::NormalTransform::from_modelview(modelview, lighting::NormalMode::kNormalize);
-  auto first = [n](std::vector<float>& v) { return std::span<float>(v.data(), n); };
-  auto first_const = [n](const std::vector<float>& v) { return std::span<const float>(v.data(), n); };
-  lighting::VertexBatch in;
-  in.x = first_const(lit_.x), in.y = first_const(lit_.y), in.z = first_const(lit_.z);
-  in.nx = first_const(lit_.nx), in.ny = first_const(lit_.ny), in.nz = first_const(lit_.nz);
-  const lighting::LitBatch out{first(lit_.r),  first(lit_.g),  first(lit_.b), first(lit_.a),
-                               first(lit_.sr), first(lit_.sg), first(lit_.sb)};
-  return lighting::light_vertices(prepared_, lighting::Path::kFloat, normals, in, out);
+  return scene::light_mesh(prepared_, lighting::Path::kFloat, mesh, modelview, false, lit_);
 }
 
 void FrameLoop::draw_object(uint32_t index, const glm::mat4& view, const glm::mat4& projection,

@@ -24,6 +24,43 @@ void LightingScratch::resize(size_t n) {
   all_back_facing.assign(n, 1);
 }
 
+bool light_mesh(const lighting::PreparedLighting& prepared, lighting::Path path, const Mesh& mesh,
+                const glm::mat4& modelview, bool back_faces, LightingScratch& scratch) {
+  const size_t n = mesh.vertex_count();
+  for (size_t i = 0; i < n; ++i) {
+    const glm::vec4 eye = modelview * glm::vec4(mesh.positions[i], 1.0f);
+    scratch.x[i] = eye.x, scratch.y[i] = eye.y, scratch.z[i] = eye.z;
+    scratch.nx[i] = mesh.normals[i].x, scratch.ny[i] = mesh.normals[i].y, scratch.nz[i] = mesh.normals[i].z;
+  }
+  const lighting::NormalTransform normals =
+      lighting::NormalTransform::from_modelview(modelview, lighting::NormalMode::kNormalize);
+  auto first = [n](std::vector<float>& v) { return std::span<float>(v.data(), n); };
+  auto first_const = [n](const std::vector<float>& v) { return std::span<const float>(v.data(), n); };
+  const lighting::VertexBatch front{first_const(scratch.x),
+                                    first_const(scratch.y),
+                                    first_const(scratch.z),
+                                    first_const(scratch.nx),
+                                    first_const(scratch.ny),
+                                    first_const(scratch.nz),
+                                    {},
+                                    {},
+                                    {},
+                                    {},
+                                    {}};
+  const lighting::LitBatch front_out{first(scratch.r),  first(scratch.g),  first(scratch.b), first(scratch.a),
+                                     first(scratch.sr), first(scratch.sg), first(scratch.sb)};
+  if (!lighting::light_vertices(prepared, path, normals, front, front_out)) return false;
+  if (back_faces) {
+    lighting::VertexBatch back = front;
+    back.back_facing = std::span<const uint8_t>(scratch.all_back_facing.data(), n);
+    const lighting::LitBatch back_out{first(scratch.back_r), first(scratch.back_g),  first(scratch.back_b),
+                                      first(scratch.back_a), first(scratch.back_sr), first(scratch.back_sg),
+                                      first(scratch.back_sb)};
+    if (!lighting::light_vertices(prepared, path, normals, back, back_out)) return false;
+  }
+  return true;
+}
+
 void sort_back_to_front(std::span<DrawItem> items) {
   // std::sort (introsort) allocates nothing, unlike std::stable_sort; the index breaks ties.
   std::sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
@@ -92,44 +129,11 @@ void SceneRenderer::render(const hmd::Camera& camera, const raster::RenderTarget
 bool SceneRenderer::light_object(uint32_t index, const glm::mat4& modelview) {
   const SceneObject& object = scene_.objects[index];
   const Mesh& mesh = scene_.meshes[object.mesh];
-  const size_t n = mesh.vertex_count();
   lighting::SurfaceState surface;
   surface.model = scene_.lighting.light_model.value_or(lighting::LightModel{});
   surface.material = *object.material;
   if (!prepared_[index].prepare(surface, eye_lights_).ok()) return false;
-  for (size_t i = 0; i < n; ++i) {
-    const glm::vec4 eye = modelview * glm::vec4(mesh.positions[i], 1.0f);
-    lit_.x[i] = eye.x, lit_.y[i] = eye.y, lit_.z[i] = eye.z;
-    lit_.nx[i] = mesh.normals[i].x, lit_.ny[i] = mesh.normals[i].y, lit_.nz[i] = mesh.normals[i].z;
-  }
-  // Scene objects may be scaled, so normals are renormalised after the transform (GL_NORMALIZE).
-  const lighting::NormalTransform normals =
-      lighting::NormalTransform::from_modelview(modelview, lighting::NormalMode::kNormalize);
-  auto first = [n](std::vector<float>& v) { return std::span<float>(v.data(), n); };
-  auto first_const = [n](const std::vector<float>& v) { return std::span<const float>(v.data(), n); };
-  const lighting::VertexBatch front{first_const(lit_.x),
-                                    first_const(lit_.y),
-                                    first_const(lit_.z),
-                                    first_const(lit_.nx),
-                                    first_const(lit_.ny),
-                                    first_const(lit_.nz),
-                                    {},
-                                    {},
-                                    {},
-                                    {},
-                                    {}};
-  const lighting::LitBatch front_out{first(lit_.r),  first(lit_.g),  first(lit_.b), first(lit_.a),
-                                     first(lit_.sr), first(lit_.sg), first(lit_.sb)};
-  if (!lighting::light_vertices(prepared_[index], lighting_path_, normals, front, front_out)) return false;
-  if (surface.model.two_side) {
-    lighting::VertexBatch back = front;
-    back.back_facing = std::span<const uint8_t>(lit_.all_back_facing.data(), n);
-    const lighting::LitBatch back_out{first(lit_.back_r), first(lit_.back_g),  first(lit_.back_b),
-                                      first(lit_.back_a), first(lit_.back_sr), first(lit_.back_sg),
-                                      first(lit_.back_sb)};
-    if (!lighting::light_vertices(prepared_[index], lighting_path_, normals, back, back_out)) return false;
-  }
-  return true;
+  return light_mesh(prepared_[index], lighting_path_, mesh, modelview, surface.model.two_side, lit_);
 }
 
 void SceneRenderer::draw_object(uint32_t index, const glm::mat4& view, const glm::mat4& projection,

@@ -43,6 +43,13 @@ struct LightingScratch {
   void resize(size_t n);
 };
 
+/// Lights `mesh` as seen through `modelview` into `scratch` (front colours; with `back_faces` also
+/// the back colours, for two-sided lighting). Normals are renormalised after the transform
+/// (GL_NORMALIZE), since scene objects may be scaled. `prepared` must be prepared for this object's
+/// material. Returns false when light_vertices() refused the arrays. Allocates nothing.
+bool light_mesh(const lighting::PreparedLighting& prepared, lighting::Path path, const Mesh& mesh,
+                const glm::mat4& modelview, bool back_faces, LightingScratch& scratch);
+
 class SceneRenderer {
  public:
   /// Keeps a reference to `scene`, which must outlive the renderer and not change its meshes,
