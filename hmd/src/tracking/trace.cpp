@@ -33,6 +33,28 @@ Error line_error(std::string_view name, std::size_t line, const std::string& wha
   return Error{std::string(name) + ":" + std::to_string(line) + ": " + what};
 }
 
+// Walks a trace's lines, skipping blank lines and '#' comments; numbers lines from 1 for messages.
+class ContentLines {
+ public:
+  explicit ContentLines(std::string_view text) : text_(text) {}
+  bool next(std::string_view& line) {
+    while (pos_ < text_.size()) {
+      const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
+      line = trim(text_.substr(pos_, end - pos_));
+      pos_ = end + 1;
+      ++number_;
+      if (!line.empty() && line.front() != '#') return true;
+    }
+    return false;
+  }
+  std::size_t number() const { return number_; }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  std::size_t number_ = 0;
+};
+
 // Shared checks of one parsed sample: finite values, unit quaternion, time order.
 Status check_sample(PoseSample& sample, const PoseTrace& trace, std::string_view name, std::size_t line) {
   const auto& p = sample.position_m;
@@ -59,15 +81,11 @@ Status check_sample(PoseSample& sample, const PoseTrace& trace, std::string_view
 
 Result<PoseTrace> parse_csv(std::string_view text, std::string_view name) {
   PoseTrace trace;
-  std::size_t line_number = 0;
   std::size_t columns = 0;  // 0 until the header line is seen
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t end = std::min(text.find('\n', pos), text.size());
-    const std::string_view line = trim(text.substr(pos, end - pos));
-    pos = end + 1;
-    ++line_number;
-    if (line.empty() || line.front() == '#') continue;
+  ContentLines lines(text);
+  std::string_view line;
+  while (lines.next(line)) {
+    const std::size_t line_number = lines.number();
     if (columns == 0) {
       std::string header(line);
       header.erase(std::remove(header.begin(), header.end(), ' '), header.end());
@@ -130,14 +148,10 @@ Result<PoseTrace> parse_csv(std::string_view text, std::string_view name) {
 
 Result<PoseTrace> parse_json_lines(std::string_view text, std::string_view name) {
   PoseTrace trace;
-  std::size_t line_number = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t end = std::min(text.find('\n', pos), text.size());
-    const std::string_view line = trim(text.substr(pos, end - pos));
-    pos = end + 1;
-    ++line_number;
-    if (line.empty() || line.front() == '#') continue;
+  ContentLines lines(text);
+  std::string_view line;
+  while (lines.next(line)) {
+    const std::size_t line_number = lines.number();
     nlohmann::json object;
     try {
       object = nlohmann::json::parse(line);
@@ -240,14 +254,9 @@ PoseSample PoseTrace::sample_at(double t, int sensor) const {
 }
 
 Result<PoseTrace> parse_trace(std::string_view text, std::string_view name) {
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t end = std::min(text.find('\n', pos), text.size());
-    const std::string_view line = trim(text.substr(pos, end - pos));
-    pos = end + 1;
-    if (line.empty() || line.front() == '#') continue;
-    return line.front() == '{' ? parse_json_lines(text, name) : parse_csv(text, name);
-  }
+  ContentLines lines(text);
+  std::string_view line;
+  if (lines.next(line)) return line.front() == '{' ? parse_json_lines(text, name) : parse_csv(text, name);
   return Error{std::string(name) + ": the trace is empty"};
 }
 
