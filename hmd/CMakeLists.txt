@@ -1,7 +1,7 @@
 gazelight_add_module(hmd
   SOURCES src/camera.cpp
-          src/profile.cpp src/stereo_rig.cpp src/sync_code.cpp src/presenter.cpp src/presenter_side_by_side.cpp
-          src/presenter_frame_sequential.cpp src/presenter_mono.cpp
+          src/profile.cpp src/stereo_rig.cpp src/sync_code.cpp src/presenter.cpp src/presenter_placed_eyes.cpp
+          src/presenter_frame_sequential.cpp
           src/tracking/flock_of_birds_records.cpp src/tracking/pose.cpp src/tracking/prediction.cpp
           src/tracking/replay_tracker.cpp src/tracking/flock_of_birds_tracker.cpp src/tracking/sample_channel.cpp src/tracking/trace.cpp
   PUBLIC_DEPS glm::glm gazelight::core gazelight::raster gazelight::platform Threads::Threads
