@@ -108,16 +108,13 @@ size_t clip_against(int plane, const ClipVertex* in, size_t count, ClipVertex* o
 
 }  // namespace
 
+ClipCode clip_code(const glm::vec4& p) {
+  if (!finite(p)) return kClipCodeNotFinite;
+  return outcode(p) | (p.w > 0.0f ? 0u : kClipCodeWNotPositive);
+}
+
 ClipClass classify_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) {
-  if (!finite(a) || !finite(b) || !finite(c)) return ClipClass::kOutside;
-  const unsigned code_a = outcode(a);
-  const unsigned code_b = outcode(b);
-  const unsigned code_c = outcode(c);
-  if ((code_a & code_b & code_c) != 0) return ClipClass::kOutside;  // all three outside one plane
-  if ((code_a | code_b | code_c) != 0) return ClipClass::kCrossing;
-  // Inside every plane implies w >= |z| >= 0; w == 0 is the degenerate point at the origin.
-  if (!(a.w > 0.0f && b.w > 0.0f && c.w > 0.0f)) return ClipClass::kOutside;
-  return ClipClass::kInside;
+  return classify_clip_codes(clip_code(a), clip_code(b), clip_code(c));
 }
 
 bool clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, ClippedPolygon& out) {

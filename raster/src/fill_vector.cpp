@@ -1,78 +1,28 @@
-// The vector fill: kLanes pixels of a row per step, with the same operations in the same order as
-// fill_scalar.cpp, so every bit matches.
-//
-// Coverage in 32-bit lanes: every edge value of a triangle differs from the others by multiples of
-// 256 (its steps are dx·256 and −dy·256), so E >= 0 exactly when floor(E / 256) >= 0. That folded
-// value steps by dx and −dy and fits a lane wherever the triangle's bounding box keeps it within
-// ±2^30 (checked per triangle; larger ones are left to the scalar fill).
+// The general vector fill: kLanes pixels of a row per step, with the same operations in the same
+// order as fill_scalar.cpp, so every bit matches. Coverage, depth and the interpolation run in the
+// lanes; texturing and the formats and blends fill_blocks.cpp does not handle go lane by lane
+// through the scalar fragment functions. Edges are folded into 32-bit lanes (lane_fragment.hpp);
+// triangles too large for that are left to the scalar fill.
 #include <algorithm>
 #include <cstddef>
 
 #include "fill.hpp"
 #include "fragment.hpp"
+#include "simd/lane_fragment.hpp"
 #include "simd/lanes.hpp"
 
 namespace gazelight::raster::detail {
 namespace {
 
+using lanes::depth_to_stored;
+using lanes::fold_edge;
+using lanes::FoldedEdge;
+using lanes::pack;
+using lanes::to_unorm8;
 using simd::F32;
 using simd::I32;
 using simd::kLanes;
 using simd::U32;
-
-constexpr int64_t kLaneLimit = int64_t{1} << 30;
-
-struct FoldedEdge {
-  int32_t row_start = 0;  // floor(E / 256) at the bounding box's first pixel
-  int32_t step_x = 0;     // per pixel to the right
-  int32_t step_y = 0;     // per row down
-};
-
-bool fold_edge(const Edge& e, int width, int height, FoldedEdge& out) {
-  const int64_t start = e.value >> 8;  // arithmetic shift: floor division by 256
-  const int64_t step_x = e.step_x >> 8;
-  const int64_t step_y = e.step_y >> 8;
-  // The folded value is linear: its extremes over the box are at corners. The box is widened by two
-  // lane groups: the last group overshoots the width, and the step after it is taken too.
-  const int64_t right = start + step_x * (width + 2 * kLanes);
-  const int64_t down = step_y * height;
-  for (int64_t corner : {start, right, start + down, right + down}) {
-    if (corner >= kLaneLimit || corner <= -kLaneLimit) return false;
-  }
-  out = {static_cast<int32_t>(start), static_cast<int32_t>(step_x), static_cast<int32_t>(step_y)};
-  return true;
-}
-
-// to_unorm8() of every lane: clamp to [0, 1] (NaN reads 0), scale, round.
-I32 to_unorm8(F32 channel) {
-  // Two selects in the scalar code's order; each maps onto one max/min instruction (their NaN
-  // rule picks the second operand, 0, as the scalar code does).
-  const F32 positive = channel > 0.0f ? channel : simd::splat(0.0f);
-  const F32 clamped = positive < 1.0f ? positive : simd::splat(1.0f);
-  return simd::to_int_truncate(clamped * 255.0f + 0.5f);
-}
-
-// depth_to_stored() of every lane. Values at or above 2^31 are shifted down before the signed
-// conversion (exact: floats there are integers) and shifted back.
-U32 depth_to_stored(F32 depth) {
-  const F32 scaled = depth * 4294967296.0f;
-  const I32 high = scaled >= 2147483648.0f;
-  const I32 in_range = (depth > 0.0f) & (depth < 1.0f);
-  const F32 shifted = in_range ? (high ? scaled - 2147483648.0f : scaled) : simd::splat(0.0f);
-  U32 stored =
-      reinterpret_cast<U32>(simd::to_int_truncate(shifted)) + (reinterpret_cast<U32>(high) & 0x80000000u);
-  stored = reinterpret_cast<U32>(in_range) ? stored : simd::splat(0u);
-  return reinterpret_cast<U32>(depth >= 1.0f) ? simd::splat(kDepthMax) : stored;
-}
-
-// Packs 8-bit channels into one 32-bit pixel per lane, for the two 4-byte formats.
-U32 pack(PixelFormat format, I32 r, I32 g, I32 b, I32 a) {
-  const U32 ur = reinterpret_cast<U32>(r);
-  const U32 ug = reinterpret_cast<U32>(g);
-  const U32 ub = reinterpret_cast<U32>(b);
-  if (format == PixelFormat::kXrgb8888) return (ur << 16) | (ug << 8) | ub | 0xFF000000u;
-  return ur | (ug << 8) | (ub << 16) | (reinterpret_cast<U32>(a) << 24);  // bytes R, G, B, A
-}
 
 }  // namespace
 
@@ -80,7 +30,8 @@ bool fill_triangle_vector(const RenderState& state, const TriangleSetup& t, cons
                           DrawStats& stats) {
   FoldedEdge edges[3];
   for (int i = 0; i < 3; ++i) {
-    if (!fold_edge(t.edges[i], t.width, t.height, edges[i])) return false;
+    // The last lane group overshoots the width, and the step after it is taken too.
+    if (!fold_edge(t.edges[i], t.width + 2 * kLanes, t.height, edges[i])) return false;
   }
   const ColorView& color = target.color;
   const bool use_depth = state.depth_test && target.depth.values != nullptr;

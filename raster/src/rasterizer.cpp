@@ -1,19 +1,25 @@
 #include "gazelight/raster/rasterizer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 
 #include "fill.hpp"
 #include "gazelight/raster/clipper.hpp"
 #include "gazelight/raster/fixed_point.hpp"
 #include "triangle_setup.hpp"
+#include "vertex_stage.hpp"
 
 namespace gazelight::raster {
 namespace {
 
 using detail::ClipRect;
+using detail::ProjectedVertex;
 using detail::SetupResult;
+using detail::StagedVertex;
 using detail::TriangleSetup;
+using detail::VertexCache;
+using detail::ViewportTransform;
 
 ClipRect intersect(const ClipRect& a, const PixelRect& b) {
   return {std::max(a.x0, b.x), std::max(a.y0, b.y), std::min(a.x1, b.x + b.width),
@@ -27,55 +33,70 @@ ClipRect writable_rect(const RenderState& state, const RenderTarget& target) {
   return rect;
 }
 
+// What every triangle of one draw call shares.
+struct DrawContext {
+  const RenderState& state;
+  ClipRect rect;
+  ViewportTransform viewport;
+  const RenderTarget& target;
+  DrawStats& stats;
+};
+
 // Sets up and fills one triangle that lies inside the clip volume. Returns false when it was culled.
-bool rasterize(const RenderState& state, const ClipRect& rect, const ClipVertex& a, const ClipVertex& b,
-               const ClipVertex& c, const RenderTarget& target, DrawStats& stats) {
+bool rasterize(DrawContext& draw, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+               const ProjectedVertex& pa, const ProjectedVertex& pb, const ProjectedVertex& pc) {
   TriangleSetup setup;
-  switch (detail::setup_triangle(state, rect, a, b, c, setup)) {
+  switch (detail::setup_triangle(draw.state, draw.rect, a, b, c, pa, pb, pc, setup)) {
     case SetupResult::kCulled:
-      ++stats.triangles_culled;
+      ++draw.stats.triangles_culled;
       return false;
     case SetupResult::kDegenerate:
-      ++stats.triangles_degenerate;
+      ++draw.stats.triangles_degenerate;
       return true;
     case SetupResult::kEmpty:
       return true;
     case SetupResult::kReady:
-      ++stats.triangles_rasterized;
-      if (state.fill_path == FillPath::kScalar ||
-          !detail::fill_triangle_vector(state, setup, target, stats)) {
-        detail::fill_triangle_scalar(state, setup, target, stats);
-      }
+      ++draw.stats.triangles_rasterized;
+      detail::fill_triangle(draw.state, setup, draw.rect, draw.target, draw.stats);
       return true;
   }
   return true;
 }
 
-void draw_one(const RenderState& state, const ClipRect& rect, const ClipVertex& a, const ClipVertex& b,
-              const ClipVertex& c, const RenderTarget& target, DrawStats& stats) {
-  ++stats.triangles_submitted;
-  switch (classify_triangle(a.clip, b.clip, c.clip)) {
-    case ClipClass::kOutside:
-      ++stats.triangles_clipped_away;
-      return;
-    case ClipClass::kInside:
-      rasterize(state, rect, a, b, c, target, stats);
-      return;
-    case ClipClass::kCrossing:
-      break;
-  }
+// A triangle that crosses a clip plane: clip it, project the polygon's vertices once and fan it.
+void draw_clipped(DrawContext& draw, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) {
   ClippedPolygon polygon;
   if (!clip_triangle(a, b, c, polygon)) {
-    ++stats.triangles_clipped_away;
+    ++draw.stats.triangles_clipped_away;
     return;
+  }
+  std::array<ProjectedVertex, ClippedPolygon::kMaxVertices> projected;
+  for (size_t i = 0; i < polygon.count; ++i) {
+    projected[i] = detail::project_vertex(draw.viewport, polygon.vertices[i].clip);
   }
   // A clipped polygon is convex and keeps the triangle's orientation: fan it from vertex 0. Every
   // fan triangle has the same facing, so one culled means all are.
   for (size_t i = 1; i + 1 < polygon.count; ++i) {
-    if (!rasterize(state, rect, polygon.vertices[0], polygon.vertices[i], polygon.vertices[i + 1], target,
-                   stats)) {
+    if (!rasterize(draw, polygon.vertices[0], polygon.vertices[i], polygon.vertices[i + 1], projected[0],
+                   projected[i], projected[i + 1])) {
       return;
     }
+  }
+}
+
+void draw_one(DrawContext& draw, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+              const StagedVertex& sa, const StagedVertex& sb, const StagedVertex& sc) {
+  ++draw.stats.triangles_submitted;
+  switch (classify_clip_codes(sa.code, sb.code, sc.code)) {
+    case ClipClass::kOutside:
+      ++draw.stats.triangles_clipped_away;
+      return;
+    case ClipClass::kInside:
+      rasterize(draw, a, b, c, sa.projected, sb.projected, sc.projected);
+      return;
+    case ClipClass::kCrossing:
+      draw_clipped(draw, a, b, c);
+      return;
   }
 }
 
@@ -101,8 +122,11 @@ void draw_triangles(const RenderState& state, std::span<const ClipVertex> vertic
   DrawStats local;
   DrawStats& counters = stats != nullptr ? *stats : local;
   if (!validate_target(state, target)) return;
-  const ClipRect rect = writable_rect(state, target);
-  if (rect.x0 >= rect.x1 || rect.y0 >= rect.y1) return;
+  DrawContext draw{state, writable_rect(state, target), detail::make_viewport_transform(state), target,
+                   counters};
+  if (draw.rect.x0 >= draw.rect.x1 || draw.rect.y0 >= draw.rect.y1) return;
+  // Each vertex is classified and projected once however many triangles share it.
+  VertexCache cache(draw.viewport, vertices.size());
   for (size_t i = 0; i + 2 < indices.size(); i += 3) {
     const uint32_t ia = indices[i];
     const uint32_t ib = indices[i + 1];
@@ -112,7 +136,11 @@ void draw_triangles(const RenderState& state, std::span<const ClipVertex> vertic
       ++counters.triangles_clipped_away;
       continue;
     }
-    draw_one(state, rect, vertices[ia], vertices[ib], vertices[ic], target, counters);
+    // Copies: the three indices may share a cache slot.
+    const StagedVertex sa = cache.get(vertices.data(), ia);
+    const StagedVertex sb = cache.get(vertices.data(), ib);
+    const StagedVertex sc = cache.get(vertices.data(), ic);
+    draw_one(draw, vertices[ia], vertices[ib], vertices[ic], sa, sb, sc);
   }
 }
 
@@ -121,10 +149,14 @@ void draw_triangles(const RenderState& state, std::span<const ClipVertex> vertic
   DrawStats local;
   DrawStats& counters = stats != nullptr ? *stats : local;
   if (!validate_target(state, target)) return;
-  const ClipRect rect = writable_rect(state, target);
-  if (rect.x0 >= rect.x1 || rect.y0 >= rect.y1) return;
+  DrawContext draw{state, writable_rect(state, target), detail::make_viewport_transform(state), target,
+                   counters};
+  if (draw.rect.x0 >= draw.rect.x1 || draw.rect.y0 >= draw.rect.y1) return;
   for (size_t i = 0; i + 2 < vertices.size(); i += 3) {
-    draw_one(state, rect, vertices[i], vertices[i + 1], vertices[i + 2], target, counters);
+    const StagedVertex sa = detail::stage_vertex(draw.viewport, vertices[i].clip);
+    const StagedVertex sb = detail::stage_vertex(draw.viewport, vertices[i + 1].clip);
+    const StagedVertex sc = detail::stage_vertex(draw.viewport, vertices[i + 2].clip);
+    draw_one(draw, vertices[i], vertices[i + 1], vertices[i + 2], sa, sb, sc);
   }
 }
 

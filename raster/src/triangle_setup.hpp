@@ -6,6 +6,7 @@
 
 #include "gazelight/raster/render_state.hpp"
 #include "gazelight/raster/vertex.hpp"
+#include "vertex_stage.hpp"
 
 namespace gazelight::raster::detail {
 
@@ -69,8 +70,10 @@ struct TriangleSetup {
 
 enum class SetupResult { kReady, kCulled, kDegenerate, kEmpty };
 
-/// Sets up triangle (a, b, c) whose clip coordinates all have w > 0 and lie inside the guard band.
+/// Sets up triangle (a, b, c) whose clip coordinates all have w > 0 and lie inside the guard band;
+/// pa, pb, pc are their projections (project_vertex(), shared by the triangles of a mesh).
 SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const ClipVertex& a,
-                           const ClipVertex& b, const ClipVertex& c, TriangleSetup& out);
+                           const ClipVertex& b, const ClipVertex& c, const ProjectedVertex& pa,
+                           const ProjectedVertex& pb, const ProjectedVertex& pc, TriangleSetup& out);
 
 }  // namespace gazelight::raster::detail

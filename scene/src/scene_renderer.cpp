@@ -180,6 +180,7 @@ void SceneRenderer::draw_object(uint32_t index, const glm::mat4& view, const glm
   state.depth_write = object.render.depth_write;
   state.two_sided = two_sided;
   state.secondary_color = separate_specular;
+  state.fill_path = fill_path_;
   if (object.texture.texture >= 0) {
     state.texture = &scene_.textures[static_cast<size_t>(object.texture.texture)];
     state.sampler = object.texture.sampler;

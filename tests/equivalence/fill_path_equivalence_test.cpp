@@ -1,13 +1,19 @@
 // Every fill path produces the scalar reference's bits: random triangles under every render state
-// combination and pixel format, compared byte for byte (colour and depth).
+// combination and pixel format, 10,000 random triangles (loose and as an indexed mesh) under the
+// states each vector kernel handles, and every scene in scenes/, compared byte for byte (colour and
+// depth). A failure prints both frames' hashes and the first differing pixel.
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
 #include <random>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "gazelight/raster/rasterizer.hpp"
+#include "gazelight/scene/scene_loader.hpp"
+#include "gazelight/scene/scene_renderer.hpp"
 
 namespace gazelight::raster {
 namespace {
@@ -58,15 +64,32 @@ std::string describe(const RenderState& s, PixelFormat format) {
   return out.str();
 }
 
+// FNV-1a over the colour bytes and the depth values: one number to compare in a failure message.
+uint64_t frame_hash(const Frame& frame) {
+  uint64_t hash = 14695981039346656037ull;
+  auto add = [&](uint8_t byte) { hash = (hash ^ byte) * 1099511628211ull; };
+  for (uint8_t byte : frame.color.bytes()) add(byte);
+  for (int y = 0; y < frame.color.height(); ++y) {
+    for (int x = 0; x < frame.color.width(); ++x) {
+      const uint32_t depth = frame.depth.value(x, y);
+      for (int shift = 0; shift < 32; shift += 8) add(static_cast<uint8_t>(depth >> shift));
+    }
+  }
+  return hash;
+}
+
 void expect_identical(const Frame& reference, const Frame& candidate, const std::string& what) {
   const auto a = reference.color.bytes();
   const auto b = candidate.color.bytes();
   ASSERT_EQ(a.size(), b.size());
+  std::ostringstream hashes;
+  hashes << what << ": frame hash " << std::hex << frame_hash(reference) << " (scalar) vs "
+         << frame_hash(candidate) << std::dec << "; ";
   const int bpp = bytes_per_pixel(reference.color.format());
   for (size_t i = 0; i < a.size(); ++i) {
     if (a[i] != b[i]) {
       const size_t pixel = i / bpp;
-      FAIL() << what << ": colour differs first at pixel (" << pixel % reference.color.width() << ", "
+      FAIL() << hashes.str() << "colour differs first at pixel (" << pixel % reference.color.width() << ", "
              << pixel / reference.color.width() << ") byte " << i % bpp << ": " << int{a[i]} << " vs "
              << int{b[i]};
     }
@@ -74,7 +97,7 @@ void expect_identical(const Frame& reference, const Frame& candidate, const std:
   for (int y = 0; y < reference.color.height(); ++y) {
     for (int x = 0; x < reference.color.width(); ++x) {
       if (reference.depth.value(x, y) != candidate.depth.value(x, y)) {
-        FAIL() << what << ": depth differs first at (" << x << ", " << y
+        FAIL() << hashes.str() << "depth differs first at (" << x << ", " << y
                << "): " << reference.depth.value(x, y) << " vs " << candidate.depth.value(x, y);
       }
     }
@@ -128,19 +151,151 @@ TEST(FillPathEquivalence, RandomTrianglesUnderEveryState) {
   EXPECT_EQ(combinations, 3 * 8 * 6);
 }
 
+// States that route the fill through each vector kernel: the block kernel (untextured, 4-byte
+// formats, every blend, secondary colour, each compiled-in depth function and the general one) and
+// the general vector fill (textures, RGB565).
+std::vector<std::pair<RenderState, PixelFormat>> kernel_states(const Texture& texture) {
+  std::vector<std::pair<RenderState, PixelFormat>> states;
+  RenderState base;
+  base.viewport = {0, 0, 320, 240};
+  RenderState plain = base;  // the reference scene's state: back-face culling, depth less
+  plain.cull = CullMode::kBack;
+  states.emplace_back(plain, PixelFormat::kXrgb8888);
+  RenderState blended = base;
+  blended.depth_func = DepthFunc::kLequal;
+  blended.blend = BlendMode::kAlpha;
+  blended.secondary_color = true;
+  blended.two_sided = true;
+  states.emplace_back(blended, PixelFormat::kRgba8888);
+  RenderState additive = base;
+  additive.depth_func = DepthFunc::kGreater;
+  additive.depth_write = false;
+  additive.blend = BlendMode::kAdditive;
+  additive.scissor_enabled = true;
+  additive.scissor = {13, 7, 281, 219};
+  states.emplace_back(additive, PixelFormat::kXrgb8888);
+  RenderState no_depth = base;
+  no_depth.depth_test = false;
+  no_depth.cull = CullMode::kFront;
+  states.emplace_back(no_depth, PixelFormat::kRgba8888);
+  RenderState textured = base;
+  textured.texture = &texture;
+  textured.sampler.filter = TextureFilter::kBilinear;
+  textured.tex_env = TexEnv::kModulate;
+  states.emplace_back(textured, PixelFormat::kRgb565);
+  RenderState rgb565 = base;
+  rgb565.blend = BlendMode::kAlpha;
+  states.emplace_back(rgb565, PixelFormat::kRgb565);
+  return states;
+}
+
+// 9,900 small and 100 large (guard band and beyond) random triangles under every kernel state.
 TEST(FillPathEquivalence, TenThousandSmallAndLargeTriangles) {
   std::mt19937 rng(7);
-  RenderState state;
-  state.viewport = {0, 0, 320, 240};
-  std::vector<ClipVertex> vertices = random_triangles(rng, 9000, 1.1f);
-  const std::vector<ClipVertex> large = random_triangles(rng, 1000, 40.0f);  // guard band and beyond
+  std::vector<ClipVertex> vertices = random_triangles(rng, 9900, 1.1f);
+  const std::vector<ClipVertex> large = random_triangles(rng, 100, 40.0f);
   vertices.insert(vertices.end(), large.begin(), large.end());
-  RenderState scalar = state;
-  scalar.fill_path = FillPath::kScalar;
-  RenderState vector = state;
-  vector.fill_path = FillPath::kVector;
-  expect_identical(render(scalar, PixelFormat::kXrgb8888, vertices, 320, 240),
-                   render(vector, PixelFormat::kXrgb8888, vertices, 320, 240), "10,000 triangles");
+  ASSERT_EQ(vertices.size(), 30000u);
+  // The first 1,000 again in other colours: exactly equal depths, where LESS and LEQUAL differ.
+  for (size_t i = 0; i < 3000; ++i) {
+    ClipVertex again = vertices[i];
+    again.color = {again.color.b, again.color.r, again.color.g, again.color.a};
+    vertices.push_back(again);
+  }
+  const Texture texture = checker_texture();
+  int index = 0;
+  for (const auto& [state, format] : kernel_states(texture)) {
+    RenderState scalar = state;
+    scalar.fill_path = FillPath::kScalar;
+    RenderState vector = state;
+    vector.fill_path = FillPath::kVector;
+    expect_identical(render(scalar, format, vertices, 320, 240), render(vector, format, vertices, 320, 240),
+                     "10,000 triangles, state " + std::to_string(index++) + " " + describe(state, format));
+  }
+}
+
+// A jittered grid mesh (neighbouring indices are neighbours on screen, as in real meshes), drawn
+// through indices: shared vertices, and every 50th triangle reaching a vertex that collides with
+// another in the vertex cache (a multiple of its 512 entries away). It must give what drawing the
+// expanded, unindexed triangles with the scalar fill gives.
+TEST(FillPathEquivalence, IndexedMeshMatchesExpandedTriangles) {
+  constexpr uint32_t kColumns = 60;
+  constexpr uint32_t kRows = 45;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> jitter(-0.4f, 0.4f);
+  std::vector<ClipVertex> pool = random_triangles(rng, kColumns * kRows / 3, 1.0f);
+  ASSERT_EQ(pool.size(), size_t{kColumns} * kRows);
+  for (uint32_t row = 0; row < kRows; ++row) {
+    for (uint32_t column = 0; column < kColumns; ++column) {
+      ClipVertex& v = pool[row * kColumns + column];
+      const float x = (static_cast<float>(column) + jitter(rng)) / (kColumns - 1) * 2.2f - 1.1f;
+      const float y = (static_cast<float>(row) + jitter(rng)) / (kRows - 1) * 2.2f - 1.1f;
+      v.clip = {x * v.clip.w, y * v.clip.w, v.clip.z, v.clip.w};
+    }
+  }
+  const auto count = static_cast<uint32_t>(pool.size());
+  std::vector<uint32_t> indices;
+  for (uint32_t t = 0; indices.size() < 30000; ++t) {
+    const uint32_t cell = t % ((kRows - 1) * kColumns);
+    if (cell % kColumns == kColumns - 1) continue;  // no cell right of the last column
+    const uint32_t a = cell;
+    const uint32_t b = t % 50 == 0 ? (a + 512) % count : a + 1;
+    const uint32_t c = t % 50 == 25 ? (a + 1024) % count : a + kColumns + (t % 2);
+    indices.insert(indices.end(), {a, b, c});
+  }
+  std::vector<ClipVertex> expanded;
+  for (uint32_t i : indices) expanded.push_back(pool[i]);
+  const Texture texture = checker_texture();
+  for (const auto& [state, format] : kernel_states(texture)) {
+    RenderState scalar = state;
+    scalar.fill_path = FillPath::kScalar;
+    Frame reference = render(scalar, format, expanded, 320, 240);
+    for (FillPath path : {FillPath::kScalar, FillPath::kVector}) {
+      RenderState indexed_state = state;
+      indexed_state.fill_path = path;
+      Frame indexed{ColorBuffer(320, 240, format), DepthBuffer(320, 240)};
+      indexed.color.clear({30, 60, 90, 200});
+      indexed.depth.clear(0.75);
+      DrawStats stats;
+      draw_triangles(indexed_state, pool, indices, RenderTarget{indexed.color.view(), indexed.depth.view()},
+                     &stats);
+      EXPECT_EQ(stats.triangles_submitted, 10000u);
+      EXPECT_GT(stats.fragments_written, 10000u) << "the mesh must actually draw";
+      expect_identical(reference, indexed,
+                       std::string("indexed mesh, ") + (path == FillPath::kScalar ? "scalar" : "vector") +
+                           " path, " + describe(state, format));
+    }
+  }
+}
+
+// Every scene in scenes/ (textures, lighting, blending, two eyes' worth of geometry) through the
+// scene renderer with each fill path.
+TEST(FillPathEquivalence, EveryShippedScene) {
+  const std::filesystem::path directory = std::filesystem::path(GAZELIGHT_SOURCE_DIR) / "scenes";
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(directory)) {
+    if (entry.path().extension() != ".json") continue;
+    Result<scene::Scene> loaded = scene::load_scene(entry.path().string());
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    const scene::Scene& world = loaded.value();
+    for (PixelFormat format : {PixelFormat::kXrgb8888, PixelFormat::kRgb565}) {
+      Frame frames[2] = {{ColorBuffer(320, 240, format), DepthBuffer(320, 240)},
+                         {ColorBuffer(320, 240, format), DepthBuffer(320, 240)}};
+      const FillPath paths[2] = {FillPath::kScalar, FillPath::kVector};
+      for (int i = 0; i < 2; ++i) {
+        scene::SceneRenderer renderer(world);
+        renderer.set_fill_path(paths[i]);
+        DrawStats stats;
+        renderer.render(world.camera.camera(320.0f / 240.0f),
+                        {frames[i].color.view(), frames[i].depth.view()}, &stats);
+        EXPECT_GT(stats.fragments_written, 1000u) << entry.path() << " must actually draw";
+      }
+      expect_identical(frames[0], frames[1],
+                       entry.path().filename().string() + " " + std::string(pixel_format_name(format)));
+    }
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 4) << "scenes/ should hold the shipped scenes";
 }
 
 }  // namespace

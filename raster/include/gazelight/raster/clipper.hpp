@@ -44,6 +44,26 @@ enum class ClipClass : uint8_t {
 /// Classifies triangle (a, b, c) by its vertices' outcodes, without clipping.
 ClipClass classify_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c);
 
+/// One vertex's part of classify_triangle(): bits 0..5 mark the planes (near, far, left, right,
+/// bottom, top) it is outside of, kClipCodeNotFinite a non-finite coordinate and
+/// kClipCodeWNotPositive w <= 0. Computed once per vertex, shared by the triangles using it.
+using ClipCode = uint32_t;
+inline constexpr ClipCode kClipCodePlanes = 0x3Fu;
+inline constexpr ClipCode kClipCodeNotFinite = 0x40u;
+inline constexpr ClipCode kClipCodeWNotPositive = 0x80u;
+ClipCode clip_code(const glm::vec4& p);
+
+/// classify_triangle() from the three vertices' clip codes (the same answer).
+constexpr ClipClass classify_clip_codes(ClipCode a, ClipCode b, ClipCode c) {
+  const ClipCode any = a | b | c;
+  if ((any & kClipCodeNotFinite) != 0) return ClipClass::kOutside;
+  if ((a & b & c & kClipCodePlanes) != 0) return ClipClass::kOutside;  // all outside one plane
+  if ((any & kClipCodePlanes) != 0) return ClipClass::kCrossing;
+  // Inside every plane implies w >= |z| >= 0; w == 0 is the degenerate point at the origin.
+  if ((any & kClipCodeWNotPositive) != 0) return ClipClass::kOutside;
+  return ClipClass::kInside;
+}
+
 /// Clips triangle (a, b, c) against near, far and the guard band. Attributes are interpolated
 /// linearly in clip space (which is perspective-correct). Returns false, with count 0, when nothing
 /// remains or when a vertex is not finite.

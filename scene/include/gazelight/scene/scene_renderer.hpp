@@ -70,6 +70,8 @@ class SceneRenderer {
 
   /// Which lighting implementation lights objects with a material (float by default).
   void set_lighting_path(lighting::Path path) { lighting_path_ = path; }
+  /// Which rasterizer fill path draws (vector by default; every path gives the same bits).
+  void set_fill_path(raster::FillPath path) { fill_path_ = path; }
 
   /// The order of the last render() call (opaque objects, then blended ones back to front).
   std::span<const DrawItem> last_draw_order() const { return draw_order_; }
@@ -93,6 +95,7 @@ class SceneRenderer {
   std::vector<raster::ClipVertex> scratch_;
 
   lighting::Path lighting_path_ = lighting::Path::kFloat;
+  raster::FillPath fill_path_ = raster::FillPath::kVector;
   /// One per object (used by lit ones): validated, precomputed lighting state, rebuilt per frame
   /// because eye-space light positions move with the camera.
   std::vector<lighting::PreparedLighting> prepared_;

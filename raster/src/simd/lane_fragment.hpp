@@ -1,0 +1,108 @@
+// Per-lane fragment arithmetic shared by the vector fills (private to raster/): the same operations
+// as the scalar helpers in fill.hpp and fragment.hpp, one pixel per lane, giving the same bits.
+#pragma once
+
+#include <cstdint>
+
+#include "../triangle_setup.hpp"
+#include "gazelight/raster/fixed_point.hpp"
+#include "gazelight/raster/pixel_format.hpp"
+#include "lanes.hpp"
+
+namespace gazelight::raster::detail::lanes {
+
+using simd::F32;
+using simd::I32;
+using simd::kLanes;
+using simd::U32;
+
+/// An edge function in 32-bit lanes. Every edge value of a triangle differs from the others by
+/// multiples of 256 (its steps are dx·256 and −dy·256), so E >= 0 exactly when floor(E / 256) >= 0.
+/// That folded value steps by dx and −dy and fits a lane wherever it stays within ±2^30.
+struct FoldedEdge {
+  int32_t row_start = 0;  // floor(E / 256) at the bounding box's first pixel
+  int32_t step_x = 0;     // per pixel to the right
+  int32_t step_y = 0;     // per row down
+};
+
+/// Folds `e` for a walk over `columns` × `rows` pixels from the bounding box's first pixel. False
+/// when the folded value leaves ±2^30 somewhere there (only huge guard-band triangles).
+inline bool fold_edge(const Edge& e, int columns, int rows, FoldedEdge& out) {
+  constexpr int64_t kLaneLimit = int64_t{1} << 30;
+  const int64_t start = e.value >> 8;  // arithmetic shift: floor division by 256
+  const int64_t step_x = e.step_x >> 8;
+  const int64_t step_y = e.step_y >> 8;
+  // The folded value is linear: its extremes over the walked rectangle are at its corners.
+  const int64_t right = start + step_x * columns;
+  const int64_t down = step_y * rows;
+  for (int64_t corner : {start, right, start + down, right + down}) {
+    if (corner >= kLaneLimit || corner <= -kLaneLimit) return false;
+  }
+  out = {static_cast<int32_t>(start), static_cast<int32_t>(step_x), static_cast<int32_t>(step_y)};
+  return true;
+}
+
+/// to_unorm8() of every lane: clamp to [0, 1] (NaN reads 0), scale, round.
+inline I32 to_unorm8(F32 channel) {
+  // Two selects in the scalar code's order; each maps onto one max/min instruction (their NaN
+  // rule picks the second operand, 0, as the scalar code does).
+  const F32 positive = channel > 0.0f ? channel : simd::splat(0.0f);
+  const F32 clamped = positive < 1.0f ? positive : simd::splat(1.0f);
+  return simd::to_int_truncate(clamped * 255.0f + 0.5f);
+}
+
+/// depth_to_stored() of every lane: floor(depth · 2^32) inside (0, 1), 0 at or below 0 and for NaN,
+/// kDepthMax at or above 1. The lanes only convert to signed integers, so the product is formed at
+/// half scale: h = depth · 2^31 < 2^31 converts exactly to floor(h), its fraction h − floor(h) is
+/// exact, and floor(2h) = 2·floor(h) + (fraction >= ½). Checked against the scalar function for all
+/// 2^32 float bit patterns.
+inline U32 depth_to_stored(F32 depth) {
+  const F32 half = depth * 2147483648.0f;
+  const I32 whole = simd::to_int_truncate(half);
+  const F32 fraction = half - simd::to_float(whole);
+  const I32 odd = fraction >= 0.5f;  // a true lane is −1
+  const U32 doubled = (reinterpret_cast<U32>(whole) << 1) - reinterpret_cast<U32>(odd);
+  const U32 stored = doubled & reinterpret_cast<U32>(depth > 0.0f);
+  return stored | reinterpret_cast<U32>(depth >= 1.0f);
+}
+
+/// Packs 8-bit channels into one 32-bit pixel per lane, for the two 4-byte formats.
+inline U32 pack(PixelFormat format, I32 r, I32 g, I32 b, I32 a) {
+  const U32 ur = reinterpret_cast<U32>(r);
+  const U32 ug = reinterpret_cast<U32>(g);
+  const U32 ub = reinterpret_cast<U32>(b);
+  if (format == PixelFormat::kXrgb8888) return (ur << 16) | (ug << 8) | ub | 0xFF000000u;
+  return ur | (ug << 8) | (ub << 16) | (reinterpret_cast<U32>(a) << 24);  // bytes R, G, B, A
+}
+
+/// The 8-bit channels of 4-byte pixels (load_pixel(): XRGB8888 reads alpha 255).
+struct Channels {
+  I32 r, g, b, a;
+};
+inline Channels unpack(PixelFormat format, U32 pixels) {
+  const I32 p = reinterpret_cast<I32>(pixels);
+  if (format == PixelFormat::kXrgb8888)
+    return {(p >> 16) & 0xFF, (p >> 8) & 0xFF, p & 0xFF, simd::splat(255)};
+  return {p & 0xFF, (p >> 8) & 0xFF, (p >> 16) & 0xFF, reinterpret_cast<I32>(pixels >> 24)};
+}
+
+/// divide_by_255() of every lane: round(x / 255) for x in [0, 255 · 255].
+inline I32 divide_by_255(I32 x) {
+  const I32 biased = x + 128;
+  return (biased + (biased >> 8)) >> 8;
+}
+
+/// min(a + b, 255), the saturating add of secondary colour and additive blending.
+inline I32 add_saturate(I32 a, I32 b) {
+  const I32 sum = a + b;
+  return sum < 255 ? sum : simd::splat(255);
+}
+
+/// The sum of the lanes (counts accumulated as 0 or 1 per lane).
+inline uint64_t sum(I32 counts) {
+  uint64_t total = 0;
+  for (int i = 0; i < kLanes; ++i) total += static_cast<uint32_t>(counts[i]);
+  return total;
+}
+
+}  // namespace gazelight::raster::detail::lanes
