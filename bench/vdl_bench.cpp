@@ -1,4 +1,5 @@
-// The per-frame view-dependent controller loop: ns per light per frame for 1 … 100,000 lights.
+// The per-frame view-dependent controller loops (gaze lights, beam lamps): ns per light per frame
+// for 1 … 100,000 lights.
 // Run pinned: taskset -c 1 build/release/bench/vdl_bench
 #include <benchmark/benchmark.h>
 
@@ -58,6 +59,32 @@ void BM_GazeControllerLoop(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_GazeControllerLoop)->Arg(1)->Arg(100)->Arg(10000)->Arg(100000);
+
+BeamLampSet random_beam_lamps(size_t count) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> coordinate(-50.0f, 50.0f);
+  BeamLampSet lamps;
+  for (size_t i = 0; i < count; ++i) {
+    lamps.add({coordinate(rng), coordinate(rng), coordinate(rng)},
+              glm::vec3(coordinate(rng), coordinate(rng), coordinate(rng)) + 0.01f, kDefaultBeamDistMin,
+              kDefaultBeamDistMax, kDefaultBeamC0, kDefaultBeamC1, kDefaultBeamC2);
+  }
+  return lamps;
+}
+
+void BM_BeamControllerLoop(benchmark::State& state) {
+  BeamLampSet lamps = random_beam_lamps(static_cast<size_t>(state.range(0)));
+  int frame = 0;
+  for (auto _ : state) {
+    evaluate_beam_lamps(moving_camera(frame++), lamps.inputs(), lamps.results());
+    benchmark::DoNotOptimize(lamps.intensity.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["ns_per_light"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * state.range(0)),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_BeamControllerLoop)->Arg(1)->Arg(100)->Arg(10000)->Arg(100000);
 
 }  // namespace
 }  // namespace gazelight::lighting

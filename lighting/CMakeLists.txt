@@ -8,6 +8,8 @@ gazelight_add_module(lighting
 # The fixed kernel must not need an FPU: where the compiler can forbid FPU/SIMD registers, it does.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mgeneral-regs-only GAZELIGHT_HAS_GENERAL_REGS_ONLY)
-if(GAZELIGHT_HAS_GENERAL_REGS_ONLY)
+# 32-bit ARM's hard-float ABI rejects every float parameter under the flag, even in the standard
+# headers: there the integer-only guarantee rests on the x86-64 and aarch64 builds.
+if(GAZELIGHT_HAS_GENERAL_REGS_ONLY AND NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")
   set_source_files_properties(src/fixed_kernel.cpp PROPERTIES COMPILE_OPTIONS -mgeneral-regs-only)
 endif()

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
+
+#include "controller_lanes.hpp"
 
 namespace gazelight::lighting {
 
@@ -19,72 +22,173 @@ float distance_to_screen_centre(const glm::mat4& view, const glm::vec3& world_po
   return std::hypot(p.x, p.y) / -p.z;
 }
 
+// The gaze and beam loops run kLanes lights at a time on explicit vector lanes
+// (controller_lanes.hpp): branch-free, each lane selecting its terms (`mask ? a : b`) instead of
+// branching. GCC 12 does not auto-vectorise the scalar form even with `__restrict` (it sinks the
+// selected computations into branches and then refuses to speculate them), so the lanes make the
+// vectorisation explicit and compiler-independent. Every lane does the same IEEE operations in the
+// same order as the per-light definition, so the results are those of a scalar loop bit for bit
+// (tests/vdl/view_dependent_vector_test.cpp); the last partial group runs with padded lanes.
+
+namespace {
+
+using lanes::F32;
+using lanes::kLanes;
+using lanes::Mask;
+
+/// Kind codes of lights [first, first + count) as lanes (padding lanes: 0).
+Mask load_kinds(const GazeLightKind* kind, size_t count) {
+  Mask codes{};
+  for (size_t k = 0; k < count; ++k) codes[k] = static_cast<int32_t>(kind[k]);
+  return codes;
+}
+
+struct GazeInputs {
+  const GazeLightKind* __restrict kind;
+  const float* __restrict px;
+  const float* __restrict py;
+  const float* __restrict pz;
+  const float* __restrict dx;
+  const float* __restrict dy;
+  const float* __restrict dz;
+  const float* __restrict gain;
+  const float* __restrict dsc_min;
+  float* __restrict factor;
+  float* __restrict intensity;
+};
+
+/// Rows x, y, z of the view matrix (GLM is column-major: m[column][row]) and the view direction.
+struct GazeCamera {
+  F32 r0x, r0y, r0z, r0w, r1x, r1y, r1z, r1w, r2x, r2y, r2z, r2w, cx, cy, cz;
+};
+
+/// Lights [i, i + count), count ≤ kLanes. Inlined so the full groups load and store whole vectors.
+[[gnu::always_inline]] inline void gaze_group(const GazeCamera& c, const GazeInputs& in, size_t i,
+                                              size_t count) {
+  const F32 px = lanes::load(in.px + i, count), py = lanes::load(in.py + i, count);
+  const F32 pz = lanes::load(in.pz + i, count);
+  const F32 x = c.r0x * px + c.r0y * py + c.r0z * pz + c.r0w;
+  const F32 y = c.r1x * px + c.r1y * py + c.r1z * pz + c.r1w;
+  const F32 z = c.r2x * px + c.r2y * py + c.r2z * pz + c.r2w;
+  // dsc = hypot(x, y) / −z; factor_dsc = dsc_min / max(dsc, dsc_min) = dsc_min·(−z) / max(r, dsc_min·(−z)).
+  const F32 radius = lanes::sqrt_of(x * x + y * y);
+  // In front (z < 0): scaled_min > 0. Beside or behind: the max() keeps the divisor positive and
+  // the select zeroes the result.
+  const F32 scaled_min = lanes::load(in.dsc_min + i, count) * -z;
+  const F32 ratio = scaled_min / lanes::max_of(lanes::max_of(radius, scaled_min), lanes::splat(1e-30f));
+  const F32 foveal = lanes::select(z < 0.0f, ratio, lanes::splat(0.0f));
+  const F32 dx = lanes::load(in.dx + i, count), dy = lanes::load(in.dy + i, count);
+  const F32 dz = lanes::load(in.dz + i, count);
+  const F32 cosine = -(dx * c.cx + dy * c.cy + dz * c.cz);
+  const F32 facing = lanes::min_of(lanes::max_of(cosine, lanes::splat(0.0f)), lanes::splat(1.0f));
+  // Point lights ignore the angle term, directional lights the distance term.
+  const Mask kind = load_kinds(in.kind + i, count);
+  const F32 angle_term =
+      lanes::select(kind == static_cast<int32_t>(GazeLightKind::kPoint), lanes::splat(1.0f), facing);
+  const F32 distance_term =
+      lanes::select(kind == static_cast<int32_t>(GazeLightKind::kDirectional), lanes::splat(1.0f), foveal);
+  const F32 factor = angle_term * distance_term;
+  lanes::store(in.factor + i, factor, count);
+  lanes::store(in.intensity + i, 1.0f + lanes::load(in.gain + i, count) * factor, count);
+}
+
+struct BeamInputs {
+  const float* __restrict px;
+  const float* __restrict py;
+  const float* __restrict pz;
+  const float* __restrict dx;
+  const float* __restrict dy;
+  const float* __restrict dz;
+  const float* __restrict dist_min;
+  const float* __restrict dist_max;
+  const float* __restrict c0;
+  const float* __restrict c1;
+  const float* __restrict c2;
+  float* __restrict distance_term;
+  float* __restrict angle_term;
+  float* __restrict intensity;
+};
+
+/// The viewer's position and view direction.
+struct BeamCamera {
+  F32 ex, ey, ez, cx, cy, cz;
+};
+
+[[gnu::always_inline]] inline void beam_group(const BeamCamera& c, const BeamInputs& in, size_t i,
+                                              size_t count) {
+  const F32 dx = lanes::load(in.dx + i, count), dy = lanes::load(in.dy + i, count);
+  const F32 dz = lanes::load(in.dz + i, count);
+  // Distance from the viewer to the beam: to the ray's closest point, or to the lamp itself when
+  // the viewer is behind it. Both are computed; `along` selects.
+  const F32 tx = c.ex - lanes::load(in.px + i, count);
+  const F32 ty = c.ey - lanes::load(in.py + i, count);
+  const F32 tz = c.ez - lanes::load(in.pz + i, count);
+  const F32 along = tx * dx + ty * dy + tz * dz;
+  const F32 ox = tx - along * dx, oy = ty - along * dy, oz = tz - along * dz;
+  const F32 to_lamp = lanes::sqrt_of(tx * tx + ty * ty + tz * tz);
+  const F32 to_ray = lanes::sqrt_of(ox * ox + oy * oy + oz * oz);
+  const F32 distance = lanes::select(along <= 0.0f, to_lamp, to_ray);
+  // D: 1 inside dist_min, a linear ramp to 0 at dist_max, 0 beyond (the ramp's division runs for
+  // every lamp; the selects discard it outside the ramp).
+  const F32 dist_min = lanes::load(in.dist_min + i, count);
+  const F32 dist_max = lanes::load(in.dist_max + i, count);
+  const F32 ramp = (dist_max - distance) / (dist_max - dist_min);
+  const F32 up_to_max = lanes::select(distance <= dist_max, ramp, lanes::splat(0.0f));
+  const F32 d_term = lanes::select(distance < dist_min, lanes::splat(1.0f), up_to_max);
+  // A = dot⁺(−direction, view direction), summed in glm::dot's order.
+  const F32 cosine = -dx * c.cx + -dy * c.cy + -dz * c.cz;
+  const F32 a_term = lanes::min_of(lanes::max_of(cosine, lanes::splat(0.0f)), lanes::splat(1.0f));
+  lanes::store(in.distance_term + i, d_term, count);
+  lanes::store(in.angle_term + i, a_term, count);
+  const F32 intensity = lanes::load(in.c0 + i, count) + lanes::load(in.c1 + i, count) * d_term +
+                        lanes::load(in.c2 + i, count) * a_term;
+  lanes::store(in.intensity + i, intensity, count);
+}
+
+}  // namespace
+
 void evaluate_gaze_lights(const ViewerCamera& camera, const GazeLightsView& lights,
                           const GazeResultsView& results) {
-  // Written branch-free over plain arrays so the compiler vectorises it: every light computes both
-  // terms and its kind selects which apply.
   const size_t count = lights.kind.size();
-  const GazeLightKind* __restrict kind = lights.kind.data();
-  const float* __restrict px = lights.position_x.data();
-  const float* __restrict py = lights.position_y.data();
-  const float* __restrict pz = lights.position_z.data();
-  const float* __restrict dx = lights.direction_x.data();
-  const float* __restrict dy = lights.direction_y.data();
-  const float* __restrict dz = lights.direction_z.data();
-  const float* __restrict gain = lights.gain.data();
-  const float* __restrict dsc_min = lights.dsc_min.data();
-  float* __restrict factor_out = results.factor.data();
-  float* __restrict intensity_out = results.intensity.data();
-  // Rows x, y, z of the view matrix (GLM is column-major: m[column][row]).
+  const GazeInputs in{lights.kind.data(),        lights.position_x.data(),  lights.position_y.data(),
+                      lights.position_z.data(),  lights.direction_x.data(), lights.direction_y.data(),
+                      lights.direction_z.data(), lights.gain.data(),        lights.dsc_min.data(),
+                      results.factor.data(),     results.intensity.data()};
   const glm::mat4& m = camera.view;
-  const float r0x = m[0][0], r0y = m[1][0], r0z = m[2][0], r0w = m[3][0];
-  const float r1x = m[0][1], r1y = m[1][1], r1z = m[2][1], r1w = m[3][1];
-  const float r2x = m[0][2], r2y = m[1][2], r2z = m[2][2], r2w = m[3][2];
-  const float cx = camera.direction.x, cy = camera.direction.y, cz = camera.direction.z;
-  for (size_t i = 0; i < count; ++i) {
-    const float x = r0x * px[i] + r0y * py[i] + r0z * pz[i] + r0w;
-    const float y = r1x * px[i] + r1y * py[i] + r1z * pz[i] + r1w;
-    const float z = r2x * px[i] + r2y * py[i] + r2z * pz[i] + r2w;
-    // dsc = hypot(x, y) / −z; factor_dsc = dsc_min / max(dsc, dsc_min) = dsc_min·(−z) / max(r, dsc_min·(−z)).
-    const float radius = std::sqrt(x * x + y * y);
-    // In front (z < 0): scaled_min > 0. Beside or behind: the max() keeps the divisor positive and
-    // the in_front mask zeroes the result.
-    const float scaled_min = dsc_min[i] * -z;
-    const float in_front = z < 0.0f ? 1.0f : 0.0f;
-    const float foveal = in_front * (scaled_min / std::max(std::max(radius, scaled_min), 1e-30f));
-    const float cosine = -(dx[i] * cx + dy[i] * cy + dz[i] * cz);
-    const float facing = std::min(std::max(cosine, 0.0f), 1.0f);
-    const float is_point = kind[i] == GazeLightKind::kPoint ? 1.0f : 0.0f;
-    const float is_directional = kind[i] == GazeLightKind::kDirectional ? 1.0f : 0.0f;
-    const float factor = (facing + is_point * (1.0f - facing)) * (foveal + is_directional * (1.0f - foveal));
-    factor_out[i] = factor;
-    intensity_out[i] = 1.0f + gain[i] * factor;
-  }
+  const GazeCamera c{lanes::splat(m[0][0]),
+                     lanes::splat(m[1][0]),
+                     lanes::splat(m[2][0]),
+                     lanes::splat(m[3][0]),
+                     lanes::splat(m[0][1]),
+                     lanes::splat(m[1][1]),
+                     lanes::splat(m[2][1]),
+                     lanes::splat(m[3][1]),
+                     lanes::splat(m[0][2]),
+                     lanes::splat(m[1][2]),
+                     lanes::splat(m[2][2]),
+                     lanes::splat(m[3][2]),
+                     lanes::splat(camera.direction.x),
+                     lanes::splat(camera.direction.y),
+                     lanes::splat(camera.direction.z)};
+  size_t i = 0;
+  for (; i + kLanes <= count; i += kLanes) gaze_group(c, in, i, kLanes);
+  if (i < count) gaze_group(c, in, i, count - i);
 }
 
 void evaluate_beam_lamps(const ViewerCamera& camera, const BeamLampsView& lamps,
                          const BeamResultsView& results) {
   const size_t count = lamps.position_x.size();
-  for (size_t i = 0; i < count; ++i) {
-    const glm::vec3 position(lamps.position_x[i], lamps.position_y[i], lamps.position_z[i]);
-    const glm::vec3 direction(lamps.direction_x[i], lamps.direction_y[i], lamps.direction_z[i]);
-    // Distance from the viewer to the beam: to the ray's closest point, or to the lamp itself
-    // when the viewer is behind it.
-    const glm::vec3 to_viewer = camera.position - position;
-    const float along = glm::dot(to_viewer, direction);
-    const float distance =
-        along <= 0.0f ? glm::length(to_viewer) : glm::length(to_viewer - along * direction);
-    float d_term = 0.0f;
-    if (distance < lamps.dist_min[i]) {
-      d_term = 1.0f;
-    } else if (distance <= lamps.dist_max[i]) {
-      d_term = (lamps.dist_max[i] - distance) / (lamps.dist_max[i] - lamps.dist_min[i]);
-    }
-    const float a_term = positive_dot(-direction, camera.direction);
-    results.distance_term[i] = d_term;
-    results.angle_term[i] = a_term;
-    results.intensity[i] = lamps.c0[i] + lamps.c1[i] * d_term + lamps.c2[i] * a_term;
-  }
+  const BeamInputs in{lamps.position_x.data(),   lamps.position_y.data(),  lamps.position_z.data(),
+                      lamps.direction_x.data(),  lamps.direction_y.data(), lamps.direction_z.data(),
+                      lamps.dist_min.data(),     lamps.dist_max.data(),    lamps.c0.data(),
+                      lamps.c1.data(),           lamps.c2.data(),          results.distance_term.data(),
+                      results.angle_term.data(), results.intensity.data()};
+  const BeamCamera c{lanes::splat(camera.position.x),  lanes::splat(camera.position.y),
+                     lanes::splat(camera.position.z),  lanes::splat(camera.direction.x),
+                     lanes::splat(camera.direction.y), lanes::splat(camera.direction.z)};
+  size_t i = 0;
+  for (; i + kLanes <= count; i += kLanes) beam_group(c, in, i, kLanes);
+  if (i < count) beam_group(c, in, i, count - i);
 }
 
 glm::vec3 luminous_width_axis(const glm::vec3& normal) {
@@ -150,12 +254,15 @@ float evaluate_luminous_objects(const ViewerCamera& camera, const LuminousObject
     const bool in_view =
         luminous_object_visible(camera, center, normal, objects.half_width[i], objects.half_height[i]);
     if (!visible.empty()) visible[i] = in_view ? 1 : 0;
-    if (!in_view) continue;
+    // The frustum clip above is inherently scalar (a handful of objects per scene); the terms are
+    // computed for every object and selected, and the sum keeps its order, so it is unchanged.
     const float a_term = positive_dot(-normal, camera.direction);
     const glm::vec3 to_object = center - camera.position;
     const float distance = glm::length(to_object);
-    const float d_term = distance > 0.0f ? positive_dot(to_object / distance, camera.direction) : 1.0f;
-    head_lamp += objects.c1[i] * a_term * d_term;
+    const float towards = positive_dot(to_object / distance, camera.direction);
+    const float d_term = distance > 0.0f ? towards : 1.0f;
+    const float term = objects.c1[i] * a_term * d_term;
+    head_lamp += in_view ? term : 0.0f;
   }
   return head_lamp;
 }

@@ -1,0 +1,23 @@
+// What every renderer in `gazelight bench` draws: the scene over its head path at 60 Hz, both eyes
+// of the HMD (half the profile's IPD to each side of the head), at the profile's per-eye size.
+#pragma once
+
+#include "gazelight/engine/frame_loop.hpp"
+#include "gazelight/hmd/camera.hpp"
+#include "gazelight/hmd/profile.hpp"
+
+namespace gazelight::apps {
+
+struct StereoCameras {
+  hmd::Camera left;
+  hmd::Camera right;
+};
+
+/// Scene time of frame `index` (warm-up frames first, then measured ones): 60 frames per second
+/// along the head path, wrapping at the loop's duration.
+double bench_frame_time(const engine::FrameLoop& loop, int index);
+
+/// The two eyes at scene time t, with the scene camera's lens and the eye's aspect ratio.
+StereoCameras bench_eye_cameras(const engine::FrameLoop& loop, double t, const hmd::HmdProfile& profile);
+
+}  // namespace gazelight::apps

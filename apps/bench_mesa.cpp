@@ -1,0 +1,437 @@
+#include "bench_mesa.hpp"
+
+#if GAZELIGHT_HAS_OSMESA
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "bench_frames.hpp"
+#include "gazelight/engine/frame_loop.hpp"
+#include "gazelight/platform/image_io.hpp"
+#include "gazelight/scene/mesh.hpp"
+#include "gazelight/scene/scene_graph_desc.hpp"
+#include "gazelight/scene/scene_renderer.hpp"
+#endif
+
+namespace gazelight::apps {
+
+#if !GAZELIGHT_HAS_OSMESA
+
+bool mesa_available() {
+  return false;
+}
+
+Result<std::vector<double>> run_mesa_frames(const MesaRunRequest&) {
+  return Error{"this gazelight was built without OSMesa (install libosmesa6-dev: tools/install-deps.sh)"};
+}
+
+#else
+
+// libOSMesa keeps some state allocated after OSMesaDestroyContext (Mesa 22.3, Debian 12); in the
+// sanitizer build LeakSanitizer would fail every Mesa child on it. Only libOSMesa's are suppressed.
+// NOLINTNEXTLINE(bugprone-reserved-identifier,readability-identifier-naming): the sanitizer's hook
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n";
+}
+
+namespace {
+
+// GL 1.x guarantees 8 lights (GL_MAX_LIGHTS); Mesa has exactly 8.
+constexpr size_t kMaxGlLights = 8;
+
+/// One light as glLight receives it: position and direction in world space (loaded with the view
+/// matrix current, so GL moves them to eye space as the engine does), colours already scaled.
+struct GlLight {
+  lighting::Light light;
+  bool eye_space = false;  // the head lamp: given with an identity modelview
+};
+
+/// Everything one eye of one frame needs, computed before the clock starts.
+struct EyeState {
+  glm::mat4 view{1.0f};
+  glm::mat4 projection{1.0f};
+  glm::vec3 position{0.0f};
+  std::vector<GlLight> lights;
+  std::vector<glm::mat4> object_world;
+  std::vector<float> beam_intensity;  // per object, 1 when it is not a visible beam
+};
+
+GLenum depth_func(raster::DepthFunc f) {
+  switch (f) {
+    case raster::DepthFunc::kNever:
+      return GL_NEVER;
+    case raster::DepthFunc::kLess:
+      return GL_LESS;
+    case raster::DepthFunc::kLequal:
+      return GL_LEQUAL;
+    case raster::DepthFunc::kEqual:
+      return GL_EQUAL;
+    case raster::DepthFunc::kGreater:
+      return GL_GREATER;
+    case raster::DepthFunc::kGequal:
+      return GL_GEQUAL;
+    case raster::DepthFunc::kNotequal:
+      return GL_NOTEQUAL;
+    case raster::DepthFunc::kAlways:
+      break;
+  }
+  return GL_ALWAYS;
+}
+
+GLint tex_env(raster::TexEnv env) {
+  switch (env) {
+    case raster::TexEnv::kReplace:
+      return GL_REPLACE;
+    case raster::TexEnv::kDecal:
+      return GL_DECAL;
+    case raster::TexEnv::kModulate:
+      break;
+  }
+  return GL_MODULATE;
+}
+
+lighting::Light scaled(const lighting::Light& base, float factor) {
+  lighting::Light light = base;
+  light.ambient = glm::vec4(glm::vec3(base.ambient) * factor, base.ambient.a);
+  light.diffuse = glm::vec4(glm::vec3(base.diffuse) * factor, base.diffuse.a);
+  light.specular = glm::vec4(glm::vec3(base.specular) * factor, base.specular.a);
+  return light;
+}
+
+void set_gl_light(GLenum id, const lighting::Light& l) {
+  glEnable(id);
+  glLightfv(id, GL_AMBIENT, glm::value_ptr(l.ambient));
+  glLightfv(id, GL_DIFFUSE, glm::value_ptr(l.diffuse));
+  glLightfv(id, GL_SPECULAR, glm::value_ptr(l.specular));
+  glLightfv(id, GL_POSITION, glm::value_ptr(l.position));
+  glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(l.spot_direction));
+  glLightf(id, GL_SPOT_EXPONENT, l.spot_exponent);
+  glLightf(id, GL_SPOT_CUTOFF, l.spot_cutoff);
+  glLightf(id, GL_CONSTANT_ATTENUATION, l.constant_attenuation);
+  glLightf(id, GL_LINEAR_ATTENUATION, l.linear_attenuation);
+  glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadratic_attenuation);
+}
+
+void set_material(GLenum face, const lighting::MaterialFace& m) {
+  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient));
+  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse));
+  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular));
+  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission));
+  glMaterialf(face, GL_SHININESS, m.shininess);
+}
+
+class MesaScene {
+ public:
+  MesaScene(engine::FrameLoop& loop, const scene::SceneGraphDesc& desc, int eye_width, int eye_height)
+      : loop_(loop), eye_width_(eye_width), eye_height_(eye_height) {
+    const scene::Scene& s = loop.scene();
+    luminous_.assign(s.objects.size(), 0);
+    for (const scene::LuminousDesc& l : desc.luminous) {
+      const int node = loop.graph().find(l.object);
+      if (node >= 0 && static_cast<size_t>(node) < s.objects.size()) luminous_[static_cast<size_t>(node)] = 1;
+    }
+    beam_light_.assign(s.objects.size(), -1);
+    for (const scene::BeamVisualDesc& b : desc.beams) {
+      const int node = loop.graph().find(b.object);
+      if (node >= 0 && static_cast<size_t>(node) < s.objects.size())
+        beam_light_[static_cast<size_t>(node)] = b.light;
+    }
+    if (desc.head_lamp) {
+      has_head_lamp_ = true;
+      head_lamp_.ambient = desc.head_lamp->ambient;
+      head_lamp_.diffuse = desc.head_lamp->diffuse;
+      head_lamp_.specular = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+      head_lamp_.position = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+      head_lamp_.spot_direction = glm::vec3(0.0f, 0.0f, -1.0f);
+      head_lamp_.spot_cutoff =
+          desc.head_lamp->spot_cutoff_deg >= 90.0f ? 180.0f : desc.head_lamp->spot_cutoff_deg;
+      head_lamp_.spot_exponent = desc.head_lamp->spot_exponent;
+    }
+    for (const scene::SceneObject& object : s.objects) {
+      local_centres_.push_back(scene::compute_bounds(s.meshes[object.mesh]).centre());
+      (object.render.blend == raster::BlendMode::kOff ? opaque_ : blended_)
+          .push_back(static_cast<uint32_t>(&object - s.objects.data()));
+    }
+    draw_order_.resize(s.objects.size());
+  }
+
+  size_t gl_light_count() const { return loop_.scene().lighting.lights.size() + (has_head_lamp_ ? 1 : 0); }
+
+  /// Runs gazelight's controllers for this eye (on a 1×1 target: only their results are used)
+  /// and records what GL needs.
+  void capture(double t, const hmd::Camera& camera, EyeState& out) {
+    loop_.update(t);
+    loop_.render_eye(camera, probe_.target(), {0, 0, 1, 1});
+    const scene::Scene& s = loop_.scene();
+    out.view = camera.view_matrix();
+    out.projection = camera.projection_matrix();
+    out.position = camera.position;
+    const glm::mat4 camera_world = glm::inverse(out.view);
+    out.lights.clear();
+    for (size_t i = 0; i < s.lighting.lights.size(); ++i) {
+      GlLight l{scaled(s.lighting.lights[i], loop_.light_intensity(i)), false};
+      l.light.position = loop_.light_world_position(i, camera_world);
+      l.light.spot_direction = loop_.light_world_direction(i, camera_world);
+      out.lights.push_back(l);
+    }
+    if (has_head_lamp_) out.lights.push_back({scaled(head_lamp_, -loop_.head_lamp_intensity()), true});
+    out.object_world.clear();
+    out.beam_intensity.clear();
+    for (size_t i = 0; i < s.objects.size(); ++i) {
+      out.object_world.push_back(loop_.graph().world(i));
+      const int beam = beam_light_[i];
+      out.beam_intensity.push_back(beam >= 0 ? loop_.light_intensity(static_cast<size_t>(beam)) : 1.0f);
+    }
+  }
+
+  void upload_textures() {
+    const scene::Scene& s = loop_.scene();
+    textures_.resize(s.textures.size());
+    if (!textures_.empty()) glGenTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+    for (size_t i = 0; i < s.textures.size(); ++i) {
+      const raster::Texture& texture = s.textures[i];
+      glBindTexture(GL_TEXTURE_2D, textures_[i]);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, texture.width(), texture.height(), 0, GL_RGBA,
+                   GL_UNSIGNED_BYTE, &texture.texel(0, 0));
+    }
+  }
+
+  void set_global_state() {
+    const scene::Scene& s = loop_.scene();
+    const lighting::LightModel model = s.lighting.light_model.value_or(lighting::LightModel{});
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(model.ambient));
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? GL_TRUE : GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? GL_TRUE : GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL,
+                  model.color_control == lighting::ColorControl::kSeparateSpecular
+                      ? GL_SEPARATE_SPECULAR_COLOR
+                      : GL_SINGLE_COLOR);
+    glDisable(GL_DITHER);
+    glShadeModel(GL_SMOOTH);
+    glFrontFace(GL_CCW);
+    glEnable(GL_SCISSOR_TEST);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    const glm::vec4& bg = s.background;
+    glClearColor(bg.r, bg.g, bg.b, bg.a);
+  }
+
+  /// Both eyes of one frame into the side-by-side buffer.
+  void draw_frame(const EyeState* eyes) {
+    for (int eye = 0; eye < 2; ++eye) draw_eye(eyes[eye], eye * eye_width_);
+    glFinish();
+  }
+
+ private:
+  void draw_eye(const EyeState& e, int x) {
+    glViewport(x, 0, eye_width_, eye_height_);
+    glScissor(x, 0, eye_width_, eye_height_);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixf(glm::value_ptr(e.projection));
+    glMatrixMode(GL_MODELVIEW);
+    for (size_t i = 0; i < e.lights.size(); ++i) {
+      glLoadMatrixf(glm::value_ptr(e.lights[i].eye_space ? glm::mat4(1.0f) : e.view));
+      set_gl_light(GL_LIGHT0 + static_cast<GLenum>(i), e.lights[i].light);
+    }
+    size_t count = 0;
+    for (const uint32_t index : opaque_) draw_order_[count++] = scene::DrawItem{index, 0.0f};
+    const size_t first_blended = count;
+    for (const uint32_t index : blended_) {
+      const glm::vec3 offset =
+          glm::vec3(e.object_world[index] * glm::vec4(local_centres_[index], 1.0f)) - e.position;
+      draw_order_[count++] = scene::DrawItem{index, glm::dot(offset, offset)};
+    }
+    scene::sort_back_to_front(std::span<scene::DrawItem>(draw_order_).subspan(first_blended));
+    for (const scene::DrawItem& item : draw_order_) draw_object(e, item.object);
+  }
+
+  void draw_object(const EyeState& e, uint32_t index) {
+    const scene::Scene& s = loop_.scene();
+    const scene::SceneObject& object = s.objects[index];
+    const scene::Mesh& mesh = s.meshes[object.mesh];
+    glLoadMatrixf(glm::value_ptr(e.view * e.object_world[index]));
+    const bool lit = object.material.has_value() && luminous_[index] == 0;
+    glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+    if (lit) {
+      glEnable(GL_LIGHTING);
+      set_material(GL_FRONT, object.material->front);
+      set_material(GL_BACK, object.material->back);
+      glEnableClientState(GL_NORMAL_ARRAY);
+      glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
+      glDisableClientState(GL_COLOR_ARRAY);
+    } else {
+      glDisable(GL_LIGHTING);
+      glDisableClientState(GL_NORMAL_ARRAY);
+      const float beam = e.beam_intensity[index];
+      if (!object.vertex_colors.empty() && beam_light_[index] < 0) {
+        glEnableClientState(GL_COLOR_ARRAY);
+        glColorPointer(4, GL_FLOAT, 0, object.vertex_colors.data());
+      } else {
+        glDisableClientState(GL_COLOR_ARRAY);
+        const glm::vec4 c = beam_light_[index] >= 0 ? glm::vec4(glm::vec3(object.color) * beam,
+                                                                std::min(1.0f, object.color.a * beam))
+                                                    : object.color;
+        glColor4f(c.r, c.g, c.b, c.a);
+      }
+    }
+    if (object.texture.texture >= 0) {
+      glEnable(GL_TEXTURE_2D);
+      glBindTexture(GL_TEXTURE_2D, textures_[static_cast<size_t>(object.texture.texture)]);
+      const raster::Sampler& sampler = object.texture.sampler;
+      const GLint filter = sampler.filter == raster::TextureFilter::kBilinear ? GL_LINEAR : GL_NEAREST;
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S,
+                      sampler.wrap_s == raster::TextureWrap::kRepeat ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T,
+                      sampler.wrap_t == raster::TextureWrap::kRepeat ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, tex_env(object.texture.env));
+      glMatrixMode(GL_TEXTURE);
+      glLoadIdentity();
+      glScalef(object.texture.uv_scale.x, object.texture.uv_scale.y, 1.0f);
+      glMatrixMode(GL_MODELVIEW);
+      glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+      glTexCoordPointer(2, GL_FLOAT, 0, mesh.uvs.data());
+    } else {
+      glDisable(GL_TEXTURE_2D);
+      glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    }
+    const scene::ObjectRenderState& r = object.render;
+    if (r.cull == raster::CullMode::kNone) {
+      glDisable(GL_CULL_FACE);
+    } else {
+      glEnable(GL_CULL_FACE);
+      glCullFace(r.cull == raster::CullMode::kBack ? GL_BACK : GL_FRONT);
+    }
+    if (r.blend == raster::BlendMode::kOff) {
+      glDisable(GL_BLEND);
+    } else {
+      glEnable(GL_BLEND);
+      if (r.blend == raster::BlendMode::kAlpha) {
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      } else {
+        glBlendFunc(GL_ONE, GL_ONE);
+      }
+    }
+    if (r.depth_test) {
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(depth_func(r.depth_func));
+    } else {
+      glDisable(GL_DEPTH_TEST);
+    }
+    glDepthMask(r.depth_write ? GL_TRUE : GL_FALSE);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT,
+                   mesh.indices.data());
+  }
+
+  engine::FrameLoop& loop_;
+  int eye_width_;
+  int eye_height_;
+  struct Probe {
+    Probe() : color(1, 1, raster::PixelFormat::kRgba8888), depth(1, 1) {}
+    raster::RenderTarget target() { return {color.view(), depth.view()}; }
+    raster::ColorBuffer color;
+    raster::DepthBuffer depth;
+  } probe_;
+  std::vector<uint8_t> luminous_;
+  std::vector<int> beam_light_;
+  bool has_head_lamp_ = false;
+  lighting::Light head_lamp_;
+  std::vector<glm::vec3> local_centres_;
+  std::vector<uint32_t> opaque_, blended_;
+  std::vector<scene::DrawItem> draw_order_;
+  std::vector<GLuint> textures_;
+};
+
+}  // namespace
+
+bool mesa_available() {
+  return true;
+}
+
+Result<std::vector<double>> run_mesa_frames(const MesaRunRequest& request) {
+  Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(request.scene_path);
+  if (!loaded.ok()) return loaded.error();
+  Result<scene::SceneGraphDesc> desc = scene::load_scene_graph(request.scene_path);
+  if (!desc.ok()) return desc.error();
+  engine::FrameLoop& loop = *loaded.value();
+  const int width = request.profile.eye_width;
+  const int height = request.profile.eye_height;
+  MesaScene scene(loop, desc.value(), width, height);
+  if (scene.gl_light_count() > kMaxGlLights) {
+    return Error{request.scene_path + ": " + std::to_string(scene.gl_light_count()) +
+                 " lights (with the head lamp); fixed-function GL draws at most 8"};
+  }
+  // Every frame's state first, so the clock measures GL only.
+  const int total = request.warmup_frames + request.frames;
+  std::vector<EyeState> states(static_cast<size_t>(total) * 2);
+  for (int f = 0; f < total; ++f) {
+    const int index = f < request.warmup_frames ? f : request.first_frame + (f - request.warmup_frames);
+    const double t = bench_frame_time(loop, index);
+    const StereoCameras eyes = bench_eye_cameras(loop, t, request.profile);
+    scene.capture(t, eyes.left, states[static_cast<size_t>(f) * 2]);
+    scene.capture(t, eyes.right, states[static_cast<size_t>(f) * 2 + 1]);
+  }
+
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_BGRA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_COMPAT_PROFILE,
+                            0};
+  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (context == nullptr)
+    return Error{"OSMesa: cannot create a compatibility context (is libosmesa6 installed?)"};
+  std::vector<uint8_t> buffer(static_cast<size_t>(2 * width) * static_cast<size_t>(height) * 4);
+  if (OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, 2 * width, height) != GL_TRUE) {
+    OSMesaDestroyContext(context);
+    return Error{"OSMesa: OSMesaMakeCurrent failed for " + std::to_string(2 * width) + "x" +
+                 std::to_string(height)};
+  }
+  scene.upload_textures();
+  scene.set_global_state();
+  using Clock = std::chrono::steady_clock;
+  std::vector<double> times;
+  times.reserve(static_cast<size_t>(request.frames));
+  for (int f = 0; f < total; ++f) {
+    const Clock::time_point start = Clock::now();
+    scene.draw_frame(&states[static_cast<size_t>(f) * 2]);
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    if (f >= request.warmup_frames) times.push_back(ms);
+  }
+  const GLenum error = glGetError();
+  OSMesaDestroyContext(context);
+  if (error != GL_NO_ERROR) {
+    return Error{"OSMesa: GL error " + std::to_string(error) + " while drawing the scene"};
+  }
+  if (!request.png_path.empty()) {
+    // BGRA rows bottom-up (GL) → RGBA rows top-down (PNG).
+    const size_t row_bytes = static_cast<size_t>(2 * width) * 4;
+    std::vector<uint8_t> rgba(buffer.size());
+    for (int y = 0; y < height; ++y) {
+      const uint8_t* src = buffer.data() + static_cast<size_t>(height - 1 - y) * row_bytes;
+      uint8_t* dst = rgba.data() + static_cast<size_t>(y) * row_bytes;
+      for (size_t x = 0; x < row_bytes; x += 4) {
+        dst[x] = src[x + 2], dst[x + 1] = src[x + 1], dst[x + 2] = src[x], dst[x + 3] = 255;
+      }
+    }
+    if (Status written = platform::write_png(request.png_path, 2 * width, height, rgba); !written.ok()) {
+      return written.error();
+    }
+  }
+  return times;
+}
+
+#endif
+
+}  // namespace gazelight::apps

@@ -1,0 +1,178 @@
+#include "bench_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "gazelight/platform/image_io.hpp"
+
+namespace gazelight::apps {
+namespace {
+
+std::string format(const char* pattern, double a, double b, double c) {
+  char line[128];
+  std::snprintf(line, sizeof line, pattern, a, b, c);
+  return line;
+}
+
+nlohmann::json to_json(const Percentiles& p) {
+  return {{"p50_ms", p.p50}, {"p99_ms", p.p99}, {"max_ms", p.max}, {"frames", p.count}};
+}
+
+}  // namespace
+
+Percentiles percentiles(std::vector<double> values) {
+  Percentiles p;
+  p.count = values.size();
+  if (values.empty()) return p;
+  std::sort(values.begin(), values.end());
+  const auto rank = [&](double q) {
+    const auto index = static_cast<size_t>(std::ceil(q * static_cast<double>(values.size())));
+    return values[std::clamp<size_t>(index, 1, values.size()) - 1];
+  };
+  p.p50 = rank(0.50);
+  p.p99 = rank(0.99);
+  p.max = values.back();
+  return p;
+}
+
+std::string format_report(const BenchReport& r) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "gazelight bench: %s, HMD %s (2 x %dx%d), %d warm-up + %d measured frames in %d alternating "
+                "rounds%s%s\n",
+                r.scene.c_str(), r.hmd.c_str(), r.eye_width, r.eye_height, r.warmup_frames, r.frames,
+                r.rounds, r.cpus.empty() ? "" : ", CPUs ", r.cpus.c_str());
+  out += line;
+  for (size_t c = 0; c < r.stages.size(); ++c) {
+    std::snprintf(line, sizeof line, "\n%-34s %9s %9s %9s\n", r.stage_titles[c].c_str(), "p50 ms", "p99 ms",
+                  "max ms");
+    out += line;
+    for (const StageRow& s : r.stages[c]) {
+      std::snprintf(line, sizeof line, "  %-32s", s.stage.c_str());
+      out += line + format(" %9.3f %9.3f %9.3f\n", s.ms.p50, s.ms.p99, s.ms.max);
+    }
+  }
+  if (r.allocations_counted) {
+    std::snprintf(line, sizeof line,
+                  "\nheap allocations per stereo frame: %g (%llu in all measured frames)\n",
+                  r.allocations_per_frame, static_cast<unsigned long long>(r.allocations_total));
+  } else {
+    std::snprintf(line, sizeof line, "\nheap allocations per stereo frame: not counted (sanitizer build)\n");
+  }
+  out += line;
+  std::snprintf(line, sizeof line, "\n%-34s %9s %9s %9s  %-22s %s\n", "stereo frame", "p50 ms", "p99 ms",
+                "max ms", "compared with", "gazelight/Mesa (speed-up)");
+  out += line;
+  for (const RendererRow& row : r.renderers) {
+    std::snprintf(line, sizeof line, "  %-32s", row.name.c_str());
+    out += line;
+    if (!row.failure.empty()) {
+      out += " not measured: " + row.failure + "\n";
+      continue;
+    }
+    out += format(" %9.3f %9.3f %9.3f", row.ms.p50, row.ms.p99, row.ms.max);
+    if (!row.is_gazelight && row.ratio > 0.0) {
+      std::snprintf(line, sizeof line, "  %-22s %.3f (%.1fx)", row.compared_with.c_str(), row.ratio,
+                    1.0 / row.ratio);
+      out += line;
+    }
+    out += "\n";
+  }
+  out +=
+      "\nStage times are summed over both eyes (CPU milliseconds); with two threads the eyes overlap, so "
+      "the\n"
+      "stereo frame (wall time: pose to present) is shorter than their sum. Mesa rows time GL from the "
+      "first\n"
+      "call of the frame to glFinish, with the frame's lights computed beforehand.\n";
+  return out;
+}
+
+std::string report_json(const BenchReport& r) {
+  nlohmann::json j;
+  j["scene"] = r.scene;
+  j["hmd"] = r.hmd;
+  j["eye_width"] = r.eye_width;
+  j["eye_height"] = r.eye_height;
+  j["threads"] = r.threads;
+  j["warmup_frames"] = r.warmup_frames;
+  j["frames"] = r.frames;
+  j["rounds"] = r.rounds;
+  j["cpus"] = r.cpus;
+  nlohmann::json stages = nlohmann::json::array();
+  for (size_t c = 0; c < r.stages.size(); ++c) {
+    nlohmann::json rows = nlohmann::json::object();
+    for (const StageRow& s : r.stages[c]) rows[s.stage] = to_json(s.ms);
+    stages.push_back({{"configuration", r.stage_titles[c]}, {"stages", rows}});
+  }
+  j["gazelight_stages"] = stages;
+  j["allocations_counted"] = r.allocations_counted;
+  j["allocations_per_frame"] = r.allocations_per_frame;
+  nlohmann::json renderers = nlohmann::json::array();
+  for (const RendererRow& row : r.renderers) {
+    nlohmann::json e = {{"name", row.name}, {"gazelight", row.is_gazelight}};
+    if (!row.failure.empty()) {
+      e["failure"] = row.failure;
+    } else {
+      e["frame"] = to_json(row.ms);
+      if (!row.is_gazelight) {
+        e["compared_with"] = row.compared_with;
+        e["gazelight_over_mesa"] = row.ratio;
+      }
+    }
+    renderers.push_back(e);
+  }
+  j["renderers"] = renderers;
+  return j.dump(2) + "\n";
+}
+
+Status write_report_chart(const BenchReport& r, const std::string& path) {
+  constexpr int kWidth = 640;
+  constexpr int kBar = 24;
+  constexpr int kGap = 12;
+  constexpr int kLeft = 16;
+  const int rows = static_cast<int>(r.renderers.size());
+  const int height = kGap + rows * (kBar + kGap);
+  double longest = 0.0;
+  for (const RendererRow& row : r.renderers) longest = std::max(longest, row.ms.p99);
+  if (longest <= 0.0) longest = 1.0;
+  const double pixels_per_ms = (kWidth - 2 * kLeft) / longest;
+  std::vector<uint8_t> rgba(static_cast<size_t>(kWidth) * height * 4, 255);
+  const auto fill = [&](int x0, int y0, int x1, int y1, uint8_t red, uint8_t green, uint8_t blue) {
+    for (int y = std::max(0, y0); y < std::min(height, y1); ++y) {
+      for (int x = std::max(0, x0); x < std::min(kWidth, x1); ++x) {
+        uint8_t* p = &rgba[(static_cast<size_t>(y) * kWidth + x) * 4];
+        p[0] = red, p[1] = green, p[2] = blue, p[3] = 255;
+      }
+    }
+  };
+  // Grid lines every millisecond (every 10 when the scale is long).
+  const double step = longest > 40.0 ? 10.0 : 1.0;
+  for (double ms = 0.0; ms <= longest; ms += step) {
+    const int x = kLeft + static_cast<int>(ms * pixels_per_ms);
+    fill(x, 0, x + 1, height, 220, 220, 220);
+  }
+  for (int i = 0; i < rows; ++i) {
+    const RendererRow& row = r.renderers[static_cast<size_t>(i)];
+    const int y = kGap + i * (kBar + kGap);
+    if (!row.failure.empty()) {
+      fill(kLeft, y + kBar / 2 - 1, kLeft + 40, y + kBar / 2 + 1, 160, 160, 160);
+      continue;
+    }
+    // gazelight green, llvmpipe blue, softpipe red.
+    const bool softpipe = row.name.find("softpipe") != std::string::npos;
+    const uint8_t red = row.is_gazelight ? 40 : softpipe ? 200 : 50;
+    const uint8_t green = row.is_gazelight ? 160 : softpipe ? 60 : 90;
+    const uint8_t blue = row.is_gazelight ? 70 : softpipe ? 50 : 200;
+    fill(kLeft, y, kLeft + std::max(1, static_cast<int>(row.ms.p50 * pixels_per_ms)), y + kBar, red, green,
+         blue);
+    const int p99 = kLeft + static_cast<int>(row.ms.p99 * pixels_per_ms);
+    fill(p99 - 1, y + kBar / 3, p99 + 1, y + kBar - kBar / 3, 0, 0, 0);
+  }
+  return platform::write_png(path, kWidth, height, rgba);
+}
+
+}  // namespace gazelight::apps

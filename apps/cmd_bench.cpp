@@ -1,0 +1,453 @@
+// `gazelight bench [--scene NAME|FILE] [--hmd NAME] [--threads N] [--frames N] [--json FILE]`: the
+// frame-latency harness. Warm-up frames, then measured stereo frames of the scene over its head path
+// at the HMD's per-eye size, split into pose → controllers → lighting → raster → present, with heap
+// allocations per frame; in the same run the same frames through Mesa's fixed-function GL (llvmpipe
+// in the calling thread and with N threads, softpipe), in child processes, alternating with
+// gazelight round by round (A B A B), and the ratio gazelight/Mesa per row.
+#include <fcntl.h>
+#include <sched.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench_allocations.hpp"
+#include "bench_frames.hpp"
+#include "bench_mesa.hpp"
+#include "bench_report.hpp"
+#include "commands.hpp"
+#include "gazelight/engine/eye_workers.hpp"
+#include "gazelight/engine/frame_stats.hpp"
+#include "gazelight/platform/display_convert.hpp"
+#include "gazelight/platform/image_io.hpp"
+
+extern char** environ;
+
+namespace gazelight::apps {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct BenchOptions {
+  std::string scene = "helicopter";
+  std::string hmd = "v8";
+  int threads = 1;
+  int frames = 200;
+  int warmup = 30;
+  int rounds = 2;
+  std::string json_path;
+  std::string chart_path;
+  std::string cpus;
+  bool skip_mesa = false;
+  // Hidden: this process is a Mesa child measuring frames [first, first + frames).
+  std::string mesa_child;
+  int mesa_first_frame = 0;
+  /// Hidden: the Mesa child writes its last frame there; gazelight writes its own beside it.
+  std::string image_path;
+};
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+Result<std::string> resolve_scene(const std::string& name) {
+  std::vector<std::string> candidates{name};
+  const std::string file = name.ends_with(".json") ? name : name + ".json";
+  candidates.push_back("scenes/" + file);
+  candidates.push_back(std::string(GAZELIGHT_SCENES_DIR) + "/" + file);
+  for (const std::string& c : candidates) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(c, ec)) return c;
+  }
+  std::string tried;
+  for (const std::string& c : candidates) tried += (tried.empty() ? "" : ", ") + c;
+  return Error{"no scene \"" + name + "\" (looked for " + tried + ")"};
+}
+
+/// Pins this process (and the children it starts) to the CPUs of a list such as "1" or "0,1".
+Status pin_to_cpus(const std::string& list) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = list.find(',', start);
+    const std::string item =
+        list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    char* end = nullptr;
+    const long cpu = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || cpu < 0 || cpu >= CPU_SETSIZE) {
+      return Error{"--cpu " + list + ": \"" + item + "\" is not a CPU number"};
+    }
+    CPU_SET(static_cast<int>(cpu), &set);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (sched_setaffinity(0, sizeof set, &set) != 0) {
+    return Error{"--cpu " + list + ": " + std::strerror(errno)};
+  }
+  return {};
+}
+
+/// gazelight's measured frames for one thread count.
+struct GazelightSeries {
+  std::unique_ptr<engine::EyeWorkers> workers;
+  std::vector<double> pose, controllers, lighting, raster, present, frame;
+  uint64_t allocations = 0;
+
+  void reserve(size_t frames) {
+    for (std::vector<double>* v : {&pose, &controllers, &lighting, &raster, &present, &frame})
+      v->reserve(frames);
+  }
+};
+
+/// Frames [first, first + count) through the eye workers into the side-by-side scan-out.
+void run_gazelight_frames(GazelightSeries& series, const hmd::HmdProfile& profile,
+                          const raster::ColorView& scanout, int first, int count, bool record) {
+  engine::EyeWorkers& workers = *series.workers;
+  const uint64_t allocations_before = allocations_so_far();
+  for (int i = first; i < first + count; ++i) {
+    const Clock::time_point start = Clock::now();
+    const double t = bench_frame_time(workers.loop(0), i);
+    const StereoCameras eyes = bench_eye_cameras(workers.loop(0), t, profile);
+    const Clock::time_point posed = Clock::now();
+    workers.render(t, eyes.left, eyes.right);
+    const Clock::time_point rendered = Clock::now();
+    platform::blit(workers.color(0), scanout, 0, 0);
+    platform::blit(workers.color(1), scanout, profile.eye_width, 0);
+    const Clock::time_point presented = Clock::now();
+    if (!record) continue;
+    const engine::EyeTimings& left = workers.timings(0);
+    const engine::EyeTimings& right = workers.timings(1);
+    series.pose.push_back(ms_between(start, posed) + left.update_ms + right.update_ms);
+    series.controllers.push_back(left.frame.controllers_ms + right.frame.controllers_ms);
+    series.lighting.push_back(left.frame.lighting_ms + right.frame.lighting_ms);
+    series.raster.push_back(left.frame.raster_ms + right.frame.raster_ms);
+    series.present.push_back(ms_between(rendered, presented));
+    series.frame.push_back(ms_between(start, presented));
+  }
+  if (record) series.allocations += allocations_so_far() - allocations_before;
+}
+
+/// One Mesa row: driver and LP_NUM_THREADS (−1: not set), and the gazelight series it is compared with.
+struct MesaRow {
+  std::string name;
+  std::string driver;
+  int lp_threads = -1;
+  size_t compared_series = 0;
+  std::vector<double> frames;
+  std::string failure;
+};
+
+/// Runs `gazelight bench --mesa-child` with the row's environment and collects its frame times.
+Result<std::vector<double>> run_mesa_child(const MesaRow& row, const BenchOptions& options,
+                                           const std::string& scene_path, int first, int count) {
+  std::vector<std::string> args{"gazelight",
+                                "bench",
+                                "--scene",
+                                scene_path,
+                                "--hmd",
+                                options.hmd,
+                                "--warmup",
+                                std::to_string(options.warmup),
+                                "--frames",
+                                std::to_string(count),
+                                "--mesa-child",
+                                row.driver,
+                                "--mesa-first-frame",
+                                std::to_string(first)};
+  std::vector<std::string> env;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry = *e;
+    if (entry.starts_with("GALLIUM_DRIVER=") || entry.starts_with("LP_NUM_THREADS=") ||
+        entry.starts_with("MALLOC_TRIM_THRESHOLD_=")) {
+      continue;
+    }
+    env.push_back(entry);
+  }
+  env.push_back("GALLIUM_DRIVER=" + row.driver);
+  if (row.lp_threads >= 0) env.push_back("LP_NUM_THREADS=" + std::to_string(row.lp_threads));
+  // Mesa's best setting: no glibc heap trimming after each draw (../shared/design/gl-lighting.md).
+  env.push_back("MALLOC_TRIM_THRESHOLD_=268435456");
+  std::vector<char*> argv, envp;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  for (std::string& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
+  int fds[2];
+  if (pipe(fds) != 0)
+    return Error{std::string("cannot create a pipe to the Mesa child: ") + std::strerror(errno)};
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    return Error{std::string("cannot start the Mesa child: ") + std::strerror(errno)};
+  }
+  if (pid == 0) {  // only async-signal-safe calls until exec
+    dup2(fds[1], STDOUT_FILENO);
+    close(fds[0]);
+    close(fds[1]);
+    execve("/proc/self/exe", argv.data(), envp.data());
+    _exit(127);
+  }
+  close(fds[1]);
+  std::string output;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = read(fds[0], buffer, sizeof buffer);
+    if (n > 0) {
+      output.append(buffer, static_cast<size_t>(n));
+    } else if (n == 0 || errno != EINTR) {
+      break;
+    }
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    return Error{
+        "the Mesa child (" + row.name + ") failed" +
+        (WIFEXITED(status) ? " with exit code " + std::to_string(WEXITSTATUS(status)) : " on a signal")};
+  }
+  std::vector<double> times;
+  const char* p = output.c_str();
+  char* end = nullptr;
+  for (double v = std::strtod(p, &end); end != p; v = std::strtod(p, &end)) {
+    times.push_back(v);
+    p = end;
+  }
+  if (times.size() != static_cast<size_t>(count)) {
+    return Error{"the Mesa child (" + row.name + ") reported " + std::to_string(times.size()) +
+                 " frames, not " + std::to_string(count)};
+  }
+  return times;
+}
+
+int run_mesa_child_mode(const BenchOptions& options, const hmd::HmdProfile& profile,
+                        const std::string& scene) {
+  const MesaRunRequest request{scene,          profile,           options.warmup, options.mesa_first_frame,
+                               options.frames, options.image_path};
+  Result<std::vector<double>> times = run_mesa_frames(request);
+  if (!times.ok()) {
+    std::fprintf(stderr, "gazelight bench (Mesa %s): %s\n", options.mesa_child.c_str(),
+                 times.error().message.c_str());
+    return kExitFailure;
+  }
+  for (const double ms : times.value()) std::printf("%.6f\n", ms);
+  return kExitOk;
+}
+
+std::vector<StageRow> stage_rows(const GazelightSeries& s) {
+  return {{"pose (head path, scene graph)", percentiles(s.pose)},
+          {"controllers", percentiles(s.controllers)},
+          {"lighting", percentiles(s.lighting)},
+          {"raster", percentiles(s.raster)},
+          {"present (side-by-side copy)", percentiles(s.present)},
+          {"stereo frame (wall)", percentiles(s.frame)}};
+}
+
+Status write_text(const std::string& path, const std::string& text) {
+  return platform::write_file_atomically(
+      path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+}
+
+int run_bench(const BenchOptions& options) {
+  if (!options.cpus.empty()) {
+    if (Status pinned = pin_to_cpus(options.cpus); !pinned.ok()) {
+      std::fprintf(stderr, "gazelight bench: %s\n", pinned.error().message.c_str());
+      return kExitBadInput;
+    }
+  }
+  Result<std::string> scene = resolve_scene(options.scene);
+  if (!scene.ok()) {
+    std::fprintf(stderr, "gazelight bench: %s\n", scene.error().message.c_str());
+    return kExitBadInput;
+  }
+  Result<hmd::HmdProfile> profile = hmd::find_profile(options.hmd);
+  if (!profile.ok()) {
+    std::fprintf(stderr, "gazelight bench: --hmd: %s\n", profile.error().message.c_str());
+    return kExitBadInput;
+  }
+  const hmd::HmdProfile& hmd = profile.value();
+  if (!options.mesa_child.empty()) return run_mesa_child_mode(options, hmd, scene.value());
+
+  // gazelight with one thread, and with two when asked.
+  std::vector<int> thread_counts{1};
+  if (options.threads > 1) thread_counts.push_back(options.threads);
+  std::vector<GazelightSeries> series(thread_counts.size());
+  for (size_t i = 0; i < series.size(); ++i) {
+    Result<std::unique_ptr<engine::EyeWorkers>> workers =
+        engine::EyeWorkers::load(scene.value(), hmd.eye_width, hmd.eye_height, thread_counts[i]);
+    if (!workers.ok()) {
+      std::fprintf(stderr, "gazelight bench: %s\n", workers.error().message.c_str());
+      return kExitBadInput;
+    }
+    series[i].workers = std::move(workers.value());
+    series[i].reserve(static_cast<size_t>(options.frames));
+  }
+  raster::ColorBuffer scanout(2 * hmd.eye_width, hmd.eye_height, raster::PixelFormat::kXrgb8888);
+  const raster::ColorView scanout_view = scanout.view();
+
+  std::vector<MesaRow> mesa;
+  if (!options.skip_mesa) {
+    mesa.push_back({"Mesa llvmpipe LP_NUM_THREADS=0", "llvmpipe", 0, 0, {}, {}});
+    mesa.push_back({"Mesa llvmpipe LP_NUM_THREADS=" + std::to_string(options.threads),
+                    "llvmpipe",
+                    options.threads,
+                    series.size() - 1,
+                    {},
+                    {}});
+    mesa.push_back({"Mesa softpipe", "softpipe", -1, 0, {}, {}});
+    if (!mesa_available()) {
+      for (MesaRow& row : mesa)
+        row.failure = "built without OSMesa (tools/install-deps.sh installs libosmesa6-dev)";
+    }
+  }
+
+  const bool progress = isatty(fileno(stderr)) != 0;
+  for (GazelightSeries& s : series) run_gazelight_frames(s, hmd, scanout_view, 0, options.warmup, false);
+  // Rounds alternate the renderers (A B A B) so that a change in machine load hits all of them.
+  const int rounds = std::min(options.rounds, options.frames);
+  int first = options.warmup;
+  for (int round = 0; round < rounds; ++round) {
+    const int count = options.frames / rounds + (round < options.frames % rounds ? 1 : 0);
+    for (size_t i = 0; i < series.size(); ++i) {
+      if (progress)
+        std::fprintf(stderr, "\rround %d/%d: gazelight, %d thread(s)          ", round + 1, rounds,
+                     thread_counts[i]);
+      run_gazelight_frames(series[i], hmd, scanout_view, first, count, true);
+    }
+    for (MesaRow& row : mesa) {
+      if (!row.failure.empty()) continue;
+      if (progress) std::fprintf(stderr, "\rround %d/%d: %s          ", round + 1, rounds, row.name.c_str());
+      Result<std::vector<double>> times = run_mesa_child(row, options, scene.value(), first, count);
+      if (!times.ok()) {
+        row.failure = times.error().message;
+        continue;
+      }
+      row.frames.insert(row.frames.end(), times.value().begin(), times.value().end());
+    }
+    first += count;
+  }
+  if (progress) std::fprintf(stderr, "\r%60s\r", "");
+
+  BenchReport report;
+  report.scene = std::filesystem::path(scene.value()).filename().string();
+  report.hmd = hmd.name;
+  report.eye_width = hmd.eye_width;
+  report.eye_height = hmd.eye_height;
+  report.threads = options.threads;
+  report.warmup_frames = options.warmup;
+  report.frames = options.frames;
+  report.rounds = rounds;
+  report.cpus = options.cpus;
+  report.allocations_counted = allocation_counting_available();
+  uint64_t measured_frames = 0;
+  for (size_t i = 0; i < series.size(); ++i) {
+    report.stage_titles.push_back("gazelight, " + std::to_string(thread_counts[i]) + " thread" +
+                                  (thread_counts[i] > 1 ? "s" : "") + " (ms per stereo frame)");
+    report.stages.push_back(stage_rows(series[i]));
+    report.allocations_total += series[i].allocations;
+    measured_frames += series[i].frame.size();
+    RendererRow row;
+    row.name =
+        "gazelight, " + std::to_string(thread_counts[i]) + " thread" + (thread_counts[i] > 1 ? "s" : "");
+    row.is_gazelight = true;
+    row.ms = percentiles(series[i].frame);
+    report.renderers.push_back(row);
+  }
+  report.allocations_per_frame = measured_frames > 0 ? static_cast<double>(report.allocations_total) /
+                                                           static_cast<double>(measured_frames)
+                                                     : 0.0;
+  for (const MesaRow& m : mesa) {
+    RendererRow row;
+    row.name = m.name;
+    row.failure = m.failure;
+    row.ms = percentiles(m.frames);
+    row.compared_with = report.renderers[m.compared_series].name;
+    const double ours = report.renderers[m.compared_series].ms.p50;
+    row.ratio = m.failure.empty() && row.ms.p50 > 0.0 ? ours / row.ms.p50 : 0.0;
+    report.renderers.push_back(row);
+  }
+  std::printf("%s", format_report(report).c_str());
+  int code = kExitOk;
+  if (!options.json_path.empty()) {
+    if (Status written = write_text(options.json_path, report_json(report)); !written.ok()) {
+      std::fprintf(stderr, "gazelight bench: %s\n", written.error().message.c_str());
+      code = kExitFailure;
+    }
+  }
+  if (!options.chart_path.empty()) {
+    if (Status written = write_report_chart(report, options.chart_path); !written.ok()) {
+      std::fprintf(stderr, "gazelight bench: %s\n", written.error().message.c_str());
+      code = kExitFailure;
+    }
+  }
+  if (!options.image_path.empty()) {
+    if (Status written = platform::write_png(options.image_path, scanout.width(), scanout.height(),
+                                             engine::displayed_rgba(scanout));
+        !written.ok()) {
+      std::fprintf(stderr, "gazelight bench: %s\n", written.error().message.c_str());
+      code = kExitFailure;
+    }
+  }
+  if (report.allocations_counted && report.allocations_total != 0) {
+    std::fprintf(stderr,
+                 "gazelight bench: the frame loop allocated %llu times in measured frames (must be 0)\n",
+                 static_cast<unsigned long long>(report.allocations_total));
+    code = kExitFailure;
+  }
+  return code;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* bench =
+      app.add_subcommand("bench", "Frame-latency harness: gazelight against Mesa on the same frames");
+  bench->footer(
+      "Renders warm-up frames, then measured stereo frames of the scene over its head path at the HMD's\n"
+      "per-eye size; prints p50/p99/max per stage (pose, controllers, lighting, raster, present) and heap\n"
+      "allocations per frame (must be 0), then the same frames through Mesa (llvmpipe LP_NUM_THREADS=0 and\n"
+      "=N, softpipe) in child processes, alternating with gazelight, with the ratio gazelight/Mesa.\n"
+      "Pin with --cpu (children inherit it), e.g. --cpu 1 for single-thread rows.\n"
+      "Exit codes: 0 ok, 1 a measurement or output failed or the frame loop allocated, 2 bad input.");
+  bench->add_option("--scene", options->scene, "Scene name (scenes/NAME.json) or file")
+      ->capture_default_str();
+  bench->add_option("--hmd", options->hmd, "HMD profile (v8, 5dt-800, z800, ... or a .json file)")
+      ->capture_default_str();
+  bench->add_option("--threads", options->threads, "Render threads: 1, or 2 (one per eye)")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
+  bench->add_option("--frames", options->frames, "Measured frames per renderer")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  bench
+      ->add_option("--warmup", options->warmup,
+                   "Warm-up frames per renderer (Mesa compiles shaders on first use)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  bench->add_option("--rounds", options->rounds, "Alternating rounds (A B A B) the frames are split into")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  bench->add_option("--json", options->json_path, "Write the results as JSON to FILE");
+  bench->add_option("--chart", options->chart_path,
+                    "Write a PNG bar chart of the stereo-frame table to FILE");
+  bench->add_option("--cpu", options->cpus, "Pin to these CPUs (e.g. 1 or 0,1), Mesa children included");
+  bench->add_flag("--no-mesa", options->skip_mesa, "gazelight rows only");
+  bench->add_option("--mesa-child", options->mesa_child)->group("");  // internal: a Mesa row's process
+  bench->add_option("--mesa-first-frame", options->mesa_first_frame)->group("");
+  bench->add_option("--image", options->image_path)->group("");  // a Mesa child's last frame as PNG
+  bench->callback([options] { exit_code() = run_bench(*options); });
+}
+
+}  // namespace gazelight::apps

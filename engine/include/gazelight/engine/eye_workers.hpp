@@ -1,0 +1,93 @@
+// Eye-parallel rendering: both eyes of a stereo frame, each with its own FrameLoop (FrameLoop keeps
+// per-frame scratch, so one instance per thread) and its own colour and depth memory in pages no
+// other eye touches (two threads writing one side-by-side buffer were measured to gain nothing:
+// ../shared/design/performance-notes.md). The caller composes the eyes into its scan-out afterwards.
+//
+// With one thread both eyes render on the calling thread, left then right. With two, the right eye
+// has a persistent worker thread and the left eye renders on the calling thread meanwhile. After
+// create() nothing allocates and nothing throws; render() returns when both eyes are finished.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <semaphore>
+#include <string>
+#include <thread>
+
+#include "gazelight/core/result.hpp"
+#include "gazelight/engine/frame_loop.hpp"
+#include "gazelight/hmd/camera.hpp"
+#include "gazelight/raster/render_target.hpp"
+
+namespace gazelight::engine {
+
+/// Where one eye's time went in the last render(), in milliseconds.
+struct EyeTimings {
+  /// The scene-graph update at the frame's time (the eye's part of "pose").
+  double update_ms = 0.0;
+  FrameTimings frame;
+};
+
+/// Colour (RGBA8888) and depth memory of one eye, each starting on a page boundary and padded to
+/// whole pages.
+class EyeBuffers {
+ public:
+  static Result<std::unique_ptr<EyeBuffers>> create(int width, int height);
+  ~EyeBuffers();
+  EyeBuffers(const EyeBuffers&) = delete;
+  EyeBuffers& operator=(const EyeBuffers&) = delete;
+
+  raster::RenderTarget target() const { return {color_, depth_}; }
+  const raster::ColorView& color() const { return color_; }
+  raster::PixelRect viewport() const { return {0, 0, color_.width, color_.height}; }
+
+ private:
+  EyeBuffers(raster::ColorView color, raster::DepthView depth) : color_(color), depth_(depth) {}
+  raster::ColorView color_;
+  raster::DepthView depth_;
+};
+
+class EyeWorkers {
+ public:
+  /// The two eyes' loops (index 0 left, 1 right; independent instances of the same scene) and
+  /// buffers of eye_width × eye_height. `threads` is 1 or 2.
+  static Result<std::unique_ptr<EyeWorkers>> create(std::array<std::unique_ptr<FrameLoop>, 2> loops,
+                                                    int eye_width, int eye_height, int threads);
+  /// Loads `scene_path` once per eye.
+  static Result<std::unique_ptr<EyeWorkers>> load(const std::string& scene_path, int eye_width,
+                                                  int eye_height, int threads);
+  /// Stops and joins the worker.
+  ~EyeWorkers();
+  EyeWorkers(const EyeWorkers&) = delete;
+  EyeWorkers& operator=(const EyeWorkers&) = delete;
+
+  /// Renders both eyes at scene time `t`: each eye's loop runs update(t) and render_eye() with its
+  /// camera into its own buffers. Returns when both eyes are done.
+  void render(double t, const hmd::Camera& left, const hmd::Camera& right);
+
+  int threads() const { return worker_.joinable() ? 2 : 1; }
+  FrameLoop& loop(int eye) { return *eyes_[static_cast<size_t>(eye)].loop; }
+  const raster::ColorView& color(int eye) const { return eyes_[static_cast<size_t>(eye)].buffers->color(); }
+  /// Timings of eye `eye` in the last render().
+  const EyeTimings& timings(int eye) const { return eyes_[static_cast<size_t>(eye)].timings; }
+
+ private:
+  struct Eye {
+    std::unique_ptr<FrameLoop> loop;
+    std::unique_ptr<EyeBuffers> buffers;
+    hmd::Camera camera;
+    EyeTimings timings;
+  };
+  EyeWorkers() = default;
+  void render_one(Eye& eye);
+  void worker_main();
+
+  std::array<Eye, 2> eyes_;
+  double t_ = 0.0;
+  std::thread worker_;
+  std::binary_semaphore start_{0};
+  std::binary_semaphore done_{0};
+  bool stopping_ = false;
+};
+
+}  // namespace gazelight::engine

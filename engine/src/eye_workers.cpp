@@ -1,0 +1,127 @@
+#include "gazelight/engine/eye_workers.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace gazelight::engine {
+namespace {
+
+size_t page_size() {
+  const long size = sysconf(_SC_PAGESIZE);
+  return size > 0 ? static_cast<size_t>(size) : 4096;
+}
+
+size_t whole_pages(size_t bytes) {
+  const size_t page = page_size();
+  return (bytes + page - 1) / page * page;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<EyeBuffers>> EyeBuffers::create(int width, int height) {
+  if (width <= 0 || height <= 0 || width > 4096 || height > 4096) {
+    return Error{"eye buffers: " + std::to_string(width) + "x" + std::to_string(height) +
+                 " is not a valid eye size (1..4096 pixels each way)"};
+  }
+  const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
+  // Whole pages each, so neither buffer shares a page with anything another thread writes.
+  void* color = std::aligned_alloc(page_size(), whole_pages(pixels * 4));
+  void* depth = std::aligned_alloc(page_size(), whole_pages(pixels * sizeof(uint32_t)));
+  if (color == nullptr || depth == nullptr) {
+    std::free(color);
+    std::free(depth);
+    return Error{"eye buffers: out of memory for " + std::to_string(width) + "x" + std::to_string(height)};
+  }
+  std::memset(color, 0, pixels * 4);
+  std::memset(depth, 0xff, pixels * sizeof(uint32_t));
+  const raster::ColorView color_view{static_cast<uint8_t*>(color), width, height, width * 4,
+                                     raster::PixelFormat::kRgba8888};
+  const raster::DepthView depth_view{static_cast<uint32_t*>(depth), width, height, width};
+  return std::unique_ptr<EyeBuffers>(new EyeBuffers(color_view, depth_view));
+}
+
+EyeBuffers::~EyeBuffers() {
+  std::free(color_.pixels);
+  std::free(depth_.values);
+}
+
+Result<std::unique_ptr<EyeWorkers>> EyeWorkers::create(std::array<std::unique_ptr<FrameLoop>, 2> loops,
+                                                       int eye_width, int eye_height, int threads) {
+  if (threads != 1 && threads != 2) {
+    return Error{"eye workers: " + std::to_string(threads) + " threads requested; one or two (one per eye)"};
+  }
+  if (loops[0] == nullptr || loops[1] == nullptr)
+    return Error{"eye workers: each eye needs its own frame loop"};
+  std::unique_ptr<EyeWorkers> workers(new EyeWorkers());
+  for (size_t i = 0; i < 2; ++i) {
+    Result<std::unique_ptr<EyeBuffers>> buffers = EyeBuffers::create(eye_width, eye_height);
+    if (!buffers.ok()) return buffers.error();
+    workers->eyes_[i].loop = std::move(loops[i]);
+    workers->eyes_[i].buffers = std::move(buffers.value());
+  }
+  if (threads == 2) {
+    try {
+      workers->worker_ = std::thread([w = workers.get()] { w->worker_main(); });
+    } catch (const std::system_error& e) {
+      return Error{std::string("eye workers: cannot start the right eye's thread: ") + e.what()};
+    }
+  }
+  return workers;
+}
+
+Result<std::unique_ptr<EyeWorkers>> EyeWorkers::load(const std::string& scene_path, int eye_width,
+                                                     int eye_height, int threads) {
+  std::array<std::unique_ptr<FrameLoop>, 2> loops;
+  for (std::unique_ptr<FrameLoop>& loop : loops) {
+    Result<std::unique_ptr<FrameLoop>> loaded = FrameLoop::load(scene_path);
+    if (!loaded.ok()) return loaded.error();
+    loop = std::move(loaded.value());
+  }
+  return create(std::move(loops), eye_width, eye_height, threads);
+}
+
+EyeWorkers::~EyeWorkers() {
+  if (worker_.joinable()) {
+    stopping_ = true;
+    start_.release();
+    worker_.join();
+  }
+}
+
+void EyeWorkers::render_one(Eye& eye) {
+  using Clock = std::chrono::steady_clock;
+  eye.timings = EyeTimings{};
+  const Clock::time_point start = Clock::now();
+  eye.loop->update(t_);
+  eye.timings.update_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  eye.loop->render_eye(eye.camera, eye.buffers->target(), eye.buffers->viewport(), &eye.timings.frame);
+}
+
+void EyeWorkers::worker_main() {
+  for (;;) {
+    start_.acquire();
+    if (stopping_) return;
+    render_one(eyes_[1]);
+    done_.release();
+  }
+}
+
+void EyeWorkers::render(double t, const hmd::Camera& left, const hmd::Camera& right) {
+  t_ = t;
+  eyes_[0].camera = left;
+  eyes_[1].camera = right;
+  if (worker_.joinable()) {
+    start_.release();  // the semaphore orders the writes above before the worker reads them
+    render_one(eyes_[0]);
+    done_.acquire();
+  } else {
+    render_one(eyes_[0]);
+    render_one(eyes_[1]);
+  }
+}
+
+}  // namespace gazelight::engine

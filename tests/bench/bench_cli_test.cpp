@@ -1,0 +1,147 @@
+// `gazelight bench` end to end: the built binary on a small HMD, its JSON, chart and exit codes.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// One directory per test: ctest runs the tests of this binary in parallel processes.
+std::string test_dir() {
+  const std::string dir = std::string(GAZELIGHT_BINARY_DIR) + "/test-output/bench-cli/" +
+                          testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// A 160×120-per-eye side-by-side HMD, so that softpipe's rows take seconds, not minutes.
+std::string small_hmd(const std::string& dir) {
+  const std::string path = dir + "/small-hmd.json";
+  std::ofstream(path) << R"({"name": "small", "eye_width": 160, "eye_height": 120, "fov_diagonal_deg": 40,
+                             "stereo": "side-by-side"})";
+  return path;
+}
+
+CliRun run_bench(const std::string& dir, const std::string& arguments) {
+  const std::string err_path = dir + "/stderr.txt";
+  const std::string command = std::string(GAZELIGHT_CLI) + " bench " + arguments + " 2> " + err_path;
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_path);
+  run.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
+  return run;
+}
+
+TEST(BenchCli, MeasuresGazelightAndEveryMesaRowAndWritesJsonAndChart) {
+  const std::string dir = test_dir();
+  const std::string json_path = dir + "/bench.json";
+  const std::string chart_path = dir + "/bench.png";
+  const CliRun run =
+      run_bench(dir, "--scene " + std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/helicopter.json --hmd " +
+                         small_hmd(dir) + " --threads 2 --frames 4 --warmup 2 --rounds 2 --json " +
+                         json_path + " --chart " + chart_path);
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  std::ifstream json_file(json_path);
+  ASSERT_TRUE(json_file.good()) << json_path;
+  const nlohmann::json report = nlohmann::json::parse(json_file);
+  EXPECT_EQ(report["eye_width"], 160);
+  EXPECT_EQ(report["frames"], 4);
+  EXPECT_EQ(report["rounds"], 2);
+  // The steady-state frame loop allocates nothing (counted except in sanitizer builds).
+  if (report["allocations_counted"].get<bool>()) {
+    EXPECT_EQ(report["allocations_per_frame"].get<double>(), 0.0);
+  }
+  ASSERT_EQ(report["gazelight_stages"].size(), 2u);
+  for (const nlohmann::json& configuration : report["gazelight_stages"]) {
+    const nlohmann::json& stages = configuration["stages"];
+    for (const char* stage : {"pose (head path, scene graph)", "controllers", "lighting", "raster",
+                              "present (side-by-side copy)", "stereo frame (wall)"}) {
+      ASSERT_TRUE(stages.contains(stage)) << stage;
+      EXPECT_EQ(stages[stage]["frames"], 4) << stage;
+      EXPECT_LE(stages[stage]["p50_ms"].get<double>(), stages[stage]["max_ms"].get<double>()) << stage;
+    }
+    EXPECT_GT(stages["raster"]["p50_ms"].get<double>(), 0.0);
+  }
+  const nlohmann::json& renderers = report["renderers"];
+  ASSERT_EQ(renderers.size(), 5u);
+  EXPECT_EQ(renderers[0]["name"], "gazelight, 1 thread");
+  EXPECT_EQ(renderers[1]["name"], "gazelight, 2 threads");
+  for (const nlohmann::json& row : renderers) {
+    const std::string name = row["name"].get<std::string>();
+    ASSERT_FALSE(row.contains("failure")) << name << ": " << row["failure"];
+    EXPECT_GT(row["frame"]["p50_ms"].get<double>(), 0.0) << name;
+    EXPECT_EQ(row["frame"]["frames"], 4) << name;
+    if (!row["gazelight"].get<bool>()) {
+      EXPECT_GT(row["gazelight_over_mesa"].get<double>(), 0.0) << name;
+    }
+  }
+  EXPECT_EQ(renderers[2]["name"], "Mesa llvmpipe LP_NUM_THREADS=0");
+  EXPECT_EQ(renderers[2]["compared_with"], "gazelight, 1 thread");
+  EXPECT_EQ(renderers[3]["name"], "Mesa llvmpipe LP_NUM_THREADS=2");
+  EXPECT_EQ(renderers[3]["compared_with"], "gazelight, 2 threads");
+  EXPECT_EQ(renderers[4]["name"], "Mesa softpipe");
+  // The table on stdout, and a PNG chart.
+  EXPECT_NE(run.out.find("gazelight/Mesa"), std::string::npos) << run.out;
+  std::ifstream chart(chart_path, std::ios::binary);
+  std::array<char, 8> signature{};
+  chart.read(signature.data(), signature.size());
+  EXPECT_EQ(std::string(signature.data(), 8), std::string("\x89PNG\r\n\x1a\n", 8)) << chart_path;
+}
+
+TEST(BenchCli, SceneByNameWithoutMesaRows) {
+  const std::string dir = test_dir();
+  const std::string json_path = dir + "/bench.json";
+  const CliRun run = run_bench(dir, "--scene tv-room --hmd " + small_hmd(dir) +
+                                        " --frames 3 --warmup 1 --no-mesa --json " + json_path);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream(json_path));
+  EXPECT_EQ(report["scene"], "tv-room.json");
+  ASSERT_EQ(report["renderers"].size(), 1u);
+  EXPECT_EQ(report["renderers"][0]["frame"]["frames"], 3);
+}
+
+TEST(BenchCli, UnknownSceneIsBadInputNamingIt) {
+  const std::string dir = test_dir();
+  const CliRun run = run_bench(dir, "--scene no-such-scene --no-mesa");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("no-such-scene"), std::string::npos) << run.err;
+}
+
+TEST(BenchCli, UnknownHmdIsBadInput) {
+  const std::string dir = test_dir();
+  const CliRun run = run_bench(dir, "--hmd v9 --no-mesa");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("v9"), std::string::npos) << run.err;
+}
+
+TEST(BenchCli, BadCpuListIsBadInput) {
+  const std::string dir = test_dir();
+  const CliRun run = run_bench(dir, "--cpu 1,x --no-mesa");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--cpu 1,x"), std::string::npos) << run.err;
+}
+
+TEST(BenchCli, MoreThanTwoThreadsIsRejected) {
+  const std::string dir = test_dir();
+  const CliRun run = run_bench(dir, "--threads 3 --no-mesa");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("threads"), std::string::npos) << run.err;
+}
+
+}  // namespace

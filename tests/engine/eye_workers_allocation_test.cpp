@@ -1,0 +1,40 @@
+// Steady-state stereo frames through EyeWorkers allocate nothing, with one thread and with two
+// (the allocation counter is process-wide, so the worker thread's allocations count too).
+#include <gtest/gtest.h>
+
+#include "allocation_counter.hpp"
+#include "engine_test_support.hpp"
+#include "gazelight/engine/eye_workers.hpp"
+#include "gazelight/engine/head_path.hpp"
+
+namespace gazelight::engine::test {
+namespace {
+
+void expect_no_allocation(const std::string& scene, int threads) {
+  Result<std::unique_ptr<EyeWorkers>> loaded =
+      EyeWorkers::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/" + scene, 64, 48, threads);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EyeWorkers& workers = *loaded.value();
+  auto frame = [&](double t) {
+    const hmd::Camera camera =
+        head_camera(workers.loop(0).head_path().pose(t), workers.loop(0).scene().camera, 64.0f / 48.0f);
+    workers.render(t, camera, camera);
+  };
+  frame(0.0);  // first frame: lighting buffers reach their size
+  const gazelight::test::AllocationScope scope;
+  for (int i = 1; i < 20; ++i) frame(0.5 * i);
+  EXPECT_EQ(scope.allocations(), 0u) << scene << ", " << threads << " threads";
+}
+
+TEST(EyeWorkersAllocation, HelicopterOneThread) {
+  expect_no_allocation("helicopter.json", 1);
+}
+TEST(EyeWorkersAllocation, HelicopterTwoThreads) {
+  expect_no_allocation("helicopter.json", 2);
+}
+TEST(EyeWorkersAllocation, TvRoomTwoThreads) {
+  expect_no_allocation("tv-room.json", 2);
+}
+
+}  // namespace
+}  // namespace gazelight::engine::test

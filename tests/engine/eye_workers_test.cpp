@@ -1,0 +1,110 @@
+// Eye-parallel rendering: one and two threads give the same pixels as a single FrameLoop rendering
+// each eye in turn, and the eyes' buffers share no page.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+
+#include <glm/vec3.hpp>
+
+#include "engine_test_support.hpp"
+#include "gazelight/engine/eye_workers.hpp"
+#include "gazelight/engine/head_path.hpp"
+
+namespace gazelight::engine::test {
+namespace {
+
+constexpr int kWidth = 96;
+constexpr int kHeight = 72;
+
+struct StereoCameras {
+  hmd::Camera left, right;
+};
+
+StereoCameras cameras_at(const FrameLoop& loop, double t) {
+  const hmd::Camera centre = head_camera(loop.head_path().pose(t), loop.scene().camera,
+                                         static_cast<float>(kWidth) / static_cast<float>(kHeight));
+  const glm::vec3 right = centre.orientation * glm::vec3(1.0f, 0.0f, 0.0f);
+  StereoCameras eyes{centre, centre};
+  eyes.left.position -= right * 0.032f;
+  eyes.right.position += right * 0.032f;
+  return eyes;
+}
+
+bool same_pixels(const raster::ColorView& a, const raster::ColorView& b) {
+  for (int y = 0; y < a.height; ++y) {
+    if (std::memcmp(a.row(y), b.row(y), static_cast<size_t>(a.width) * 4) != 0) return false;
+  }
+  return true;
+}
+
+void expect_threads_match_reference(const std::string& scene) {
+  const std::string path = std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/" + scene;
+  auto reference = load_shipped(scene);
+  ASSERT_NE(reference, nullptr);
+  Result<std::unique_ptr<EyeWorkers>> one = EyeWorkers::load(path, kWidth, kHeight, 1);
+  Result<std::unique_ptr<EyeWorkers>> two = EyeWorkers::load(path, kWidth, kHeight, 2);
+  ASSERT_TRUE(one.ok() && two.ok());
+  EXPECT_EQ(one.value()->threads(), 1);
+  EXPECT_EQ(two.value()->threads(), 2);
+  EyeTarget expected(kWidth, kHeight);
+  const double step = reference->duration_s() / 8.0;
+  size_t nonblank_frames = 0;
+  for (int frame = 0; frame < 8; ++frame) {
+    const double t = step * frame;
+    const StereoCameras eyes = cameras_at(*reference, t);
+    one.value()->render(t, eyes.left, eyes.right);
+    two.value()->render(t, eyes.left, eyes.right);
+    for (int eye = 0; eye < 2; ++eye) {
+      reference->update(t);
+      reference->render_eye(eye == 0 ? eyes.left : eyes.right, expected.target(), expected.viewport());
+      const raster::ColorView want = expected.color.view();
+      EXPECT_TRUE(same_pixels(one.value()->color(eye), want))
+          << scene << " frame " << frame << " eye " << eye << ", one thread";
+      EXPECT_TRUE(same_pixels(two.value()->color(eye), want))
+          << scene << " frame " << frame << " eye " << eye << ", two threads";
+      if (mean_luma(expected.color, 0, 0, kWidth, kHeight) > 1.0) ++nonblank_frames;
+    }
+  }
+  EXPECT_GT(nonblank_frames, 8u) << "the comparison needs rendered content";
+}
+
+TEST(EyeWorkers, HelicopterOneAndTwoThreadsMatchTheSingleLoop) {
+  expect_threads_match_reference("helicopter.json");
+}
+
+TEST(EyeWorkers, TvRoomOneAndTwoThreadsMatchTheSingleLoop) {
+  expect_threads_match_reference("tv-room.json");
+}
+
+TEST(EyeWorkers, EyeBuffersShareNoPage) {
+  Result<std::unique_ptr<EyeWorkers>> workers =
+      EyeWorkers::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/helicopter.json", kWidth, kHeight, 2);
+  ASSERT_TRUE(workers.ok());
+  const auto page_of = [](const void* p) { return reinterpret_cast<uintptr_t>(p) / 4096; };
+  const raster::ColorView& left = workers.value()->color(0);
+  const raster::ColorView& right = workers.value()->color(1);
+  EXPECT_EQ(reinterpret_cast<uintptr_t>(left.pixels) % 4096, 0u);
+  EXPECT_EQ(reinterpret_cast<uintptr_t>(right.pixels) % 4096, 0u);
+  const uintptr_t left_last = page_of(left.row(left.height - 1) + left.width * 4 - 1);
+  const uintptr_t right_last = page_of(right.row(right.height - 1) + right.width * 4 - 1);
+  EXPECT_TRUE(left_last < page_of(right.pixels) || right_last < page_of(left.pixels));
+}
+
+TEST(EyeWorkers, RejectsThreadCountsOtherThanOneOrTwo) {
+  Result<std::unique_ptr<EyeWorkers>> workers =
+      EyeWorkers::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/helicopter.json", kWidth, kHeight, 3);
+  ASSERT_FALSE(workers.ok());
+  EXPECT_NE(workers.error().message.find("3 threads"), std::string::npos) << workers.error().message;
+}
+
+TEST(EyeWorkers, MissingSceneIsAnErrorNamingTheFile) {
+  Result<std::unique_ptr<EyeWorkers>> workers =
+      EyeWorkers::load("/nonexistent/scene.json", kWidth, kHeight, 2);
+  ASSERT_FALSE(workers.ok());
+  EXPECT_NE(workers.error().message.find("/nonexistent/scene.json"), std::string::npos)
+      << workers.error().message;
+}
+
+}  // namespace
+}  // namespace gazelight::engine::test
