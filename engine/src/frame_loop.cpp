@@ -146,6 +146,18 @@ Status FrameLoop::configure(const scene::SceneGraphDesc& desc) {
     beam_of_object_[static_cast<size_t>(node)] = b.light;
   }
 
+  for (const scene::FlareDesc& f : desc.flares) {
+    if (static_cast<size_t>(f.light) >= light_count) {
+      return Error{file + ": " + f.json_path + "/light: no light " + std::to_string(f.light)};
+    }
+    if (scene_.lighting.lights[static_cast<size_t>(f.light)].position.w == 0.0f) {
+      return Error{file + ": " + f.json_path + "/light: light " + std::to_string(f.light) +
+                   " is directional; a flare needs a lamp with a position (w = 1)"};
+    }
+    flares_.emplace_back(f);
+  }
+  flare_strength_.assign(flares_.size(), 0.0f);
+
   size_t largest_mesh = 0;
   for (uint32_t i = 0; i < object_count; ++i) {
     const scene::SceneObject& object = scene_.objects[i];
@@ -276,6 +288,44 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
   t.raster_ms += elapsed_ms(start);
   for (const scene::DrawItem& item : draw_order_)
     draw_object(item.object, view, projection, target, viewport, t, stats);
+  // Glare is in the eye, over everything: last, once the depth buffer can tell whether the lamp
+  // is hidden.
+  start = Clock::now();
+  draw_flares(camera, view, projection, target, viewport, stats);
+  t.raster_ms += elapsed_ms(start);
+}
+
+void FrameLoop::draw_flares(const hmd::Camera& camera, const glm::mat4& view, const glm::mat4& projection,
+                            const raster::RenderTarget& target, const raster::PixelRect& viewport,
+                            raster::DrawStats* stats) {
+  for (size_t f = 0; f < flares_.size(); ++f) {
+    LampFlare& flare = flares_[f];
+    const auto light = static_cast<size_t>(flare.desc().light);
+    const glm::vec3 lamp(light_world_position(light, camera_world_));
+    const glm::vec3 eye(view * glm::vec4(lamp, 1.0f));
+    float facing = 1.0f;
+    if (scene_.lighting.lights[light].spot_cutoff < 180.0f) {
+      const glm::vec3 to_eye = camera.position - lamp;
+      const float cosine = glm::length(to_eye) > 0.0f
+                               ? glm::dot(light_world_direction(light, camera_world_), glm::normalize(to_eye))
+                               : 1.0f;
+      facing = std::pow(std::clamp(cosine, 0.0f, 1.0f), flare.desc().facing_exponent);
+    }
+    const float strength = intensity_[light] * facing *
+                           lamp_visibility(target.depth, viewport, projection * glm::vec4(eye, 1.0f));
+    flare_strength_[f] = 0.0f;
+    if (!flare.build(eye, strength, projection)) continue;
+    flare_strength_[f] = strength;
+    raster::RenderState state;
+    state.viewport = viewport;
+    state.scissor_enabled = true;
+    state.scissor = viewport;
+    state.cull = raster::CullMode::kNone;
+    state.blend = raster::BlendMode::kAdditive;
+    state.depth_test = false;
+    state.depth_write = false;
+    raster::draw_triangles(state, flare.vertices(), flare.indices(), target, stats);
+  }
 }
 
 bool FrameLoop::light_object(uint32_t index, const glm::mat4& modelview) {
@@ -309,7 +359,9 @@ void FrameLoop::draw_object(uint32_t index, const glm::mat4& view, const glm::ma
       beam >= 0 ? glm::vec4(glm::vec3(object.color) * intensity_[static_cast<size_t>(beam)],
                             std::min(1.0f, object.color.a * intensity_[static_cast<size_t>(beam)]))
                 : object.color;
-  const bool per_vertex_color = !object.vertex_colors.empty() && beam < 0;
+  const bool per_vertex_color = !object.vertex_colors.empty();
+  // A beam's vertex colours (e.g. fading from the lamp) scale by its intensity like its colour.
+  const float beam_scale = beam >= 0 ? intensity_[static_cast<size_t>(beam)] : 1.0f;
   const glm::vec2 uv_scale = object.texture.uv_scale;
   for (size_t i = 0; i < n; ++i) {
     raster::ClipVertex& v = scratch_[i];
@@ -318,7 +370,9 @@ void FrameLoop::draw_object(uint32_t index, const glm::mat4& view, const glm::ma
       v.color = {lit_.r[i], lit_.g[i], lit_.b[i], lit_.a[i]};
       v.secondary = {lit_.sr[i], lit_.sg[i], lit_.sb[i]};
     } else {
-      v.color = per_vertex_color ? object.vertex_colors[i] : color;
+      v.color = per_vertex_color ? glm::vec4(glm::vec3(object.vertex_colors[i]) * beam_scale,
+                                             std::min(1.0f, object.vertex_colors[i].a * beam_scale))
+                                 : color;
       v.secondary = glm::vec3(0.0f);
     }
     v.uv = mesh.uvs[i] * uv_scale;

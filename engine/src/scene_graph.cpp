@@ -15,13 +15,20 @@ double periodic_angle_deg(double t, double period_s, double phase_deg) {
 }  // namespace
 
 glm::mat4 animated_local_matrix(const glm::mat4& base, const std::optional<scene::OrbitAnimation>& orbit,
-                                const std::optional<scene::SpinAnimation>& spin, double t) {
+                                const std::optional<scene::SpinAnimation>& spin, double t,
+                                const std::optional<scene::SwingAnimation>& swing) {
   glm::mat4 local = base;
   if (spin) {
     const double angle = periodic_angle_deg(t, spin->period_s, spin->phase_deg);
     // Spins in place: about the node's own axis, inside its base transform.
     local = local *
             glm::rotate(glm::mat4(1.0f), static_cast<float>(glm::radians(angle)), glm::normalize(spin->axis));
+  }
+  if (swing) {
+    const double phase = glm::radians(periodic_angle_deg(t, swing->period_s, swing->phase_deg));
+    const double angle = swing->amplitude_deg * std::sin(phase);
+    local = local * glm::rotate(glm::mat4(1.0f), static_cast<float>(glm::radians(angle)),
+                                glm::normalize(swing->axis));
   }
   if (orbit) {
     const double angle = glm::radians(periodic_angle_deg(t, orbit->period_s, orbit->phase_deg));
@@ -43,6 +50,7 @@ Result<SceneGraph> SceneGraph::build(const scene::Scene& scene, const scene::Sce
     graph.base_local_.push_back(object.transform.matrix());
     graph.orbit_.emplace_back();
     graph.spin_.emplace_back();
+    graph.swing_.emplace_back();
     if (!object.name.empty()) graph.node_of_name_.emplace(object.name, static_cast<int>(i));
   }
   // Group nodes first get their index, so parents may be named before they are defined.
@@ -64,6 +72,7 @@ Result<SceneGraph> SceneGraph::build(const scene::Scene& scene, const scene::Sce
     graph.base_local_.push_back(node.transform.matrix());
     graph.orbit_.emplace_back();
     graph.spin_.emplace_back();
+    graph.swing_.emplace_back();
     graph.node_of_name_.emplace(node.name, index);
     node_of_desc.push_back(index);
   }
@@ -85,6 +94,7 @@ Result<SceneGraph> SceneGraph::build(const scene::Scene& scene, const scene::Sce
     }
     graph.orbit_[index] = node.orbit;
     graph.spin_[index] = node.spin;
+    graph.swing_[index] = node.swing;
   }
   // Depth-first order with cycle detection: 0 unvisited, 1 on the current chain, 2 done.
   std::vector<uint8_t> state(graph.parent_.size(), 0);
@@ -119,7 +129,8 @@ Result<SceneGraph> SceneGraph::build(const scene::Scene& scene, const scene::Sce
 
 void SceneGraph::update(double t) {
   for (const uint32_t node : order_) {
-    const glm::mat4 local = animated_local_matrix(base_local_[node], orbit_[node], spin_[node], t);
+    const glm::mat4 local =
+        animated_local_matrix(base_local_[node], orbit_[node], spin_[node], t, swing_[node]);
     const int parent = parent_[node];
     world_[node] = parent == kWorldParent ? local : world_[static_cast<size_t>(parent)] * local;
   }

@@ -19,8 +19,9 @@ class SceneGraphParser {
   SceneGraphDesc parse(const json& root) {
     SceneGraphDesc desc;
     if (!root.is_object() || !root.contains("scene_graph")) return desc;
-    const ObjectReader top(reader_, root["scene_graph"], "/scene_graph",
-                           {"nodes", "lights", "luminous", "head_lamp", "beams", "head_path", "duration"});
+    const ObjectReader top(
+        reader_, root["scene_graph"], "/scene_graph",
+        {"nodes", "lights", "luminous", "head_lamp", "beams", "flares", "head_path", "duration"});
     for_each(top, "nodes", [&](const json& v, const std::string& p) { desc.nodes.push_back(node(v, p)); });
     for_each(top, "lights", [&](const json& v, const std::string& p) { desc.lights.push_back(light(v, p)); });
     for_each(top, "luminous", [&](const json& v, const std::string& p) {
@@ -32,6 +33,7 @@ class SceneGraphParser {
       desc.beams.push_back(
           {name(o, "object"), reader_.integer(o.require("light"), o.path_of("light"), 0, 7), p});
     });
+    for_each(top, "flares", [&](const json& v, const std::string& p) { desc.flares.push_back(flare(v, p)); });
     if (const json* lamp = top.find("head_lamp")) {
       const ObjectReader o(reader_, *lamp, top.path_of("head_lamp"),
                            {"diffuse", "ambient", "spot_cutoff", "spot_exponent"});
@@ -71,7 +73,7 @@ class SceneGraphParser {
   }
 
   NodeDesc node(const json& value, const std::string& path) {
-    const ObjectReader o(reader_, value, path, {"name", "parent", "transform", "orbit", "spin"});
+    const ObjectReader o(reader_, value, path, {"name", "parent", "transform", "orbit", "spin", "swing"});
     NodeDesc n;
     n.json_path = path;
     n.name = name(o, "name");
@@ -92,7 +94,9 @@ class SceneGraphParser {
       if (const json* c = a.find("centre"))
         anim.centre = reader_.vec3(*c, a.path_of("centre"), detail::kAnyCoordinate);
       anim.radius = a.number_or("radius", 1.0f, {0.0, 1e6});
-      anim.period_s = a.number_or("period", 10.0f, detail::kPositive);
+      anim.period_s = a.number_or("period", 10.0f, {-1e6, 1e6});
+      // Negative: clockwise seen from above.
+      if (anim.period_s == 0.0f) reader_.fail(a.path_of("period"), "expected a non-zero period");
       anim.height = a.number_or("height", 0.0f, detail::kAnyCoordinate);
       anim.phase_deg = a.number_or("phase", 0.0f, detail::kAnyCoordinate);
       n.orbit = anim;
@@ -108,7 +112,36 @@ class SceneGraphParser {
       anim.phase_deg = a.number_or("phase", 0.0f, detail::kAnyCoordinate);
       n.spin = anim;
     }
+    if (const json* swing = o.find("swing")) {
+      const ObjectReader a(reader_, *swing, o.path_of("swing"), {"axis", "amplitude", "period", "phase"});
+      SwingAnimation anim;
+      if (const json* c = a.find("axis"))
+        anim.axis = reader_.vec3(*c, a.path_of("axis"), detail::kAnyCoordinate);
+      if (anim.axis == glm::vec3(0.0f)) reader_.fail(a.path_of("axis"), "expected a non-zero axis");
+      anim.amplitude_deg = a.number_or("amplitude", 0.0f, {-360.0, 360.0});
+      anim.period_s = a.number_or("period", 10.0f, detail::kPositive);
+      anim.phase_deg = a.number_or("phase", 0.0f, detail::kAnyCoordinate);
+      n.swing = anim;
+    }
     return n;
+  }
+
+  FlareDesc flare(const json& value, const std::string& path) {
+    const ObjectReader o(
+        reader_, value, path,
+        {"light", "color", "gain", "core_deg", "radius_deg", "facing_exponent", "rays", "ray_length_deg"});
+    FlareDesc f;
+    f.json_path = path;
+    f.light = reader_.integer(o.require("light"), o.path_of("light"), 0, 7);
+    if (const json* c = o.find("color")) f.color = glm::vec3(reader_.color(*c, o.path_of("color")));
+    f.gain = o.number_or("gain", 1.0f, {0.0, 1e3});
+    f.radius_deg = o.number_or("radius_deg", 30.0f, {0.0, 80.0, true, false});
+    f.core_deg = o.number_or("core_deg", 1.0f, {0.0, 80.0, true, false});
+    if (f.core_deg >= f.radius_deg) reader_.fail(o.path_of("core_deg"), "must be smaller than radius_deg");
+    f.facing_exponent = o.number_or("facing_exponent", 4.0f, {0.0, 128.0});
+    f.rays = o.integer_or("rays", 0, 0, 16);
+    f.ray_length_deg = o.number_or("ray_length_deg", 6.0f, {0.0, 80.0});
+    return f;
   }
 
   LightAttachmentDesc light(const json& value, const std::string& path) {

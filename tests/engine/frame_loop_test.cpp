@@ -30,14 +30,18 @@ std::pair<BeamFrame, BeamFrame> lamp_extremes(FrameLoop& loop, const hmd::Camera
   return {low, high};
 }
 
-/// Mean luma of the frame at t in the centre of the image, where the camera sees the lamp when it
-/// faces the viewer.
-double beam_region_luma(FrameLoop& loop, const hmd::Camera& camera, double t, bool view_dependent) {
+struct BeamRegion {
+  double luma = 0.0;  // mean luma of the centre of the image, where the camera sees the lamp
+  float flare_strength = 0.0f;
+};
+
+BeamRegion beam_region(FrameLoop& loop, const hmd::Camera& camera, double t, bool view_dependent) {
   loop.set_view_dependent(view_dependent);
   loop.update(t);
   EyeTarget eye(kWidth, kHeight);
   loop.render_eye(camera, eye.target(), eye.viewport());
-  return mean_luma(eye.color, kWidth / 2 - 12, kHeight / 2 - 12, kWidth / 2 + 12, kHeight / 2 + 12);
+  return {mean_luma(eye.color, kWidth / 2 - 12, kHeight / 2 - 12, kWidth / 2 + 12, kHeight / 2 + 12),
+          loop.flare_strength(0)};
 }
 
 TEST(Helicopter, BeamRegionBrightensTowardsTheViewerOnlyWithAmplification) {
@@ -50,21 +54,31 @@ TEST(Helicopter, BeamRegionBrightensTowardsTheViewerOnlyWithAmplification) {
   const glm::vec3 lamp(loop->light_world_position(0, glm::mat4(1.0f)));
   camera.orientation = hmd::look_at_orientation(camera.position, lamp, glm::vec3(0.0f, 1.0f, 0.0f));
   const auto [away, toward] = lamp_extremes(*loop, camera);
-  // The scene must actually sweep the lamp over the viewer: A and D both rise.
-  ASSERT_GT(toward.intensity, away.intensity + 4.0f);
+  // The scene must actually sweep the lamp over the viewer: near c0 = 5 pointing away, near
+  // c0 + c1 + c2 = 16 on the viewer.
+  ASSERT_LT(away.intensity, 5.5f);
+  ASSERT_GT(toward.intensity, 14.0f);
 
-  const double on_away = beam_region_luma(*loop, camera, away.t, true);
-  const double on_toward = beam_region_luma(*loop, camera, toward.t, true);
-  const double off_away = beam_region_luma(*loop, camera, away.t, false);
-  const double off_toward = beam_region_luma(*loop, camera, toward.t, false);
-  RecordProperty("on_away", std::to_string(on_away));
-  RecordProperty("on_toward", std::to_string(on_toward));
-  RecordProperty("off_away", std::to_string(off_away));
-  RecordProperty("off_toward", std::to_string(off_toward));
-  EXPECT_GT(on_toward, on_away * 1.5) << "amplified beam should blind the viewer";
-  EXPECT_GT(on_toward - on_away, 4.0 * std::max(0.0, off_toward - off_away))
-      << "standard GL lighting should barely change: off " << off_away << " -> " << off_toward;
-  EXPECT_LT(off_toward, on_toward);
+  const BeamRegion on_away = beam_region(*loop, camera, away.t, true);
+  const BeamRegion on_toward = beam_region(*loop, camera, toward.t, true);
+  const BeamRegion off_away = beam_region(*loop, camera, away.t, false);
+  const BeamRegion off_toward = beam_region(*loop, camera, toward.t, false);
+  RecordProperty("on_away", std::to_string(on_away.luma));
+  RecordProperty("on_toward", std::to_string(on_toward.luma));
+  RecordProperty("off_away", std::to_string(off_away.luma));
+  RecordProperty("off_toward", std::to_string(off_toward.luma));
+  // Amplified (measured 3.6 -> 239 of 255): the glare saturates the region, the viewer is blinded.
+  EXPECT_GT(on_toward.luma, 220.0) << "the amplified lamp on the viewer should blind";
+  EXPECT_GT(on_toward.luma - on_away.luma, 200.0);
+  EXPECT_GT(on_toward.flare_strength, 12.0f);
+  // Standard GL lighting (measured 3.6 -> 36): the lamp's own small glow, nothing blinding.
+  EXPECT_LT(std::abs(off_toward.luma - off_away.luma), 40.0)
+      << "standard GL lighting should barely change: " << off_away.luma << " -> " << off_toward.luma;
+  EXPECT_LT(off_toward.luma, 64.0);
+  EXPECT_LE(off_toward.flare_strength, 1.0f);
+  // Pointing away the lamp shows no glare, amplified or not; the night scene stays dark there.
+  EXPECT_LT(on_away.flare_strength, 0.05f);
+  EXPECT_LT(on_away.luma, 40.0);
 }
 
 }  // namespace

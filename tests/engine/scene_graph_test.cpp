@@ -50,6 +50,13 @@ TEST(Animation, OrbitPositionIsAFunctionOfTimeOnly) {
   EXPECT_NEAR(glm::distance(origin_of(later), origin_of(quarter)), 0.0f, 1e-3f);
 }
 
+TEST(Animation, NegativeOrbitPeriodFliesClockwise) {
+  scene::OrbitAnimation orbit{glm::vec3(0.0f), 2.0f, -8.0f, 0.0f, 0.0f};
+  // angle = 0 − 360·2/8 = −90°: (r·cos, 0, −r·sin) = (0, 0, +2), a quarter turn clockwise from +x.
+  const glm::mat4 m = animated_local_matrix(glm::mat4(1.0f), orbit, std::nullopt, 2.0);
+  EXPECT_NEAR(glm::distance(origin_of(m), glm::vec3(0, 0, 2)), 0.0f, kEps);
+}
+
 TEST(Animation, SpinRotatesInPlaceAboutTheNodesOwnAxis) {
   scene::SpinAnimation spin{glm::vec3(0, 2, 0), 4.0f, 0.0f};
   const glm::mat4 base = glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0));
@@ -57,6 +64,20 @@ TEST(Animation, SpinRotatesInPlaceAboutTheNodesOwnAxis) {
   EXPECT_NEAR(glm::distance(origin_of(m), glm::vec3(1, 0, 0)), 0.0f, kEps);
   const glm::vec3 x_axis(m * glm::vec4(1, 0, 0, 0));
   EXPECT_NEAR(glm::distance(x_axis, glm::vec3(0, 0, -1)), 0.0f, kEps);
+}
+
+TEST(Animation, SwingOscillatesAboutTheNodesAxisAndComesBack) {
+  scene::SwingAnimation swing{glm::vec3(0, 1, 0), 30.0f, 4.0f, 0.0f};
+  const glm::vec3 forward(0, 0, -1);
+  auto yaw_deg = [&](double t) {
+    const glm::vec3 d(animated_local_matrix(glm::mat4(1.0f), std::nullopt, std::nullopt, t, swing) *
+                      glm::vec4(forward, 0.0f));
+    return glm::degrees(std::atan2(-d.x, -d.z));  // rotation about +y, counter-clockwise from above
+  };
+  EXPECT_NEAR(yaw_deg(0.0), 0.0f, 1e-3f);
+  EXPECT_NEAR(yaw_deg(1.0), 30.0f, 1e-3f);   // a quarter period: +amplitude
+  EXPECT_NEAR(yaw_deg(3.0), -30.0f, 1e-3f);  // three quarters: −amplitude
+  EXPECT_NEAR(yaw_deg(4.0 * 1000 + 1.0), 30.0f, 1e-2f);
 }
 
 TEST(SceneGraph, ChildFollowsParentAnimation) {
@@ -142,6 +163,33 @@ TEST(BadInput, LightAndObjectReferences) {
   expect_error(R"({"luminous": [{"object": "a"}]})", "not a flat rectangle");
   expect_error(R"({"beams": [{"object": "zz", "light": 0}]})", "no object named \"zz\"");
   expect_error(R"({"nodes": [{"name": "a", "colour": 1}]})", "/scene_graph/nodes/0");
+  expect_error(R"({"nodes": [{"name": "a", "swing": {"axis": [0, 0, 0]}}]})",
+               "/scene_graph/nodes/0/swing/axis");
+  expect_error(R"({"nodes": [{"name": "a", "orbit": {"period": 0}}]})", "/scene_graph/nodes/0/orbit/period");
+}
+
+TEST(BadInput, Flares) {
+  expect_error(R"({"flares": [{"light": 2}]})", "/scene_graph/flares/0/light: no light 2");
+  expect_error(R"({"flares": [{"light": 0, "core_deg": 40, "radius_deg": 30}]})",
+               "/scene_graph/flares/0/core_deg: must be smaller than radius_deg");
+  expect_error(R"({"flares": [{"light": 0, "radius_deg": 95}]})", "/scene_graph/flares/0/radius_deg");
+  expect_error(R"({"flares": [{"light": 0, "size": 3}]})", "/scene_graph/flares/0");
+  expect_error(R"({"flares": [{}]})", "/scene_graph/flares/0");
+}
+
+TEST(BadInput, FlareOnADirectionalLight) {
+  const std::string text = R"({"camera": {"position": [0, 0, 10], "target": [0, 0, 0]},
+    "lights": [{"position": [0, 1, 0, 0]}], "objects": [{"primitive": {"type": "box"}}],
+    "scene_graph": {"flares": [{"light": 0}]}})";
+  Result<scene::Scene> scene = scene::parse_scene(text, "test.json");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  Result<scene::SceneGraphDesc> desc = scene::parse_scene_graph(text, "test.json");
+  ASSERT_TRUE(desc.ok()) << desc.error().message;
+  auto loop = FrameLoop::create(std::move(scene.value()), desc.value());
+  ASSERT_FALSE(loop.ok());
+  EXPECT_NE(loop.error().message.find("test.json: /scene_graph/flares/0/light: light 0 is directional"),
+            std::string::npos)
+      << loop.error().message;
 }
 
 }  // namespace

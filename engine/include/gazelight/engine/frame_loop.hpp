@@ -13,6 +13,7 @@
 
 #include "gazelight/core/result.hpp"
 #include "gazelight/engine/head_path.hpp"
+#include "gazelight/engine/lamp_flare.hpp"
 #include "gazelight/engine/scene_graph.hpp"
 #include "gazelight/hmd/camera.hpp"
 #include "gazelight/lighting/batch.hpp"
@@ -66,6 +67,9 @@ class FrameLoop {
   /// a controller), and the head lamp's intensity (Σ c1·A·D).
   float light_intensity(size_t light) const { return intensity_[light]; }
   float head_lamp_intensity() const { return head_lamp_intensity_; }
+  /// Strength of flare `flare` in the last render_eye(): its light's intensity × facing ×
+  /// unoccluded fraction (0 when it was not drawn).
+  float flare_strength(size_t flare) const { return flare_strength_[flare]; }
   /// World position (w = 0: direction) and spot direction of a scene light for `camera_world`
   /// (the camera → world matrix, used by head-attached lights), after update().
   glm::vec4 light_world_position(size_t light, const glm::mat4& camera_world) const;
@@ -79,6 +83,9 @@ class FrameLoop {
                    const raster::RenderTarget& target, const raster::PixelRect& viewport,
                    FrameTimings& timings, raster::DrawStats* stats);
   bool light_object(uint32_t object, const glm::mat4& modelview);
+  void draw_flares(const hmd::Camera& camera, const glm::mat4& view, const glm::mat4& projection,
+                   const raster::RenderTarget& target, const raster::PixelRect& viewport,
+                   raster::DrawStats* stats);
   const glm::mat4& parent_world(size_t light, const glm::mat4& camera_world) const;
 
   scene::Scene scene_;
@@ -109,6 +116,10 @@ class FrameLoop {
 
   // Visible beams: per object, the scene light whose intensity scales its colour (−1 none).
   std::vector<int> beam_of_object_;
+
+  // Lamp flares (glare at bright lamps), drawn after everything else.
+  std::vector<LampFlare> flares_;
+  std::vector<float> flare_strength_;
 
   // Per-frame scratch, sized by create().
   glm::mat4 camera_world_{1.0f};

@@ -21,9 +21,11 @@ namespace gazelight::engine {
 /// Parent index of a node attached directly to the world.
 inline constexpr int kWorldParent = -1;
 
-/// The node's local matrix at time t: T(orbit position) · base · R(spin angle about the node's own axis).
+/// The node's local matrix at time t:
+/// T(orbit position) · base · R(spin angle about the node's own axis) · R(swing angle about its axis).
 glm::mat4 animated_local_matrix(const glm::mat4& base, const std::optional<scene::OrbitAnimation>& orbit,
-                                const std::optional<scene::SpinAnimation>& spin, double t);
+                                const std::optional<scene::SpinAnimation>& spin, double t,
+                                const std::optional<scene::SwingAnimation>& swing = std::nullopt);
 
 class SceneGraph {
  public:
@@ -45,6 +47,7 @@ class SceneGraph {
   std::vector<glm::mat4> base_local_;
   std::vector<std::optional<scene::OrbitAnimation>> orbit_;
   std::vector<std::optional<scene::SpinAnimation>> spin_;
+  std::vector<std::optional<scene::SwingAnimation>> swing_;
   /// Parents before children.
   std::vector<uint32_t> order_;
   std::vector<glm::mat4> world_;

@@ -18,7 +18,8 @@
 namespace gazelight::scene {
 
 /// Circular motion of a node's origin around `centre` in the horizontal plane, evaluated from t:
-/// angle = phase + 360°·t/period, position = centre + (r·cos, height, −r·sin).
+/// angle = phase + 360°·t/period, position = centre + (r·cos, height, −r·sin): counter-clockwise
+/// seen from above, clockwise with a negative period.
 struct OrbitAnimation {
   glm::vec3 centre{0.0f};
   float radius = 1.0f;
@@ -34,6 +35,15 @@ struct SpinAnimation {
   float phase_deg = 0.0f;
 };
 
+/// A back-and-forth rotation about `axis` (node-local), angle = amplitude·sin(phase + 360°·t/period):
+/// a searchlight panning or tilting on its mount.
+struct SwingAnimation {
+  glm::vec3 axis{1.0f, 0.0f, 0.0f};
+  float amplitude_deg = 0.0f;
+  float period_s = 10.0f;
+  float phase_deg = 0.0f;
+};
+
 /// A node: an object of the scene (by name) or a group node of its own (name not an object's).
 struct NodeDesc {
   std::string name;
@@ -43,6 +53,7 @@ struct NodeDesc {
   Transform transform;
   std::optional<OrbitAnimation> orbit;
   std::optional<SpinAnimation> spin;
+  std::optional<SwingAnimation> swing;
   /// e.g. "/scene_graph/nodes/2", for messages.
   std::string json_path;
 };
@@ -83,12 +94,34 @@ struct BeamVisualDesc {
   std::string json_path;
 };
 
+/// The glare of a bright lamp seen by the viewer: a camera-facing additive glow at a positional
+/// light, drawn after the scene, unlit and without depth writes. Its strength is the light's
+/// intensity (controller result, 1 with standard lighting) × how squarely the lamp faces the eye ×
+/// how much of the lamp is unoccluded; the glow profile is strength·gain / (1 + (θ/core)²) at θ
+/// degrees from the lamp, clamped per channel, so a stronger lamp saturates a wider disc.
+struct FlareDesc {
+  int light = 0;
+  glm::vec3 color{1.0f, 0.95f, 0.85f};
+  float gain = 1.0f;
+  /// Angular radius (degrees) where the profile is at half strength.
+  float core_deg = 1.0f;
+  /// Angular radius (degrees) of the glow mesh; the profile is faded to 0 there.
+  float radius_deg = 30.0f;
+  /// Facing factor for a spot light: dot⁺(spot direction, unit(eye − lamp))^facing_exponent.
+  float facing_exponent = 4.0f;
+  /// Thin radial streaks (0 for none) and their angular length at strength 1 (grows as √strength).
+  int rays = 0;
+  float ray_length_deg = 6.0f;
+  std::string json_path;
+};
+
 struct SceneGraphDesc {
   std::vector<NodeDesc> nodes;
   std::vector<LightAttachmentDesc> lights;
   std::vector<LuminousDesc> luminous;
   std::optional<HeadLampDesc> head_lamp;
   std::vector<BeamVisualDesc> beams;
+  std::vector<FlareDesc> flares;
   /// Head trace file (resolved against the scene file's directory), or empty.
   std::string head_path;
   /// Seconds of the head path to play (default: the trace's length, or 10).
