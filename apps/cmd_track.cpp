@@ -1,7 +1,8 @@
 // `gazelight track`: live poses from a head tracker, and recording traces for replay.
 //   gazelight track show SOURCE [--json] [--count N] [--timeout S]
 //   gazelight track record SOURCE --out FILE (--count N | --seconds S) [--timeout S]
-// SOURCE is fob:DEVICE[,options] (docs/tracking.md) or replay:FILE[,speed=1|max].
+// SOURCE is fob:DEVICE[,options], usb:VID:PID|BUS-PORT[,options] (docs/tracking.md) or
+// replay:FILE[,speed=1|max].
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <gazelight/hmd/tracking/replay_tracker.hpp>
 #include <gazelight/hmd/tracking/trace.hpp>
 #include <gazelight/hmd/tracking/tracker.hpp>
+#include <gazelight/hmd/tracking/usb_tracker.hpp>
 
 #include "commands.hpp"
 
@@ -47,6 +49,7 @@ struct OpenedSource {
   std::unique_ptr<Tracker> tracker;
   std::string error;
   int exit_code = kExitOk;
+  std::string description;  // what was opened, for the human output (USB: device and endpoint)
 };
 
 OpenedSource open_source(const std::string& spec) {
@@ -64,6 +67,15 @@ OpenedSource open_source(const std::string& spec) {
     opened.tracker = std::move(tracker.value());
     return opened;
   }
+  if (spec.rfind("usb:", 0) == 0) {
+    auto config = hmd::tracking::parse_usb_tracker_spec(spec.substr(4));
+    if (!config) return fail(config.error().message, kExitBadInput);
+    auto tracker = hmd::tracking::UsbTracker::open(*config);
+    if (!tracker) return fail(tracker.error().message, kExitFailure);
+    opened.description = tracker.value()->device_description();
+    opened.tracker = std::move(tracker.value());
+    return opened;
+  }
   if (spec.rfind("replay:", 0) == 0) {
     hmd::tracking::ReplayOptions options;
     auto path = hmd::tracking::parse_replay_spec(spec.substr(7), options);
@@ -73,10 +85,10 @@ OpenedSource open_source(const std::string& spec) {
     opened.tracker = std::move(tracker.value());
     return opened;
   }
-  return fail(
-      "unknown tracker source \"" + spec +
-          "\" (expected fob:DEVICE[,baud=38400,hemisphere=forward,range=ert,mode=pos-angles] or replay:FILE)",
-      kExitBadInput);
+  return fail("unknown tracker source \"" + spec +
+                  "\" (expected fob:DEVICE[,baud=38400,hemisphere=forward,range=ert,mode=pos-angles], "
+                  "usb:VID:PID[,decoder=gazelight|wrap920], usb:BUS-PORT[.PORT] or replay:FILE)",
+              kExitBadInput);
 }
 
 struct ShowOptions {
@@ -127,6 +139,9 @@ int run_show(const ShowOptions& options) {
     return opened.exit_code;
   }
   Tracker& tracker = *opened.tracker;
+  if (!options.json && !opened.description.empty()) {
+    std::printf("%s: %s\n", tracker.source().c_str(), opened.description.c_str());
+  }
   const InterruptScope interrupt_scope;
   double first_time = 0.0;
   double last_print = -1.0;
@@ -245,7 +260,8 @@ void add_track_command(CLI::App& app) {
   track->require_subcommand(1);
   const char* source_help =
       "fob:DEVICE[,baud=38400,hemisphere=forward,range=36|72|ert,mode=pos-angles|pos-quat|pos-matrix,birds=N,"
-      "report=stream|point] or replay:FILE[,speed=1|max]";
+      "report=stream|point], usb:VID:PID|BUS-PORT[.PORT][,decoder=gazelight|wrap920,interface=N,stall_ms=N,"
+      "gyro_dps=N] or replay:FILE[,speed=1|max]";
 
   auto show_options = std::make_shared<ShowOptions>();
   CLI::App* show =

@@ -10,4 +10,13 @@ gazelight_add_test(tracking_pty_test
   LIBS gazelight::platform gazelight::hmd gazelight_bird_emulator nlohmann_json::nlohmann_json
   LABELS "tracking;pty")
 add_dependencies(tracking_pty_test gazelight)
-target_compile_definitions(tracking_pty_test PRIVATE GAZELIGHT_CLI="$<TARGET_FILE:gazelight>")
+target_compile_definitions(tracking_pty_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
+
+# USB trackers: the report decoders and the IMU filter (pure), `usb:` specs and the missing-device
+# errors of the driver and the CLI. The driver against a real gadget runs in tests/hil (usb guest).
+gazelight_add_test(tracking_usb_test
+  SOURCES usb_reports_test.cpp usb_imu_filter_test.cpp usb_tracker_test.cpp
+  LIBS gazelight::hmd
+  LABELS "tracking;usb")
+add_dependencies(tracking_usb_test gazelight)
+target_compile_definitions(tracking_usb_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
