@@ -1,0 +1,421 @@
+// V4L2 tests that run inside the HIL guest (Debian's kernel under QEMU) against the vivid driver:
+// capture (formats, streaming, a changing texture, YUYV conversion checked against vivid's own
+// RGB), the v4l2out display backend, the output → capture loopback, and faults (stream stopped,
+// device closed mid-stream, the driver unbound and rebound under a running capture).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <linux/v4l2-dv-timings.h>
+#include <linux/videodev2.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "gazelight/platform/display.hpp"
+#include "gazelight/platform/display_pacer.hpp"
+#include "gazelight/platform/v4l2_capture.hpp"
+#include "gazelight/platform/v4l2_device.hpp"
+#include "gazelight/platform/video_convert.hpp"
+
+namespace gazelight::hil {
+namespace {
+
+using platform::CaptureRequest;
+using platform::V4l2Capture;
+using platform::VideoFrame;
+using Clock = std::chrono::steady_clock;
+
+/// The first /dev/videoN of the vivid driver with capability `cap`, or "".
+std::string vivid_node(uint32_t cap) {
+  for (int n = 0; n < 16; ++n) {
+    const std::string path = "/dev/video" + std::to_string(n);
+    Result<platform::V4l2DeviceInfo> info = platform::probe_v4l2(path);
+    if (info && info->driver == "vivid" && (info->capabilities & cap) != 0) return path;
+  }
+  return "";
+}
+
+std::string capture_node() {
+  return vivid_node(V4L2_CAP_VIDEO_CAPTURE);
+}
+std::string output_node() {
+  return vivid_node(V4L2_CAP_VIDEO_OUTPUT);
+}
+
+/// Waits (polling, as the frame loop would) for a frame newer than `after`, up to `timeout`.
+const VideoFrame* wait_for_frame(V4l2Capture& capture, uint64_t after, std::chrono::milliseconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (Clock::now() < deadline) {
+    const VideoFrame* frame = capture.take_newest();
+    if (frame != nullptr && frame->index > after) return frame;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return nullptr;
+}
+
+std::vector<raster::Rgba8> to_rgba(const VideoFrame& frame) {
+  std::vector<raster::Rgba8> texels(static_cast<size_t>(frame.width) * static_cast<size_t>(frame.height));
+  platform::video_frame_to_rgba(frame, texels);
+  return texels;
+}
+
+CaptureRequest webcam_request(const std::string& device) {
+  CaptureRequest request;
+  request.device = device;
+  request.width = 640;
+  request.height = 480;
+  request.frame_rate_hz = 25.0;
+  request.input = 0;  // vivid's webcam input: a colour-bar test pattern with a frame counter
+  return request;
+}
+
+int find_control(int fd, const std::string& name) {
+  v4l2_queryctrl query{};
+  query.id = V4L2_CTRL_FLAG_NEXT_CTRL;
+  while (ioctl(fd, VIDIOC_QUERYCTRL, &query) == 0) {
+    if (name == reinterpret_cast<const char*>(query.name)) return static_cast<int>(query.id);
+    query.id |= V4L2_CTRL_FLAG_NEXT_CTRL;
+  }
+  return -1;
+}
+
+bool set_control(int fd, const std::string& name, int value) {
+  const int id = find_control(fd, name);
+  if (id < 0) return false;
+  v4l2_control control{static_cast<uint32_t>(id), value};
+  return ioctl(fd, VIDIOC_S_CTRL, &control) == 0;
+}
+
+// ------------------------------------------------------------------------------------ capture
+
+TEST(VividCapture, FormatsEnumerated) {
+  const std::string node = capture_node();
+  ASSERT_FALSE(node.empty()) << "no vivid capture node under /dev/video*";
+  Result<platform::V4l2DeviceInfo> info = platform::probe_v4l2(node);
+  ASSERT_TRUE(info.ok()) << info.error().message;
+  std::printf("%s", platform::describe(*info).c_str());
+  EXPECT_TRUE(info->can_capture());
+  EXPECT_TRUE(info->can_stream());
+  EXPECT_GE(info->inputs.size(), 4u) << "vivid has webcam, TV, S-Video and HDMI inputs";
+  bool yuyv_640 = false;
+  bool rgb24 = false;
+  for (const platform::V4l2FormatInfo& f : info->capture_formats) {
+    rgb24 = rgb24 || f.fourcc == V4L2_PIX_FMT_RGB24;
+    if (f.fourcc != V4L2_PIX_FMT_YUYV) continue;
+    for (const platform::V4l2FrameSize& s : f.sizes) {
+      if (s.width == 640 && s.height == 480) {
+        yuyv_640 = true;
+        EXPECT_FALSE(s.rates_hz.empty()) << "the webcam input lists frame intervals";
+      }
+    }
+  }
+  EXPECT_TRUE(yuyv_640) << platform::summarize_formats(info->capture_formats);
+  EXPECT_TRUE(rgb24) << platform::summarize_formats(info->capture_formats);
+}
+
+TEST(VividCapture, FramesStreamAndTheTextureChanges) {
+  Result<std::unique_ptr<V4l2Capture>> capture = V4l2Capture::open(webcam_request(capture_node()));
+  ASSERT_TRUE(capture.ok()) << capture.error().message;
+  const platform::CaptureStats stats = (*capture)->stats();
+  EXPECT_EQ(stats.fourcc, V4L2_PIX_FMT_YUYV) << "YUYV is preferred";
+  EXPECT_EQ(stats.width, 640);
+  EXPECT_EQ(stats.height, 480);
+  const VideoFrame* first = wait_for_frame(**capture, 0, std::chrono::seconds(10));
+  ASSERT_NE(first, nullptr) << "no frame within 10 s";
+  const std::vector<raster::Rgba8> first_texels = to_rgba(*first);
+  const uint32_t first_sequence = first->sequence;
+  const uint64_t first_index = first->index;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const VideoFrame* later = wait_for_frame(**capture, first_index, std::chrono::seconds(10));
+  ASSERT_NE(later, nullptr) << "frames stopped after the first";
+  EXPECT_GT(later->sequence, first_sequence);
+  EXPECT_GT(later->timestamp_ns, 0u);
+  // Frame age when the frame loop takes it: driver timestamp (CLOCK_MONOTONIC) to now.
+  const double age_ms =
+      static_cast<double>(static_cast<int64_t>(platform::monotonic_ns() - later->timestamp_ns)) / 1e6;
+  std::printf(
+      "capture: frame taken %.1f ms after the driver stamped it (vivid stamps its ideal frame time; TCG "
+      "guest: not a hardware figure)\n",
+      age_ms);
+  const std::vector<raster::Rgba8> later_texels = to_rgba(*later);
+  size_t changed = 0;
+  for (size_t i = 0; i < first_texels.size(); ++i) changed += first_texels[i] == later_texels[i] ? 0 : 1;
+  EXPECT_GT(changed, 0u) << "vivid's frame counter text changes every frame";
+  const float luminance = platform::video_frame_mean_luminance(*later);
+  EXPECT_GT(luminance, 0.1F);
+  EXPECT_LT(luminance, 0.9F);
+  std::printf("capture: %llu frames, %llu corrupt, %.1f Hz, %zu texels changed, mean luminance %.3f\n",
+              static_cast<unsigned long long>((*capture)->stats().frames),
+              static_cast<unsigned long long>((*capture)->stats().corrupt_frames), stats.frame_rate_hz,
+              changed, static_cast<double>(luminance));
+}
+
+TEST(VividCapture, YuyvConversionMatchesVividsOwnRgb) {
+  // The same colour-bar pattern captured as RGB24 (vivid's RGB) and as YUYV (converted by us).
+  std::vector<std::vector<raster::Rgba8>> pictures;
+  for (uint32_t fourcc : {V4L2_PIX_FMT_RGB24, V4L2_PIX_FMT_YUYV, V4L2_PIX_FMT_BGR24}) {
+    CaptureRequest request = webcam_request(capture_node());
+    request.formats = {fourcc};
+    Result<std::unique_ptr<V4l2Capture>> capture = V4l2Capture::open(request);
+    ASSERT_TRUE(capture.ok()) << capture.error().message;
+    const VideoFrame* frame = wait_for_frame(**capture, 0, std::chrono::seconds(10));
+    ASSERT_NE(frame, nullptr) << platform::fourcc_name(fourcc) << ": no frame";
+    pictures.push_back(to_rgba(*frame));
+  }
+  // Compare the middle of each of the eight bars on a row below the text (3/4 down).
+  int worst = 0;
+  for (int bar = 0; bar < 8; ++bar) {
+    const size_t texel = static_cast<size_t>(360 * 640 + bar * 80 + 40);
+    const raster::Rgba8 rgb = pictures[0][texel];
+    for (size_t other = 1; other < pictures.size(); ++other) {
+      const raster::Rgba8 c = pictures[other][texel];
+      worst = std::max({worst, std::abs(c.r - rgb.r), std::abs(c.g - rgb.g), std::abs(c.b - rgb.b)});
+    }
+  }
+  // vivid rounds its own RGB → YUV; BT.601 limited range loses about 1/219 per step both ways.
+  EXPECT_LE(worst, 3) << "YUYV converted by gazelight differs from vivid's RGB24 by " << worst << " levels";
+  EXPECT_EQ(pictures[0][360 * 640 + 40], pictures[2][360 * 640 + 40]) << "RGB24 and BGR24 agree exactly";
+}
+
+TEST(VividCapture, AFormatTheDeviceWillNotGiveIsAClearError) {
+  CaptureRequest request = webcam_request(capture_node());
+  request.formats = {V4L2_PIX_FMT_MJPEG};  // vivid has no compressed formats
+  Result<std::unique_ptr<V4l2Capture>> capture = V4l2Capture::open(request);
+  ASSERT_FALSE(capture.ok());
+  const std::string& message = capture.error().message;
+  EXPECT_NE(message.find(request.device + ": offers no format gazelight can use (wanted MJPG"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("YUYV"), std::string::npos) << "the error lists what the device offers: " << message;
+}
+
+// ------------------------------------------------------------------------------------ output
+
+TEST(VividOutput, AcceptsFramesAtTheRequestedRate) {
+  const std::string node = output_node();
+  ASSERT_FALSE(node.empty()) << "no vivid output node under /dev/video*";
+  platform::DisplayRequest request;
+  request.width = 640;
+  request.height = 480;
+  request.refresh_hz = 30.0;
+  Result<std::unique_ptr<platform::DisplayBackend>> display =
+      platform::open_display("v4l2out:" + node, request);
+  ASSERT_TRUE(display.ok()) << display.error().message;
+  std::printf("%s\n", platform::describe((*display)->info()).c_str());
+  EXPECT_EQ((*display)->info().backend, "v4l2out");
+  constexpr int kFrames = 30;
+  const uint64_t start = platform::monotonic_ns();
+  for (int frame = 0; frame < kFrames; ++frame) {
+    const raster::ColorView back = (*display)->back_buffer();
+    for (int y = 0; y < back.height; ++y)
+      std::memset(back.row(y), frame * 8, static_cast<size_t>(back.width) * 4);
+    Result<platform::PresentResult> shown = (*display)->present();
+    ASSERT_TRUE(shown.ok()) << "frame " << frame << ": " << shown.error().message;
+    EXPECT_EQ(shown->refresh_index, static_cast<uint64_t>(frame));
+  }
+  const double seconds = static_cast<double>(platform::monotonic_ns() - start) / 1e9;
+  std::printf("output: %d frames in %.3f s (%.1f Hz requested)\n", kFrames, seconds, request.refresh_hz);
+  // Paced, not flooded: 30 frames at 30 Hz span at least 29 periods.
+  EXPECT_GE(seconds, (kFrames - 1) / request.refresh_hz * 0.95);
+}
+
+// ------------------------------------------------------------------------------------ loopback
+
+/// Routes vivid's HDMI output into its HDMI input (hil.md: input 3, output 1, 640x480p60 on both,
+/// "Loop Video" on) and turns the capture's text overlay off.
+void set_up_hdmi_loop(const std::string& capture, const std::string& output) {
+  const int cap = open(capture.c_str(), O_RDWR);
+  const int out = open(output.c_str(), O_RDWR);
+  ASSERT_GE(cap, 0) << capture;
+  ASSERT_GE(out, 0) << output;
+  int input = 3;
+  int output_index = 1;
+  EXPECT_EQ(ioctl(cap, VIDIOC_S_INPUT, &input), 0) << "S_INPUT 3 (HDMI): " << std::strerror(errno);
+  EXPECT_EQ(ioctl(out, VIDIOC_S_OUTPUT, &output_index), 0) << "S_OUTPUT 1 (HDMI): " << std::strerror(errno);
+  v4l2_dv_timings timings = V4L2_DV_BT_CEA_640X480P59_94;
+  EXPECT_EQ(ioctl(cap, VIDIOC_S_DV_TIMINGS, &timings), 0) << "capture S_DV_TIMINGS: " << std::strerror(errno);
+  timings = V4L2_DV_BT_CEA_640X480P59_94;
+  EXPECT_EQ(ioctl(out, VIDIOC_S_DV_TIMINGS, &timings), 0) << "output S_DV_TIMINGS: " << std::strerror(errno);
+  EXPECT_TRUE(set_control(cap, "Loop Video", 1)) << "vivid's Loop Video control";
+  set_control(cap, "OSD Text Mode", 2);  // no text over the looped picture, where the control exists
+  close(out);
+  close(cap);
+}
+
+/// A picture that differs per pattern number in every channel and position.
+void draw_pattern(const raster::ColorView& view, int pattern) {
+  for (int y = 0; y < view.height; ++y) {
+    uint8_t* row = view.row(y);
+    for (int x = 0; x < view.width; ++x) {
+      row[4 * x] = static_cast<uint8_t>(x + 37 * pattern);
+      row[4 * x + 1] = static_cast<uint8_t>(y + 11 * pattern);
+      row[4 * x + 2] = static_cast<uint8_t>((x ^ y) + 101 * pattern);
+      row[4 * x + 3] = 255;
+    }
+  }
+}
+
+/// Bytes of `frame` (RGB24) that differ from the RGBA `view`.
+size_t differing_bytes(const VideoFrame& frame, const raster::ColorView& view) {
+  size_t differing = 0;
+  for (int y = 0; y < frame.height && y < view.height; ++y) {
+    const uint8_t* got = frame.row(y).data();
+    const uint8_t* want = view.row(y);
+    for (int x = 0; x < frame.width; ++x) {
+      for (int c = 0; c < 3; ++c) differing += got[3 * x + c] != want[4 * x + c] ? 1 : 0;
+    }
+  }
+  return differing;
+}
+
+TEST(VividLoopback, CaptureReturnsExactlyWhatWasWritten) {
+  const std::string cap_node = capture_node();
+  const std::string out_node = output_node();
+  ASSERT_FALSE(cap_node.empty() || out_node.empty());
+  set_up_hdmi_loop(cap_node, out_node);
+  // vivid loops only when both queues use the same format and size: RGB24 on both.
+  platform::DisplayRequest request;
+  request.width = 640;
+  request.height = 480;
+  request.refresh_hz = 120.0;  // faster than vivid's 60 Hz: DQBUF back-pressure keeps its queue full
+  Result<std::unique_ptr<platform::DisplayBackend>> display =
+      platform::open_display("v4l2out:" + out_node + ",format=RGB3", request);
+  ASSERT_TRUE(display.ok()) << display.error().message;
+  CaptureRequest capture_request;
+  capture_request.device = cap_node;
+  capture_request.formats = {V4L2_PIX_FMT_RGB24};
+  capture_request.frame_rate_hz = 0.0;  // HDMI: the timings set the rate
+  Result<std::unique_ptr<V4l2Capture>> capture = V4l2Capture::open(capture_request);
+  ASSERT_TRUE(capture.ok()) << capture.error().message;
+  ASSERT_EQ((*capture)->stats().width, 640);
+  for (int pattern = 1; pattern <= 3; ++pattern) {
+    const raster::ColorView back = (*display)->back_buffer();
+    draw_pattern(back, pattern);
+    size_t best = SIZE_MAX;
+    int frames_seen = 0;
+    const auto deadline = Clock::now() + std::chrono::seconds(15);
+    while (best != 0 && Clock::now() < deadline) {
+      Result<platform::PresentResult> shown = (*display)->present();
+      ASSERT_TRUE(shown.ok()) << shown.error().message;
+      if (const VideoFrame* frame = (*capture)->take_newest(); frame != nullptr) {
+        ++frames_seen;
+        best = std::min(best, differing_bytes(*frame, back));
+      }
+    }
+    EXPECT_EQ(best, 0u) << "pattern " << pattern << ": no captured frame equals the written one ("
+                        << frames_seen << " frames seen, the closest differs in " << best << " bytes)";
+    std::printf("loopback: pattern %d came back exactly after %d captured frames\n", pattern, frames_seen);
+  }
+}
+
+// ------------------------------------------------------------------------------------ faults
+
+TEST(VividFaults, StreamStoppedMidStreamKeepsTheHeldFrame) {
+  Result<std::unique_ptr<V4l2Capture>> capture = V4l2Capture::open(webcam_request(capture_node()));
+  ASSERT_TRUE(capture.ok()) << capture.error().message;
+  const VideoFrame* frame = wait_for_frame(**capture, 0, std::chrono::seconds(10));
+  ASSERT_NE(frame, nullptr);
+  const std::vector<uint8_t> bytes = frame->bytes;
+  const uint64_t index = frame->index;
+  (*capture)->stop();  // STREAMOFF while the driver is filling buffers
+  (*capture)->stop();  // twice is harmless
+  EXPECT_FALSE((*capture)->stats().streaming);
+  EXPECT_EQ((*capture)->held().index, index);
+  EXPECT_EQ((*capture)->held().bytes, bytes) << "the held frame is the last good one";
+  (void)(*capture)->take_newest();  // at most one frame published before the stop
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ((*capture)->take_newest(), nullptr) << "no frame after STREAMOFF";
+  // The device is free again: a new capture streams.
+  Result<std::unique_ptr<V4l2Capture>> again = V4l2Capture::open(webcam_request(capture_node()));
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_NE(wait_for_frame(**again, 0, std::chrono::seconds(10)), nullptr);
+}
+
+TEST(VividFaults, DeviceClosedMidStreamRepeatedly) {
+  for (int round = 0; round < 5; ++round) {
+    Result<std::unique_ptr<V4l2Capture>> capture = V4l2Capture::open(webcam_request(capture_node()));
+    ASSERT_TRUE(capture.ok()) << "round " << round << ": " << capture.error().message;
+    std::this_thread::sleep_for(std::chrono::milliseconds(30 * round));  // close at different points
+  }
+  platform::DisplayRequest request;
+  request.width = 640;
+  request.height = 480;
+  request.refresh_hz = 60.0;
+  for (int round = 0; round < 3; ++round) {
+    Result<std::unique_ptr<platform::DisplayBackend>> display =
+        platform::open_display("v4l2out:" + output_node(), request);
+    ASSERT_TRUE(display.ok()) << display.error().message;
+    for (int frame = 0; frame < round * 3; ++frame) ASSERT_TRUE((*display)->present().ok());
+  }
+  Result<std::unique_ptr<V4l2Capture>> capture = V4l2Capture::open(webcam_request(capture_node()));
+  ASSERT_TRUE(capture.ok()) << capture.error().message;
+  EXPECT_NE(wait_for_frame(**capture, 0, std::chrono::seconds(10)), nullptr);
+}
+
+bool write_sysfs(const std::string& path, const std::string& value) {
+  std::ofstream file(path);
+  file << value;
+  file.flush();
+  return static_cast<bool>(file);
+}
+
+TEST(VividUnplug, DriverUnboundUnderACaptureIsReportedOnceAndRecovered) {
+  const std::string node = capture_node();
+  std::mutex mutex;
+  std::vector<std::string> reports;
+  CaptureRequest request = webcam_request(node);
+  request.retry_min_ms = 50;
+  request.retry_max_ms = 400;
+  request.report = [&](const std::string& message) {
+    std::lock_guard lock(mutex);
+    reports.push_back(message);
+    std::printf("report: %s\n", message.c_str());
+  };
+  Result<std::unique_ptr<V4l2Capture>> capture = V4l2Capture::open(request);
+  ASSERT_TRUE(capture.ok()) << capture.error().message;
+  const VideoFrame* frame = wait_for_frame(**capture, 0, std::chrono::seconds(10));
+  ASSERT_NE(frame, nullptr);
+  const uint64_t held = frame->index;
+  const std::string driver = "/sys/bus/platform/drivers/vivid/";
+  ASSERT_TRUE(write_sysfs(driver + "unbind", "vivid.0")) << "cannot unbind vivid.0: " << std::strerror(errno);
+  auto deadline = Clock::now() + std::chrono::seconds(10);
+  while ((*capture)->stats().faults < 3 && Clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_GE((*capture)->stats().faults, 3u) << "the lost device and failed reopens are counted";
+  // A frame published just before the unbind may still be waiting: take it, then nothing more
+  // arrives while the device is gone and the held frame stays.
+  (void)(*capture)->take_newest();
+  const uint64_t last_good = (*capture)->held().index;
+  EXPECT_GE(last_good, held);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ((*capture)->take_newest(), nullptr) << "no frames while the device is gone";
+  EXPECT_EQ((*capture)->held().index, last_good) << "the texture keeps its last good frame";
+  EXPECT_FALSE((*capture)->held().bytes.empty());
+  {
+    std::lock_guard lock(mutex);
+    ASSERT_EQ(reports.size(), 1u) << "one report per loss, not one per retry";
+    EXPECT_NE(reports[0].find(node), std::string::npos) << reports[0];
+  }
+  ASSERT_TRUE(write_sysfs(driver + "bind", "vivid.0")) << "cannot rebind vivid.0: " << std::strerror(errno);
+  deadline = Clock::now() + std::chrono::seconds(15);
+  while ((*capture)->stats().recoveries == 0 && Clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ((*capture)->stats().recoveries, 1u) << "capture did not come back after the rebind";
+  EXPECT_NE(wait_for_frame(**capture, last_good, std::chrono::seconds(10)), nullptr)
+      << "no frames after recovery";
+  std::lock_guard lock(mutex);
+  ASSERT_EQ(reports.size(), 2u);
+  EXPECT_NE(reports[1].find("streaming again"), std::string::npos) << reports[1];
+}
+
+}  // namespace
+}  // namespace gazelight::hil
