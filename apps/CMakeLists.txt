@@ -1,6 +1,26 @@
-add_executable(gazelight main.cpp text_input.cpp cmd_vdl_eval.cpp cmd_render.cpp cmd_light_eval.cpp cmd_track.cpp cmd_hmd.cpp cmd_run.cpp cmd_figure.cpp)
-target_link_libraries(gazelight PRIVATE gazelight::engine gazelight::scene gazelight::lighting gazelight::raster
+# The stereo frame loop of `gazelight run`, a library so that tests drive it in-process.
+add_library(gazelight_run_loop STATIC run_loop.cpp run_pose_source.cpp run_tracker_source.cpp run_latency_chart.cpp)
+target_include_directories(gazelight_run_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gazelight_run_loop PUBLIC gazelight::engine gazelight::hmd gazelight::platform CLI11::CLI11)
+gazelight_configure_target(gazelight_run_loop)
+add_executable(gazelight main.cpp text_input.cpp cmd_vdl_eval.cpp cmd_render.cpp cmd_light_eval.cpp cmd_track.cpp cmd_hmd.cpp cmd_run.cpp cmd_figure.cpp cmd_video.cpp)
+target_link_libraries(gazelight PRIVATE gazelight_run_loop gazelight_display_window gazelight::engine gazelight::scene gazelight::lighting gazelight::raster
                                         gazelight::platform gazelight::hmd CLI11::CLI11
                                         nlohmann_json::nlohmann_json)
 gazelight_configure_target(gazelight)
+# `gazelight bench` (issue 5): the frame-latency harness. The Mesa rows need OSMesa (built without them
+# only where it is absent); allocation counting replaces operator new, so sanitizer builds leave it out.
+target_sources(gazelight PRIVATE cmd_bench.cpp bench_frames.cpp bench_report.cpp bench_mesa.cpp bench_allocations.cpp)
+target_compile_definitions(gazelight PRIVATE GAZELIGHT_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+                                             GAZELIGHT_COUNT_ALLOCATIONS=$<IF:$<BOOL:${GAZELIGHT_SANITIZE}>,0,1>)
+if(GAZELIGHT_WITH_OSMESA)
+  pkg_check_modules(OSMESA_BENCH_APP QUIET IMPORTED_TARGET osmesa)
+endif()
+if(OSMESA_BENCH_APP_FOUND)
+  target_link_libraries(gazelight PRIVATE PkgConfig::OSMESA_BENCH_APP)
+  set_source_files_properties(bench_mesa.cpp PROPERTIES COMPILE_DEFINITIONS GAZELIGHT_HAS_OSMESA=1)
+else()
+  message(STATUS "gazelight bench: OSMesa not found, no Mesa rows (tools/install-deps.sh installs libosmesa6-dev)")
+  set_source_files_properties(bench_mesa.cpp PROPERTIES COMPILE_DEFINITIONS GAZELIGHT_HAS_OSMESA=0)
+endif()
 install(TARGETS gazelight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

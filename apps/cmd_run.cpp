@@ -1,7 +1,11 @@
-// `gazelight run SCENE [--frames N] [--out DIR] [--width W --height H]`: plays a view-dependent scene
-// over its scripted head path headless, writing one PNG per frame and a per-frame latency summary.
+// `gazelight run SCENE [--hmd PROFILE] [--display SPEC] [--tracker SOURCE] [--frames N] [--out DIR]`:
+// plays a view-dependent scene on an HMD profile's stereo output (each eye with its own camera and a
+// late-latched pose), through a display backend (PNG frames by default), and writes the per-frame
+// latency report (latency.txt and latency.png).
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -11,79 +15,198 @@
 #include "commands.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/engine/frame_stats.hpp"
+#include "gazelight/hmd/profile.hpp"
+#include "gazelight/platform/display.hpp"
+#include "gazelight/platform/display_restore.hpp"
+#include "gazelight/platform/display_sdl.hpp"
 #include "gazelight/platform/image_io.hpp"
-#include "gazelight/raster/render_target.hpp"
+#include "run_latency_chart.hpp"
+#include "run_loop.hpp"
+#include "run_pose_source.hpp"
+#include "run_tracker_source.hpp"
+#include "run_window_pointer.hpp"
 
 namespace gazelight::apps {
 namespace {
 
 struct RunOptions {
   std::string scene_path;
+  std::string hmd = "v8";
+  std::string display;
+  std::string tracker;
+  std::string stereo;
   std::string out_dir;
-  int frames = 60;
-  int width = 640;
-  int height = 480;
+  long frames = 0;  // 0: to the end of the head path (or of the tracker's samples)
+  bool sync_code = false;
   bool standard_lighting = false;
 };
 
-int run_scene(const RunOptions& options) {
-  Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(options.scene_path);
-  if (!loaded.ok()) {
-    std::fprintf(stderr, "gazelight run: %s\n", loaded.error().message.c_str());
-    return kExitBadInput;
+/// Frames a run logs: every frame of a short run, the newest ten minutes at 120 Hz (about 6 MB) of a
+/// longer or open-ended one.
+size_t report_capacity(const RunOptions& options, bool scripted, double duration_s, double refresh_hz) {
+  constexpr size_t kMaxLogged = size_t{10} * 60 * 120;
+  size_t frames = kMaxLogged;
+  if (options.frames > 0) {
+    frames = static_cast<size_t>(options.frames);
+  } else if (scripted) {
+    frames = static_cast<size_t>(std::ceil(duration_s * refresh_hz)) + 2;
   }
-  engine::FrameLoop& loop = *loaded.value();
-  loop.set_view_dependent(!options.standard_lighting);
-  const std::filesystem::path out =
-      options.out_dir.empty()
-          ? std::filesystem::path("out") / std::filesystem::path(options.scene_path).stem()
-          : std::filesystem::path(options.out_dir);
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) {
-    std::fprintf(stderr, "gazelight run: %s: cannot create directory: %s\n", out.string().c_str(),
-                 ec.message().c_str());
-    return kExitFailure;
+  return std::min(frames, kMaxLogged);
+}
+
+std::filesystem::path default_out_dir(const RunOptions& options) {
+  return std::filesystem::path("out") / std::filesystem::path(options.scene_path).stem();
+}
+
+Status write_text(const std::string& path, const std::string& text) {
+  const std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(text.data()), text.size());
+  return platform::write_file_atomically(path, bytes);
+}
+
+int run_scene(const RunOptions& options) {
+  // First SIGINT/SIGTERM ends the loop normally, so the display restores its mode and console.
+  platform::install_display_signal_handlers(/*graceful=*/true);
+  const auto fail = [](int code, const std::string& message) {
+    std::fprintf(stderr, "gazelight run: %s\n", message.c_str());
+    return code;
+  };
+
+  Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(options.scene_path);
+  if (!loaded) return fail(kExitBadInput, loaded.error().message);
+  engine::FrameLoop& frames = *loaded.value();
+  frames.set_view_dependent(!options.standard_lighting);
+
+  Result<hmd::HmdProfile> profile = hmd::find_profile(options.hmd);
+  if (!profile) return fail(kExitBadInput, "--hmd '" + options.hmd + "': " + profile.error().message);
+  if (!options.stereo.empty()) {
+    const std::optional<hmd::StereoMode> mode = hmd::parse_stereo_mode(options.stereo);
+    if (!mode) {
+      return fail(kExitBadInput,
+                  "--stereo '" + options.stereo + "': expected side-by-side, frame-sequential or mono");
+    }
+    profile->stereo = *mode;
   }
 
-  raster::ColorBuffer color(options.width, options.height, raster::PixelFormat::kRgba8888);
-  raster::DepthBuffer depth(options.width, options.height);
-  const raster::RenderTarget target{color.view(), depth.view()};
-  const raster::PixelRect viewport{0, 0, options.width, options.height};
-  const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+  // Mouse-look needs the window opened below; every other source opens now, before the display
+  // takes over the screen, so its errors reach a visible terminal.
+  const bool mouse_look = options.tracker == "window";
+  const std::string display_spec =
+      options.display.empty()
+          ? "png:" + (options.out_dir.empty() ? default_out_dir(options).string() : options.out_dir)
+          : options.display;
+  if (mouse_look && !platform::is_window_display_spec(display_spec)) {
+    return fail(kExitBadInput,
+                "--tracker window is mouse-look in the preview window: it needs --display window");
+  }
+  std::unique_ptr<hmd::tracking::Tracker> tracker;
+  if (!options.tracker.empty() && !mouse_look) {
+    OpenedTracker opened = open_tracker_source(options.tracker);
+    if (!opened.tracker) return fail(opened.exit_code, opened.error);
+    tracker = std::move(opened.tracker);
+  }
+
+  const std::filesystem::path out =
+      options.out_dir.empty() ? default_out_dir(options) : std::filesystem::path(options.out_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) return fail(kExitFailure, out.string() + ": cannot create directory: " + ec.message());
+
+  std::unique_ptr<platform::DisplayBackend> display;
+  platform::WindowInput* window_input = nullptr;
+  if (platform::is_window_display_spec(display_spec)) {
+    Result<platform::OpenedWindow> window =
+        platform::open_window_display(display_spec, hmd::display_request(*profile));
+    if (!window) return fail(kExitBadInput, window.error().message);
+    display = std::move(window->display);
+    window_input = window->input;
+  } else {
+    Result<std::unique_ptr<platform::DisplayBackend>> opened =
+        platform::open_display(display_spec, hmd::display_request(*profile));
+    if (!opened) return fail(kExitBadInput, opened.error().message);
+    display = std::move(opened.value());
+  }
+
+  const scene::SceneCamera& lens = frames.scene().camera;
+  const hmd::HeadPose scene_pose{lens.position,
+                                 hmd::look_at_orientation(lens.position, lens.target, lens.up)};
+  std::unique_ptr<WindowPointer> pointer;
+  if (mouse_look) {
+    pointer = std::make_unique<WindowPointer>(*window_input);
+    hmd::tracking::MouseLookConfig look;
+    look.position_m = glm::dvec3(scene_pose.position);
+    look.start = hmd::tracking::euler_from_orientation(glm::dquat(scene_pose.orientation));
+    tracker = std::make_unique<hmd::tracking::MouseLookTracker>(*pointer, look);
+  }
+  std::unique_ptr<HeadPoseSource> poses;
+  if (tracker) {
+    poses = std::make_unique<TrackerPoseSource>(*tracker, scene_pose);
+  } else {
+    poses = std::make_unique<ScriptedPoseSource>(frames.head_path());
+  }
+  const bool scripted = tracker == nullptr;
+  const double duration_s = frames.duration_s();
+  hmd::PresenterOptions presenter_options;
+  presenter_options.sync_code = options.sync_code;
+  Result<std::unique_ptr<StereoRunLoop>> created = StereoRunLoop::create(
+      frames, *profile, *display, *poses,
+      report_capacity(options, scripted, duration_s, profile->input_refresh_hz), presenter_options);
+  if (!created) return fail(kExitBadInput, created.error().message);
+  StereoRunLoop& loop = *created.value();
+
+  std::fprintf(stderr, "hmd: %s (%s, %dx%d per eye, IPD %.1f mm)\n%s\n", profile->name.c_str(),
+               std::string(hmd::stereo_mode_name(profile->stereo)).c_str(), profile->eye_width,
+               profile->eye_height, profile->ipd_m * 1000.0, platform::describe(display->info()).c_str());
+  std::fprintf(stderr, "head: %s\n", scripted ? "the scene's scripted head path" : options.tracker.c_str());
+
   const bool show_progress = isatty(fileno(stderr)) != 0;
-  std::vector<engine::FrameTimings> timings(static_cast<size_t>(options.frames));
-  const double step = loop.duration_s() / options.frames;
-  for (int i = 0; i < options.frames; ++i) {
-    const double t = step * i;
-    loop.update(t);
-    const hmd::Camera camera = engine::head_camera(loop.head_path().pose(t), loop.scene().camera, aspect);
-    loop.render_eye(camera, target, viewport, &timings[static_cast<size_t>(i)]);
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%04d.png", i);
-    if (Status written = platform::write_png((out / name).string(), options.width, options.height,
-                                             engine::displayed_rgba(color));
-        !written.ok()) {
-      std::fprintf(stderr, "%sgazelight run: %s\n", show_progress ? "\n" : "",
-                   written.error().message.c_str());
-      return kExitFailure;
+  const auto finished = [&] {
+    if (platform::stop_requested()) return true;
+    // --frames N runs exactly N frames (the head path holds its last pose after its end).
+    if (options.frames > 0) return loop.frames_presented() >= static_cast<uint64_t>(options.frames);
+    if (scripted) return loop.next_scene_time() > duration_s + 1e-9;
+    return poses->ended();
+  };
+  while (!finished()) {
+    if (Status stepped = loop.step(); !stepped) {
+      if (show_progress) std::fprintf(stderr, "\n");
+      return fail(kExitFailure, stepped.error().message);
     }
-    if (show_progress) {
-      std::fprintf(stderr, "\rframe %d/%d  t = %.2f s  %.2f ms", i + 1, options.frames, t,
-                   timings[static_cast<size_t>(i)].total_ms());
+    if (show_progress && loop.frames_presented() % 10 == 0) {
+      const engine::FrameReport& last = loop.reports()[loop.reports().size() - 1];
+      std::fprintf(stderr, "\rframe %llu  t = %.2f s  frame %.2f ms  motion-to-photon %.2f ms   ",
+                   static_cast<unsigned long long>(loop.frames_presented()), loop.next_scene_time(),
+                   last.total_ms(), last.motion_to_photon_ms);
     }
   }
   if (show_progress) std::fprintf(stderr, "\n");
-  const std::string summary = engine::latency_summary(timings);
-  const std::string summary_path = (out / "latency.txt").string();
-  const std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(summary.data()), summary.size());
-  if (Status written = platform::write_file_atomically(summary_path, bytes); !written.ok()) {
-    std::fprintf(stderr, "gazelight run: %s\n", written.error().message.c_str());
-    return kExitFailure;
+  if (const std::string problem = poses->problem(); !problem.empty()) {
+    std::fprintf(stderr, "gazelight run: %s\n", problem.c_str());
   }
-  std::printf("wrote %d frames (%dx%d, %s lighting) to %s\n%s", options.frames, options.width, options.height,
-              options.standard_lighting ? "standard GL" : "view-dependent", out.string().c_str(),
-              summary.c_str());
+  display.reset();  // restores the video mode and console before the reports are written
+
+  const std::vector<engine::FrameReport> reports = loop.reports().ordered();
+  std::string summary = engine::frame_report_summary(reports);
+  char facts[256];
+  std::snprintf(facts, sizeof facts, "frames presented: %llu; frame-sequential parity slips: %llu\n",
+                static_cast<unsigned long long>(loop.frames_presented()),
+                static_cast<unsigned long long>(loop.presenter_stats().parity_slips));
+  summary += facts;
+  if (Status written = write_text((out / "latency.txt").string(), summary); !written) {
+    return fail(kExitFailure, written.error().message);
+  }
+  const LatencyChart chart = draw_latency_chart(reports);
+  if (Status written =
+          platform::write_png((out / "latency.png").string(), chart.width, chart.height, chart.rgba);
+      !written) {
+    return fail(kExitFailure, written.error().message);
+  }
+  std::printf("presented %llu frames (%s, %s, %dx%d scan-out, %s lighting) on %s\n%s",
+              static_cast<unsigned long long>(loop.frames_presented()), profile->name.c_str(),
+              std::string(hmd::stereo_mode_name(profile->stereo)).c_str(), hmd::scanout_width(*profile),
+              hmd::scanout_height(*profile), options.standard_lighting ? "standard GL" : "view-dependent",
+              display_spec.c_str(), summary.c_str());
+  std::printf("reports: %s and %s\n", (out / "latency.txt").string().c_str(),
+              (out / "latency.png").string().c_str());
   return kExitOk;
 }
 
@@ -91,24 +214,36 @@ int run_scene(const RunOptions& options) {
 
 void add_run_command(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
-  CLI::App* run = app.add_subcommand("run", "Play a view-dependent scene over its head path to PNG frames");
+  CLI::App* run = app.add_subcommand("run", "Play a view-dependent scene in stereo on an HMD display");
   run->footer(
-      "Frames sample the scene's duration evenly (its scene_graph \"duration\", else its head path's "
-      "length).\n"
-      "Writes DIR/frame_NNNN.png and DIR/latency.txt (p50/p99/max per stage: controllers, lighting, "
-      "raster).\n"
-      "Exit codes: 0 ok, 1 could not write the output, 2 bad input.");
+      "Each eye is rendered with its own camera (the stereo rig: IPD, the profile's FOV) from a head pose\n"
+      "latched just before it and predicted to the refresh it goes out at (docs/tracking.md).\n"
+      "Scene time advances with the display's refresh counter; the run ends after --frames N, else at the\n"
+      "end of the scene's head path (or its \"duration\") or when the tracker's samples end; Ctrl-C and\n"
+      "SIGTERM stop it cleanly.\n"
+      "Writes DIR/latency.txt and DIR/latency.png (p50/p99/max of pose, scene, controllers, lighting,\n"
+      "raster, present and motion-to-photon). The default display writes DIR/frame-NNNNNN.png.\n"
+      "Exit codes: 0 ok, 1 runtime failure (output, device), 2 bad input (scene, --hmd, --display, "
+      "--tracker).");
   run->add_option("scene", options->scene_path, "Scene file (docs/scene-format.md)")->required();
-  run->add_option("--frames", options->frames, "Number of frames")
-      ->check(CLI::Range(1, 100000))
+  run->add_option("--hmd", options->hmd, "HMD profile: v8, v8-1280, 5dt-800, z800 or FILE.json")
       ->capture_default_str();
-  run->add_option("--out,-o", options->out_dir, "Output directory (default out/<scene name>)");
-  run->add_option("--width", options->width, "Frame width")
-      ->check(CLI::Range(1, 4096))
+  run->add_option(
+      "--display", options->display,
+      "png:DIR[,every=N] | fbdev[:/dev/fbN][,...] | kms[:/dev/dri/cardN][,connector=NAME] | window "
+      "(default png:<out dir>; docs/hmd-setup.md)");
+  run->add_option("--tracker", options->tracker,
+                  "Head tracker instead of the scene's head path: fob:DEVICE[,...], usb:VID:PID[,...], "
+                  "replay:FILE[,speed=S] or "
+                  "window (mouse-look in --display window)");
+  run->add_option("--stereo", options->stereo,
+                  "Override the profile's stereo mode: side-by-side, frame-sequential or mono");
+  run->add_flag("--sync-code", options->sync_code, "Frame-sequential: draw the white-line sync code");
+  run->add_option("--frames", options->frames, "Stop after N presented frames (0: run to the end)")
+      ->check(CLI::Range(0L, 100000000L))
       ->capture_default_str();
-  run->add_option("--height", options->height, "Frame height")
-      ->check(CLI::Range(1, 4096))
-      ->capture_default_str();
+  run->add_option("--out,-o", options->out_dir,
+                  "Report directory, and the default PNG display's (default out/<scene name>)");
   run->add_flag("--standard-lighting", options->standard_lighting,
                 "Turn the view-dependent controllers off (plain GL lighting)");
   run->callback([options] { exit_code() = run_scene(*options); });

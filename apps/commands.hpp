@@ -21,5 +21,7 @@ void add_track_command(CLI::App& app);
 void add_hmd_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_figure_command(CLI::App& app);
+void add_video_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace gazelight::apps

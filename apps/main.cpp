@@ -25,6 +25,8 @@ int run(int argc, char** argv) {
   add_hmd_command(app);
   add_run_command(app);
   add_figure_command(app);
+  add_video_command(app);
+  add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,6 +18,11 @@ if(GAZELIGHT_WITH_OSMESA)
   pkg_check_modules(OSMESA_BENCH REQUIRED IMPORTED_TARGET osmesa)
   gazelight_add_bench(raster_mesa_bench SOURCES raster_mesa_bench.cpp
                       LIBS gazelight::raster gazelight_bench_scene PkgConfig::OSMESA_BENCH)
+  # Instruction counts under callgrind (see the file's header); a plain program, not a benchmark.
+  add_executable(raster_frames raster_frames.cpp)
+  target_link_libraries(raster_frames PRIVATE gazelight::raster gazelight_bench_scene PkgConfig::OSMESA_BENCH)
+  gazelight_configure_target(raster_frames)
 endif()
 gazelight_add_bench(frame_bench SOURCES frame_bench.cpp LIBS gazelight::engine)
 target_compile_definitions(frame_bench PRIVATE GAZELIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gazelight_add_bench(video_bench SOURCES video_bench.cpp LIBS gazelight::platform PkgConfig::STB)

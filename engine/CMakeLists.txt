@@ -1,5 +1,6 @@
 # The engine: the scene graph (node transforms, animation, attachments) and the per-frame loop that
 # runs the view-dependent light controllers per eye, lights and rasterizes a scene.
 gazelight_add_module(engine
-  SOURCES src/scene_graph.cpp src/frame_loop.cpp src/head_path.cpp src/frame_stats.cpp
-  PUBLIC_DEPS gazelight::scene gazelight::lighting gazelight::raster gazelight::hmd)
+  SOURCES src/scene_graph.cpp src/frame_loop.cpp src/head_path.cpp src/frame_stats.cpp src/lamp_flare.cpp
+          src/eye_workers.cpp  # one persistent worker per eye (bench; issue 5)
+  PUBLIC_DEPS gazelight::scene gazelight::lighting gazelight::raster gazelight::hmd Threads::Threads)

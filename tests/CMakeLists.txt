@@ -1,5 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(${PROJECT_SOURCE_DIR}/cmake/GazelightEmulator.cmake)
+# The CLI as tests start it (a path, through the shell): under the emulator in a cross build.
+gazelight_runnable_path(GAZELIGHT_CLI_FOR_TESTS gazelight)
 
 # gazelight_add_test(NAME SOURCES ... LIBS ... [LABELS ...]): one GoogleTest binary, every test in it
 # registered with ctest.
@@ -18,6 +21,10 @@ endfunction()
 
 if(GAZELIGHT_WITH_OSMESA)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+elseif(CMAKE_CROSSCOMPILING)
+  message(STATUS "gazelight: Mesa comparison tests (label mesa) off in this cross build: llvmpipe "
+                 "JIT-compiles its shaders with LLVM, which under qemu-user takes over 10 minutes per "
+                 "test; the x86 build runs them")
 endif()
 
 add_subdirectory(support)
@@ -32,12 +39,16 @@ add_subdirectory(hmd)
 add_subdirectory(hil)
 add_subdirectory(tracking)
 add_subdirectory(engine)
+add_subdirectory(bench)
+add_subdirectory(video)
+add_subdirectory(apps)
 
 # find_package(gazelight) from an installed tree, as a user's own project does. Sanitizer builds
 # skip it: their static libraries need the sanitizer runtime at the consumer's link.
 if(NOT GAZELIGHT_SANITIZE)
   add_test(NAME install.consumer_project
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DTOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE} -DRUNNER=${GAZELIGHT_EMULATOR_SCRIPT}
                    -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -P ${PROJECT_SOURCE_DIR}/tests/consumer/run.cmake)
   set_tests_properties(install.consumer_project PROPERTIES LABELS install TIMEOUT 300)
 endif()
@@ -51,8 +62,9 @@ if(NOT GAZELIGHT_SANITIZE)
 endif()
 
 # The shipped demo textures are exactly what tools/make-textures generates.
+gazelight_runnable_path(texture_generator gazelight_make_textures)
 add_test(NAME assets.textures_are_generated
-         COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:gazelight_make_textures>
+         COMMAND ${CMAKE_COMMAND} -DGENERATOR=${texture_generator}
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/generated-textures
                  -P ${PROJECT_SOURCE_DIR}/tools/make-textures/check.cmake)
 set_tests_properties(assets.textures_are_generated PROPERTIES LABELS assets)

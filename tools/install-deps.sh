@@ -9,7 +9,10 @@ packages=(
   libosmesa6-dev            # Mesa's software GL: the reference for coverage and lighting tests
   clang-format clang-tidy
   libdrm-dev                # the DRM/KMS display backend
+  libusb-1.0-0-dev          # USB head trackers (hmd/src/tracking/usb_*)
   qemu-system-x86 busybox-static python3   # HIL tests: Debian's kernel under QEMU (tests/hil)
+  libsdl2-dev               # the desktop preview window (--display window; optional at build time)
+  xvfb x11-apps             # the preview window's screenshot test (Xvfb, xwd)
 )
 
 missing=()

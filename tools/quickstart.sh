@@ -6,6 +6,7 @@ cd "$(dirname "$0")/.."
 tools/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j"$(nproc)"
-# The main job: the helicopter scene over its scripted head path, view-dependent lighting on,
-# headless to PNG frames under out/helicopter, then the per-frame latency summary.
-build/release/apps/gazelight run scenes/helicopter.json --frames 120 --out out/helicopter
+# The main job: the helicopter scene over its whole scripted head path (10 s at the V8's 60 Hz = 600
+# stereo frames), view-dependent lighting on, headless: every 5th side-by-side frame as PNG under
+# out/helicopter, then the per-frame latency summary (also out/helicopter/latency.txt and .png).
+build/release/apps/gazelight run scenes/helicopter.json --display png:out/helicopter,every=5 --out out/helicopter

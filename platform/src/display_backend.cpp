@@ -7,6 +7,7 @@
 
 #include "gazelight/platform/display.hpp"
 #include "gazelight/platform/display_backends.hpp"
+#include "gazelight/platform/v4l2_output.hpp"
 
 namespace gazelight::platform {
 
@@ -191,6 +192,7 @@ Result<std::unique_ptr<DisplayBackend>> open_display(std::string_view spec, cons
     }
     return open_kms_display(kms, request);
   }
+  if (kind == "v4l2out") return open_v4l2_output_spec(target, options, request);
   return Error{quoted + "unknown display kind '" + std::string(kind) +
                "'; use kms[:/dev/dri/cardN], fbdev[:/dev/fbN] or png:DIR"};
 }

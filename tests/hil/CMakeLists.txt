@@ -9,7 +9,12 @@
 #
 # Sanitizer builds do not boot the VM: the guests would need the sanitizer runtime inside the
 # initramfs and run several times slower under TCG. The release build runs them.
+# Cross builds (cmake/toolchains/) do not either: the VM is an x86-64 guest.
 if(GAZELIGHT_SANITIZE)
+  return()
+endif()
+if(CMAKE_CROSSCOMPILING)
+  message(STATUS "gazelight: HIL tests skipped in this ${CMAKE_SYSTEM_PROCESSOR} cross build (x86-64 guest VM only)")
   return()
 endif()
 
@@ -57,6 +62,14 @@ gazelight_add_hil_guest(hil_display_guest
   MODULES bochs vfb
   SUITES FbdevBochs FbdevVfb KmsBochs PresentersKms
   KERNEL_ARGS video=Virtual-1:1600x600)
+gazelight_add_hil_guest(hil_video_guest
+  SOURCES guest/video_guest_test.cpp
+  MODULES vivid
+  SUITES VividCapture VividOutput VividLoopback VividFaults VividUnplug)
+gazelight_add_hil_guest(hil_usb_guest
+  SOURCES guest/usb_guest_test.cpp
+  MODULES usb-gadget usb-hid-host
+  SUITES UsbHidGadget)
 
 # --- the boot ------------------------------------------------------------------------------
 list(REMOVE_DUPLICATES HIL_MODULE_GROUPS)

@@ -19,5 +19,5 @@ gazelight_add_test(light_eval_cli_test
   SOURCES light_eval_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json
   LABELS lighting cli)
-target_compile_definitions(light_eval_cli_test PRIVATE GAZELIGHT_CLI="$<TARGET_FILE:gazelight>")
+target_compile_definitions(light_eval_cli_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
 add_dependencies(light_eval_cli_test gazelight)

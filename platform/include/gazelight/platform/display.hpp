@@ -148,6 +148,7 @@ class DisplayBackend {
 ///       requested mode with FBIOPUT_VSCREENINFO, otherwise the current mode is used; pan and
 ///       single-buffer override the buffering choice, see FbdevOptions)
 ///   "png:DIR[,every=N]"
+///   "v4l2out[:/dev/videoN][,output=N][,format=FOURCC]"  (V4L2 output, see v4l2_output.hpp)
 /// Errors name the device and list what it offers.
 Result<std::unique_ptr<DisplayBackend>> open_display(std::string_view spec, const DisplayRequest& request);
 

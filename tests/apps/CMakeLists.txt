@@ -1,0 +1,24 @@
+# `gazelight run`: the stereo frame loop in-process (cameras, eye images, frame-sequential late
+# latching, reports), its steady-state allocations, and the command run as a separate process.
+gazelight_add_test(run_loop_test SOURCES run_loop_test.cpp run_reports_test.cpp LIBS gazelight_run_loop
+                   LABELS apps run)
+# Counts allocations by replacing the global operator new (tests/alloc), so not in sanitizer builds.
+if(NOT GAZELIGHT_SANITIZE)
+  gazelight_add_test(run_allocation_test SOURCES run_allocation_test.cpp
+                     LIBS gazelight_run_loop gazelight_allocation_counter LABELS apps run alloc)
+endif()
+gazelight_add_test(run_cli_test SOURCES run_cli_test.cpp LIBS gazelight::platform GTest::gmock LABELS apps run cli)
+if(DEFINED GAZELIGHT_CLI_FOR_TESTS)
+  target_compile_definitions(run_cli_test PRIVATE GAZELIGHT_EXECUTABLE="${GAZELIGHT_CLI_FOR_TESTS}")
+else()
+  target_compile_definitions(run_cli_test PRIVATE GAZELIGHT_EXECUTABLE="$<TARGET_FILE:gazelight>")
+endif()
+add_dependencies(run_cli_test gazelight)
+# The preview window under Xvfb, compared with a screenshot (fails, naming the package, without Xvfb).
+gazelight_add_test(run_window_test SOURCES run_window_test.cpp LIBS gazelight::platform LABELS apps run window)
+if(DEFINED GAZELIGHT_CLI_FOR_TESTS)
+  target_compile_definitions(run_window_test PRIVATE GAZELIGHT_EXECUTABLE="${GAZELIGHT_CLI_FOR_TESTS}")
+else()
+  target_compile_definitions(run_window_test PRIVATE GAZELIGHT_EXECUTABLE="$<TARGET_FILE:gazelight>")
+endif()
+add_dependencies(run_window_test gazelight)

@@ -1,0 +1,166 @@
+// `gazelight run` as a user runs it: a separate process, its exit code, its messages and its files.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "gazelight/platform/image_io.hpp"
+
+namespace gazelight::apps::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct ProcessResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// A private working directory per test (ctest runs the tests in parallel).
+class RunCli : public ::testing::Test {
+ protected:
+  RunCli() {
+    static std::atomic<int> counter{0};
+    dir_ = std::filesystem::temp_directory_path() /
+           ("gazelight-run-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  ~RunCli() override {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+
+  ProcessResult run(const std::string& arguments) const {
+    const std::string out = (dir_ / "stdout.txt").string();
+    const std::string err = (dir_ / "stderr.txt").string();
+    const std::string command = std::string("cd '") + GAZELIGHT_SOURCE_DIR + "' && '" + GAZELIGHT_EXECUTABLE +
+                                "' run " + arguments + " >'" + out + "' 2>'" + err + "' </dev/null";
+    const int status = std::system(command.c_str());
+    ProcessResult result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = read_text(out);
+    result.err = read_text(err);
+    return result;
+  }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(RunCli, V8WritesSideBySideFramesOf1280x480AndTheLatencyReports) {
+  const ProcessResult r = run("scenes/helicopter.json --hmd v8 --frames 3 --out '" + path("out") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"frame-000000.png", "frame-000002.png"}) {
+    Result<platform::RgbaImage> frame = platform::load_image(path("out/") + name);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    EXPECT_EQ(frame->width, 1280);
+    EXPECT_EQ(frame->height, 480);
+  }
+  EXPECT_FALSE(std::filesystem::exists(path("out/frame-000003.png"))) << "--frames 3 stops after 3";
+  const std::string latency = read_text(path("out/latency.txt"));
+  for (const char* stage : {"pose", "controllers", "lighting", "raster", "present", "motion-to-photon"}) {
+    EXPECT_THAT(latency, HasSubstr(stage));
+  }
+  EXPECT_THAT(latency, HasSubstr("over 3 presented frames"));
+  Result<platform::RgbaImage> chart = platform::load_image(path("out/latency.png"));
+  ASSERT_TRUE(chart.ok()) << chart.error().message;
+  EXPECT_GT(chart->width, 0);
+  EXPECT_THAT(r.out, HasSubstr("side-by-side"));
+  EXPECT_THAT(r.err, HasSubstr("IPD 64.0 mm"));
+}
+
+TEST_F(RunCli, FrameSequentialProfileWritesOneEyePerFrame) {
+  const ProcessResult r =
+      run("scenes/tv-room.json --hmd 5dt-800 --frames 2 --sync-code --out '" + path("out") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Result<platform::RgbaImage> frame = platform::load_image(path("out/frame-000001.png"));
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  EXPECT_EQ(frame->width, 800);
+  EXPECT_EQ(frame->height, 600);
+  // Frame 1 carries the right eye: its sync code is white over the left 75 % of the bottom row.
+  const auto bottom = [&](int x) { return frame->rgba[(static_cast<size_t>(599) * 800 + x) * 4]; };
+  EXPECT_EQ(bottom(500), 255);
+  EXPECT_EQ(bottom(700), 0);
+}
+
+TEST_F(RunCli, ReplayTrackerDrivesTheHead) {
+  const ProcessResult r =
+      run("scenes/helicopter.json --tracker replay:scenes/head-paths/office_lookaround.csv "
+          "--frames 4 --display png:'" +
+          path("frames") + "',every=2 --out '" + path("out") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(path("frames/frame-000002.png")));
+  EXPECT_FALSE(std::filesystem::exists(path("frames/frame-000001.png"))) << "every=2";
+  EXPECT_THAT(r.err, HasSubstr("replay:"));
+  EXPECT_THAT(read_text(path("out/latency.txt")), HasSubstr("over 4 presented frames"));
+}
+
+TEST_F(RunCli, UnknownHmdIsBadInput) {
+  const ProcessResult r = run("scenes/helicopter.json --hmd vr9000 --frames 1 --out '" + path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--hmd 'vr9000'"));
+  EXPECT_THAT(r.err, HasSubstr("v8"));  // lists the profiles there are
+}
+
+TEST_F(RunCli, BrokenHmdFileIsBadInput) {
+  std::ofstream(path("lab.json")) << R"({"eye_width": 640)";
+  const ProcessResult r =
+      run("scenes/helicopter.json --hmd '" + path("lab.json") + "' --out '" + path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("lab.json"));
+}
+
+TEST_F(RunCli, UnknownDisplayKindIsBadInput) {
+  const ProcessResult r =
+      run("scenes/helicopter.json --display vga:0 --frames 1 --out '" + path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown display kind 'vga'"));
+}
+
+TEST_F(RunCli, MissingFramebufferIsBadInputNamingTheDevice) {
+  const ProcessResult r =
+      run("scenes/helicopter.json --display fbdev:/dev/fb-gazelight-missing --frames 1 --out '" +
+          path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("/dev/fb-gazelight-missing"));
+}
+
+TEST_F(RunCli, UnknownTrackerIsBadInput) {
+  const ProcessResult r =
+      run("scenes/helicopter.json --tracker polhemus:/dev/ttyS0 --frames 1 --out '" + path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--tracker 'polhemus:/dev/ttyS0'"));
+  EXPECT_THAT(r.err, HasSubstr("replay:FILE"));
+}
+
+TEST_F(RunCli, MissingReplayFileIsBadInputNamingTheFile) {
+  const ProcessResult r = run("scenes/helicopter.json --tracker replay:" + path("nope.csv") +
+                              " --frames 1 --out '" + path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("nope.csv"));
+}
+
+TEST_F(RunCli, BadStereoModeIsBadInput) {
+  const ProcessResult r =
+      run("scenes/helicopter.json --stereo anaglyph --frames 1 --out '" + path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--stereo 'anaglyph'"));
+}
+
+}  // namespace
+}  // namespace gazelight::apps::test

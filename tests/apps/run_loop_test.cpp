@@ -1,0 +1,164 @@
+// The stereo frame loop of `gazelight run`: per-eye cameras from the rig, per-eye images, and
+// frame-sequential late latching (one eye per refresh, each with its own pose).
+#include "run_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "gazelight/hmd/tracking/pose.hpp"
+#include "run_test_support.hpp"
+
+namespace gazelight::apps::test {
+namespace {
+
+/// A pose source that turns the head by a known rate and remembers what it was asked.
+class TurningPoseSource final : public HeadPoseSource {
+ public:
+  LatchedPose latch(double scene_time_s, double scanout_s) override {
+    LatchedPose latched;
+    latched.latched_at_s = hmd::tracking::monotonic_seconds();
+    latched.newest_sample_s = latched.latched_at_s - 0.004;
+    latched.prediction_s = scanout_s - latched.newest_sample_s;
+    latched.head.position = glm::vec3(0.0f, 1.7f, 20.0f);
+    latched.head.orientation = glm::angleAxis(static_cast<float>(0.5 * scene_time_s), glm::vec3(0, 1, 0));
+    ++latches;
+    return latched;
+  }
+  bool ended() const override { return false; }
+  std::string problem() const override { return {}; }
+  int latches = 0;
+};
+
+TEST(RunLoop, SideBySideEyeCamerasAreTheIpdApartWithParallelAxes) {
+  auto frames = load_scene("helicopter.json");
+  ASSERT_NE(frames, nullptr);
+  const hmd::HmdProfile profile = small_profile("v8");
+  MemoryDisplay display(2 * profile.eye_width, profile.eye_height);
+  ScriptedPoseSource poses(frames->head_path());
+  auto loop = StereoRunLoop::create(*frames, profile, display, poses, 8);
+  ASSERT_TRUE(loop.ok()) << loop.error().message;
+  ASSERT_TRUE((*loop)->step().ok());
+
+  const auto eyes = (*loop)->last_eyes();
+  ASSERT_EQ(eyes.size(), 2u);
+  EXPECT_EQ(eyes[0].eye, hmd::Eye::kLeft);
+  EXPECT_EQ(eyes[1].eye, hmd::Eye::kRight);
+  const glm::vec3 baseline = eyes[1].camera.position - eyes[0].camera.position;
+  EXPECT_NEAR(glm::length(baseline), profile.ipd_m, 1e-5);
+  // The baseline runs along the head's right axis; both eyes look the same way.
+  const glm::vec3 right = eyes[0].pose.head.orientation * glm::vec3(1, 0, 0);
+  EXPECT_NEAR(glm::dot(glm::normalize(baseline), right), 1.0f, 1e-5f);
+  EXPECT_NEAR(glm::dot(eyes[0].camera.direction(), eyes[1].camera.direction()), 1.0f, 1e-6f);
+  // Each eye latched its own pose, the right eye after the left.
+  EXPECT_GT(eyes[1].pose.latched_at_s, eyes[0].pose.latched_at_s);
+}
+
+TEST(RunLoop, SideBySideEyeImagesDifferAndLandInTheirHalves) {
+  auto frames = load_scene("helicopter.json");
+  ASSERT_NE(frames, nullptr);
+  const hmd::HmdProfile profile = small_profile("v8");
+  MemoryDisplay display(2 * profile.eye_width, profile.eye_height);
+  ScriptedPoseSource poses(frames->head_path());
+  auto loop = StereoRunLoop::create(*frames, profile, display, poses, 8);
+  ASSERT_TRUE(loop.ok()) << loop.error().message;
+  ASSERT_TRUE((*loop)->step().ok());
+
+  const raster::ColorBuffer& left = (*loop)->eye_color(hmd::Eye::kLeft);
+  const raster::ColorBuffer& right = (*loop)->eye_color(hmd::Eye::kRight);
+  int differing = 0;
+  for (int y = 0; y < profile.eye_height; ++y) {
+    for (int x = 0; x < profile.eye_width; ++x) {
+      const raster::Rgba8 l = left.pixel(x, y), r = right.pixel(x, y);
+      differing += (l.r != r.r || l.g != r.g || l.b != r.b) ? 1 : 0;
+      // The presented frame holds the left eye in the left half, the right eye in the right half.
+      const raster::Rgba8 shown_l = display.frame().pixel(x, y);
+      const raster::Rgba8 shown_r = display.frame().pixel(profile.eye_width + x, y);
+      ASSERT_EQ(std::memcmp(&shown_l, &l, 3), 0) << x << "," << y;
+      ASSERT_EQ(std::memcmp(&shown_r, &r, 3), 0) << x << "," << y;
+    }
+  }
+  // Parallax of a 64 mm baseline: the eyes see the scene shifted, not the same picture.
+  EXPECT_GT(differing, profile.eye_width * profile.eye_height / 100);
+}
+
+TEST(RunLoop, FrameSequentialRendersAlternateEyesEachWithItsOwnPose) {
+  auto frames = load_scene("helicopter.json");
+  ASSERT_NE(frames, nullptr);
+  const hmd::HmdProfile profile = small_profile("5dt-800");
+  ASSERT_EQ(profile.stereo, hmd::StereoMode::kFrameSequential);
+  MemoryDisplay display(profile.eye_width, profile.eye_height);
+  TurningPoseSource poses;
+  auto loop = StereoRunLoop::create(*frames, profile, display, poses, 8);
+  ASSERT_TRUE(loop.ok()) << loop.error().message;
+
+  hmd::Eye expected = hmd::Eye::kLeft;
+  double previous_latch = -1.0, previous_scanout = -1.0;
+  glm::quat previous_orientation{};
+  for (int i = 0; i < 6; ++i) {
+    ASSERT_TRUE((*loop)->step().ok());
+    const auto eyes = (*loop)->last_eyes();
+    ASSERT_EQ(eyes.size(), 1u) << "frame-sequential renders one eye per refresh";
+    EXPECT_EQ(eyes[0].eye, expected) << "frame " << i;
+    EXPECT_GT(eyes[0].pose.latched_at_s, previous_latch) << "frame " << i;
+    EXPECT_GT(eyes[0].expected_scanout_s, previous_scanout) << "frame " << i;
+    if (i > 0) {
+      // Scene time advanced by one 120 Hz refresh, so the turning head gave a new pose.
+      EXPECT_GT(hmd::tracking::angle_between_deg(glm::dquat(previous_orientation),
+                                                 glm::dquat(eyes[0].pose.head.orientation)),
+                0.1);
+    }
+    previous_latch = eyes[0].pose.latched_at_s;
+    previous_scanout = eyes[0].expected_scanout_s;
+    previous_orientation = eyes[0].pose.head.orientation;
+    expected = expected == hmd::Eye::kLeft ? hmd::Eye::kRight : hmd::Eye::kLeft;
+  }
+  EXPECT_EQ(poses.latches, 6);
+  EXPECT_EQ((*loop)->presenter_stats().parity_slips, 0u);
+  EXPECT_NEAR((*loop)->next_scene_time(), 6.0 / profile.input_refresh_hz, 1e-9);
+}
+
+TEST(RunLoop, ReportsEveryStageAndMotionToPhoton) {
+  auto frames = load_scene("tv-room.json");
+  ASSERT_NE(frames, nullptr);
+  const hmd::HmdProfile profile = small_profile("v8");
+  MemoryDisplay display(2 * profile.eye_width, profile.eye_height);
+  TurningPoseSource poses;
+  auto loop = StereoRunLoop::create(*frames, profile, display, poses, 4);
+  ASSERT_TRUE(loop.ok()) << loop.error().message;
+  for (int i = 0; i < 6; ++i) ASSERT_TRUE((*loop)->step().ok());
+  EXPECT_EQ((*loop)->frames_presented(), 6u);
+  ASSERT_EQ((*loop)->reports().size(), 4u) << "the log keeps the newest reports";
+  const engine::FrameReport& last = (*loop)->reports()[3];
+  EXPECT_EQ(last.refresh_index, 5u);
+  EXPECT_EQ(last.eyes, 2u);
+  EXPECT_GT(last.raster_ms, 0.0);
+  EXPECT_GT(last.lighting_ms, 0.0);
+  // The fake tracker's samples are 4 ms older than the latch, and the present follows the render.
+  EXPECT_GT(last.motion_to_photon_ms, 4.0);
+  EXPECT_GE(last.motion_to_photon_ms, 4.0 + last.controllers_ms + last.lighting_ms + last.raster_ms);
+  // From the first latch to the present's end is inside the frame's timed stages (slack: scheduling).
+  EXPECT_LT(last.motion_to_photon_ms, 4.0 + last.total_ms() + 20.0);
+  const std::string summary = engine::frame_report_summary((*loop)->reports().ordered());
+  for (const char* stage :
+       {"pose", "scene", "controllers", "lighting", "raster", "present", "motion-to-photon"}) {
+    EXPECT_NE(summary.find(stage), std::string::npos) << stage;
+  }
+}
+
+TEST(RunLoop, RefusesADisplaySmallerThanTheScanOut) {
+  auto frames = load_scene("tv-room.json");
+  ASSERT_NE(frames, nullptr);
+  const hmd::HmdProfile profile = small_profile("v8");
+  MemoryDisplay display(profile.eye_width, profile.eye_height);  // one eye wide
+  ScriptedPoseSource poses(frames->head_path());
+  auto loop = StereoRunLoop::create(*frames, profile, display, poses, 4);
+  ASSERT_FALSE(loop.ok());
+  EXPECT_NE(loop.error().message.find("320x120"), std::string::npos) << loop.error().message;
+}
+
+}  // namespace
+}  // namespace gazelight::apps::test
