@@ -9,13 +9,11 @@
 #include <memory>
 #include <string>
 
-#include <gazelight/hmd/tracking/flock_of_birds_tracker.hpp>
-#include <gazelight/hmd/tracking/replay_tracker.hpp>
 #include <gazelight/hmd/tracking/trace.hpp>
 #include <gazelight/hmd/tracking/tracker.hpp>
-#include <gazelight/hmd/tracking/usb_tracker.hpp>
 
 #include "commands.hpp"
+#include "run_tracker_source.hpp"
 
 namespace gazelight::apps {
 namespace {
@@ -45,50 +43,8 @@ class InterruptScope {
   void (*previous_)(int) = nullptr;
 };
 
-struct OpenedSource {
-  std::unique_ptr<Tracker> tracker;
-  std::string error;
-  int exit_code = kExitOk;
-  std::string description;  // what was opened, for the human output (USB: device and endpoint)
-};
-
-OpenedSource open_source(const std::string& spec) {
-  OpenedSource opened;
-  const auto fail = [&](const std::string& message, int code) {
-    opened.error = message;
-    opened.exit_code = code;
-    return std::move(opened);
-  };
-  if (spec.rfind("fob:", 0) == 0) {
-    auto config = hmd::tracking::parse_flock_of_birds_spec(spec.substr(4));
-    if (!config) return fail(config.error().message, kExitBadInput);
-    auto tracker = hmd::tracking::FlockOfBirdsTracker::open(*config);
-    if (!tracker) return fail(tracker.error().message, kExitFailure);
-    opened.tracker = std::move(tracker.value());
-    return opened;
-  }
-  if (spec.rfind("usb:", 0) == 0) {
-    auto config = hmd::tracking::parse_usb_tracker_spec(spec.substr(4));
-    if (!config) return fail(config.error().message, kExitBadInput);
-    auto tracker = hmd::tracking::UsbTracker::open(*config);
-    if (!tracker) return fail(tracker.error().message, kExitFailure);
-    opened.description = tracker.value()->device_description();
-    opened.tracker = std::move(tracker.value());
-    return opened;
-  }
-  if (spec.rfind("replay:", 0) == 0) {
-    hmd::tracking::ReplayOptions options;
-    auto path = hmd::tracking::parse_replay_spec(spec.substr(7), options);
-    if (!path) return fail(path.error().message, kExitBadInput);
-    auto tracker = hmd::tracking::ReplayTracker::open(*path, options);
-    if (!tracker) return fail(tracker.error().message, kExitBadInput);
-    opened.tracker = std::move(tracker.value());
-    return opened;
-  }
-  return fail("unknown tracker source \"" + spec +
-                  "\" (expected fob:DEVICE[,baud=38400,hemisphere=forward,range=ert,mode=pos-angles], "
-                  "usb:VID:PID[,decoder=gazelight|wrap920], usb:BUS-PORT[.PORT] or replay:FILE)",
-              kExitBadInput);
+OpenedTracker open_source(const std::string& spec) {
+  return open_tracker_source(spec, TrackerUse::kInspect);
 }
 
 struct ShowOptions {
@@ -133,7 +89,7 @@ bool next_sample(Tracker& tracker, PoseSample& out, double timeout_s, bool& ende
 }
 
 int run_show(const ShowOptions& options) {
-  OpenedSource opened = open_source(options.source);
+  OpenedTracker opened = open_source(options.source);
   if (!opened.tracker) {
     std::fprintf(stderr, "gazelight track show: %s\n", opened.error.c_str());
     return opened.exit_code;
@@ -203,7 +159,7 @@ int run_record(const RecordOptions& options) {
     std::fprintf(stderr, "gazelight track record: %s\n", format.error().message.c_str());
     return kExitBadInput;
   }
-  OpenedSource opened = open_source(options.source);
+  OpenedTracker opened = open_source(options.source);
   if (!opened.tracker) {
     std::fprintf(stderr, "gazelight track record: %s\n", opened.error.c_str());
     return opened.exit_code;

@@ -7,10 +7,11 @@
 
 namespace gazelight::apps {
 
-OpenedTracker open_tracker_source(const std::string& spec) {
+OpenedTracker open_tracker_source(const std::string& spec, TrackerUse use) {
+  const bool for_display = use == TrackerUse::kDriveDisplay;
   OpenedTracker opened;
   const auto fail = [&](const std::string& message, int code) {
-    opened.error = "--tracker '" + spec + "': " + message;
+    opened.error = for_display ? "--tracker '" + spec + "': " + message : message;
     opened.exit_code = code;
     return std::move(opened);
   };
@@ -27,6 +28,7 @@ OpenedTracker open_tracker_source(const std::string& spec) {
     if (!config) return fail(config.error().message, kExitBadInput);
     auto tracker = hmd::tracking::UsbTracker::open(*config);
     if (!tracker) return fail(tracker.error().message, kExitFailure);
+    opened.description = tracker.value()->device_description();
     opened.tracker = std::move(tracker.value());
     return opened;
   }
@@ -34,7 +36,7 @@ OpenedTracker open_tracker_source(const std::string& spec) {
     hmd::tracking::ReplayOptions options;
     auto path = hmd::tracking::parse_replay_spec(spec.substr(7), options);
     if (!path) return fail(path.error().message, kExitBadInput);
-    if (options.speed <= 0.0) {
+    if (for_display && options.speed <= 0.0) {
       // Unpaced samples carry trace times, not monotonic ones, so they cannot be predicted to a refresh.
       return fail("speed=max cannot drive a display; use speed=S with S > 0", kExitBadInput);
     }
@@ -43,11 +45,11 @@ OpenedTracker open_tracker_source(const std::string& spec) {
     opened.tracker = std::move(tracker.value());
     return opened;
   }
-  return fail(
-      "unknown tracker source (expected fob:DEVICE[,baud=38400,hemisphere=forward,range=ert,"
-      "mode=pos-angles], usb:VID:PID|BUS-PORT[,decoder=gazelight|wrap920], replay:FILE[,speed=S] or "
-      "window)",
-      kExitBadInput);
+  return fail("unknown tracker source" + (for_display ? std::string() : " \"" + spec + "\"") +
+                  " (expected fob:DEVICE[,baud=38400,hemisphere=forward,range=ert,mode=pos-angles], "
+                  "usb:VID:PID|BUS-PORT[,decoder=gazelight|wrap920], " +
+                  (for_display ? "replay:FILE[,speed=S] or window)" : "replay:FILE[,speed=1|max])"),
+              kExitBadInput);
 }
 
 }  // namespace gazelight::apps
