@@ -16,7 +16,7 @@ target_compile_definitions(gazelight PRIVATE GAZELIGHT_SCENES_DIR="${PROJECT_SOU
 if(GAZELIGHT_WITH_OSMESA)
   pkg_check_modules(OSMESA_BENCH_APP QUIET IMPORTED_TARGET osmesa)
 endif()
-if(OSMESA_BENCH_APP_FOUND)
+if(GAZELIGHT_WITH_OSMESA AND OSMESA_BENCH_APP_FOUND)
   target_link_libraries(gazelight PRIVATE PkgConfig::OSMESA_BENCH_APP)
   set_source_files_properties(bench_mesa.cpp PROPERTIES COMPILE_DEFINITIONS GAZELIGHT_HAS_OSMESA=1)
 else()
