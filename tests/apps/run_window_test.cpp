@@ -53,6 +53,10 @@ class Child {
     pid_ = ::fork();
     if (pid_ == 0) {
       if (!display.empty()) ::setenv("DISPLAY", display.c_str(), 1);
+      // Sanitizer builds: SDL's X11 backend leaks at exit inside libdbus and a driver it unloads
+      // (frames LeakSanitizer cannot name, so no suppression matches). Leak checking of `gazelight
+      // run` itself is covered by run_cli_test's PNG runs; here ASan/UBSan still check every access.
+      ::setenv("ASAN_OPTIONS", "detect_leaks=0:abort_on_error=1", 1);
       const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       if (fd >= 0) ::dup2(fd, 1), ::dup2(fd, 2);
       const int null = ::open("/dev/null", O_RDONLY);
