@@ -16,10 +16,8 @@
 #include <string>
 #include <vector>
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include "gazelight/raster/rasterizer.hpp"
-#include "reference_scene.hpp"
+#include "reference_scene_gl.hpp"
 
 namespace gazelight::bench {
 namespace {
@@ -93,21 +91,7 @@ int run_mesa(const ReferenceScene& scene, int frames) {
     std::fprintf(stderr, "raster_frames: OSMesa context creation failed\n");
     return 1;
   }
-  // The same state as bench/raster_mesa_bench.cpp.
-  glViewport(0, 0, kWidth, kHeight);
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);
-  glDisable(GL_DITHER);
-  glShadeModel(GL_SMOOTH);
-  glMatrixMode(GL_PROJECTION);
-  glLoadMatrixf(glm::value_ptr(scene.projection));
-  glMatrixMode(GL_MODELVIEW);
-  glLoadMatrixf(glm::value_ptr(scene.view));
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, scene.positions.data());
-  glColorPointer(4, GL_FLOAT, 0, scene.colors.data());
-  glClearColor(20 / 255.0f, 20 / 255.0f, 30 / 255.0f, 1.0f);
+  apply_reference_gl_state(scene, kWidth, kHeight);
   // Warm-up outside render_frames(): llvmpipe compiles its shaders on the first draws.
   for (int warm_up = 0; warm_up < 20; ++warm_up) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

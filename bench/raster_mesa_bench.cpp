@@ -10,10 +10,8 @@
 
 #include <vector>
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include "gazelight/raster/rasterizer.hpp"
-#include "reference_scene.hpp"
+#include "reference_scene_gl.hpp"
 
 namespace gazelight::bench {
 namespace {
@@ -59,20 +57,7 @@ void BM_MesaReferenceScene(benchmark::State& state) {
     state.SkipWithError("OSMesa context creation failed");
     return;
   }
-  glViewport(0, 0, kWidth, kHeight);
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);
-  glDisable(GL_DITHER);
-  glShadeModel(GL_SMOOTH);
-  glMatrixMode(GL_PROJECTION);
-  glLoadMatrixf(glm::value_ptr(scene.projection));
-  glMatrixMode(GL_MODELVIEW);
-  glLoadMatrixf(glm::value_ptr(scene.view));
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, scene.positions.data());
-  glColorPointer(4, GL_FLOAT, 0, scene.colors.data());
-  glClearColor(20 / 255.0f, 20 / 255.0f, 30 / 255.0f, 1.0f);
+  apply_reference_gl_state(scene, kWidth, kHeight);
   const auto count = static_cast<GLsizei>(scene.indices.size());
   for (int warm_up = 0; warm_up < 20; ++warm_up) {  // shader compilation happens on first draws
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
