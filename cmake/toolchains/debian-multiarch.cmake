@@ -27,12 +27,16 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 set(ENV{PKG_CONFIG_LIBDIR} "/usr/lib/${GAZELIGHT_CROSS_TRIPLET}/pkgconfig:/usr/share/pkgconfig")
 unset(ENV{PKG_CONFIG_PATH})
 
-# ctest (and gtest_discover_tests at build time) run the target's programs through qemu-user,
-# with the cross C library's dynamic loader (-L). No binfmt_misc registration is needed.
+# ctest (and gtest_discover_tests at build time) run the target's programs through qemu-user. No
+# binfmt_misc registration is needed. The loader and C library come from the multiarch packages
+# (libc6:arm64 / libc6:armhf, under /, -L /), not from the cross toolchain's copy in
+# /usr/<triplet>: with Debian 12's libc6-*-cross (2.36-8cross1) under qemu-user 7.2, a dynamically
+# linked program spins forever in its first pthread_create on aarch64 and crashes on armhf (measured
+# with a 3-line std::thread program; the multiarch libc 2.36-9+deb12u15 runs it).
 find_program(GAZELIGHT_CROSS_QEMU_PATH ${GAZELIGHT_CROSS_QEMU} NO_CMAKE_FIND_ROOT_PATH)
 if(NOT GAZELIGHT_CROSS_QEMU_PATH)
   message(FATAL_ERROR "${GAZELIGHT_CROSS_QEMU} (qemu-user) is needed to run the ${GAZELIGHT_CROSS_PROCESSOR} "
                       "tests: run tools/install-cross-deps.sh")
 endif()
 set(CMAKE_CROSSCOMPILING_EMULATOR ${GAZELIGHT_CROSS_QEMU_PATH} -cpu ${GAZELIGHT_CROSS_QEMU_CPU}
-                                  -L /usr/${GAZELIGHT_CROSS_TRIPLET})
+                                  -L /)
