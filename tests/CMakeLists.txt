@@ -13,10 +13,16 @@ function(gazelight_add_test name)
   target_compile_definitions(${name} PRIVATE
     GAZELIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GAZELIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gazelight_configure_target(${name})
-  # A list passed through gtest_discover_tests' PROPERTIES must keep its semicolons escaped, or only
-  # the first label survives.
-  string(REPLACE ";" "\\;" labels "${ARG_LABELS}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Labels are set by a second include that runs after the discovered tests' file (which lists the
+  # binary's tests in ${name}_TESTS): a list passed through gtest_discover_tests' PROPERTIES loses
+  # its escaping in the post-build discovery command, so only the first label would survive.
+  if(ARG_LABELS)
+    set(labels_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+    file(WRITE "${labels_file}"
+         "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
+  endif()
 endfunction()
 
 if(GAZELIGHT_WITH_OSMESA)
