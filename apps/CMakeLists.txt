@@ -2,6 +2,8 @@
 add_library(gazelight_run_loop STATIC run_loop.cpp run_pose_source.cpp run_tracker_source.cpp run_latency_chart.cpp)
 target_include_directories(gazelight_run_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gazelight_run_loop PUBLIC gazelight::engine gazelight::hmd gazelight::platform CLI11::CLI11)
+# Live V4L2 video textures of `gazelight run --video` (issue 8).
+target_sources(gazelight_run_loop PRIVATE run_video_source.cpp)
 gazelight_configure_target(gazelight_run_loop)
 add_executable(gazelight main.cpp text_input.cpp cmd_vdl_eval.cpp cmd_render.cpp cmd_light_eval.cpp cmd_track.cpp cmd_hmd.cpp cmd_run.cpp cmd_figure.cpp cmd_video.cpp)
 target_link_libraries(gazelight PRIVATE gazelight_run_loop gazelight_display_window gazelight::engine gazelight::scene gazelight::lighting gazelight::raster
@@ -9,15 +11,19 @@ target_link_libraries(gazelight PRIVATE gazelight_run_loop gazelight_display_win
                                         nlohmann_json::nlohmann_json)
 gazelight_configure_target(gazelight)
 # `gazelight bench` (issue 5): the frame-latency harness. The Mesa rows need OSMesa (built without them
-# only where it is absent); allocation counting replaces operator new, so sanitizer builds leave it out.
-target_sources(gazelight PRIVATE cmd_bench.cpp bench_frames.cpp bench_report.cpp bench_mesa.cpp bench_allocations.cpp)
-target_compile_definitions(gazelight PRIVATE GAZELIGHT_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
-                                             GAZELIGHT_COUNT_ALLOCATIONS=$<IF:$<BOOL:${GAZELIGHT_SANITIZE}>,0,1>)
+# only where it is absent); allocations are counted by the replacement operator new of
+# core/allocation_counter (compiled out in sanitizer builds).
+target_sources(gazelight PRIVATE cmd_bench.cpp bench_frames.cpp bench_report.cpp bench_mesa.cpp)
+# --latency measures a Flock of Birds on a pty too: the project's bird emulator runs in-process.
+target_sources(gazelight PRIVATE bench_latency.cpp)
+target_link_libraries(gazelight PRIVATE gazelight_bird_emulator)
+target_link_libraries(gazelight PRIVATE gazelight_allocation_counter)
+target_compile_definitions(gazelight PRIVATE GAZELIGHT_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 if(GAZELIGHT_WITH_OSMESA)
   pkg_check_modules(OSMESA_BENCH_APP QUIET IMPORTED_TARGET osmesa)
 endif()
 if(GAZELIGHT_WITH_OSMESA AND OSMESA_BENCH_APP_FOUND)
-  target_link_libraries(gazelight PRIVATE PkgConfig::OSMESA_BENCH_APP)
+  target_link_libraries(gazelight PRIVATE PkgConfig::OSMESA_BENCH_APP gazelight_lighting_gl)
   set_source_files_properties(bench_mesa.cpp PROPERTIES COMPILE_DEFINITIONS GAZELIGHT_HAS_OSMESA=1)
 else()
   message(STATUS "gazelight bench: OSMesa not found, no Mesa rows (tools/install-deps.sh installs libosmesa6-dev)")

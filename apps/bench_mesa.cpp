@@ -12,7 +12,9 @@
 #include <glm/mat4x4.hpp>
 
 #include "bench_frames.hpp"
+#include "gazelight/engine/effective_lights.hpp"
 #include "gazelight/engine/frame_loop.hpp"
+#include "gazelight/lighting/gl_state.hpp"
 #include "gazelight/platform/image_io.hpp"
 #include "gazelight/scene/mesh.hpp"
 #include "gazelight/scene/scene_graph_desc.hpp"
@@ -96,36 +98,6 @@ GLint tex_env(raster::TexEnv env) {
   return GL_MODULATE;
 }
 
-lighting::Light scaled(const lighting::Light& base, float factor) {
-  lighting::Light light = base;
-  light.ambient = glm::vec4(glm::vec3(base.ambient) * factor, base.ambient.a);
-  light.diffuse = glm::vec4(glm::vec3(base.diffuse) * factor, base.diffuse.a);
-  light.specular = glm::vec4(glm::vec3(base.specular) * factor, base.specular.a);
-  return light;
-}
-
-void set_gl_light(GLenum id, const lighting::Light& l) {
-  glEnable(id);
-  glLightfv(id, GL_AMBIENT, glm::value_ptr(l.ambient));
-  glLightfv(id, GL_DIFFUSE, glm::value_ptr(l.diffuse));
-  glLightfv(id, GL_SPECULAR, glm::value_ptr(l.specular));
-  glLightfv(id, GL_POSITION, glm::value_ptr(l.position));
-  glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(l.spot_direction));
-  glLightf(id, GL_SPOT_EXPONENT, l.spot_exponent);
-  glLightf(id, GL_SPOT_CUTOFF, l.spot_cutoff);
-  glLightf(id, GL_CONSTANT_ATTENUATION, l.constant_attenuation);
-  glLightf(id, GL_LINEAR_ATTENUATION, l.linear_attenuation);
-  glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadratic_attenuation);
-}
-
-void set_material(GLenum face, const lighting::MaterialFace& m) {
-  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient));
-  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse));
-  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular));
-  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission));
-  glMaterialf(face, GL_SHININESS, m.shininess);
-}
-
 class MesaScene {
  public:
   MesaScene(engine::FrameLoop& loop, const scene::SceneGraphDesc& desc, int eye_width, int eye_height)
@@ -144,14 +116,7 @@ class MesaScene {
     }
     if (desc.head_lamp) {
       has_head_lamp_ = true;
-      head_lamp_.ambient = desc.head_lamp->ambient;
-      head_lamp_.diffuse = desc.head_lamp->diffuse;
-      head_lamp_.specular = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-      head_lamp_.position = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-      head_lamp_.spot_direction = glm::vec3(0.0f, 0.0f, -1.0f);
-      head_lamp_.spot_cutoff =
-          desc.head_lamp->spot_cutoff_deg >= 90.0f ? 180.0f : desc.head_lamp->spot_cutoff_deg;
-      head_lamp_.spot_exponent = desc.head_lamp->spot_exponent;
+      head_lamp_ = engine::head_lamp_light(*desc.head_lamp);
     }
     for (const scene::SceneObject& object : s.objects) {
       local_centres_.push_back(scene::compute_bounds(s.meshes[object.mesh]).centre());
@@ -175,12 +140,13 @@ class MesaScene {
     const glm::mat4 camera_world = glm::inverse(out.view);
     out.lights.clear();
     for (size_t i = 0; i < s.lighting.lights.size(); ++i) {
-      GlLight l{scaled(s.lighting.lights[i], loop_.light_intensity(i)), false};
+      GlLight l{engine::scaled_light(s.lighting.lights[i], loop_.light_intensity(i)), false};
       l.light.position = loop_.light_world_position(i, camera_world);
       l.light.spot_direction = loop_.light_world_direction(i, camera_world);
       out.lights.push_back(l);
     }
-    if (has_head_lamp_) out.lights.push_back({scaled(head_lamp_, -loop_.head_lamp_intensity()), true});
+    if (has_head_lamp_)
+      out.lights.push_back({engine::scaled_light(head_lamp_, -loop_.head_lamp_intensity()), true});
     out.object_world.clear();
     out.beam_intensity.clear();
     for (size_t i = 0; i < s.objects.size(); ++i) {
@@ -205,13 +171,7 @@ class MesaScene {
   void set_global_state() {
     const scene::Scene& s = loop_.scene();
     const lighting::LightModel model = s.lighting.light_model.value_or(lighting::LightModel{});
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(model.ambient));
-    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? GL_TRUE : GL_FALSE);
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? GL_TRUE : GL_FALSE);
-    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL,
-                  model.color_control == lighting::ColorControl::kSeparateSpecular
-                      ? GL_SEPARATE_SPECULAR_COLOR
-                      : GL_SINGLE_COLOR);
+    lighting::load_gl_light_model(model);
     glDisable(GL_DITHER);
     glShadeModel(GL_SMOOTH);
     glFrontFace(GL_CCW);
@@ -238,7 +198,7 @@ class MesaScene {
     glMatrixMode(GL_MODELVIEW);
     for (size_t i = 0; i < e.lights.size(); ++i) {
       glLoadMatrixf(glm::value_ptr(e.lights[i].eye_space ? glm::mat4(1.0f) : e.view));
-      set_gl_light(GL_LIGHT0 + static_cast<GLenum>(i), e.lights[i].light);
+      lighting::load_gl_light(GL_LIGHT0 + static_cast<GLenum>(i), e.lights[i].light);
     }
     size_t count = 0;
     for (const uint32_t index : opaque_) draw_order_[count++] = scene::DrawItem{index, 0.0f};
@@ -261,8 +221,8 @@ class MesaScene {
     glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
     if (lit) {
       glEnable(GL_LIGHTING);
-      set_material(GL_FRONT, object.material->front);
-      set_material(GL_BACK, object.material->back);
+      lighting::load_gl_material(GL_FRONT, object.material->front);
+      lighting::load_gl_material(GL_BACK, object.material->back);
       glEnableClientState(GL_NORMAL_ARRAY);
       glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
       glDisableClientState(GL_COLOR_ARRAY);

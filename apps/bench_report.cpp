@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,40 @@ std::string format(const char* pattern, double a, double b, double c) {
 
 nlohmann::json to_json(const Percentiles& p) {
   return {{"p50_ms", p.p50}, {"p99_ms", p.p99}, {"max_ms", p.max}, {"frames", p.count}};
+}
+
+std::string format_tracker_latency(const BenchReport& r) {
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "\ntracker latency (ms per stereo frame, one pose per frame, frames paced at %.0f Hz)\n",
+                r.refresh_hz);
+  out += line;
+  for (const TrackerLatencyRow& row : r.tracker_latency) {
+    std::snprintf(line, sizeof line, "  %s\n", row.source.c_str());
+    out += line;
+    if (!row.failure.empty()) {
+      out += "    not measured: " + row.failure + "\n";
+      continue;
+    }
+    const std::pair<const char*, const Percentiles*> intervals[] = {
+        {"tracker read -> pose latched", &row.sample_to_latch},
+        {"pose latched -> present returned", &row.latch_to_present},
+        {"tracker read -> present returned", &row.sample_to_present}};
+    for (const auto& [name, p] : intervals) {
+      std::snprintf(line, sizeof line, "    %-34s p50 %8.3f  p99 %8.3f  max %8.3f\n", name, p->p50, p->p99,
+                    p->max);
+      out += line;
+    }
+    std::snprintf(line, sizeof line, "    %zu frames, eyes on %d thread%s, %llu tracker faults\n",
+                  row.sample_to_latch.count, row.render_threads, row.render_threads > 1 ? "s" : "",
+                  static_cast<unsigned long long>(row.faults));
+    out += line;
+  }
+  out +=
+      "Tracker read: the driver's stamp, when the read that completed the record returned (replay: the\n"
+      "sample's due time). Present: both eyes copied into the side-by-side scan-out (no display wait).\n";
+  return out;
 }
 
 }  // namespace
@@ -88,6 +123,7 @@ std::string format_report(const BenchReport& r) {
       "stereo frame (wall time: pose to present) is shorter than their sum. Mesa rows time GL from the "
       "first\n"
       "call of the frame to glFinish, with the frame's lights computed beforehand.\n";
+  if (!r.tracker_latency.empty()) out += format_tracker_latency(r);
   return out;
 }
 
@@ -126,18 +162,61 @@ std::string report_json(const BenchReport& r) {
     renderers.push_back(e);
   }
   j["renderers"] = renderers;
+  if (!r.tracker_latency.empty()) {
+    nlohmann::json latency = nlohmann::json::array();
+    for (const TrackerLatencyRow& row : r.tracker_latency) {
+      nlohmann::json e = {{"source", row.source}};
+      if (!row.failure.empty()) {
+        e["failure"] = row.failure;
+      } else {
+        e["sample_to_latch"] = to_json(row.sample_to_latch);
+        e["latch_to_present"] = to_json(row.latch_to_present);
+        e["sample_to_present"] = to_json(row.sample_to_present);
+        e["render_threads"] = row.render_threads;
+        e["faults"] = row.faults;
+      }
+      latency.push_back(e);
+    }
+    j["tracker_latency"] = latency;
+    j["refresh_hz"] = r.refresh_hz;
+  }
   return j.dump(2) + "\n";
 }
 
 Status write_report_chart(const BenchReport& r, const std::string& path) {
+  struct Bar {
+    const Percentiles* ms = nullptr;  // nullptr: not measured (a short grey dash)
+    uint8_t red = 0, green = 0, blue = 0;
+  };
+  std::vector<Bar> bars;
+  for (const RendererRow& row : r.renderers) {
+    // gazelight green, llvmpipe blue, softpipe red.
+    const bool softpipe = row.name.find("softpipe") != std::string::npos;
+    const Percentiles* ms = row.failure.empty() ? &row.ms : nullptr;
+    if (row.is_gazelight) {
+      bars.push_back({ms, 40, 160, 70});
+    } else if (softpipe) {
+      bars.push_back({ms, 200, 60, 50});
+    } else {
+      bars.push_back({ms, 50, 90, 200});
+    }
+  }
+  // Tracker latency: sample → latch orange, latch → present purple, two bars per source.
+  for (const TrackerLatencyRow& row : r.tracker_latency) {
+    const bool ran = row.failure.empty();
+    bars.push_back({ran ? &row.sample_to_latch : nullptr, 230, 140, 20});
+    bars.push_back({ran ? &row.latch_to_present : nullptr, 130, 60, 170});
+  }
   constexpr int kWidth = 640;
   constexpr int kBar = 24;
   constexpr int kGap = 12;
   constexpr int kLeft = 16;
-  const int rows = static_cast<int>(r.renderers.size());
+  const int rows = static_cast<int>(bars.size());
   const int height = kGap + rows * (kBar + kGap);
   double longest = 0.0;
-  for (const RendererRow& row : r.renderers) longest = std::max(longest, row.ms.p99);
+  for (const Bar& bar : bars) {
+    if (bar.ms != nullptr) longest = std::max(longest, bar.ms->p99);
+  }
   if (longest <= 0.0) longest = 1.0;
   const double pixels_per_ms = (kWidth - 2 * kLeft) / longest;
   std::vector<uint8_t> rgba(static_cast<size_t>(kWidth) * height * 4, 255);
@@ -156,20 +235,15 @@ Status write_report_chart(const BenchReport& r, const std::string& path) {
     fill(x, 0, x + 1, height, 220, 220, 220);
   }
   for (int i = 0; i < rows; ++i) {
-    const RendererRow& row = r.renderers[static_cast<size_t>(i)];
+    const Bar& bar = bars[static_cast<size_t>(i)];
     const int y = kGap + i * (kBar + kGap);
-    if (!row.failure.empty()) {
+    if (bar.ms == nullptr) {
       fill(kLeft, y + kBar / 2 - 1, kLeft + 40, y + kBar / 2 + 1, 160, 160, 160);
       continue;
     }
-    // gazelight green, llvmpipe blue, softpipe red.
-    const bool softpipe = row.name.find("softpipe") != std::string::npos;
-    const uint8_t red = row.is_gazelight ? 40 : softpipe ? 200 : 50;
-    const uint8_t green = row.is_gazelight ? 160 : softpipe ? 60 : 90;
-    const uint8_t blue = row.is_gazelight ? 70 : softpipe ? 50 : 200;
-    fill(kLeft, y, kLeft + std::max(1, static_cast<int>(row.ms.p50 * pixels_per_ms)), y + kBar, red, green,
-         blue);
-    const int p99 = kLeft + static_cast<int>(row.ms.p99 * pixels_per_ms);
+    fill(kLeft, y, kLeft + std::max(1, static_cast<int>(bar.ms->p50 * pixels_per_ms)), y + kBar, bar.red,
+         bar.green, bar.blue);
+    const int p99 = kLeft + static_cast<int>(bar.ms->p99 * pixels_per_ms);
     fill(p99 - 1, y + kBar / 3, p99 + 1, y + kBar - kBar / 3, 0, 0, 0);
   }
   return platform::write_png(path, kWidth, height, rgba);

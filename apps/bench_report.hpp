@@ -2,6 +2,7 @@
 // its JSON form and a bar chart of it.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,24 @@ struct RendererRow {
   double ratio = 0.0;
 };
 
+/// Tracker latency of one source (`gazelight bench --latency`), milliseconds per stereo frame.
+struct TrackerLatencyRow {
+  /// The tracker source measured.
+  std::string source;
+  /// Empty when it ran; otherwise why not, naming the source.
+  std::string failure;
+  /// Newest sample's driver stamp → the frame latched its pose (the sample's age when taken).
+  Percentiles sample_to_latch;
+  /// Pose latched → present returned (rendering both eyes and the side-by-side copy).
+  Percentiles latch_to_present;
+  /// Newest sample's stamp → present returned, per frame.
+  Percentiles sample_to_present;
+  /// Threads that rendered the eyes.
+  int render_threads = 1;
+  /// The source's fault count at the end (framing faults, rejected records, stalls, I/O errors).
+  uint64_t faults = 0;
+};
+
 struct BenchReport {
   std::string scene;
   std::string hmd;
@@ -53,11 +72,15 @@ struct BenchReport {
   double allocations_per_frame = 0.0;
   uint64_t allocations_total = 0;
   std::vector<RendererRow> renderers;
+  /// Empty unless the latency section ran.
+  std::vector<TrackerLatencyRow> tracker_latency;
+  double refresh_hz = 60.0;
 };
 
 std::string format_report(const BenchReport& report);
 std::string report_json(const BenchReport& report);
-/// Horizontal bars, one per renderer row, length ∝ p50 (p99 as a thin mark), as RGBA pixels.
+/// Horizontal bars, one per renderer row and then two per tracker latency row (sample → latch,
+/// latch → present), length ∝ p50 (p99 as a thin mark), as RGBA pixels.
 Status write_report_chart(const BenchReport& report, const std::string& path);
 
 }  // namespace gazelight::apps

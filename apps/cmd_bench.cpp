@@ -18,15 +18,18 @@
 #include <string>
 #include <vector>
 
-#include "bench_allocations.hpp"
 #include "bench_frames.hpp"
+#include "bench_latency.hpp"
 #include "bench_mesa.hpp"
 #include "bench_report.hpp"
 #include "commands.hpp"
+#include "gazelight/core/allocation_counter.hpp"
 #include "gazelight/engine/eye_workers.hpp"
 #include "gazelight/engine/frame_stats.hpp"
 #include "gazelight/platform/display_convert.hpp"
 #include "gazelight/platform/image_io.hpp"
+#include "gazelight/raster/tile_renderer.hpp"
+#include "gazelight/scene/scene_graph_desc.hpp"
 
 extern char** environ;
 
@@ -46,6 +49,11 @@ struct BenchOptions {
   std::string chart_path;
   std::string cpus;
   bool skip_mesa = false;
+  /// Tracker latency section: --latency (the scene's head path replayed and the bird emulator) or
+  /// the --tracker sources.
+  bool latency = false;
+  std::vector<std::string> trackers;
+  int latency_frames = 120;
   // Hidden: this process is a Mesa child measuring frames [first, first + frames).
   std::string mesa_child;
   int mesa_first_frame = 0;
@@ -254,6 +262,17 @@ std::vector<StageRow> stage_rows(const GazelightSeries& s) {
           {"stereo frame (wall)", percentiles(s.frame)}};
 }
 
+/// The latency section's sources: --tracker's, or the scene's head path replayed in real time and the
+/// bird emulator.
+std::vector<std::string> latency_sources(const BenchOptions& options, const std::string& scene_path) {
+  if (!options.trackers.empty()) return options.trackers;
+  std::vector<std::string> sources;
+  Result<scene::SceneGraphDesc> graph = scene::load_scene_graph(scene_path);
+  if (graph.ok() && !graph.value().head_path.empty()) sources.push_back("replay:" + graph.value().head_path);
+  sources.emplace_back(kEmulatedBirdSource);
+  return sources;
+}
+
 Status write_text(const std::string& path, const std::string& text) {
   return platform::write_file_atomically(
       path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
@@ -337,6 +356,19 @@ int run_bench(const BenchOptions& options) {
     }
     first += count;
   }
+  std::vector<TrackerLatencyRow> latency;
+  if (options.latency || !options.trackers.empty()) {
+    // Its own scan-out, so that the last measured frame above stays the one --image writes.
+    raster::ColorBuffer latency_scanout(2 * hmd.eye_width, hmd.eye_height, raster::PixelFormat::kXrgb8888);
+    for (const std::string& source : latency_sources(options, scene.value())) {
+      if (progress) std::fprintf(stderr, "\rtracker latency: %-40s", source.c_str());
+      TrackerLatencyRequest request;
+      request.source = source;
+      request.frames = options.latency_frames;
+      latency.push_back(
+          measure_tracker_latency(request, *series.back().workers, hmd, latency_scanout.view()));
+    }
+  }
   if (progress) std::fprintf(stderr, "\r%60s\r", "");
 
   BenchReport report;
@@ -350,6 +382,8 @@ int run_bench(const BenchOptions& options) {
   report.rounds = rounds;
   report.cpus = options.cpus;
   report.allocations_counted = allocation_counting_available();
+  report.tracker_latency = latency;
+  report.refresh_hz = hmd.input_refresh_hz > 0.0 ? hmd.input_refresh_hz : 60.0;
   uint64_t measured_frames = 0;
   for (size_t i = 0; i < series.size(); ++i) {
     report.stage_titles.push_back("gazelight, " + std::to_string(thread_counts[i]) + " thread" +
@@ -399,6 +433,11 @@ int run_bench(const BenchOptions& options) {
       code = kExitFailure;
     }
   }
+  for (const TrackerLatencyRow& row : report.tracker_latency) {
+    if (row.failure.empty()) continue;
+    std::fprintf(stderr, "gazelight bench: tracker latency not measured: %s\n", row.failure.c_str());
+    code = kExitFailure;
+  }
   if (report.allocations_counted && report.allocations_total != 0) {
     std::fprintf(stderr,
                  "gazelight bench: the frame loop allocated %llu times in measured frames (must be 0)\n",
@@ -420,13 +459,20 @@ void add_bench_command(CLI::App& app) {
       "allocations per frame (must be 0), then the same frames through Mesa (llvmpipe LP_NUM_THREADS=0 and\n"
       "=N, softpipe) in child processes, alternating with gazelight, with the ratio gazelight/Mesa.\n"
       "Pin with --cpu (children inherit it), e.g. --cpu 1 for single-thread rows.\n"
-      "Exit codes: 0 ok, 1 a measurement or output failed or the frame loop allocated, 2 bad input.");
+      "--latency (or --tracker SOURCE) adds tracker latency: frames paced at the HMD's refresh rate, each\n"
+      "latching one pose from the source as `gazelight run` does; p50/p99/max of tracker read -> pose\n"
+      "latched and pose latched -> present returned (docs/performance.md, Tracking latency).\n"
+      "Exit codes: 0 ok, 1 a measurement (a tracker source included) or output failed or the frame loop\n"
+      "allocated, 2 bad input.");
   bench->add_option("--scene", options->scene, "Scene name (scenes/NAME.json) or file")
       ->capture_default_str();
   bench->add_option("--hmd", options->hmd, "HMD profile (v8, 5dt-800, z800, ... or a .json file)")
       ->capture_default_str();
-  bench->add_option("--threads", options->threads, "Render threads: 1, or 2 (one per eye)")
-      ->check(CLI::Range(1, 2))
+  bench
+      ->add_option("--threads", options->threads,
+                   "Render threads of the second gazelight row: 2 renders the eyes at once, more also "
+                   "splits each eye into tiles")
+      ->check(CLI::Range(1, 2 * raster::kMaxRenderThreads))
       ->capture_default_str();
   bench->add_option("--frames", options->frames, "Measured frames per renderer")
       ->check(CLI::Range(1, 100000))
@@ -444,6 +490,15 @@ void add_bench_command(CLI::App& app) {
                     "Write a PNG bar chart of the stereo-frame table to FILE");
   bench->add_option("--cpu", options->cpus, "Pin to these CPUs (e.g. 1 or 0,1), Mesa children included");
   bench->add_flag("--no-mesa", options->skip_mesa, "gazelight rows only");
+  bench->add_flag("--latency", options->latency,
+                  "Tracker latency section: the scene's head path replayed and the bird emulator on a pty");
+  bench->add_option(
+      "--tracker", options->trackers,
+      "Tracker latency of this source instead (repeatable): fob:DEVICE[,...], usb:VID:PID[,...], "
+      "replay:FILE[,speed=S] or bird-emulator");
+  bench->add_option("--latency-frames", options->latency_frames, "Measured frames per tracker source")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   bench->add_option("--mesa-child", options->mesa_child)->group("");  // internal: a Mesa row's process
   bench->add_option("--mesa-first-frame", options->mesa_first_frame)->group("");
   bench->add_option("--image", options->image_path)->group("");  // a Mesa child's last frame as PNG

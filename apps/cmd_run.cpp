@@ -1,18 +1,22 @@
-// `gazelight run SCENE [--hmd PROFILE] [--display SPEC] [--tracker SOURCE] [--frames N] [--out DIR]`:
+// `gazelight run SCENE [--hmd PROFILE] [--display SPEC] [--tracker SOURCE] [--threads N] [--frames N]
+// [--out DIR]`:
 // plays a view-dependent scene on an HMD profile's stereo output (each eye with its own camera and a
 // late-latched pose), through a display backend (PNG frames by default), and writes the per-frame
 // latency report (latency.txt and latency.png).
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "commands.hpp"
+#include "gazelight/engine/eye_workers.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/engine/frame_stats.hpp"
 #include "gazelight/hmd/profile.hpp"
@@ -20,14 +24,23 @@
 #include "gazelight/platform/display_restore.hpp"
 #include "gazelight/platform/display_sdl.hpp"
 #include "gazelight/platform/image_io.hpp"
+#include "gazelight/raster/tile_renderer.hpp"
 #include "run_latency_chart.hpp"
 #include "run_loop.hpp"
 #include "run_pose_source.hpp"
 #include "run_tracker_source.hpp"
+#include "run_video_source.hpp"
 #include "run_window_pointer.hpp"
 
 namespace gazelight::apps {
 namespace {
+
+/// Render threads unless --threads says otherwise: one per core (the eyes in parallel, then tiles
+/// within each eye: engine/eye_workers.hpp).
+int default_run_threads() {
+  const auto most = static_cast<unsigned>(2 * raster::kMaxRenderThreads);
+  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, most));
+}
 
 struct RunOptions {
   std::string scene_path;
@@ -39,6 +52,8 @@ struct RunOptions {
   long frames = 0;  // 0: to the end of the head path (or of the tracker's samples)
   bool sync_code = false;
   bool standard_lighting = false;
+  int threads = default_run_threads();
+  std::string video;  // --video DEVICE: live texture on the scene's screen (run_video_source.hpp)
 };
 
 /// Frames a run logs: every frame of a short run, the newest ten minutes at 120 Hz (about 6 MB) of a
@@ -71,10 +86,19 @@ int run_scene(const RunOptions& options) {
     return code;
   };
 
-  Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(options.scene_path);
-  if (!loaded) return fail(kExitBadInput, loaded.error().message);
-  engine::FrameLoop& frames = *loaded.value();
-  frames.set_view_dependent(!options.standard_lighting);
+  // One loop per eye (engine/eye_workers.hpp: a loop keeps per-frame scratch, and the eyes may render
+  // at once); the left one also gives the head path and the scene camera.
+  std::array<std::unique_ptr<engine::FrameLoop>, 2> eye_loops;
+  for (std::unique_ptr<engine::FrameLoop>& eye_loop : eye_loops) {
+    Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(options.scene_path);
+    if (!loaded) return fail(kExitBadInput, loaded.error().message);
+    eye_loop = std::move(loaded.value());
+    eye_loop->set_view_dependent(!options.standard_lighting);
+  }
+  engine::FrameLoop& frames = *eye_loops[0];
+  engine::FrameLoop* const video_loops[] = {eye_loops[0].get(), eye_loops[1].get()};
+  Result<std::unique_ptr<RunVideoSources>> video = RunVideoSources::open(video_loops, options.video);
+  if (!video) return fail(kExitBadInput, video.error().message);
 
   Result<hmd::HmdProfile> profile = hmd::find_profile(options.hmd);
   if (!profile) return fail(kExitBadInput, "--hmd '" + options.hmd + "': " + profile.error().message);
@@ -147,8 +171,13 @@ int run_scene(const RunOptions& options) {
   const double duration_s = frames.duration_s();
   hmd::PresenterOptions presenter_options;
   presenter_options.sync_code = options.sync_code;
+  Result<std::unique_ptr<engine::EyeWorkers>> workers = engine::EyeWorkers::create(
+      std::move(eye_loops), profile->eye_width, profile->eye_height, options.threads, display->info().format);
+  if (!workers)
+    return fail(kExitBadInput,
+                "--threads " + std::to_string(options.threads) + ": " + workers.error().message);
   Result<std::unique_ptr<StereoRunLoop>> created = StereoRunLoop::create(
-      frames, *profile, *display, *poses,
+      *workers.value(), *profile, *display, *poses,
       report_capacity(options, scripted, duration_s, profile->input_refresh_hz), presenter_options);
   if (!created) return fail(kExitBadInput, created.error().message);
   StereoRunLoop& loop = *created.value();
@@ -157,6 +186,7 @@ int run_scene(const RunOptions& options) {
                std::string(hmd::stereo_mode_name(profile->stereo)).c_str(), profile->eye_width,
                profile->eye_height, profile->ipd_m * 1000.0, platform::describe(display->info()).c_str());
   std::fprintf(stderr, "head: %s\n", scripted ? "the scene's scripted head path" : options.tracker.c_str());
+  std::fprintf(stderr, "render threads: %d\n", workers.value()->threads());
 
   const bool show_progress = isatty(fileno(stderr)) != 0;
   const auto finished = [&] {
@@ -167,6 +197,7 @@ int run_scene(const RunOptions& options) {
     return poses->ended();
   };
   while (!finished()) {
+    (*video)->update();  // the newest video frame into its texture, before the eyes render
     if (Status stepped = loop.step(); !stepped) {
       if (show_progress) std::fprintf(stderr, "\n");
       return fail(kExitFailure, stepped.error().message);
@@ -183,6 +214,7 @@ int run_scene(const RunOptions& options) {
     std::fprintf(stderr, "gazelight run: %s\n", problem.c_str());
   }
   display.reset();  // restores the video mode and console before the reports are written
+  std::fprintf(stderr, "%s", (*video)->summary().c_str());
 
   const std::vector<engine::FrameReport> reports = loop.reports().ordered();
   std::string summary = engine::frame_report_summary(reports);
@@ -244,6 +276,14 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str();
   run->add_option("--out,-o", options->out_dir,
                   "Report directory, and the default PNG display's (default out/<scene name>)");
+  run->add_option(
+      "--video", options->video,
+      "V4L2 capture node shown live on the scene's \"v4l2:\" textures, else its first luminous screen");
+  run->add_option("--threads", options->threads,
+                  "Render threads (default: one per core): side-by-side eyes render at once with 2 or "
+                  "more, tiles within an eye with 3 or more; output identical for any count")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   run->add_flag("--standard-lighting", options->standard_lighting,
                 "Turn the view-dependent controllers off (plain GL lighting)");
   run->callback([options] { exit_code() = run_scene(*options); });

@@ -17,6 +17,9 @@ class DisplayProbe final : public platform::DisplayBackend {
   Result<platform::PresentResult> present_at_parity(int parity) override {
     return remember(display_.present_at_parity(parity));
   }
+  // Two-head displays (one output per eye) keep their heads through the wrapper.
+  int head_count() const override { return display_.head_count(); }
+  raster::ColorView head_back_buffer(int head) override { return display_.head_back_buffer(head); }
 
   /// What the last successful present reported; `presented()` is false before the first.
   const platform::PresentResult& last() const { return last_; }

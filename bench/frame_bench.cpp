@@ -64,5 +64,50 @@ BENCHMARK(BM_Frame)
     ->Args({1, 800, 600})
     ->Unit(benchmark::kMillisecond);
 
+// One 640×480 eye (a frame-sequential HMD renders each eye alone): immediate draw calls
+// (threads = 0) against tile binning on 1..N render threads. Run the 1-thread cases pinned to one
+// CPU (taskset -c 1) for the cache effect, the others on as many CPUs as threads.
+void BM_Eye(benchmark::State& state) {
+  const std::string scene = kScenes[state.range(0)];
+  const int threads = static_cast<int>(state.range(1));
+  Result<std::unique_ptr<FrameLoop>> loaded =
+      FrameLoop::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/" + scene);
+  if (!loaded.ok()) {
+    state.SkipWithError(loaded.error().message.c_str());
+    return;
+  }
+  FrameLoop& loop = *loaded.value();
+  loop.set_tile_binning(threads > 0);
+  if (threads > 0 && !loop.set_render_threads(threads).ok()) {
+    state.SkipWithError("cannot start the render threads");
+    return;
+  }
+  constexpr int kWidth = 640;
+  constexpr int kHeight = 480;
+  raster::ColorBuffer color(kWidth, kHeight, raster::PixelFormat::kRgba8888);
+  raster::DepthBuffer depth(kWidth, kHeight);
+  const raster::RenderTarget target{color.view(), depth.view()};
+  FrameTimings timings;
+  double t = 0.0;
+  int64_t frames = 0;
+  for (auto _ : state) {
+    loop.update(t);
+    const hmd::Camera camera = head_camera(loop.head_path().pose(t), loop.scene().camera, 4.0f / 3.0f);
+    loop.render_eye(camera, target, {0, 0, kWidth, kHeight}, &timings);
+    benchmark::DoNotOptimize(color.view());
+    t += 1.0 / 60.0;
+    if (t > loop.duration_s()) t = 0.0;
+    ++frames;
+  }
+  state.counters["raster_ms"] = timings.raster_ms / static_cast<double>(frames > 0 ? frames : 1);
+  state.SetLabel(scene + (threads == 0 ? " immediate" : " binned " + std::to_string(threads) + " threads"));
+}
+
+BENCHMARK(BM_Eye)
+    ->ArgNames({"scene", "threads"})
+    ->ArgsProduct({{0, 1}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 }  // namespace
 }  // namespace gazelight::engine

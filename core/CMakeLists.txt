@@ -8,3 +8,5 @@ target_include_directories(gazelight_core INTERFACE
 target_compile_features(gazelight_core INTERFACE cxx_std_20)
 install(TARGETS gazelight_core EXPORT gazelightTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+add_subdirectory(allocation_counter)

@@ -7,6 +7,6 @@ gazelight_add_module(hmd
           src/tracking/replay_tracker.cpp src/tracking/mouse_look.cpp src/tracking/flock_of_birds_tracker.cpp src/tracking/sample_channel.cpp src/tracking/trace.cpp
           src/tracking/imu_complementary_filter.cpp src/tracking/usb_gazelight_report.cpp
           src/tracking/usb_wrap920_report.cpp src/tracking/usb_tracker_spec.cpp src/tracking/usb_connection.cpp
-          src/tracking/usb_tracker.cpp
+          src/tracking/usb_tracker.cpp src/tracking/source_options.cpp
   PUBLIC_DEPS glm::glm gazelight::core gazelight::raster gazelight::platform Threads::Threads
   PRIVATE_DEPS nlohmann_json::nlohmann_json PkgConfig::LIBUSB)

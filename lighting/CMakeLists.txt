@@ -13,3 +13,5 @@ check_cxx_compiler_flag(-mgeneral-regs-only GAZELIGHT_HAS_GENERAL_REGS_ONLY)
 if(GAZELIGHT_HAS_GENERAL_REGS_ONLY AND NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")
   set_source_files_properties(src/fixed_kernel.cpp PROPERTIES COMPILE_OPTIONS -mgeneral-regs-only)
 endif()
+
+add_subdirectory(gl)

@@ -28,15 +28,5 @@ for target in "${targets[@]}"; do
   # libbenchmark-dev:$arch install cleanly from Debian 12 if a build turns them on.
 done
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "gazelight: installing ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
-else
-  echo "gazelight: all cross-build dependencies are installed"
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/install-missing-packages.sh"
+install_missing_packages "cross-build dependencies" "${packages[@]}"

@@ -15,15 +15,5 @@ packages=(
   xvfb x11-apps             # the preview window's screenshot test (Xvfb, xwd)
 )
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "gazelight: installing ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
-else
-  echo "gazelight: all build dependencies are installed"
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/install-missing-packages.sh"
+install_missing_packages "build dependencies" "${packages[@]}"

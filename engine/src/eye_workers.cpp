@@ -22,24 +22,25 @@ size_t whole_pages(size_t bytes) {
 
 }  // namespace
 
-Result<std::unique_ptr<EyeBuffers>> EyeBuffers::create(int width, int height) {
+Result<std::unique_ptr<EyeBuffers>> EyeBuffers::create(int width, int height, raster::PixelFormat format) {
   if (width <= 0 || height <= 0 || width > 4096 || height > 4096) {
     return Error{"eye buffers: " + std::to_string(width) + "x" + std::to_string(height) +
                  " is not a valid eye size (1..4096 pixels each way)"};
   }
   const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
   // Whole pages each, so neither buffer shares a page with anything another thread writes.
-  void* color = std::aligned_alloc(page_size(), whole_pages(pixels * 4));
+  const auto bytes_per_pixel = static_cast<size_t>(raster::bytes_per_pixel(format));
+  void* color = std::aligned_alloc(page_size(), whole_pages(pixels * bytes_per_pixel));
   void* depth = std::aligned_alloc(page_size(), whole_pages(pixels * sizeof(uint32_t)));
   if (color == nullptr || depth == nullptr) {
     std::free(color);
     std::free(depth);
     return Error{"eye buffers: out of memory for " + std::to_string(width) + "x" + std::to_string(height)};
   }
-  std::memset(color, 0, pixels * 4);
+  std::memset(color, 0, pixels * bytes_per_pixel);
   std::memset(depth, 0xff, pixels * sizeof(uint32_t));
-  const raster::ColorView color_view{static_cast<uint8_t*>(color), width, height, width * 4,
-                                     raster::PixelFormat::kRgba8888};
+  const raster::ColorView color_view{static_cast<uint8_t*>(color), width, height,
+                                     width * raster::bytes_per_pixel(format), format};
   const raster::DepthView depth_view{static_cast<uint32_t*>(depth), width, height, width};
   return std::unique_ptr<EyeBuffers>(new EyeBuffers(color_view, depth_view));
 }
@@ -50,20 +51,31 @@ EyeBuffers::~EyeBuffers() {
 }
 
 Result<std::unique_ptr<EyeWorkers>> EyeWorkers::create(std::array<std::unique_ptr<FrameLoop>, 2> loops,
-                                                       int eye_width, int eye_height, int threads) {
-  if (threads != 1 && threads != 2) {
-    return Error{"eye workers: " + std::to_string(threads) + " threads requested; one or two (one per eye)"};
+                                                       int eye_width, int eye_height, int threads,
+                                                       raster::PixelFormat format) {
+  if (threads < 1 || threads > 2 * raster::kMaxRenderThreads) {
+    return Error{"eye workers: " + std::to_string(threads) + " threads requested; 1.." +
+                 std::to_string(2 * raster::kMaxRenderThreads)};
   }
   if (loops[0] == nullptr || loops[1] == nullptr)
     return Error{"eye workers: each eye needs its own frame loop"};
   std::unique_ptr<EyeWorkers> workers(new EyeWorkers());
   for (size_t i = 0; i < 2; ++i) {
-    Result<std::unique_ptr<EyeBuffers>> buffers = EyeBuffers::create(eye_width, eye_height);
+    Result<std::unique_ptr<EyeBuffers>> buffers = EyeBuffers::create(eye_width, eye_height, format);
     if (!buffers.ok()) return buffers.error();
     workers->eyes_[i].loop = std::move(loops[i]);
     workers->eyes_[i].buffers = std::move(buffers.value());
   }
-  if (threads == 2) {
+  // One thread renders both eyes in turn; more split between the eyes, which then run in parallel
+  // (the left eye's share includes the calling thread, the right eye's its eye worker).
+  const int left_threads = threads == 1 ? 1 : (threads + 1) / 2;
+  const int right_threads = threads == 1 ? 1 : threads / 2;
+  for (size_t i = 0; i < 2; ++i) {
+    Status status = workers->eyes_[i].loop->set_render_threads(i == 0 ? left_threads : right_threads);
+    if (!status.ok()) return Error{"eye workers: eye " + std::to_string(i) + ": " + status.error().message};
+  }
+  workers->threads_ = threads;
+  if (threads >= 2) {
     try {
       workers->worker_ = std::thread([w = workers.get()] { w->worker_main(); });
     } catch (const std::system_error& e) {
@@ -74,14 +86,15 @@ Result<std::unique_ptr<EyeWorkers>> EyeWorkers::create(std::array<std::unique_pt
 }
 
 Result<std::unique_ptr<EyeWorkers>> EyeWorkers::load(const std::string& scene_path, int eye_width,
-                                                     int eye_height, int threads) {
+                                                     int eye_height, int threads,
+                                                     raster::PixelFormat format) {
   std::array<std::unique_ptr<FrameLoop>, 2> loops;
   for (std::unique_ptr<FrameLoop>& loop : loops) {
     Result<std::unique_ptr<FrameLoop>> loaded = FrameLoop::load(scene_path);
     if (!loaded.ok()) return loaded.error();
     loop = std::move(loaded.value());
   }
-  return create(std::move(loops), eye_width, eye_height, threads);
+  return create(std::move(loops), eye_width, eye_height, threads, format);
 }
 
 EyeWorkers::~EyeWorkers() {
@@ -108,6 +121,13 @@ void EyeWorkers::worker_main() {
     render_one(eyes_[1]);
     done_.release();
   }
+}
+
+void EyeWorkers::render_single(int eye, double t, const hmd::Camera& camera) {
+  t_ = t;
+  Eye& one = eyes_[static_cast<size_t>(eye)];
+  one.camera = camera;
+  render_one(one);
 }
 
 void EyeWorkers::render(double t, const hmd::Camera& left, const hmd::Camera& right) {

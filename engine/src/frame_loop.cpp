@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "gazelight/engine/effective_lights.hpp"
 #include "gazelight/lighting/transform.hpp"
 #include "gazelight/scene/mesh.hpp"
 #include "gazelight/scene/scene_loader.hpp"
@@ -21,14 +22,6 @@ double elapsed_ms(Clock::time_point since) {
 
 uint8_t to_byte(float channel) {
   return static_cast<uint8_t>(std::lround(std::clamp(channel, 0.0f, 1.0f) * 255.0f));
-}
-
-lighting::Light scaled(const lighting::Light& base, float factor) {
-  lighting::Light light = base;
-  light.ambient = glm::vec4(glm::vec3(base.ambient) * factor, base.ambient.a);
-  light.diffuse = glm::vec4(glm::vec3(base.diffuse) * factor, base.diffuse.a);
-  light.specular = glm::vec4(glm::vec3(base.specular) * factor, base.specular.a);
-  return light;
 }
 
 }  // namespace
@@ -121,17 +114,11 @@ Status FrameLoop::configure(const scene::SceneGraphDesc& desc) {
     luminous_object_.push_back(static_cast<uint32_t>(node));
     luminous_bounds_.push_back(bounds);
     luminous_set_.add(glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f), 1.0f, 1.0f, l.c1);
+    luminous_c1_.push_back(l.c1);
   }
   if (desc.head_lamp) {
     has_head_lamp_ = true;
-    head_lamp_base_.ambient = desc.head_lamp->ambient;
-    head_lamp_base_.diffuse = desc.head_lamp->diffuse;
-    head_lamp_base_.specular = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    head_lamp_base_.position = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    head_lamp_base_.spot_direction = glm::vec3(0.0f, 0.0f, -1.0f);
-    head_lamp_base_.spot_cutoff =
-        desc.head_lamp->spot_cutoff_deg >= 90.0f ? 180.0f : desc.head_lamp->spot_cutoff_deg;
-    head_lamp_base_.spot_exponent = desc.head_lamp->spot_exponent;
+    head_lamp_base_ = head_lamp_light(*desc.head_lamp);
   }
 
   beam_of_object_.assign(object_count, -1);
@@ -157,6 +144,7 @@ Status FrameLoop::configure(const scene::SceneGraphDesc& desc) {
     flares_.emplace_back(f);
   }
   flare_strength_.assign(flares_.size(), 0.0f);
+  if (Status status = set_render_threads(1); !status.ok()) return Error{file + ": " + status.error().message};
 
   size_t largest_mesh = 0;
   for (uint32_t i = 0; i < object_count; ++i) {
@@ -180,8 +168,45 @@ Status FrameLoop::configure(const scene::SceneGraphDesc& desc) {
   return {};
 }
 
+Status FrameLoop::set_render_threads(int threads) {
+  raster::TileRendererOptions options;
+  options.threads = threads;
+  // Room for a whole frame's triangles (and each flare's), so a frame flushes once before the
+  // flares and once after them; clipping can add fan triangles, which at worst flush early.
+  size_t triangles = 0;
+  for (const scene::SceneObject& object : scene_.objects)
+    triangles += scene_.meshes[object.mesh].indices.size() / 3;
+  for (const LampFlare& flare : flares_) triangles += flare.indices().size() / 3;
+  options.triangle_capacity = std::clamp<size_t>(triangles + triangles / 4 + 64, 1024, 65536);
+  options.draw_capacity = scene_.objects.size() + flares_.size() + 8;
+  Result<std::unique_ptr<raster::TileRenderer>> renderer = raster::TileRenderer::create(options);
+  if (!renderer.ok()) return renderer.error();
+  tiles_ = std::move(renderer.value());
+  return {};
+}
+
+int FrameLoop::render_threads() const {
+  return tiles_ != nullptr ? tiles_->threads() : 1;
+}
+
+void FrameLoop::rasterize(const raster::RenderState& state, std::span<const raster::ClipVertex> vertices,
+                          std::span<const uint32_t> indices, const raster::RenderTarget& target,
+                          raster::DrawStats* stats) {
+  if (tile_binning_) {
+    tiles_->submit(state, vertices, indices, stats);
+  } else {
+    raster::draw_triangles(state, vertices, indices, target, stats);
+  }
+}
+
 void FrameLoop::update(double t) {
   graph_.update(t);
+}
+
+void FrameLoop::set_luminous_brightness(uint32_t object, float brightness) {
+  for (size_t k = 0; k < luminous_object_.size(); ++k) {
+    if (luminous_object_[k] == object) luminous_set_.c1[k] = luminous_c1_[k] * brightness;
+  }
 }
 
 const glm::mat4& FrameLoop::parent_world(size_t light, const glm::mat4& camera_world) const {
@@ -267,15 +292,23 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
   for (size_t i = 0; i < light_count; ++i) {
     const glm::mat4 modelview =
         light_parent_kind_[i] == LightParent::kHead ? glm::mat4(1.0f) : view * parent_world(i, camera_world_);
-    eye_lights_[i] = lighting::light_to_eye(scaled(scene_.lighting.lights[i], intensity_[i]), modelview);
+    eye_lights_[i] =
+        lighting::light_to_eye(scaled_light(scene_.lighting.lights[i], intensity_[i]), modelview);
   }
-  if (has_head_lamp_) eye_lights_[light_count] = scaled(head_lamp_base_, -head_lamp_intensity_);
+  if (has_head_lamp_) eye_lights_[light_count] = scaled_light(head_lamp_base_, -head_lamp_intensity_);
   t.controllers_ms += elapsed_ms(start);
 
   start = Clock::now();
   const glm::vec4& bg = scene_.background;
-  raster::clear_color(target, {to_byte(bg.r), to_byte(bg.g), to_byte(bg.b), to_byte(bg.a)}, &viewport);
-  if (target.depth.values != nullptr) raster::clear_depth(target, 1.0, &viewport);
+  const raster::Rgba8 background{to_byte(bg.r), to_byte(bg.g), to_byte(bg.b), to_byte(bg.a)};
+  if (tile_binning_) {
+    // Binned, each tile is cleared just before its triangles are drawn, while it is in cache.
+    tiles_->begin(target);
+    tiles_->clear(background, 1.0, viewport);
+  } else {
+    raster::clear_color(target, background, &viewport);
+    if (target.depth.values != nullptr) raster::clear_depth(target, 1.0, &viewport);
+  }
   size_t count = 0;
   for (const uint32_t index : opaque_objects_) draw_order_[count++] = scene::DrawItem{index, 0.0f};
   const size_t first_blended = count;
@@ -289,9 +322,11 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
   for (const scene::DrawItem& item : draw_order_)
     draw_object(item.object, view, projection, target, viewport, t, stats);
   // Glare is in the eye, over everything: last, once the depth buffer can tell whether the lamp
-  // is hidden.
+  // is hidden (so the binned triangles are filled first).
   start = Clock::now();
+  if (tile_binning_) tiles_->flush(stats);
   draw_flares(camera, view, projection, target, viewport, stats);
+  if (tile_binning_) tiles_->flush(stats);
   t.raster_ms += elapsed_ms(start);
 }
 
@@ -324,7 +359,7 @@ void FrameLoop::draw_flares(const hmd::Camera& camera, const glm::mat4& view, co
     state.blend = raster::BlendMode::kAdditive;
     state.depth_test = false;
     state.depth_write = false;
-    raster::draw_triangles(state, flare.vertices(), flare.indices(), target, stats);
+    rasterize(state, flare.vertices(), flare.indices(), target, stats);
   }
 }
 
@@ -391,8 +426,8 @@ void FrameLoop::draw_object(uint32_t index, const glm::mat4& view, const glm::ma
     state.sampler = object.texture.sampler;
     state.tex_env = object.texture.env;
   }
-  raster::draw_triangles(state, std::span<const raster::ClipVertex>(scratch_.data(), n), mesh.indices, target,
-                         stats);
+  // Binned, the triangles are set up now, so scratch_ is free for the next object at once.
+  rasterize(state, std::span<const raster::ClipVertex>(scratch_.data(), n), mesh.indices, target, stats);
   timings.raster_ms += elapsed_ms(start);
 }
 

@@ -25,6 +25,10 @@ Result<std::unique_ptr<Presenter>> make_presenter(const HmdProfile& profile,
                  info.backend + " " + info.device + " shows " + std::to_string(info.width) + "x" +
                  std::to_string(info.height)};
   }
+  if (display.head_count() == 2 && profile.stereo == StereoMode::kFrameSequential) {
+    return Error{"HMD profile " + profile.name + " is frame-sequential (one input): " + info.backend + " " +
+                 info.device + " has one head per eye; use one output"};
+  }
   switch (profile.stereo) {
     case StereoMode::kSideBySide:
       return make_side_by_side_presenter(display, profile.eye_width, profile.eye_height);

@@ -1,6 +1,7 @@
 // Presenters that place every eye of one frame into one scan-out at a fixed column and present once:
 //   mono          the centre eye at the top left (debugging without stereo);
-//   side-by-side  left eye in columns [0, W), right eye in [W, 2W).
+//   side-by-side  left eye in columns [0, W), right eye in [W, 2W); on a display with two heads
+//                 (one output per eye) each eye fills its own head's back buffer instead.
 #include <array>
 #include <span>
 
@@ -32,9 +33,15 @@ class PlacedEyesPresenter final : public Presenter {
       found[i] = detail::find_eye(images, eyes_[i]);
       if (found[i] == nullptr) return detail::missing_eye_error(name_, eyes_[i]);
     }
+    const bool head_per_eye = count_ == 2 && display_.head_count() == 2;
     const raster::ColorView target = display_.back_buffer();
     for (size_t i = 0; i < count_; ++i) {
-      platform::blit(detail::crop(found[i]->pixels, eye_width_, eye_height_), target, columns_[i], 0);
+      const raster::ColorView eye = detail::crop(found[i]->pixels, eye_width_, eye_height_);
+      if (head_per_eye) {
+        platform::blit(eye, display_.head_back_buffer(static_cast<int>(i)), 0, 0);
+      } else {
+        platform::blit(eye, target, columns_[i], 0);
+      }
     }
     Result<platform::PresentResult> shown = display_.present();
     if (!shown) return shown.error();

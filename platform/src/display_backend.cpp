@@ -164,6 +164,9 @@ Result<std::unique_ptr<DisplayBackend>> open_display(std::string_view spec, cons
     return open_png_sink(png, request);
   }
   if (kind == "fbdev") {
+    if (target.find('+') != std::string_view::npos) {
+      return Error{quoted + "fbdev drives one framebuffer; for one output per eye use kms:CARD+CARD"};
+    }
     FbdevOptions fbdev;
     if (!target.empty()) fbdev.device = std::string(target);
     for (std::string_view option : options) {
@@ -189,6 +192,28 @@ Result<std::unique_ptr<DisplayBackend>> open_display(std::string_view spec, cons
       } else {
         return Error{quoted + "unknown kms option '" + std::string(option) + "' (connector=NAME)"};
       }
+    }
+    // "A+B" in the device or the connector: two heads, one output per eye, left first.
+    const size_t device_plus = kms.device.find('+');
+    const size_t connector_plus = kms.connector.find('+');
+    if (device_plus != std::string::npos || connector_plus != std::string::npos) {
+      KmsOptions left = kms;
+      KmsOptions right = kms;
+      if (device_plus != std::string::npos) {
+        left.device = kms.device.substr(0, device_plus);
+        right.device = kms.device.substr(device_plus + 1);
+      }
+      if (connector_plus != std::string::npos) {
+        left.connector = kms.connector.substr(0, connector_plus);
+        right.connector = kms.connector.substr(connector_plus + 1);
+      }
+      if (left.device.empty() || right.device.empty() || right.device.find('+') != std::string::npos ||
+          right.connector.find('+') != std::string::npos) {
+        return Error{quoted +
+                     "two heads are LEFT+RIGHT: kms:/dev/dri/card0+/dev/dri/card1 or "
+                     "kms:/dev/dri/card0,connector=HDMI-A-1+HDMI-A-2"};
+      }
+      return open_kms_pair(left, right, request);
     }
     return open_kms_display(kms, request);
   }

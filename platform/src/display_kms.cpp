@@ -1,5 +1,6 @@
 // DRM/KMS backend through libdrm: dumb buffers, a mode set on one CRTC, page flips with events.
-// Follows the sequence of dvdhrm's drm-howto (modeset-vsync.c), written afresh.
+// Follows the sequence of dvdhrm's drm-howto (modeset-vsync.c), written afresh. Each display is
+// one head (display_kms_head.hpp); open_kms_pair() drives two of them.
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/mman.h>
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "display_kms_head.hpp"
 #include "gazelight/platform/display_backends.hpp"
 #include "gazelight/platform/display_console.hpp"
 #include "gazelight/platform/display_pacer.hpp"
@@ -113,8 +115,10 @@ struct DumbBuffer {
   uint8_t* pixels = nullptr;
 };
 
-class KmsDisplay final : public DisplayBackend {
+class KmsDisplay final : public detail::KmsHead {
  public:
+  explicit KmsDisplay(const detail::KmsHeadRole& role) : role_(role) {}
+
   ~KmsDisplay() override {
     unregister_restore(restore_slot_);
     if (fd_ < 0) return;
@@ -135,14 +139,16 @@ class KmsDisplay final : public DisplayBackend {
       }
     }
     console_.reset();
-    drmDropMaster(fd_);
+    // A head sharing the other head's file must not drop that head's master status.
+    if (role_.same_card == nullptr) drmDropMaster(fd_);
     close(fd_);
   }
 
   Status open_device(const KmsOptions& options, const DisplayRequest& request) {
     info_.backend = "kms";
     info_.device = options.device;
-    fd_ = open(options.device.c_str(), O_RDWR | O_CLOEXEC);
+    fd_ = role_.same_card != nullptr ? fcntl(role_.same_card->drm_fd(), F_DUPFD_CLOEXEC, 0)
+                                     : open(options.device.c_str(), O_RDWR | O_CLOEXEC);
     if (fd_ < 0) {
       const int error = errno;
       if (error == EACCES || error == EPERM) {
@@ -157,7 +163,7 @@ class KmsDisplay final : public DisplayBackend {
       return Error{options.device +
                    " is not a KMS device with dumb buffers (a render node or a GPU without display?)"};
     }
-    if (drmSetMaster(fd_) != 0 && errno != EINVAL) {
+    if (role_.same_card == nullptr && drmSetMaster(fd_) != 0 && errno != EINVAL) {
       // EINVAL: already master (first opener). Anything else: a compositor or X holds the display.
       return Error{
           options.device + ": cannot become DRM master (" + errno_text() +
@@ -194,8 +200,10 @@ class KmsDisplay final : public DisplayBackend {
                    " failed (" + errno_text() + "); the connector lists: " + modes_offered_};
     }
     front_ = 0;
-    console_.emplace();
-    info_.notes.push_back(console_->note());
+    if (role_.owns_console) {
+      console_.emplace();
+      info_.notes.push_back(console_->note());
+    }
     info_.buffering = Buffering::kPageFlip;
     info_.vsync = VsyncSource::kFlipEvent;
     pacer_refresh_ = info_.refresh_hz;
@@ -219,16 +227,29 @@ class KmsDisplay final : public DisplayBackend {
   Result<PresentResult> present() override { return present_at_parity(-1); }
 
   Result<PresentResult> present_at_parity(int parity) override {
-    std::optional<PacerTick> tick;
-    if (pacer_)
-      tick =
-          pacer_->wait(parity < 0 ? -1 : static_cast<int>((static_cast<uint64_t>(parity) + pacer_base_) % 2));
+    const std::optional<PacerTick> tick = pace(parity);
+    if (Status queued = queue_flip(); !queued) return queued.error();
+    return complete_flip(tick);
+  }
+
+  std::optional<PacerTick> pace(int parity) override {
+    if (!pacer_) return std::nullopt;
+    return pacer_->wait(parity < 0 ? -1
+                                   : static_cast<int>((static_cast<uint64_t>(parity) + pacer_base_) % 2));
+  }
+
+  Status queue_flip() override {
     const int back = front_ ^ 1;
     flip_pending_ = true;
     if (drmModePageFlip(fd_, crtc_id_, buffers_[back].framebuffer, DRM_MODE_PAGE_FLIP_EVENT, this) != 0) {
       flip_pending_ = false;
-      return Error{info_.device + ": page flip failed: " + errno_text()};
+      return Error{info_.device + " " + connector_name_ + ": page flip failed: " + errno_text()};
     }
+    return {};
+  }
+
+  Result<PresentResult> complete_flip(std::optional<PacerTick> tick) override {
+    const int back = front_ ^ 1;
     drmEventContext context{};
     context.version = 2;
     context.page_flip_handler = &KmsDisplay::on_page_flip;
@@ -236,7 +257,7 @@ class KmsDisplay final : public DisplayBackend {
       pollfd waiter{fd_, POLLIN, 0};
       const int ready = poll(&waiter, 1, 1000);
       if (ready < 0 && errno == EINTR) continue;
-      if (ready <= 0) return Error{info_.device + ": no page-flip event within 1 s"};
+      if (ready <= 0) return Error{info_.device + " " + connector_name_ + ": no page-flip event within 1 s"};
       if (drmHandleEvent(fd_, &context) != 0) return Error{info_.device + ": reading DRM events failed"};
     }
     front_ = back;
@@ -257,6 +278,10 @@ class KmsDisplay final : public DisplayBackend {
     check_flip_sequence();
     return result;
   }
+
+  int drm_fd() const override { return fd_; }
+  uint32_t connector_id() const override { return connector_id_; }
+  uint32_t crtc_id() const override { return crtc_id_; }
 
  private:
   static void on_page_flip(int /*fd*/, unsigned int sequence, unsigned int /*sec*/, unsigned int /*usec*/,
@@ -296,14 +321,19 @@ class KmsDisplay final : public DisplayBackend {
     drmModeRes* resources = drmModeGetResources(fd_);
     if (resources == nullptr) return Error{options.device + ": drmModeGetResources failed: " + errno_text()};
     std::string connectors_seen;
-    Status status = Error{options.device + ": no connected connector"};
+    Status status =
+        Error{options.device + (options.connector.empty() ? std::string(": no connected connector")
+                                                          : ": no connector " + options.connector)};
     for (int i = 0; i < resources->count_connectors; ++i) {
       drmModeConnector* connector = drmModeGetConnector(fd_, resources->connectors[i]);
       if (connector == nullptr) continue;
       const std::string name = connector_name(*connector);
       const bool connected = connector->connection == DRM_MODE_CONNECTED && connector->count_modes > 0;
       connectors_seen += (connectors_seen.empty() ? "" : ", ") + name + (connected ? "" : " (disconnected)");
-      const bool wanted = options.connector.empty() ? connected : name == options.connector;
+      // The other head's connector, on a shared card, is not a candidate for "the first connected".
+      const bool taken =
+          role_.same_card != nullptr && role_.same_card->connector_id() == connector->connector_id;
+      const bool wanted = options.connector.empty() ? connected && !taken : name == options.connector;
       if (wanted) {
         status = use_connector(*resources, *connector, options, request);
         drmModeFreeConnector(connector);
@@ -351,22 +381,27 @@ class KmsDisplay final : public DisplayBackend {
                    std::to_string(request.width) + "x" + std::to_string(request.height) +
                    " and no timing was given; it lists: " + modes_offered_};
     }
+    if (role_.same_card != nullptr && role_.same_card->connector_id() == connector.connector_id)
+      return Error{options.device + ": connector " + name + " already shows the other eye"};
     connector_id_ = connector.connector_id;
+    connector_name_ = name;
     info_.driver += " " + name;
     info_.width = mode_.hdisplay;
     info_.height = mode_.vdisplay;
     info_.refresh_hz = mode_refresh(mode_);
-    // The CRTC already driving the connector, else the first one an encoder can use.
+    // The CRTC already driving the connector, else the first one an encoder can use (on a
+    // shared card, not the other head's).
+    const uint32_t busy_crtc = role_.same_card != nullptr ? role_.same_card->crtc_id() : 0;
     if (drmModeEncoder* encoder =
             connector.encoder_id ? drmModeGetEncoder(fd_, connector.encoder_id) : nullptr) {
-      crtc_id_ = encoder->crtc_id;
+      if (encoder->crtc_id != busy_crtc) crtc_id_ = encoder->crtc_id;
       drmModeFreeEncoder(encoder);
     }
     for (int e = 0; crtc_id_ == 0 && e < connector.count_encoders; ++e) {
       drmModeEncoder* encoder = drmModeGetEncoder(fd_, connector.encoders[e]);
       if (encoder == nullptr) continue;
       for (int c = 0; c < resources.count_crtcs; ++c) {
-        if ((encoder->possible_crtcs & (1u << c)) != 0) {
+        if ((encoder->possible_crtcs & (1u << c)) != 0 && resources.crtcs[c] != busy_crtc) {
           crtc_id_ = resources.crtcs[c];
           break;
         }
@@ -410,7 +445,9 @@ class KmsDisplay final : public DisplayBackend {
     return {};
   }
 
+  detail::KmsHeadRole role_;
   DisplayInfo info_;
+  std::string connector_name_;
   int fd_ = -1;
   uint32_t connector_id_ = 0;
   uint32_t crtc_id_ = 0;
@@ -437,9 +474,18 @@ class KmsDisplay final : public DisplayBackend {
 
 Result<std::unique_ptr<DisplayBackend>> open_kms_display(const KmsOptions& options,
                                                          const DisplayRequest& request) {
-  auto display = std::make_unique<KmsDisplay>();
-  if (Status s = display->open_device(options, request); !s) return s.error();
-  return std::unique_ptr<DisplayBackend>(std::move(display));
+  Result<std::unique_ptr<detail::KmsHead>> head = detail::open_kms_head(options, request, {});
+  if (!head) return head.error();
+  return std::unique_ptr<DisplayBackend>(std::move(*head));
 }
+
+namespace detail {
+Result<std::unique_ptr<KmsHead>> open_kms_head(const KmsOptions& options, const DisplayRequest& request,
+                                               const KmsHeadRole& role) {
+  auto display = std::make_unique<KmsDisplay>(role);
+  if (Status s = display->open_device(options, request); !s) return s.error();
+  return std::unique_ptr<KmsHead>(std::move(display));
+}
+}  // namespace detail
 
 }  // namespace gazelight::platform

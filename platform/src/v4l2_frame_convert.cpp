@@ -73,42 +73,60 @@ void yuyv_to_rgba_row(const uint8_t* __restrict src, uint8_t* __restrict dst, in
   }
 }
 
-void video_frame_to_rgba(const VideoFrame& frame, std::span<raster::Rgba8> dst) {
+namespace {
+
+/// One frame row `y` to RGBA texels at `out` (width × 4 bytes).
+void convert_row(const VideoFrame& frame, int y, uint8_t* __restrict out) {
+  const size_t width = static_cast<size_t>(frame.width);
+  const uint8_t* __restrict in = frame.row(y).data();
+  switch (frame.format) {
+    case VideoPixelFormat::kYuyv:
+      yuyv_to_rgba_row(in, out, frame.width / 2);
+      break;
+    case VideoPixelFormat::kRgb24:
+      for (size_t x = 0; x < width; ++x) {
+        out[4 * x] = in[3 * x];
+        out[4 * x + 1] = in[3 * x + 1];
+        out[4 * x + 2] = in[3 * x + 2];
+        out[4 * x + 3] = 255;
+      }
+      break;
+    case VideoPixelFormat::kBgr24:
+      for (size_t x = 0; x < width; ++x) {
+        out[4 * x] = in[3 * x + 2];
+        out[4 * x + 1] = in[3 * x + 1];
+        out[4 * x + 2] = in[3 * x];
+        out[4 * x + 3] = 255;
+      }
+      break;
+    case VideoPixelFormat::kBgrx32:
+      for (size_t x = 0; x < width; ++x) {
+        out[4 * x] = in[4 * x + 2];
+        out[4 * x + 1] = in[4 * x + 1];
+        out[4 * x + 2] = in[4 * x];
+        out[4 * x + 3] = 255;
+      }
+      break;
+  }
+}
+
+void convert_frame(const VideoFrame& frame, std::span<raster::Rgba8> dst, bool bottom_up) {
   const size_t width = static_cast<size_t>(frame.width);
   if (frame.empty() || dst.size() < width * static_cast<size_t>(frame.height)) return;
   for (int y = 0; y < frame.height; ++y) {
-    const uint8_t* __restrict in = frame.row(y).data();
-    auto* __restrict out = reinterpret_cast<uint8_t*>(dst.data() + static_cast<size_t>(y) * width);
-    switch (frame.format) {
-      case VideoPixelFormat::kYuyv:
-        yuyv_to_rgba_row(in, out, frame.width / 2);
-        break;
-      case VideoPixelFormat::kRgb24:
-        for (size_t x = 0; x < width; ++x) {
-          out[4 * x] = in[3 * x];
-          out[4 * x + 1] = in[3 * x + 1];
-          out[4 * x + 2] = in[3 * x + 2];
-          out[4 * x + 3] = 255;
-        }
-        break;
-      case VideoPixelFormat::kBgr24:
-        for (size_t x = 0; x < width; ++x) {
-          out[4 * x] = in[3 * x + 2];
-          out[4 * x + 1] = in[3 * x + 1];
-          out[4 * x + 2] = in[3 * x];
-          out[4 * x + 3] = 255;
-        }
-        break;
-      case VideoPixelFormat::kBgrx32:
-        for (size_t x = 0; x < width; ++x) {
-          out[4 * x] = in[4 * x + 2];
-          out[4 * x + 1] = in[4 * x + 1];
-          out[4 * x + 2] = in[4 * x];
-          out[4 * x + 3] = 255;
-        }
-        break;
-    }
+    const int dst_row = bottom_up ? frame.height - 1 - y : y;
+    convert_row(frame, y, reinterpret_cast<uint8_t*>(dst.data() + static_cast<size_t>(dst_row) * width));
   }
+}
+
+}  // namespace
+
+void video_frame_to_rgba(const VideoFrame& frame, std::span<raster::Rgba8> dst) {
+  convert_frame(frame, dst, /*bottom_up=*/false);
+}
+
+void video_frame_to_rgba_bottom_up(const VideoFrame& frame, std::span<raster::Rgba8> dst) {
+  convert_frame(frame, dst, /*bottom_up=*/true);
 }
 
 float video_frame_mean_luminance(const VideoFrame& frame, int step) {
@@ -118,24 +136,34 @@ float video_frame_mean_luminance(const VideoFrame& frame, int step) {
   uint64_t sum = 0;
   uint64_t count = 0;
   const int bpp = video_bytes_per_pixel(frame.format);
+  const ptrdiff_t pixel_step = static_cast<ptrdiff_t>(step) * bpp;
+  const int samples_per_row = (frame.width + step - 1) / step;
+  // The format is chosen once per row, so each inner loop is a plain strided sum.
   for (int y = 0; y < frame.height; y += step) {
     const uint8_t* row = frame.row(y).data();
-    for (int x = 0; x < frame.width; x += step) {
-      const uint8_t* p = row + static_cast<ptrdiff_t>(x) * bpp;
-      switch (frame.format) {
-        case VideoPixelFormat::kYuyv:
-          sum += static_cast<uint64_t>(std::clamp(p[0] - 16, 0, 219));
-          break;
-        case VideoPixelFormat::kRgb24:
-          sum += 299U * p[0] + 587U * p[1] + 114U * p[2];
-          break;
-        case VideoPixelFormat::kBgr24:
-        case VideoPixelFormat::kBgrx32:
-          sum += 299U * p[2] + 587U * p[1] + 114U * p[0];
-          break;
-      }
-      ++count;
+    uint64_t row_sum = 0;
+    switch (frame.format) {
+      case VideoPixelFormat::kYuyv:
+        for (int i = 0; i < samples_per_row; ++i) {
+          row_sum += static_cast<uint64_t>(std::clamp(row[i * pixel_step] - 16, 0, 219));
+        }
+        break;
+      case VideoPixelFormat::kRgb24:
+        for (int i = 0; i < samples_per_row; ++i) {
+          const uint8_t* p = row + i * pixel_step;
+          row_sum += 299U * p[0] + 587U * p[1] + 114U * p[2];
+        }
+        break;
+      case VideoPixelFormat::kBgr24:
+      case VideoPixelFormat::kBgrx32:
+        for (int i = 0; i < samples_per_row; ++i) {
+          const uint8_t* p = row + i * pixel_step;
+          row_sum += 299U * p[2] + 587U * p[1] + 114U * p[0];
+        }
+        break;
     }
+    sum += row_sum;
+    count += static_cast<uint64_t>(samples_per_row);
   }
   const double full_scale = frame.format == VideoPixelFormat::kYuyv ? 219.0 : 255000.0;
   return static_cast<float>(static_cast<double>(sum) / (static_cast<double>(count) * full_scale));

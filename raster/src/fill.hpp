@@ -1,6 +1,6 @@
 // The fill stage (private to raster/): covered pixels of one set-up triangle through depth,
-// interpolation, texture, blending and store. fill_scalar.cpp is the specification;
-// fill_vector.cpp computes the same bits several pixels at a time.
+// interpolation, texture, blending and store. fill_scalar.cpp is the specification; the block fill
+// (fill_blocks*.cpp) computes the same bits several pixels at a time.
 #pragma once
 
 #include <cstdint>
@@ -42,24 +42,18 @@ inline void compute_row_base(const RenderState& state, const TriangleSetup& t, f
 void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, const RenderTarget& target,
                           DrawStats& stats);
 
-/// The general vector fill (any state). Returns false, having drawn nothing, for triangles whose
-/// edge values do not fit its 32-bit lanes (only huge guard-band triangles).
-bool fill_triangle_vector(const RenderState& state, const TriangleSetup& t, const RenderTarget& target,
-                          DrawStats& stats);
-
-/// The block fill: untextured triangles into RGBA8888 and XRGB8888, everything in the lanes.
-/// Returns false, having drawn nothing, for other states and for triangles too large for its lanes.
-/// `rect` is the writable rectangle the setup cut the bounding box to.
+/// The block fill: any state and format, everything in the lanes. Returns false, having drawn
+/// nothing, for triangles whose edge values do not fit its 32-bit lanes (only huge guard-band
+/// triangles). `rect` is the writable rectangle the setup cut the bounding box to.
 bool fill_triangle_blocks(const RenderState& state, const TriangleSetup& t, const ClipRect& rect,
                           const RenderTarget& target, DrawStats& stats);
 
-/// Fills with the state's fill path: the scalar reference, or the fastest vector fill that handles
-/// the state and the triangle (falling back to the scalar one for huge triangles).
+/// Fills with the state's fill path: the scalar reference, or the block fill (falling back to the
+/// scalar one for huge triangles).
 inline void fill_triangle(const RenderState& state, const TriangleSetup& t, const ClipRect& rect,
                           const RenderTarget& target, DrawStats& stats) {
   if (state.fill_path == FillPath::kVector) {
     if (fill_triangle_blocks(state, t, rect, target, stats)) return;
-    if (fill_triangle_vector(state, t, target, stats)) return;
   }
   fill_triangle_scalar(state, t, target, stats);
 }

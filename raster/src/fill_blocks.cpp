@@ -1,355 +1,28 @@
-// The block fill: untextured triangles into the 4-byte formats, every stage in the lanes (coverage,
-// depth test, perspective-correct Gouraud, secondary colour, blending, format conversion), with the
-// same operations in the same order as fill_scalar.cpp, so every bit matches.
-//
-// A block is 4 pixels of a row (4 lanes) or 4 × 2 pixels (8 lanes, AVX2), so both lane widths walk
-// 4-pixel columns, one band of block rows at a time. Each band visits only the blocks between the
-// bounds its three edges allow (the covered pixels of a row are contiguous), so lanes stay busy on
-// small triangles and no block outside a large one is touched; inside those bounds every block is
-// shaded under its coverage mask, with no "any pixel covered?" branch (those mispredict more than
-// they save); only blocks the depth test hides entirely skip their colour work. Blocks inside the
-// writable rectangle are read and written as whole vectors (lanes outside the triangle write back
-// what they read); blocks reaching past it go lane by lane. Textures and RGB565 are left to the
-// general vector fill (fill_vector.cpp).
-#include <algorithm>
-#include <cstddef>
-#include <cstring>
-
-#include "fill.hpp"
-#include "fragment.hpp"
-#include "simd/lane_fragment.hpp"
-#include "simd/lanes.hpp"
+// The block fill's entry (fill_blocks_kernel.hpp has the kernel): folds the edges into lanes,
+// picks the depth test, and fills untextured triangles here; textured ones go to
+// fill_blocks_textured.cpp.
+#include "fill_blocks_kernel.hpp"
 
 namespace gazelight::raster::detail {
 namespace {
 
-using lanes::FoldedEdge;
-using simd::F32;
-using simd::I32;
-using simd::kLanes;
-using simd::U32;
+using blocks::DepthTest;
+using blocks::Texturing;
 
-constexpr int kBlockWidth = 4;
-constexpr int kBlockHeight = kLanes / kBlockWidth;
-constexpr float kToPixels = 1.0f / static_cast<float>(kSubpixelOne);
-
-// Column and row of each lane inside its block.
-#if defined(__AVX2__)
-constexpr I32 kLaneColumn = {0, 1, 2, 3, 0, 1, 2, 3};
-constexpr I32 kLaneRow = {0, 0, 0, 0, 1, 1, 1, 1};
-#else
-constexpr I32 kLaneColumn = {0, 1, 2, 3};
-constexpr I32 kLaneRow = {0, 0, 0, 0};
-#endif
-static_assert(kBlockWidth * kBlockHeight == kLanes);
-
-// The plane bases (f0 + dfdy·oy) of one band of kBlockHeight rows, per lane.
-struct BandBase {
-  F32 depth, q, r, g, b, a, sr, sg, sb;
-};
-
-// Memory of one band: the rows of colour and depth its blocks touch, as bytes (a colour stride need
-// not be a multiple of 4, so every access is a memcpy).
-struct BandMemory {
-  uint8_t* color[kBlockHeight];
-  uint8_t* depth[kBlockHeight];
-};
-
-constexpr size_t kBlockRowBytes = kBlockWidth * sizeof(uint32_t);
-
-U32 load_block(uint8_t* const (&rows)[kBlockHeight], int x) {
-  U32 v;
-  for (int r = 0; r < kBlockHeight; ++r) {
-    std::memcpy(reinterpret_cast<uint8_t*>(&v) + r * kBlockRowBytes, rows[r] + x * sizeof(uint32_t),
-                kBlockRowBytes);
-  }
-  return v;
-}
-void store_block(uint8_t* const (&rows)[kBlockHeight], int x, U32 v) {
-  for (int r = 0; r < kBlockHeight; ++r) {
-    std::memcpy(rows[r] + x * sizeof(uint32_t), reinterpret_cast<const uint8_t*>(&v) + r * kBlockRowBytes,
-                kBlockRowBytes);
-  }
-}
-// Lane by lane, for blocks reaching past the writable rectangle: only lanes set in `selected` are
-// read or written.
-U32 load_lanes(uint8_t* const (&rows)[kBlockHeight], int x, I32 selected) {
-  U32 v{};
-  for (int i = 0; i < kLanes; ++i) {
-    if (selected[i] != 0) {
-      uint32_t value = 0;
-      std::memcpy(&value, rows[i / kBlockWidth] + (x + i % kBlockWidth) * sizeof(uint32_t), sizeof(value));
-      v[i] = value;
-    }
-  }
-  return v;
-}
-void store_lanes(uint8_t* const (&rows)[kBlockHeight], int x, I32 selected, U32 v) {
-  for (int i = 0; i < kLanes; ++i) {
-    if (selected[i] != 0) {
-      const uint32_t value = v[i];
-      std::memcpy(rows[i / kBlockWidth] + (x + i % kBlockWidth) * sizeof(uint32_t), &value, sizeof(value));
-    }
-  }
-}
-
-// The depth test, with the two common functions compiled in.
-enum class DepthTest : uint8_t { kOff, kLess, kLequal, kOther };
-
-template <PixelFormat kFormat, BlendMode kBlend, bool kSecondary, DepthTest kDepthTest>
-void fill_with(const RenderState& state, const TriangleSetup& t, const ClipRect& rect,
-               const RenderTarget& target, const FoldedEdge (&edges)[3], DrawStats& stats) {
-  // Alpha reaches memory only in RGBA8888, and the colour only through alpha blending otherwise.
-  constexpr bool kNeedsAlpha = kFormat == PixelFormat::kRgba8888 || kBlend == BlendMode::kAlpha;
-  // Everything the loops read is copied into locals first: the colour and depth stores are byte
-  // copies that could alias any memory reachable from outside, which would force reloads.
-  const Plane planes[kInterpolantCount] = {t.planes[0], t.planes[1], t.planes[2], t.planes[3],
-                                           t.planes[4], t.planes[5], t.planes[6], t.planes[7],
-                                           t.planes[8], t.planes[9], t.planes[10]};
-  const DepthFunc depth_func = state.depth_func;
-  const bool depth_write = state.depth_write;
-  const int box_x = t.x;
-  const int box_y = t.y;
-  const int width = t.width;
-  const int height = t.height;
-  const int rect_x1 = rect.x1;
-  const int rect_y1 = rect.y1;
-  const int32_t anchor_x = t.anchor_x;
-  const int32_t anchor_y = t.anchor_y;
-  const FoldedEdge e0 = edges[0];
-  const FoldedEdge e1 = edges[1];
-  const FoldedEdge e2 = edges[2];
-  const I32 lane_offset0 = kLaneRow * e0.step_y + kLaneColumn * e0.step_x;
-  const I32 lane_offset1 = kLaneRow * e1.step_y + kLaneColumn * e1.step_x;
-  const I32 lane_offset2 = kLaneRow * e2.step_y + kLaneColumn * e2.step_x;
-  const ColorView color = target.color;
-  const DepthView depth = target.depth;
-  I32 written{};
-
-  // The folded edge values of the block at (column, row) of the box; every term fits (fold_edge()).
-  auto edge_at = [](const FoldedEdge& e, I32 lane_offset, int row, int column) {
-    const auto start =
-        static_cast<int32_t>(int64_t{e.row_start} + int64_t{row} * e.step_y + int64_t{column} * e.step_x);
-    return start + lane_offset;
-  };
-
-  struct Band {
-    BandBase base;
-    BandMemory memory;
-    I32 rows_inside;
-    // The band's rows all lie inside the writable rectangle; rows past it are never touched.
-    bool rows_writable;
-  };
-  auto begin_band = [&](int row) [[gnu::always_inline]] {
-    Band band;
-    const int y = box_y + row;
-    const I32 y_subpixels = (y + kLaneRow) * kSubpixelOne + (kPixelCentre - anchor_y);
-    const F32 oy = simd::to_float(y_subpixels) * kToPixels;
-    auto base = [&](Interpolant i) { return planes[i].f0 + planes[i].dfdy * oy; };
-    band.base = BandBase{};
-    band.base.q = base(kQ);
-    band.base.r = base(kColorR);
-    band.base.g = base(kColorG);
-    band.base.b = base(kColorB);
-    if constexpr (kDepthTest != DepthTest::kOff) band.base.depth = base(kDepth);
-    if constexpr (kNeedsAlpha) band.base.a = base(kColorA);
-    if constexpr (kSecondary) {
-      band.base.sr = base(kSecondaryR);
-      band.base.sg = base(kSecondaryG);
-      band.base.sb = base(kSecondaryB);
-    }
-    band.rows_inside = (row + kLaneRow) < height;
-    band.rows_writable = y + kBlockHeight <= rect_y1;
-    for (int r = 0; r < kBlockHeight; ++r) {
-      const int clamped_y = std::min(y + r, rect_y1 - 1);
-      band.memory.color[r] = color.row(clamped_y);
-      band.memory.depth[r] =
-          depth.values != nullptr ? reinterpret_cast<uint8_t*>(depth.row(clamped_y)) : nullptr;
-    }
-    return band;
-  };
-
-  // Shades the block at box column `column` of the band: `mask` marks the lanes whose centres pass
-  // the edge test, `ox` the lanes' pixel-centre offsets from the anchor. Lanes outside the bounding
-  // box fail the edge test unless the box was cut by the writable rectangle; only blocks reaching
-  // past that rectangle need the box test.
-  auto shade = [&](const Band& band, int column, F32 ox, I32 mask) [[gnu::always_inline]] {
-    const int x = box_x + column;
-    const bool whole = band.rows_writable && x + kBlockWidth <= rect_x1;
-    if (!whole) mask &= band.rows_inside & ((column + kLaneColumn) < width);
-    const BandBase& base = band.base;
-    const BandMemory& memory = band.memory;
-    auto evaluate = [&](F32 row_base, Interpolant i) { return row_base + planes[i].dfdx * ox; };
-    if constexpr (kDepthTest != DepthTest::kOff) {
-      const U32 fragment_depth = lanes::depth_to_stored(evaluate(base.depth, kDepth));
-      const U32 stored = whole ? load_block(memory.depth, x) : load_lanes(memory.depth, x, mask);
-      if constexpr (kDepthTest == DepthTest::kLess) {
-        mask &= fragment_depth < stored;
-      } else if constexpr (kDepthTest == DepthTest::kLequal) {
-        mask &= fragment_depth <= stored;
-      } else {
-        mask &= depth_passes(depth_func, fragment_depth, stored);
-      }
-      if (depth_write) {
-        const U32 updated = reinterpret_cast<U32>(mask) ? fragment_depth : stored;
-        if (whole) {
-          store_block(memory.depth, x, updated);
-        } else {
-          store_lanes(memory.depth, x, mask, updated);
-        }
-      }
-      // Hidden blocks come in runs (behind a nearer surface), so this branch predicts well.
-      if (!simd::any(mask)) return;
-    }
-    const F32 w = 1.0f / evaluate(base.q, kQ);
-    I32 r = lanes::to_unorm8(evaluate(base.r, kColorR) * w);
-    I32 g = lanes::to_unorm8(evaluate(base.g, kColorG) * w);
-    I32 b = lanes::to_unorm8(evaluate(base.b, kColorB) * w);
-    I32 a{};
-    if constexpr (kNeedsAlpha) a = lanes::to_unorm8(evaluate(base.a, kColorA) * w);
-    if constexpr (kSecondary) {
-      r = lanes::add_saturate(r, lanes::to_unorm8(evaluate(base.sr, kSecondaryR) * w));
-      g = lanes::add_saturate(g, lanes::to_unorm8(evaluate(base.sg, kSecondaryG) * w));
-      b = lanes::add_saturate(b, lanes::to_unorm8(evaluate(base.sb, kSecondaryB) * w));
-    }
-    const U32 old = whole ? load_block(memory.color, x) : load_lanes(memory.color, x, mask);
-    if constexpr (kBlend == BlendMode::kAlpha) {
-      const lanes::Channels d = lanes::unpack(kFormat, old);
-      const I32 keep = 255 - a;
-      r = lanes::divide_by_255(r * a + d.r * keep);
-      g = lanes::divide_by_255(g * a + d.g * keep);
-      b = lanes::divide_by_255(b * a + d.b * keep);
-      a = lanes::divide_by_255(a * a + d.a * keep);
-    } else if constexpr (kBlend == BlendMode::kAdditive) {
-      const lanes::Channels d = lanes::unpack(kFormat, old);
-      r = lanes::add_saturate(r, d.r);
-      g = lanes::add_saturate(g, d.g);
-      b = lanes::add_saturate(b, d.b);
-      if constexpr (kNeedsAlpha) a = lanes::add_saturate(a, d.a);
-    }
-    const U32 pixels = lanes::pack(kFormat, r, g, b, a);
-    if (whole) {
-      store_block(memory.color, x, reinterpret_cast<U32>(mask) ? pixels : old);
-    } else {
-      store_lanes(memory.color, x, mask, pixels);
-    }
-    written -= mask;  // a set lane is −1
-  };
-
-  // Pixel-centre offsets of a block's lanes from the anchor; stepping them by whole pixels is
-  // exact (they are multiples of 2^-8 below 2^15).
-  const F32 first_ox =
-      simd::to_float((box_x + kLaneColumn) * kSubpixelOne + (kPixelCentre - anchor_x)) * kToPixels;
-  constexpr auto kBlockStep = static_cast<float>(kBlockWidth);
-
-  // Along a row an edge's folded value is K + step_x·column, so the columns where it is >= 0 form
-  // one interval, bounded where K + step_x·column crosses 0. A band's bounds (the union over its
-  // rows) come from one float multiply per edge, truncated and widened by a column (the float error
-  // is far below one column). They only choose which blocks to visit: the exact edge test still
-  // decides every pixel.
-  const FoldedEdge* const all_edges[3] = {&e0, &e1, &e2};
-  float inverse_step_x[3];
-  for (int e = 0; e < 3; ++e) {
-    inverse_step_x[e] = all_edges[e]->step_x != 0 ? 1.0f / static_cast<float>(all_edges[e]->step_x) : 0.0f;
-  }
-  const float column_limit = static_cast<float>(width) + 2.0f;
-  auto band_columns = [&](int row, int& first, int& last) {
-    first = 0;
-    last = width - 1;
-    for (int e = 0; e < 3; ++e) {
-      const FoldedEdge& edge = *all_edges[e];
-      const int64_t top = int64_t{edge.row_start} + int64_t{row} * edge.step_y;
-      // The band's row that reaches furthest along the edge.
-      const int64_t reach = std::max(top, top + int64_t{edge.step_y} * (kBlockHeight - 1));
-      if (edge.step_x == 0) {
-        if (reach < 0) first = width;  // outside along the whole band
-        continue;
-      }
-      const float crossing = std::clamp(static_cast<float>(-reach) * inverse_step_x[e], -2.0f, column_limit);
-      const int column = static_cast<int>(crossing);
-      if (edge.step_x > 0) {
-        first = std::max(first, column - 1);
-      } else {
-        last = std::min(last, column + 1);
-      }
-    }
-  };
-
-  for (int row = 0; row < height; row += kBlockHeight) {
-    int first = 0;
-    int last = 0;
-    band_columns(row, first, last);
-    if (first > last) continue;
-    const Band band = begin_band(row);
-    I32 k0 = edge_at(e0, lane_offset0, row, first);
-    I32 k1 = edge_at(e1, lane_offset1, row, first);
-    I32 k2 = edge_at(e2, lane_offset2, row, first);
-    F32 ox = first_ox + static_cast<float>(first);
-    for (int column = first; column <= last; column += kBlockWidth) {
-      shade(band, column, ox, (k0 | k1 | k2) >= 0);
-      k0 += e0.step_x * kBlockWidth;
-      k1 += e1.step_x * kBlockWidth;
-      k2 += e2.step_x * kBlockWidth;
-      ox += kBlockStep;
-    }
-  }
-  stats.fragments_written += lanes::sum(written);
-}
-
-template <PixelFormat kFormat, BlendMode kBlend, bool kSecondary>
-void fill_with_depth(const RenderState& state, DepthTest depth, const TriangleSetup& t, const ClipRect& rect,
-                     const RenderTarget& target, const FoldedEdge (&edges)[3], DrawStats& stats) {
-  switch (depth) {
-    case DepthTest::kOff:
-      fill_with<kFormat, kBlend, kSecondary, DepthTest::kOff>(state, t, rect, target, edges, stats);
-      return;
-    case DepthTest::kLess:
-      fill_with<kFormat, kBlend, kSecondary, DepthTest::kLess>(state, t, rect, target, edges, stats);
-      return;
-    case DepthTest::kLequal:
-      fill_with<kFormat, kBlend, kSecondary, DepthTest::kLequal>(state, t, rect, target, edges, stats);
-      return;
-    case DepthTest::kOther:
-      fill_with<kFormat, kBlend, kSecondary, DepthTest::kOther>(state, t, rect, target, edges, stats);
-      return;
-  }
-}
-
-template <PixelFormat kFormat, BlendMode kBlend>
-void fill_with_blend(const RenderState& state, DepthTest depth, const TriangleSetup& t, const ClipRect& rect,
-                     const RenderTarget& target, const FoldedEdge (&edges)[3], DrawStats& stats) {
-  if (state.secondary_color) {
-    fill_with_depth<kFormat, kBlend, true>(state, depth, t, rect, target, edges, stats);
-  } else {
-    fill_with_depth<kFormat, kBlend, false>(state, depth, t, rect, target, edges, stats);
-  }
-}
-
-template <PixelFormat kFormat>
-void fill_with_format(const RenderState& state, DepthTest depth, const TriangleSetup& t, const ClipRect& rect,
-                      const RenderTarget& target, const FoldedEdge (&edges)[3], DrawStats& stats) {
-  switch (state.blend) {
-    case BlendMode::kOff:
-      fill_with_blend<kFormat, BlendMode::kOff>(state, depth, t, rect, target, edges, stats);
-      return;
-    case BlendMode::kAlpha:
-      fill_with_blend<kFormat, BlendMode::kAlpha>(state, depth, t, rect, target, edges, stats);
-      return;
-    case BlendMode::kAdditive:
-      fill_with_blend<kFormat, BlendMode::kAdditive>(state, depth, t, rect, target, edges, stats);
-      return;
-  }
+template <DepthTest kDepthTest>
+void fill_untextured(const blocks::BlockJob& job) {
+  blocks::fill_with_format<kDepthTest, Texturing::kNone>(job);
 }
 
 }  // namespace
 
 bool fill_triangle_blocks(const RenderState& state, const TriangleSetup& t, const ClipRect& rect,
                           const RenderTarget& target, DrawStats& stats) {
-  if (state.texture != nullptr || target.color.format == PixelFormat::kRgb565) return false;
-  FoldedEdge edges[3];
+  lanes::FoldedEdge edges[3];
   // A band's last block reaches up to 3 columns past the box, and its rows one row past it.
   for (int i = 0; i < 3; ++i) {
-    if (!lanes::fold_edge(t.edges[i], t.width + 2 * kBlockWidth, t.height + kBlockHeight, edges[i]))
+    if (!lanes::fold_edge(t.edges[i], t.width + 2 * blocks::kBlockWidth, t.height + blocks::kBlockHeight,
+                          edges[i]))
       return false;
   }
   DepthTest depth = DepthTest::kOff;
@@ -358,10 +31,25 @@ bool fill_triangle_blocks(const RenderState& state, const TriangleSetup& t, cons
             : state.depth_func == DepthFunc::kLequal ? DepthTest::kLequal
                                                      : DepthTest::kOther;
   }
-  if (target.color.format == PixelFormat::kXrgb8888) {
-    fill_with_format<PixelFormat::kXrgb8888>(state, depth, t, rect, target, edges, stats);
-  } else {
-    fill_with_format<PixelFormat::kRgba8888>(state, depth, t, rect, target, edges, stats);
+  if (state.texture != nullptr) {
+    const lanes::LaneTexture texture = lanes::make_lane_texture(*state.texture, state.sampler);
+    blocks::fill_textured({state, t, rect, target, edges, texture, stats}, depth);
+    return true;
+  }
+  const blocks::BlockJob job{state, t, rect, target, edges, lanes::LaneTexture{}, stats};
+  switch (depth) {
+    case DepthTest::kOff:
+      fill_untextured<DepthTest::kOff>(job);
+      break;
+    case DepthTest::kLess:
+      fill_untextured<DepthTest::kLess>(job);
+      break;
+    case DepthTest::kLequal:
+      fill_untextured<DepthTest::kLequal>(job);
+      break;
+    case DepthTest::kOther:
+      fill_untextured<DepthTest::kOther>(job);
+      break;
   }
   return true;
 }

@@ -28,6 +28,10 @@ using detail::ObjectReader;
 /// Scene files larger than this are refused before reading (a scene is text; meshes live in OBJs).
 constexpr std::uintmax_t kMaxSceneFileBytes = 64u << 20;
 
+/// Capture size of a video texture unless it names its own, and the largest side it may ask for.
+constexpr glm::ivec2 kDefaultVideoSize{640, 480};
+constexpr int kMaxVideoSide = 8192;
+
 /// Angles may be any finite number of degrees within the general coordinate bound.
 constexpr NumberRange kFieldOfView{0.0, 180.0, true, true};
 
@@ -321,9 +325,28 @@ class SceneParser {
   }
 
   TextureBinding parse_texture(const json& value, const std::string& path) {
-    const ObjectReader texture(reader_, value, path, {"image", "filter", "wrap", "env", "uv_scale"});
     TextureBinding result;
     result.sampler.filter = raster::TextureFilter::kBilinear;
+    // "v4l2:/dev/videoN": a live video texture with the default sampling and environment.
+    if (value.is_string()) {
+      result.texture =
+          video_texture(video_device(value, path, /*scheme_required=*/true), kDefaultVideoSize, path);
+      return result;
+    }
+    if (!value.is_object()) {
+      reader_.fail(path, "expected a texture object or \"v4l2:/dev/videoN\", got " + detail::describe(value));
+    }
+    const ObjectReader texture(reader_, value, path,
+                               {"image", "video", "size", "filter", "wrap", "env", "uv_scale"});
+    if (texture.has("image") == texture.has("video")) {
+      reader_.fail(path, texture.has("image")
+                             ? "has both \"image\" and \"video\"; give one"
+                             : "missing required key \"image\" (an image file; or \"video\", a V4L2 device)");
+    }
+    if (texture.has("size") && !texture.has("video")) {
+      reader_.fail(texture.path_of("size"),
+                   "is the capture size of a \"video\" texture; an image has its own");
+    }
     if (const json* filter = texture.find("filter")) {
       result.sampler.filter = reader_.choice<raster::TextureFilter>(
           *filter, texture.path_of("filter"),
@@ -343,9 +366,55 @@ class SceneParser {
     if (const json* uv_scale = texture.find("uv_scale")) {
       result.uv_scale = number_or_vector<2>(*uv_scale, texture.path_of("uv_scale"), kPositive);
     }
+    if (const json* video = texture.find("video")) {
+      glm::ivec2 size = kDefaultVideoSize;
+      if (const json* wanted = texture.find("size")) {
+        size = reader_.ivec2(*wanted, texture.path_of("size"), 2, kMaxVideoSide);
+      }
+      result.texture = video_texture(
+          video_device(*video, texture.path_of("video"), /*scheme_required=*/false), size, path);
+      return result;
+    }
     // Last, so that mistakes in the cheap fields are reported without decoding the image first.
     result.texture = static_cast<int>(load_texture(texture.require("image"), texture.path_of("image")));
     return result;
+  }
+
+  /// The device of a "v4l2:/dev/videoN" string (or, in {"video": ...}, a plain "/dev/videoN").
+  std::string video_device(const json& value, const std::string& path, bool scheme_required) const {
+    constexpr std::string_view kScheme = "v4l2:";
+    if (!value.is_string()) {
+      reader_.fail(path, "expected a V4L2 device path such as /dev/video0, got " + detail::describe(value));
+    }
+    std::string device = value.get<std::string>();
+    if (device.starts_with(kScheme)) {
+      device.erase(0, kScheme.size());
+    } else if (scheme_required) {
+      reader_.fail(path, "a texture string must be \"v4l2:\" and a device (\"v4l2:/dev/video0\"), got \"" +
+                             device + "\"");
+    }
+    if (device.empty() || device.front() != '/') {
+      reader_.fail(path, "expected a V4L2 device path such as /dev/video0, got \"" + device + "\"");
+    }
+    return device;
+  }
+
+  /// The placeholder texture of `device` (created on first use; objects naming the same device share it).
+  int video_texture(const std::string& device, glm::ivec2 size, const std::string& path) {
+    for (const VideoTextureSource& source : scene_.video_textures) {
+      if (source.device != device) continue;
+      if (source.width != size.x || source.height != size.y) {
+        reader_.fail(path, device + " is already used at " + std::to_string(source.width) + "x" +
+                               std::to_string(source.height) + " by " + source.json_path);
+      }
+      return static_cast<int>(source.texture);
+    }
+    const size_t texel_count = static_cast<size_t>(size.x) * static_cast<size_t>(size.y);
+    scene_.textures.emplace_back(size.x, size.y,
+                                 std::vector<raster::Rgba8>(texel_count, kVideoPlaceholderTexel));
+    const auto index = static_cast<uint32_t>(scene_.textures.size() - 1);
+    scene_.video_textures.push_back({device, index, size.x, size.y, path});
+    return static_cast<int>(index);
   }
 
   uint32_t load_texture(const json& value, const std::string& path) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "allocation_counter.hpp"
+#include "gazelight/core/allocation_counter.hpp"
 #include "gazelight/raster/rasterizer.hpp"
 
 namespace gazelight::raster {
@@ -43,7 +43,7 @@ TEST(RasterAllocation, DrawCallsAllocateNothing) {
     state.viewport = {0, 0, 320, 240};
     DrawStats stats;
 
-    test::AllocationScope scope;
+    AllocationScope scope;
     clear_color(target, {0, 0, 0, 255});
     clear_depth(target, 1.0);
     draw_triangles(state, vertices, indices, target, &stats);
@@ -64,7 +64,8 @@ TEST(RasterAllocation, DrawCallsAllocateNothing) {
 
 TEST(RasterAllocation, CounterSeesAllocations) {
   // The proof above is only as good as the counter: it must see an ordinary allocation.
-  test::AllocationScope scope;
+  ASSERT_TRUE(allocation_counting_available());
+  AllocationScope scope;
   auto* p = new std::vector<int>(100);
   asm volatile("" : : "g"(p) : "memory");  // keep the compiler from eliding the pair
   delete p;

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "allocation_counter.hpp"
+#include "gazelight/core/allocation_counter.hpp"
 #include "gazelight/hmd/tracking/replay_tracker.hpp"
 #include "run_loop.hpp"
 #include "run_test_support.hpp"
@@ -13,25 +13,29 @@ namespace gazelight::apps::test {
 namespace {
 
 void expect_steady_state_allocates_nothing(const std::string& scene, const std::string& profile_name,
-                                           HeadPoseSource* tracker_poses) {
-  auto frames = load_scene(scene);
-  ASSERT_NE(frames, nullptr);
+                                           HeadPoseSource* tracker_poses, int threads = 1) {
   const hmd::HmdProfile profile = small_profile(profile_name, 64, 48);
+  auto eyes = load_eye_workers(scene, profile, threads);
+  ASSERT_NE(eyes, nullptr);
   MemoryDisplay display(hmd::scanout_width(profile), hmd::scanout_height(profile));
-  ScriptedPoseSource scripted(frames->head_path());
+  ScriptedPoseSource scripted(eyes->loop(0).head_path());
   HeadPoseSource& poses = tracker_poses != nullptr ? *tracker_poses : scripted;
-  auto loop = StereoRunLoop::create(*frames, profile, display, poses, 64);
+  auto loop = StereoRunLoop::create(*eyes, profile, display, poses, 64);
   ASSERT_TRUE(loop.ok()) << loop.error().message;
   // Warm-up: lighting scratch reaches its size, both eyes of a frame-sequential pair have rendered.
   for (int i = 0; i < 4; ++i) ASSERT_TRUE((*loop)->step().ok());
-  const gazelight::test::AllocationScope scope;
+  const gazelight::AllocationScope scope;
   for (int i = 0; i < 40; ++i) ASSERT_TRUE((*loop)->step().ok());
-  EXPECT_EQ(scope.allocations(), 0u) << scene << " on " << profile_name;
+  EXPECT_EQ(scope.allocations(), 0u) << scene << " on " << profile_name << ", " << threads << " thread(s)";
   EXPECT_EQ((*loop)->frames_presented(), 44u);
 }
 
 TEST(RunLoopAllocation, SideBySideHelicopterAllocatesNothing) {
   expect_steady_state_allocates_nothing("helicopter.json", "v8", nullptr);
+}
+
+TEST(RunLoopAllocation, SideBySideHelicopterOnTwoThreadsAllocatesNothing) {
+  expect_steady_state_allocates_nothing("helicopter.json", "v8", nullptr, 2);
 }
 
 TEST(RunLoopAllocation, FrameSequentialTvRoomAllocatesNothing) {

@@ -98,6 +98,34 @@ TEST_F(RunCli, FrameSequentialProfileWritesOneEyePerFrame) {
   EXPECT_EQ(bottom(700), 0);
 }
 
+// Eye-parallel rendering changes nothing on screen: the PNG frames of --threads 1 and 2 are identical.
+TEST_F(RunCli, OneAndTwoThreadsWriteIdenticalFrames) {
+  // A small side-by-side HMD keeps the two runs (and their PNG encoding) cheap.
+  std::ofstream(path("small-hmd.json")) << R"({"name": "small", "eye_width": 160, "eye_height": 120,
+                                              "fov_diagonal_deg": 40, "stereo": "side-by-side"})";
+  for (const char* threads : {"1", "2"}) {
+    const ProcessResult r =
+        run("scenes/helicopter.json --hmd '" + path("small-hmd.json") + "' --frames 2 --threads " + threads +
+            " --out '" + path(std::string("threads-") + threads) + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(std::string("render threads: ") + threads));
+  }
+  for (const char* name : {"frame-000000.png", "frame-000001.png"}) {
+    Result<platform::RgbaImage> one = platform::load_image(path("threads-1/") + name);
+    Result<platform::RgbaImage> two = platform::load_image(path("threads-2/") + name);
+    ASSERT_TRUE(one.ok()) << one.error().message;
+    ASSERT_TRUE(two.ok()) << two.error().message;
+    ASSERT_EQ(one->rgba.size(), two->rgba.size()) << name;
+    EXPECT_TRUE(one->rgba == two->rgba) << name << " differs between --threads 1 and --threads 2";
+  }
+}
+
+TEST_F(RunCli, ZeroThreadsIsBadInput) {
+  const ProcessResult r = run("scenes/tv-room.json --threads 0 --frames 1 --out '" + path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--threads"));
+}
+
 TEST_F(RunCli, ReplayTrackerDrivesTheHead) {
   const ProcessResult r =
       run("scenes/helicopter.json --tracker replay:scenes/head-paths/office_lookaround.csv "
@@ -160,6 +188,36 @@ TEST_F(RunCli, BadStereoModeIsBadInput) {
       run("scenes/helicopter.json --stereo anaglyph --frames 1 --out '" + path("out") + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--stereo 'anaglyph'"));
+}
+
+// Live video (issue 8): a device that is not there is bad input naming it, before anything is written.
+TEST_F(RunCli, MissingVideoDeviceIsBadInputNamingItAndWritesNothing) {
+  const ProcessResult r =
+      run("scenes/tv-room.json --video /dev/video-gazelight-missing --frames 1 --out '" + path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("/dev/video-gazelight-missing"));
+  EXPECT_FALSE(std::filesystem::exists(path("out"))) << "nothing half-written";
+}
+
+TEST_F(RunCli, SceneVideoTextureOpensItsDeviceOnlyWhenRun) {
+  std::ofstream(path("live.json")) << R"({"camera": {"position": [0, 0, 3], "target": [0, 0, 0]},
+    "objects": [{"name": "tv", "primitive": {"type": "grid"}, "transform": {"rotate_deg": [90, 0, 0]},
+                 "texture": "v4l2:/dev/video-gazelight-absent"}],
+    "scene_graph": {"luminous": [{"object": "tv"}], "head_lamp": {}}})";
+  const ProcessResult r = run("'" + path("live.json") + "' --frames 1 --out '" + path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("/dev/video-gazelight-absent"));
+  EXPECT_FALSE(std::filesystem::exists(path("out")));
+}
+
+TEST_F(RunCli, VideoOnASceneWithoutAScreenIsBadInput) {
+  std::ofstream(path("dark.json")) << R"({"camera": {"position": [0, 0, 3], "target": [0, 0, 0]},
+    "objects": [{"name": "box", "primitive": {"type": "box"}}]})";
+  const ProcessResult r =
+      run("'" + path("dark.json") + "' --video /dev/video0 --frames 1 --out '" + path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--video /dev/video0: "));
+  EXPECT_THAT(r.err, HasSubstr("no luminous screen"));
 }
 
 }  // namespace

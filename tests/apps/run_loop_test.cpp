@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <span>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -34,12 +35,12 @@ class TurningPoseSource final : public HeadPoseSource {
 };
 
 TEST(RunLoop, SideBySideEyeCamerasAreTheIpdApartWithParallelAxes) {
-  auto frames = load_scene("helicopter.json");
-  ASSERT_NE(frames, nullptr);
   const hmd::HmdProfile profile = small_profile("v8");
+  auto eyes_workers = load_eye_workers("helicopter.json", profile);
+  ASSERT_NE(eyes_workers, nullptr);
   MemoryDisplay display(2 * profile.eye_width, profile.eye_height);
-  ScriptedPoseSource poses(frames->head_path());
-  auto loop = StereoRunLoop::create(*frames, profile, display, poses, 8);
+  ScriptedPoseSource poses(eyes_workers->loop(0).head_path());
+  auto loop = StereoRunLoop::create(*eyes_workers, profile, display, poses, 8);
   ASSERT_TRUE(loop.ok()) << loop.error().message;
   ASSERT_TRUE((*loop)->step().ok());
 
@@ -58,21 +59,21 @@ TEST(RunLoop, SideBySideEyeCamerasAreTheIpdApartWithParallelAxes) {
 }
 
 TEST(RunLoop, SideBySideEyeImagesDifferAndLandInTheirHalves) {
-  auto frames = load_scene("helicopter.json");
-  ASSERT_NE(frames, nullptr);
   const hmd::HmdProfile profile = small_profile("v8");
+  auto eyes_workers = load_eye_workers("helicopter.json", profile);
+  ASSERT_NE(eyes_workers, nullptr);
   MemoryDisplay display(2 * profile.eye_width, profile.eye_height);
-  ScriptedPoseSource poses(frames->head_path());
-  auto loop = StereoRunLoop::create(*frames, profile, display, poses, 8);
+  ScriptedPoseSource poses(eyes_workers->loop(0).head_path());
+  auto loop = StereoRunLoop::create(*eyes_workers, profile, display, poses, 8);
   ASSERT_TRUE(loop.ok()) << loop.error().message;
   ASSERT_TRUE((*loop)->step().ok());
 
-  const raster::ColorBuffer& left = (*loop)->eye_color(hmd::Eye::kLeft);
-  const raster::ColorBuffer& right = (*loop)->eye_color(hmd::Eye::kRight);
+  const raster::ColorView& left = (*loop)->eye_color(hmd::Eye::kLeft);
+  const raster::ColorView& right = (*loop)->eye_color(hmd::Eye::kRight);
   int differing = 0;
   for (int y = 0; y < profile.eye_height; ++y) {
     for (int x = 0; x < profile.eye_width; ++x) {
-      const raster::Rgba8 l = left.pixel(x, y), r = right.pixel(x, y);
+      const raster::Rgba8 l = pixel_at(left, x, y), r = pixel_at(right, x, y);
       differing += (l.r != r.r || l.g != r.g || l.b != r.b) ? 1 : 0;
       // The presented frame holds the left eye in the left half, the right eye in the right half.
       const raster::Rgba8 shown_l = display.frame().pixel(x, y);
@@ -85,14 +86,18 @@ TEST(RunLoop, SideBySideEyeImagesDifferAndLandInTheirHalves) {
   EXPECT_GT(differing, profile.eye_width * profile.eye_height / 100);
 }
 
-TEST(RunLoop, FrameSequentialRendersAlternateEyesEachWithItsOwnPose) {
-  auto frames = load_scene("helicopter.json");
-  ASSERT_NE(frames, nullptr);
+class RunLoopThreads : public ::testing::TestWithParam<int> {};
+
+// With any thread count a frame-sequential frame is one eye, latched just before it renders.
+TEST_P(RunLoopThreads, FrameSequentialRendersAlternateEyesEachWithItsOwnPose) {
+  const int threads = GetParam();
   const hmd::HmdProfile profile = small_profile("5dt-800");
+  auto eyes_workers = load_eye_workers("helicopter.json", profile, threads);
+  ASSERT_NE(eyes_workers, nullptr);
   ASSERT_EQ(profile.stereo, hmd::StereoMode::kFrameSequential);
   MemoryDisplay display(profile.eye_width, profile.eye_height);
   TurningPoseSource poses;
-  auto loop = StereoRunLoop::create(*frames, profile, display, poses, 8);
+  auto loop = StereoRunLoop::create(*eyes_workers, profile, display, poses, 8);
   ASSERT_TRUE(loop.ok()) << loop.error().message;
 
   hmd::Eye expected = hmd::Eye::kLeft;
@@ -121,13 +126,49 @@ TEST(RunLoop, FrameSequentialRendersAlternateEyesEachWithItsOwnPose) {
   EXPECT_NEAR((*loop)->next_scene_time(), 6.0 / profile.input_refresh_hz, 1e-9);
 }
 
-TEST(RunLoop, ReportsEveryStageAndMotionToPhoton) {
-  auto frames = load_scene("tv-room.json");
-  ASSERT_NE(frames, nullptr);
+INSTANTIATE_TEST_SUITE_P(OneAndTwo, RunLoopThreads, ::testing::Values(1, 2));
+
+// Two threads render a side-by-side frame's eyes at once: the same frames as one thread, bit for bit.
+TEST(RunLoop, TwoThreadsPresentTheSameSideBySideFramesAsOne) {
   const hmd::HmdProfile profile = small_profile("v8");
+  auto one = load_eye_workers("helicopter.json", profile, 1);
+  auto two = load_eye_workers("helicopter.json", profile, 2);
+  ASSERT_NE(one, nullptr);
+  ASSERT_NE(two, nullptr);
+  ASSERT_EQ(two->threads(), 2);
+  MemoryDisplay display_one(2 * profile.eye_width, profile.eye_height);
+  MemoryDisplay display_two(2 * profile.eye_width, profile.eye_height);
+  ScriptedPoseSource poses_one(one->loop(0).head_path());
+  ScriptedPoseSource poses_two(two->loop(0).head_path());
+  auto loop_one = StereoRunLoop::create(*one, profile, display_one, poses_one, 4);
+  auto loop_two = StereoRunLoop::create(*two, profile, display_two, poses_two, 4);
+  ASSERT_TRUE(loop_one.ok()) << loop_one.error().message;
+  ASSERT_TRUE(loop_two.ok()) << loop_two.error().message;
+  const raster::ColorBuffer& frame_one = display_one.frame();
+  const raster::ColorBuffer& frame_two = display_two.frame();
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE((*loop_one)->step().ok());
+    ASSERT_TRUE((*loop_two)->step().ok());
+    ASSERT_EQ((*loop_two)->last_eyes().size(), 2u);
+    const std::span<const uint8_t> bytes_one = frame_one.bytes(), bytes_two = frame_two.bytes();
+    ASSERT_EQ(bytes_one.size(), bytes_two.size());
+    size_t first_difference = bytes_one.size();
+    for (size_t b = 0; b < bytes_one.size() && first_difference == bytes_one.size(); ++b) {
+      if (bytes_one[b] != bytes_two[b]) first_difference = b;
+    }
+    EXPECT_EQ(first_difference, bytes_one.size())
+        << "frame " << i << " differs first at pixel " << first_difference / 4 << " (row "
+        << first_difference / 4 / static_cast<size_t>(frame_one.width()) << ")";
+  }
+}
+
+TEST(RunLoop, ReportsEveryStageAndMotionToPhoton) {
+  const hmd::HmdProfile profile = small_profile("v8");
+  auto eyes_workers = load_eye_workers("tv-room.json", profile);
+  ASSERT_NE(eyes_workers, nullptr);
   MemoryDisplay display(2 * profile.eye_width, profile.eye_height);
   TurningPoseSource poses;
-  auto loop = StereoRunLoop::create(*frames, profile, display, poses, 4);
+  auto loop = StereoRunLoop::create(*eyes_workers, profile, display, poses, 4);
   ASSERT_TRUE(loop.ok()) << loop.error().message;
   for (int i = 0; i < 6; ++i) ASSERT_TRUE((*loop)->step().ok());
   EXPECT_EQ((*loop)->frames_presented(), 6u);
@@ -150,12 +191,12 @@ TEST(RunLoop, ReportsEveryStageAndMotionToPhoton) {
 }
 
 TEST(RunLoop, RefusesADisplaySmallerThanTheScanOut) {
-  auto frames = load_scene("tv-room.json");
-  ASSERT_NE(frames, nullptr);
   const hmd::HmdProfile profile = small_profile("v8");
+  auto eyes_workers = load_eye_workers("tv-room.json", profile);
+  ASSERT_NE(eyes_workers, nullptr);
   MemoryDisplay display(profile.eye_width, profile.eye_height);  // one eye wide
-  ScriptedPoseSource poses(frames->head_path());
-  auto loop = StereoRunLoop::create(*frames, profile, display, poses, 4);
+  ScriptedPoseSource poses(eyes_workers->loop(0).head_path());
+  auto loop = StereoRunLoop::create(*eyes_workers, profile, display, poses, 4);
   ASSERT_FALSE(loop.ok());
   EXPECT_NE(loop.error().message.find("320x120"), std::string::npos) << loop.error().message;
 }

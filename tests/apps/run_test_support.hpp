@@ -1,4 +1,5 @@
-// Shared helpers of the `gazelight run` tests: an in-memory display backend and small HMD profiles.
+// Shared helpers of the `gazelight run` tests: an in-memory display backend, small HMD profiles and
+// the eye workers of a scene.
 #pragma once
 
 #include <memory>
@@ -6,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gazelight/engine/eye_workers.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/hmd/profile.hpp"
 #include "gazelight/platform/display.hpp"
@@ -46,11 +48,20 @@ inline hmd::HmdProfile small_profile(const std::string& name, int eye_width = 16
   return small;
 }
 
-inline std::unique_ptr<engine::FrameLoop> load_scene(const std::string& name) {
-  Result<std::unique_ptr<engine::FrameLoop>> loop =
-      engine::FrameLoop::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/" + name);
-  EXPECT_TRUE(loop.ok()) << (loop.ok() ? "" : loop.error().message);
-  return loop.ok() ? std::move(loop.value()) : nullptr;
+/// Both eyes' loops of a scene, rendering into `profile`'s eye size in MemoryDisplay's format.
+inline std::unique_ptr<engine::EyeWorkers> load_eye_workers(const std::string& name,
+                                                            const hmd::HmdProfile& profile, int threads = 1) {
+  Result<std::unique_ptr<engine::EyeWorkers>> workers =
+      engine::EyeWorkers::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/" + name, profile.eye_width,
+                               profile.eye_height, threads, raster::PixelFormat::kRgba8888);
+  EXPECT_TRUE(workers.ok()) << (workers.ok() ? "" : workers.error().message);
+  return workers.ok() ? std::move(workers.value()) : nullptr;
+}
+
+/// The colour of pixel (x, y) of an eye image, as RGBA.
+inline raster::Rgba8 pixel_at(const raster::ColorView& view, int x, int y) {
+  return raster::load_pixel(view.format,
+                            view.row(y) + static_cast<ptrdiff_t>(x) * raster::bytes_per_pixel(view.format));
 }
 
 }  // namespace gazelight::apps::test

@@ -2,27 +2,19 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "cli_run.hpp"
+
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using gazelight::test::CliRun;
 
-/// One directory per test: ctest runs the tests of this binary in parallel processes.
 std::string test_dir() {
-  const std::string dir = std::string(GAZELIGHT_BINARY_DIR) + "/test-output/bench-cli/" +
-                          testing::UnitTest::GetInstance()->current_test_info()->name();
-  std::filesystem::create_directories(dir);
-  return dir;
+  return gazelight::test::per_test_dir("bench-cli").string();
 }
 
 /// A 160×120-per-eye side-by-side HMD, so that softpipe's rows take seconds, not minutes.
@@ -34,18 +26,7 @@ std::string small_hmd(const std::string& dir) {
 }
 
 CliRun run_bench(const std::string& dir, const std::string& arguments) {
-  const std::string err_path = dir + "/stderr.txt";
-  const std::string command = std::string(GAZELIGHT_CLI) + " bench " + arguments + " 2> " + err_path;
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  run.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
-  return run;
+  return gazelight::test::run_shell(std::string(GAZELIGHT_CLI) + " bench " + arguments, dir);
 }
 
 TEST(BenchCli, MeasuresGazelightAndEveryMesaRowAndWritesJsonAndChart) {
@@ -137,11 +118,62 @@ TEST(BenchCli, BadCpuListIsBadInput) {
   EXPECT_NE(run.err.find("--cpu 1,x"), std::string::npos) << run.err;
 }
 
-TEST(BenchCli, MoreThanTwoThreadsIsRejected) {
+TEST(BenchCli, MoreThreadsThanTheEyeWorkersTakeIsRejected) {
   const std::string dir = test_dir();
-  const CliRun run = run_bench(dir, "--threads 3 --no-mesa");
+  const CliRun run = run_bench(dir, "--threads 1000 --no-mesa");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("threads"), std::string::npos) << run.err;
+}
+
+// Tracker latency (issue 7): the scene's head path replayed and the bird emulator on a pty, each
+// through the frame loop's late latch; JSON rows, the text table and the chart.
+TEST(BenchCli, TrackerLatencyOfTheReplayedHeadPathAndTheEmulatedBird) {
+  const std::string dir = test_dir();
+  const std::string json_path = dir + "/bench.json";
+  const std::string chart_path = dir + "/bench.png";
+  const CliRun run =
+      run_bench(dir, "--scene helicopter --hmd " + small_hmd(dir) +
+                         " --frames 1 --warmup 0 --no-mesa --latency --latency-frames 8 --json " + json_path +
+                         " --chart " + chart_path);
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream(json_path));
+  ASSERT_TRUE(report.contains("tracker_latency")) << report.dump(2);
+  const nlohmann::json& rows = report["tracker_latency"];
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0]["source"].get<std::string>().rfind("replay:", 0), 0u) << rows[0]["source"];
+  EXPECT_NE(rows[0]["source"].get<std::string>().find("office_lookaround.csv"), std::string::npos);
+  EXPECT_EQ(rows[1]["source"].get<std::string>().rfind("fob:/dev/pts/", 0), 0u) << rows[1]["source"];
+  for (const nlohmann::json& row : rows) {
+    ASSERT_FALSE(row.contains("failure")) << row["source"] << ": " << row["failure"];
+    for (const char* interval : {"sample_to_latch", "latch_to_present", "sample_to_present"}) {
+      EXPECT_EQ(row[interval]["frames"], 8) << interval;
+      // A sample is stamped before a frame can take it; percentiles are ordered.
+      EXPECT_GE(row[interval]["p50_ms"].get<double>(), 0.0) << interval;
+      EXPECT_LE(row[interval]["p50_ms"].get<double>(), row[interval]["p99_ms"].get<double>()) << interval;
+      EXPECT_LE(row[interval]["p99_ms"].get<double>(), row[interval]["max_ms"].get<double>()) << interval;
+    }
+    // Rendering takes time: present follows the latch, and the whole is at least the part.
+    EXPECT_GT(row["latch_to_present"]["p50_ms"].get<double>(), 0.0);
+    EXPECT_GE(row["sample_to_present"]["max_ms"].get<double>(),
+              row["latch_to_present"]["max_ms"].get<double>());
+    EXPECT_TRUE(row["faults"].is_number_unsigned());  // a stall on a loaded machine is a fault, so not 0
+  }
+  EXPECT_NE(run.out.find("tracker read -> pose latched"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("pose latched -> present returned"), std::string::npos) << run.out;
+  std::ifstream chart(chart_path, std::ios::binary);
+  std::array<char, 8> signature{};
+  chart.read(signature.data(), signature.size());
+  EXPECT_EQ(std::string(signature.data(), 8), std::string("\x89PNG\r\n\x1a\n", 8)) << chart_path;
+}
+
+TEST(BenchCli, TrackerThatCannotOpenFailsNamingIt) {
+  const std::string dir = test_dir();
+  const CliRun run =
+      run_bench(dir, "--hmd " + small_hmd(dir) + " --frames 1 --warmup 0 --no-mesa --tracker replay:" + dir +
+                         "/no-such-trace.csv");
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_NE(run.err.find("no-such-trace.csv"), std::string::npos) << run.err;
+  EXPECT_NE(run.out.find("not measured"), std::string::npos) << run.out;
 }
 
 }  // namespace

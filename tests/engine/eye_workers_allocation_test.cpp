@@ -2,8 +2,8 @@
 // (the allocation counter is process-wide, so the worker thread's allocations count too).
 #include <gtest/gtest.h>
 
-#include "allocation_counter.hpp"
 #include "engine_test_support.hpp"
+#include "gazelight/core/allocation_counter.hpp"
 #include "gazelight/engine/eye_workers.hpp"
 #include "gazelight/engine/head_path.hpp"
 
@@ -21,7 +21,7 @@ void expect_no_allocation(const std::string& scene, int threads) {
     workers.render(t, camera, camera);
   };
   frame(0.0);  // first frame: lighting buffers reach their size
-  const gazelight::test::AllocationScope scope;
+  const gazelight::AllocationScope scope;
   for (int i = 1; i < 20; ++i) frame(0.5 * i);
   EXPECT_EQ(scope.allocations(), 0u) << scene << ", " << threads << " threads";
 }

@@ -44,9 +44,14 @@ void expect_threads_match_reference(const std::string& scene) {
   ASSERT_NE(reference, nullptr);
   Result<std::unique_ptr<EyeWorkers>> one = EyeWorkers::load(path, kWidth, kHeight, 1);
   Result<std::unique_ptr<EyeWorkers>> two = EyeWorkers::load(path, kWidth, kHeight, 2);
-  ASSERT_TRUE(one.ok() && two.ok());
+  // Eyes in parallel, and the left eye's tiles on two threads.
+  Result<std::unique_ptr<EyeWorkers>> three = EyeWorkers::load(path, kWidth, kHeight, 3);
+  ASSERT_TRUE(one.ok() && two.ok() && three.ok());
   EXPECT_EQ(one.value()->threads(), 1);
   EXPECT_EQ(two.value()->threads(), 2);
+  EXPECT_EQ(three.value()->threads(), 3);
+  EXPECT_EQ(three.value()->loop(0).render_threads(), 2);
+  EXPECT_EQ(three.value()->loop(1).render_threads(), 1);
   EyeTarget expected(kWidth, kHeight);
   const double step = reference->duration_s() / 8.0;
   size_t nonblank_frames = 0;
@@ -55,6 +60,7 @@ void expect_threads_match_reference(const std::string& scene) {
     const StereoCameras eyes = cameras_at(*reference, t);
     one.value()->render(t, eyes.left, eyes.right);
     two.value()->render(t, eyes.left, eyes.right);
+    three.value()->render(t, eyes.left, eyes.right);
     for (int eye = 0; eye < 2; ++eye) {
       reference->update(t);
       reference->render_eye(eye == 0 ? eyes.left : eyes.right, expected.target(), expected.viewport());
@@ -63,6 +69,8 @@ void expect_threads_match_reference(const std::string& scene) {
           << scene << " frame " << frame << " eye " << eye << ", one thread";
       EXPECT_TRUE(same_pixels(two.value()->color(eye), want))
           << scene << " frame " << frame << " eye " << eye << ", two threads";
+      EXPECT_TRUE(same_pixels(three.value()->color(eye), want))
+          << scene << " frame " << frame << " eye " << eye << ", three threads";
       if (mean_luma(expected.color, 0, 0, kWidth, kHeight) > 1.0) ++nonblank_frames;
     }
   }
@@ -91,11 +99,14 @@ TEST(EyeWorkers, EyeBuffersShareNoPage) {
   EXPECT_TRUE(left_last < page_of(right.pixels) || right_last < page_of(left.pixels));
 }
 
-TEST(EyeWorkers, RejectsThreadCountsOtherThanOneOrTwo) {
-  Result<std::unique_ptr<EyeWorkers>> workers =
-      EyeWorkers::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/helicopter.json", kWidth, kHeight, 3);
-  ASSERT_FALSE(workers.ok());
-  EXPECT_NE(workers.error().message.find("3 threads"), std::string::npos) << workers.error().message;
+TEST(EyeWorkers, RejectsThreadCountsOutOfRange) {
+  for (int threads : {0, 2 * raster::kMaxRenderThreads + 1}) {
+    Result<std::unique_ptr<EyeWorkers>> workers = EyeWorkers::load(
+        std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/helicopter.json", kWidth, kHeight, threads);
+    ASSERT_FALSE(workers.ok());
+    EXPECT_NE(workers.error().message.find(std::to_string(threads) + " threads"), std::string::npos)
+        << workers.error().message;
+  }
 }
 
 TEST(EyeWorkers, MissingSceneIsAnErrorNamingTheFile) {

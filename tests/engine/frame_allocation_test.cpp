@@ -1,8 +1,8 @@
 // The steady-state frame loop (update + render of both eyes) allocates nothing.
 #include <gtest/gtest.h>
 
-#include "allocation_counter.hpp"
 #include "engine_test_support.hpp"
+#include "gazelight/core/allocation_counter.hpp"
 #include "gazelight/engine/head_path.hpp"
 
 namespace gazelight::engine::test {
@@ -21,7 +21,7 @@ void expect_no_allocation(const std::string& scene_name) {
     loop->render_eye(camera, target, viewport, &timings);
   };
   frame(0.0);  // first frame: lighting buffers reach their size
-  const gazelight::test::AllocationScope scope;
+  const gazelight::AllocationScope scope;
   for (int i = 1; i < 20; ++i) frame(0.5 * i);
   EXPECT_EQ(scope.allocations(), 0u) << scene_name;
 }

@@ -1,12 +1,15 @@
 // Every fill path produces the scalar reference's bits: random triangles under every render state
 // combination and pixel format, 10,000 random triangles (loose and as an indexed mesh) under the
-// states each vector kernel handles, and every scene in scenes/, compared byte for byte (colour and
-// depth). A failure prints both frames' hashes and the first differing pixel.
+// states that reach each compiled-in variant of the block fill (textured and untextured, every
+// format; texture coordinates beyond range, infinite and NaN included), and every scene in scenes/,
+// compared byte for byte (colour and depth). A failure prints both frames' hashes and the first
+// differing pixel.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <filesystem>
 #include <random>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -52,6 +55,18 @@ Texture checker_texture() {
     }
   }
   return Texture(16, 16, std::move(texels));
+}
+
+// Sizes that are not powers of two: repeat wraps with a remainder there, not a mask.
+Texture odd_texture() {
+  std::vector<Rgba8> texels;
+  for (int y = 0; y < 7; ++y) {
+    for (int x = 0; x < 13; ++x) {
+      texels.push_back({static_cast<uint8_t>(x * 19), static_cast<uint8_t>(255 - y * 31),
+                        static_cast<uint8_t>((x * y * 7) & 0xFF), static_cast<uint8_t>(40 + x * 15)});
+    }
+  }
+  return Texture(13, 7, std::move(texels));
 }
 
 std::string describe(const RenderState& s, PixelFormat format) {
@@ -116,6 +131,8 @@ Frame render(const RenderState& state, PixelFormat format, const std::vector<Cli
 TEST(FillPathEquivalence, RandomTrianglesUnderEveryState) {
   std::mt19937 rng(20261213);
   const Texture texture = checker_texture();
+  const Texture odd = odd_texture();
+  const Texture empty;
   constexpr int kWidth = 67;  // not a multiple of any lane count
   constexpr int kHeight = 45;
   int combinations = 0;
@@ -130,14 +147,19 @@ TEST(FillPathEquivalence, RandomTrianglesUnderEveryState) {
         state.depth_func = static_cast<DepthFunc>(func);
         state.depth_write = variant % 2 == 0;
         state.blend = static_cast<BlendMode>(variant % 3);
-        state.texture = variant >= 3 ? &texture : nullptr;
+        // Variant 5 samples an empty texture, which reads white.
+        const Texture* textures[6] = {nullptr, nullptr, nullptr, &odd, &texture, &empty};
+        state.texture = textures[variant];
         state.sampler.filter = variant == 4 ? TextureFilter::kBilinear : TextureFilter::kNearest;
         state.sampler.wrap_s = variant == 3 ? TextureWrap::kClampToEdge : TextureWrap::kRepeat;
         state.tex_env = static_cast<TexEnv>(func % 3);
         state.secondary_color = func % 2 == 1;
         state.cull = static_cast<CullMode>(variant % 3);
         state.two_sided = variant == 1;
-        const std::vector<ClipVertex> vertices = random_triangles(rng, 40, variant == 2 ? 6.0f : 1.3f);
+        std::vector<ClipVertex> vertices = random_triangles(rng, 40, variant == 2 ? 6.0f : 1.3f);
+        // Texture coordinates beyond 2^24 texels, overflowing to infinity and (inf − inf) NaN.
+        const float wild[] = {3e38f, -1e30f, 2e7f, -3e38f};
+        for (size_t i = 0; i < 12; ++i) vertices[i].uv = {wild[i % 4], wild[(i / 4 + i) % 4]};
         RenderState scalar = state;
         scalar.fill_path = FillPath::kScalar;
         RenderState vector = state;
@@ -151,10 +173,11 @@ TEST(FillPathEquivalence, RandomTrianglesUnderEveryState) {
   EXPECT_EQ(combinations, 3 * 8 * 6);
 }
 
-// States that route the fill through each vector kernel: the block kernel (untextured, 4-byte
-// formats, every blend, secondary colour, each compiled-in depth function and the general one) and
-// the general vector fill (textures, RGB565).
-std::vector<std::pair<RenderState, PixelFormat>> kernel_states(const Texture& texture) {
+// States that route the fill through each compiled-in variant of the block kernel: untextured in
+// every format and blend, with secondary colour, each compiled-in depth function and the general
+// one; textured nearest and bilinear, repeat (power of two and not) and clamp, every texture
+// environment, into every format.
+std::vector<std::pair<RenderState, PixelFormat>> kernel_states(const Texture& texture, const Texture& odd) {
   std::vector<std::pair<RenderState, PixelFormat>> states;
   RenderState base;
   base.viewport = {0, 0, 320, 240};
@@ -186,10 +209,38 @@ std::vector<std::pair<RenderState, PixelFormat>> kernel_states(const Texture& te
   RenderState rgb565 = base;
   rgb565.blend = BlendMode::kAlpha;
   states.emplace_back(rgb565, PixelFormat::kRgb565);
+  RenderState replaced = base;  // the odd texture, nearest, repeat: the remainder wrap
+  replaced.texture = &odd;
+  replaced.tex_env = TexEnv::kReplace;
+  replaced.cull = CullMode::kBack;
+  states.emplace_back(replaced, PixelFormat::kXrgb8888);
+  RenderState decal = base;  // the odd texture, bilinear, clamp along s and repeat along t
+  decal.texture = &odd;
+  decal.sampler.filter = TextureFilter::kBilinear;
+  decal.sampler.wrap_s = TextureWrap::kClampToEdge;
+  decal.tex_env = TexEnv::kDecal;
+  decal.blend = BlendMode::kAlpha;
+  decal.secondary_color = true;
+  decal.depth_func = DepthFunc::kLequal;
+  states.emplace_back(decal, PixelFormat::kRgba8888);
+  RenderState modulated = base;  // the helicopter's walls: bilinear, repeat, modulate, depth less
+  modulated.texture = &texture;
+  modulated.sampler.filter = TextureFilter::kBilinear;
+  modulated.tex_env = TexEnv::kModulate;
+  states.emplace_back(modulated, PixelFormat::kXrgb8888);
+  RenderState additive565 = base;  // nearest, clamp, additive, no depth test, secondary colour
+  additive565.texture = &texture;
+  additive565.sampler.wrap_s = TextureWrap::kClampToEdge;
+  additive565.sampler.wrap_t = TextureWrap::kClampToEdge;
+  additive565.depth_test = false;
+  additive565.blend = BlendMode::kAdditive;
+  additive565.secondary_color = true;
+  states.emplace_back(additive565, PixelFormat::kRgb565);
   return states;
 }
 
-// 9,900 small and 100 large (guard band and beyond) random triangles under every kernel state.
+// 9,900 small and 100 large (guard band and beyond) random triangles under the first six kernel
+// states.
 TEST(FillPathEquivalence, TenThousandSmallAndLargeTriangles) {
   std::mt19937 rng(7);
   std::vector<ClipVertex> vertices = random_triangles(rng, 9900, 1.1f);
@@ -202,9 +253,19 @@ TEST(FillPathEquivalence, TenThousandSmallAndLargeTriangles) {
     again.color = {again.color.b, again.color.r, again.color.g, again.color.a};
     vertices.push_back(again);
   }
+  // Texture coordinates a sampler must survive: beyond 2^24 texels, overflowing to infinity, and
+  // (inf − inf in the planes) NaN.
+  for (size_t i = 0; i < 300; i += 3) {
+    const float wild[] = {3e38f, -1e30f, 2e7f, -3e38f};
+    for (size_t k = 0; k < 3; ++k) vertices[i + k].uv = {wild[(i + k) % 4], wild[(i + 2 * k + 1) % 4]};
+  }
   const Texture texture = checker_texture();
+  const Texture odd = odd_texture();
   int index = 0;
-  for (const auto& [state, format] : kernel_states(texture)) {
+  // The first six states only (one textured, two RGB565): the scalar reference's large textured
+  // triangles make each state cost most of a second; the indexed mesh below runs every state.
+  const auto all_states = kernel_states(texture, odd);
+  for (const auto& [state, format] : std::span(all_states).first(6)) {
     RenderState scalar = state;
     scalar.fill_path = FillPath::kScalar;
     RenderState vector = state;
@@ -246,7 +307,8 @@ TEST(FillPathEquivalence, IndexedMeshMatchesExpandedTriangles) {
   std::vector<ClipVertex> expanded;
   for (uint32_t i : indices) expanded.push_back(pool[i]);
   const Texture texture = checker_texture();
-  for (const auto& [state, format] : kernel_states(texture)) {
+  const Texture odd = odd_texture();
+  for (const auto& [state, format] : kernel_states(texture, odd)) {
     RenderState scalar = state;
     scalar.fill_path = FillPath::kScalar;
     Frame reference = render(scalar, format, expanded, 320, 240);

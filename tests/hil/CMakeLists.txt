@@ -57,15 +57,26 @@ endfunction()
 # --- guests ----------------------------------------------------------------------------------
 pkg_check_modules(DRM REQUIRED IMPORTED_TARGET libdrm)
 gazelight_add_hil_guest(hil_display_guest
-  SOURCES guest/display_guest_test.cpp
+  SOURCES guest/display_guest_test.cpp guest/run_guest_test.cpp guest/guest_display_state.cpp
   LIBS PkgConfig::DRM
   MODULES bochs vfb
-  SUITES FbdevBochs FbdevVfb KmsBochs PresentersKms
+  SUITES FbdevBochs FbdevVfb KmsBochs PresentersKms KmsTwoHeads RunCliKms RunCliFbdev
   KERNEL_ARGS video=Virtual-1:1600x600)
+# The display guest's run tests start the real CLI on its own scene: both go into the initramfs.
+# The CLI's OSMesa bench rows and SDL2 window are never used there; their libraries (libOSMesa
+# pulls in libLLVM, 117 MB) are replaced by an empty stand-in. A second bochs card (QEMU id eye2,
+# /dev/dri/card1) is the other eye's output for the two-head tests.
+add_library(hil_stub_library SHARED common/hil_stub_library.cpp)
+add_dependencies(hil_display_guest gazelight hil_stub_library)
+set(HIL_EXTRA_ARGS --file hil/bin/gazelight=$<TARGET_FILE:gazelight>
+    --file hil/scenes/run_guest_scene.json=${CMAKE_CURRENT_SOURCE_DIR}/guest/run_guest_scene.json
+    --stub-library libOSMesa --stub-library libSDL2 --stub-file $<TARGET_FILE:hil_stub_library>
+    --device bochs-display,id=eye2)
 gazelight_add_hil_guest(hil_video_guest
   SOURCES guest/video_guest_test.cpp
+  LIBS gazelight::engine
   MODULES vivid
-  SUITES VividCapture VividOutput VividLoopback VividFaults VividUnplug)
+  SUITES VividCapture VividOutput VividLoopback VividFaults VividUnplug VividSceneTexture)
 gazelight_add_hil_guest(hil_usb_guest
   SOURCES guest/usb_guest_test.cpp
   MODULES usb-gadget usb-hid-host
@@ -80,14 +91,18 @@ endforeach()
 string(JOIN " " HIL_APPEND ${HIL_KERNEL_ARGS})
 add_test(NAME hil.boot
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/hil.py boot --cache ${GAZELIGHT_HIL_CACHE}
-                 --out ${HIL_OUT} ${HIL_GUEST_ARGS} ${HIL_MODULE_ARGS} "--append=${HIL_APPEND}")
+                 --out ${HIL_OUT} ${HIL_GUEST_ARGS} ${HIL_MODULE_ARGS} ${HIL_EXTRA_ARGS} "--append=${HIL_APPEND}")
 set_tests_properties(hil.boot PROPERTIES LABELS hil FIXTURES_SETUP hil TIMEOUT 600)
 
 # Host side: the screendumps the guests asked for must equal the frames they rendered.
 add_executable(hil_screendump_check host/screendump_check_test.cpp)
 target_link_libraries(hil_screendump_check PRIVATE gazelight_hil_common gazelight_test_support GTest::gtest
                                                    GTest::gtest_main)
-target_compile_definitions(hil_screendump_check PRIVATE GAZELIGHT_HIL_OUT="${HIL_OUT}")
+target_compile_definitions(hil_screendump_check PRIVATE GAZELIGHT_HIL_OUT="${HIL_OUT}"
+                           GAZELIGHT_CLI="$<TARGET_FILE:gazelight>"
+                           GAZELIGHT_HIL_RUN_SCENE="${CMAKE_CURRENT_SOURCE_DIR}/guest/run_guest_scene.json")
+add_dependencies(hil_screendump_check gazelight)
 gazelight_configure_target(hil_screendump_check)
 add_test(NAME hil.screendumps COMMAND hil_screendump_check)
-set_tests_properties(hil.screendumps PROPERTIES LABELS hil FIXTURES_REQUIRED hil TIMEOUT 60)
+# (It also runs gazelight on the host for the PNG frames the run dumps are compared with.)
+set_tests_properties(hil.screendumps PROPERTIES LABELS hil FIXTURES_REQUIRED hil TIMEOUT 120)

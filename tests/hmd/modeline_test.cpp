@@ -61,5 +61,27 @@ TEST(DisplaySpec, MissingDevicesSayWhatExists) {
   EXPECT_NE(kms.error().message.find("DRM devices present:"), std::string::npos) << kms.error().message;
 }
 
+TEST(DisplaySpec, TwoKmsHeadsNameTheEyeThatFailed) {
+  const DisplayRequest request = sized(128, 32);
+  Result<std::unique_ptr<DisplayBackend>> left =
+      open_display("kms:/dev/dri/gazelight-no-left+/dev/dri/gazelight-no-right", request);
+  ASSERT_FALSE(left.ok());
+  EXPECT_EQ(left.error().message.rfind("left eye: cannot open /dev/dri/gazelight-no-left", 0), 0u)
+      << left.error().message;
+  for (const char* spec : {"kms:/dev/dri/card0+", "kms:+/dev/dri/card1", "kms:/dev/dri/card0+a+b",
+                           "kms,connector=HDMI-A-1+HDMI-A-2+DP-1"}) {
+    Result<std::unique_ptr<DisplayBackend>> display = open_display(spec, request);
+    ASSERT_FALSE(display.ok()) << spec;
+    EXPECT_NE(display.error().message.find("two heads are LEFT+RIGHT"), std::string::npos)
+        << display.error().message;
+  }
+  Result<std::unique_ptr<DisplayBackend>> fbdev = open_display("fbdev:/dev/fb0+/dev/fb1", request);
+  ASSERT_FALSE(fbdev.ok());
+  EXPECT_NE(fbdev.error().message.find("use kms:CARD+CARD"), std::string::npos) << fbdev.error().message;
+  Result<std::unique_ptr<DisplayBackend>> odd = open_display("kms:/dev/dri/a+/dev/dri/b", sized(127, 32));
+  ASSERT_FALSE(odd.ok());
+  EXPECT_NE(odd.error().message.find("even width"), std::string::npos) << odd.error().message;
+}
+
 }  // namespace
 }  // namespace gazelight::platform

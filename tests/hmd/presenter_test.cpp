@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <vector>
 
 #include "gazelight/hmd/presenter.hpp"
@@ -95,6 +96,57 @@ TEST(Presenter, DisplayTooSmallForProfileIsAnError) {
   ASSERT_FALSE(presenter.ok());
   EXPECT_NE(presenter.error().message.find("1280x480"), std::string::npos) << presenter.error().message;
   EXPECT_NE(presenter.error().message.find("800x600"), std::string::npos) << presenter.error().message;
+}
+
+/// A display with one output per eye, as open_kms_pair() makes: each head its own buffer.
+class TwoHeadDisplay final : public platform::DisplayBackend {
+ public:
+  TwoHeadDisplay(int eye_width, int eye_height)
+      : heads_{raster::ColorBuffer(eye_width, eye_height, PixelFormat::kXrgb8888),
+               raster::ColorBuffer(eye_width, eye_height, PixelFormat::kXrgb8888)} {
+    info_.backend = "test";
+    info_.width = 2 * eye_width;
+    info_.height = eye_height;
+  }
+  const platform::DisplayInfo& info() const override { return info_; }
+  raster::ColorView back_buffer() override { return heads_[0].view(); }
+  int head_count() const override { return 2; }
+  raster::ColorView head_back_buffer(int head) override { return heads_[head == 1 ? 1 : 0].view(); }
+  Result<platform::PresentResult> present() override {
+    shown = {heads_[0], heads_[1]};
+    ++presents;
+    return platform::PresentResult{presents - 1, 0};
+  }
+  std::vector<raster::ColorBuffer> shown;
+  uint64_t presents = 0;
+
+ private:
+  platform::DisplayInfo info_;
+  std::array<raster::ColorBuffer, 2> heads_;
+};
+
+TEST(SideBySidePresenter, TwoHeadsGetOneEyeEachInOnePresent) {
+  TwoHeadDisplay display(640, 480);
+  Result<std::unique_ptr<Presenter>> presenter = make_presenter(find_profile("v8").value(), display);
+  ASSERT_TRUE(presenter.ok()) << presenter.error().message;
+  raster::ColorBuffer left = solid(640, 480, kRed);
+  raster::ColorBuffer right = solid(640, 480, kBlue);
+  const EyeImage images[] = {{Eye::kLeft, left.view()}, {Eye::kRight, right.view()}};
+  ASSERT_TRUE((*presenter)->present(images).ok());
+  EXPECT_EQ(display.presents, 1u);
+  ASSERT_EQ(display.shown.size(), 2u);
+  EXPECT_EQ(display.shown[0].pixel(0, 0), kRed);
+  EXPECT_EQ(display.shown[0].pixel(639, 479), kRed);
+  EXPECT_EQ(display.shown[1].pixel(0, 0), kBlue);
+  EXPECT_EQ(display.shown[1].pixel(639, 479), kBlue);
+}
+
+TEST(Presenter, FrameSequentialOnTwoHeadsIsAnError) {
+  TwoHeadDisplay display(800, 600);
+  Result<std::unique_ptr<Presenter>> presenter = make_presenter(find_profile("5dt-800").value(), display);
+  ASSERT_FALSE(presenter.ok());
+  EXPECT_NE(presenter.error().message.find("one head per eye"), std::string::npos)
+      << presenter.error().message;
 }
 
 /// Renders what the frame loop would: each requested eye, in its colour.

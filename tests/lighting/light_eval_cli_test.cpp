@@ -1,54 +1,30 @@
 // Runs the built `gazelight light-eval` binary with valid and invalid documents and checks exit codes,
 // messages and output.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "cli_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out, err;
-};
+using RunResult = gazelight::test::CliRun;
 
-std::string read_file(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-// One directory per test: ctest runs the tests of this binary in parallel processes.
 fs::path work_dir() {
-  const fs::path dir = fs::path(testing::TempDir()) / "gazelight_light_eval_cli_test" /
-                       testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::create_directories(dir);
-  return dir;
+  return gazelight::test::per_test_dir("light-eval-cli");
 }
 
 // Runs `gazelight light-eval <args>` with `input` on stdin.
 RunResult run(const std::string& input, const std::string& args = "") {
-  const fs::path dir = work_dir();
-  const fs::path in = dir / "stdin.json", out = dir / "stdout.txt", err = dir / "stderr.txt";
-  std::ofstream(in, std::ios::binary) << input;
-  const std::string command = std::string("'") + GAZELIGHT_CLI + "' light-eval " + args + " < '" +
-                              in.string() + "' > '" + out.string() + "' 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  RunResult result;
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = read_file(out);
-  result.err = read_file(err);
-  return result;
+  return gazelight::test::run_shell(std::string("'") + GAZELIGHT_CLI + "' light-eval " + args, work_dir(),
+                                    input);
 }
 
 constexpr const char* kLitDocument = R"({

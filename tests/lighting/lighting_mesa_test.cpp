@@ -20,6 +20,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gazelight/lighting/batch.hpp"
+#include "gazelight/lighting/gl_state.hpp"
 #include "mesa_context.hpp"
 #include "spec_reference.hpp"
 
@@ -145,14 +146,6 @@ GLenum gl_mode(ColorMaterialMode m) {
   return GL_AMBIENT_AND_DIFFUSE;
 }
 
-void set_material(GLenum face, const MaterialFace& m) {
-  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient));
-  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse));
-  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular));
-  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission));
-  glMaterialf(face, GL_SHININESS, m.shininess);
-}
-
 // Mesa's lit primary colour for every vertex of `c`, in vertex order.
 std::vector<glm::vec4> mesa_colors(const Config& c, const Evaluated& e) {
   glMatrixMode(GL_PROJECTION);
@@ -168,29 +161,12 @@ std::vector<glm::vec4> mesa_colors(const Config& c, const Evaluated& e) {
       glDisable(id);
       continue;
     }
-    const Light& l = c.lights[static_cast<size_t>(i)];
-    glEnable(id);
-    glLightfv(id, GL_AMBIENT, glm::value_ptr(l.ambient));
-    glLightfv(id, GL_DIFFUSE, glm::value_ptr(l.diffuse));
-    glLightfv(id, GL_SPECULAR, glm::value_ptr(l.specular));
-    glLightfv(id, GL_POSITION, glm::value_ptr(l.position));
-    glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(l.spot_direction));
-    glLightf(id, GL_SPOT_EXPONENT, l.spot_exponent);
-    glLightf(id, GL_SPOT_CUTOFF, l.spot_cutoff);
-    glLightf(id, GL_CONSTANT_ATTENUATION, l.constant_attenuation);
-    glLightf(id, GL_LINEAR_ATTENUATION, l.linear_attenuation);
-    glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadratic_attenuation);
+    load_gl_light(id, c.lights[static_cast<size_t>(i)]);
   }
-  const LightModel& model = c.surface.model;
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(model.ambient));
-  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? GL_TRUE : GL_FALSE);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? GL_TRUE : GL_FALSE);
-  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, model.color_control == ColorControl::kSeparateSpecular
-                                                  ? GL_SEPARATE_SPECULAR_COLOR
-                                                  : GL_SINGLE_COLOR);
+  load_gl_light_model(c.surface.model);
   glDisable(GL_COLOR_MATERIAL);
-  set_material(GL_FRONT, c.surface.material.front);
-  set_material(GL_BACK, c.surface.material.back);
+  load_gl_material(GL_FRONT, c.surface.material.front);
+  load_gl_material(GL_BACK, c.surface.material.back);
   if (c.surface.color_material.enabled) {
     glColorMaterial(gl_face(c.surface.color_material.faces), gl_mode(c.surface.color_material.mode));
     glEnable(GL_COLOR_MATERIAL);

@@ -9,6 +9,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gazelight/lighting/gl_state.hpp"
 #include "gazelight/scene/scene_loader.hpp"
 #include "gazelight/scene/scene_renderer.hpp"
 #include "image_compare.hpp"
@@ -19,28 +20,6 @@ namespace {
 
 constexpr int kWidth = 640;
 constexpr int kHeight = 480;
-
-void set_light(GLenum id, const lighting::Light& light) {
-  glEnable(id);
-  glLightfv(id, GL_AMBIENT, glm::value_ptr(light.ambient));
-  glLightfv(id, GL_DIFFUSE, glm::value_ptr(light.diffuse));
-  glLightfv(id, GL_SPECULAR, glm::value_ptr(light.specular));
-  glLightfv(id, GL_POSITION, glm::value_ptr(light.position));  // transformed by the current modelview
-  glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(light.spot_direction));
-  glLightf(id, GL_SPOT_EXPONENT, light.spot_exponent);
-  glLightf(id, GL_SPOT_CUTOFF, light.spot_cutoff);
-  glLightf(id, GL_CONSTANT_ATTENUATION, light.constant_attenuation);
-  glLightf(id, GL_LINEAR_ATTENUATION, light.linear_attenuation);
-  glLightf(id, GL_QUADRATIC_ATTENUATION, light.quadratic_attenuation);
-}
-
-void set_material(GLenum face, const lighting::MaterialFace& m) {
-  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient));
-  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse));
-  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular));
-  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission));
-  glMaterialf(face, GL_SHININESS, m.shininess);
-}
 
 std::vector<uint8_t> render_with_mesa(const scene::Scene& scene) {
   Result<std::unique_ptr<test::MesaContext>> context = test::MesaContext::create(kWidth, kHeight);
@@ -60,16 +39,11 @@ std::vector<uint8_t> render_with_mesa(const scene::Scene& scene) {
   glMatrixMode(GL_MODELVIEW);
   const glm::mat4 view = camera.view_matrix();
   glLoadMatrixf(glm::value_ptr(view));
-  const lighting::LightModel model = scene.lighting.light_model.value_or(lighting::LightModel{});
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(model.ambient));
-  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? 1 : 0);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? 1 : 0);
-  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, model.color_control == lighting::ColorControl::kSeparateSpecular
-                                                  ? GL_SEPARATE_SPECULAR_COLOR
-                                                  : GL_SINGLE_COLOR);
+  lighting::load_gl_light_model(scene.lighting.light_model.value_or(lighting::LightModel{}));
   EXPECT_LE(scene.lighting.lights.size(), 8u) << "GL has 8 lights";
   for (size_t i = 0; i < scene.lighting.lights.size(); ++i) {
-    set_light(GL_LIGHT0 + static_cast<GLenum>(i), scene.lighting.lights[i]);
+    // Positions are given with the view matrix current, so GL moves them to eye space.
+    lighting::load_gl_light(GL_LIGHT0 + static_cast<GLenum>(i), scene.lighting.lights[i]);
   }
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
@@ -79,8 +53,8 @@ std::vector<uint8_t> render_with_mesa(const scene::Scene& scene) {
     const scene::Mesh& mesh = scene.meshes[object.mesh];
     glLoadMatrixf(glm::value_ptr(view * object.transform.matrix()));
     glEnable(GL_LIGHTING);
-    set_material(GL_FRONT, object.material->front);
-    set_material(GL_BACK, object.material->back);
+    lighting::load_gl_material(GL_FRONT, object.material->front);
+    lighting::load_gl_material(GL_BACK, object.material->back);
     if (object.render.cull == raster::CullMode::kNone) {
       glDisable(GL_CULL_FACE);
     } else {

@@ -11,6 +11,7 @@ gazelight_configure_target(gazelight_raster_test_helpers)
 gazelight_add_test(raster_unit_tests
   SOURCES watertight_test.cpp fill_rule_test.cpp fill_path_test.cpp depth_test.cpp cull_test.cpp
           attribute_test.cpp texture_test.cpp target_test.cpp hostile_test.cpp
+          tile_renderer_test.cpp
   LIBS gazelight_raster_test_helpers
   LABELS raster)
 

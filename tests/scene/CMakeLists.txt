@@ -11,6 +11,7 @@ if(NOT GAZELIGHT_SANITIZE)
   gazelight_add_test(scene_allocation_test SOURCES scene_allocation_test.cpp
                      LIBS gazelight::scene gazelight_allocation_counter LABELS scene alloc)
 endif()
-gazelight_add_test(scene_cli_test SOURCES cli_test.cpp LIBS gazelight::platform GTest::gmock LABELS scene cli)
+gazelight_add_test(scene_cli_test SOURCES cli_test.cpp LIBS gazelight::platform gazelight_test_cli GTest::gmock
+                   LABELS scene cli)
 target_compile_definitions(scene_cli_test PRIVATE GAZELIGHT_EXECUTABLE="${GAZELIGHT_CLI_FOR_TESTS}")
 add_dependencies(scene_cli_test gazelight)

@@ -2,15 +2,12 @@
 // it leaves behind.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <string>
 
+#include "cli_run.hpp"
 #include "gazelight/platform/image_io.hpp"
 #include "scene_test_util.hpp"
 
@@ -19,29 +16,11 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct ProcessResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using ProcessResult = gazelight::test::CliRun;
 
 /// Runs `gazelight <arguments>` with stdout and stderr captured in `logs`.
 ProcessResult run_gazelight(const std::string& arguments, const test::TempDir& logs) {
-  const std::string out = logs.file("stdout.txt");
-  const std::string err = logs.file("stderr.txt");
-  const std::string command =
-      std::string("'") + GAZELIGHT_EXECUTABLE + "' " + arguments + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(command.c_str());
-  ProcessResult run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = read_text(out);
-  run.err = read_text(err);
-  return run;
+  return gazelight::test::run_shell(std::string("'") + GAZELIGHT_EXECUTABLE + "' " + arguments, logs.path());
 }
 
 std::string quoted(const std::string& s) {

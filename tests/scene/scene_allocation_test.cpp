@@ -1,7 +1,7 @@
 // SceneRenderer::render() allocates nothing: every global operator new in this binary is counted.
 #include <gtest/gtest.h>
 
-#include "allocation_counter.hpp"
+#include "gazelight/core/allocation_counter.hpp"
 #include "gazelight/scene/scene_loader.hpp"
 #include "gazelight/scene/scene_renderer.hpp"
 
@@ -20,7 +20,7 @@ void expect_steady_state_allocates_nothing(const std::string& scene_file) {
   raster::DrawStats stats;
   renderer.render(camera, {color.view(), depth.view()}, &stats);
 
-  const test::AllocationScope scope;
+  const AllocationScope scope;
   for (int frame = 0; frame < 3; ++frame) {
     camera.position.x += 0.5f;
     renderer.render(camera, {color.view(), depth.view()}, &stats);

@@ -386,3 +386,61 @@ TEST(SceneLoader, BadAssetFiles) {
 
 }  // namespace
 }  // namespace gazelight::scene
+
+namespace gazelight::scene {
+namespace {
+
+// Live video textures: the loader records the device and makes a mid-grey placeholder of the
+// capture size; it never opens the device (these devices do not exist).
+TEST(SceneLoaderVideo, AV4l2StringIsAVideoTextureWithAGreyPlaceholder) {
+  const std::string text = scene_with_objects(std::string(kBox) + R"(, "texture": "v4l2:/dev/video-missing"},
+    )" + std::string(kBox) + R"(, "texture": {"video": "/dev/video-missing", "env": "replace"}},
+    )" + std::string(kBox) + R"(, "texture": {"video": "v4l2:/dev/video-other", "size": [320, 240],
+                                             "filter": "nearest", "wrap": "clamp"}})");
+  Result<Scene> scene = parse_scene(text, "video.json");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_EQ(scene->video_textures.size(), 2u) << "one texture per device";
+  const VideoTextureSource& first = scene->video_textures[0];
+  EXPECT_EQ(first.device, "/dev/video-missing");
+  EXPECT_EQ(first.width, 640);
+  EXPECT_EQ(first.height, 480);
+  EXPECT_EQ(first.json_path, "/objects/0/texture");
+  const raster::Texture& placeholder = scene->textures.at(first.texture);
+  EXPECT_EQ(placeholder.width(), 640);
+  EXPECT_EQ(placeholder.height(), 480);
+  EXPECT_EQ(placeholder.texel(0, 0), kVideoPlaceholderTexel);
+  EXPECT_EQ(placeholder.texel(639, 479), kVideoPlaceholderTexel);
+  EXPECT_EQ(scene->objects[0].texture.texture, static_cast<int>(first.texture));
+  EXPECT_EQ(scene->objects[0].texture.sampler.filter, raster::TextureFilter::kBilinear);
+  EXPECT_EQ(scene->objects[1].texture.texture, static_cast<int>(first.texture))
+      << "same device, same texture";
+  EXPECT_EQ(scene->objects[1].texture.env, raster::TexEnv::kReplace);
+  const VideoTextureSource& second = scene->video_textures[1];
+  EXPECT_EQ(second.device, "/dev/video-other");
+  EXPECT_EQ(scene->textures.at(second.texture).width(), 320);
+  EXPECT_EQ(scene->textures.at(second.texture).height(), 240);
+  EXPECT_EQ(scene->objects[2].texture.sampler.filter, raster::TextureFilter::kNearest);
+  EXPECT_EQ(scene->objects[2].texture.sampler.wrap_s, raster::TextureWrap::kClampToEdge);
+}
+
+TEST(SceneLoaderVideo, BadVideoTexturesNameThePlace) {
+  EXPECT_THAT(object_error(std::string(kBox) + R"(, "texture": "/dev/video0"})"),
+              HasSubstr(": /objects/0/texture: a texture string must be \"v4l2:\" and a device"));
+  EXPECT_THAT(object_error(std::string(kBox) + R"(, "texture": "v4l2:"})"),
+              HasSubstr(": /objects/0/texture: expected a V4L2 device path such as /dev/video0, got \"\""));
+  EXPECT_THAT(object_error(std::string(kBox) + R"(, "texture": 5})"),
+              HasSubstr(": /objects/0/texture: expected a texture object or \"v4l2:/dev/videoN\", got"));
+  EXPECT_THAT(object_error(std::string(kBox) + R"(, "texture": {"image": "a.png", "video": "/dev/video0"}})"),
+              HasSubstr(": /objects/0/texture: has both \"image\" and \"video\"; give one"));
+  EXPECT_THAT(object_error(std::string(kBox) + R"(, "texture": {"image": "a.png", "size": [64, 64]}})"),
+              HasSubstr(": /objects/0/texture/size: is the capture size of a \"video\" texture"));
+  EXPECT_THAT(object_error(std::string(kBox) + R"(, "texture": {"video": "/dev/video0", "size": [1, 64]}})"),
+              HasSubstr(": /objects/0/texture/size/0: expected an integer >= 2, got 1"));
+  EXPECT_THAT(
+      object_error(std::string(kBox) + R"(, "texture": "v4l2:/dev/video0"}, )" + std::string(kBox) +
+                   R"(, "texture": {"video": "/dev/video0", "size": [320, 240]}})"),
+      HasSubstr(": /objects/1/texture: /dev/video0 is already used at 640x480 by /objects/0/texture"));
+}
+
+}  // namespace
+}  // namespace gazelight::scene

@@ -13,3 +13,10 @@ if(GAZELIGHT_WITH_OSMESA)
   target_link_libraries(gazelight_mesa_reference PUBLIC PkgConfig::OSMESA gazelight::core)
   gazelight_configure_target(gazelight_mesa_reference)
 endif()
+
+# The CLI tests' runner: a command line through the shell, its exit code, stdout and stderr.
+add_library(gazelight_test_cli STATIC cli_run.cpp)
+target_include_directories(gazelight_test_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gazelight_test_cli PUBLIC GTest::gtest)
+target_compile_definitions(gazelight_test_cli PRIVATE GAZELIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gazelight_configure_target(gazelight_test_cli)

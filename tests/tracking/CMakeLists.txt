@@ -7,7 +7,7 @@ gazelight_add_test(tracking_test
 
 gazelight_add_test(tracking_pty_test
   SOURCES flock_driver_test.cpp serial_port_test.cpp track_command_test.cpp
-  LIBS gazelight::platform gazelight::hmd gazelight_bird_emulator nlohmann_json::nlohmann_json
+  LIBS gazelight::platform gazelight::hmd gazelight_bird_emulator nlohmann_json::nlohmann_json gazelight_test_cli
   LABELS "tracking;pty")
 add_dependencies(tracking_pty_test gazelight)
 target_compile_definitions(tracking_pty_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
@@ -16,7 +16,7 @@ target_compile_definitions(tracking_pty_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_
 # errors of the driver and the CLI. The driver against a real gadget runs in tests/hil (usb guest).
 gazelight_add_test(tracking_usb_test
   SOURCES usb_reports_test.cpp usb_imu_filter_test.cpp usb_tracker_test.cpp
-  LIBS gazelight::hmd
+  LIBS gazelight::hmd gazelight_test_cli
   LABELS "tracking;usb")
 add_dependencies(tracking_usb_test gazelight)
 target_compile_definitions(tracking_usb_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")

@@ -10,28 +10,17 @@
 #include <nlohmann/json.hpp>
 
 #include "bird_emulator.hpp"
+#include "cli_run.hpp"
 #include "gazelight/hmd/tracking/trace.hpp"
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-};
+using gazelight::test::CliRun;
 
-// Runs the CLI with stderr folded into the output (stdout only when `stdout_only`).
-CliRun run_cli(const std::string& args, bool stdout_only = true) {
-  const std::string command =
-      std::string("timeout 30 ") + GAZELIGHT_CLI + " " + args + (stdout_only ? " 2>/dev/null" : " 2>&1");
-  CliRun run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+// Runs the CLI (killed after 30 s, so that a hang fails the test rather than stalling it).
+CliRun run_cli(const std::string& args) {
+  return gazelight::test::run_shell(std::string("timeout 30 ") + GAZELIGHT_CLI + " " + args,
+                                    gazelight::test::per_test_dir("track-cli"));
 }
 
 std::vector<nlohmann::json> json_lines(const std::string& text) {
@@ -57,7 +46,7 @@ std::string scratch(const char* name) {
 
 TEST(TrackCommand, ShowJsonPrintsExactlyTheIssueFields) {
   const CliRun run = run_cli("track show replay:" + head_path() + ",speed=max --json --count 5");
-  ASSERT_EQ(run.exit_code, 0) << run.out;
+  ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto lines = json_lines(run.out);
   ASSERT_EQ(lines.size(), 5u);
   for (const auto& line : lines) {
@@ -79,9 +68,9 @@ TEST(TrackCommand, RecordFromTheEmulatorThenReplay) {
   auto emulator = gazelight::tools::BirdEmulator::start({}, &error);
   ASSERT_NE(emulator, nullptr) << error;
   const std::string out = scratch("recorded.jsonl");
-  const CliRun record = run_cli(
-      "track record fob:" + emulator->device_path() + ",mode=pos-quat --out " + out + " --count 30", false);
-  ASSERT_EQ(record.exit_code, 0) << record.out;
+  const CliRun record =
+      run_cli("track record fob:" + emulator->device_path() + ",mode=pos-quat --out " + out + " --count 30");
+  ASSERT_EQ(record.exit_code, 0) << record.err;
   EXPECT_TRUE(emulator->wait_for_sleep(std::chrono::seconds(5))) << "the bird was not put to sleep on exit";
   auto recorded = gazelight::hmd::tracking::load_trace(out);
   ASSERT_TRUE(recorded) << recorded.error().message;
@@ -105,44 +94,44 @@ TEST(TrackCommand, ShowFromTheEmulator) {
   auto emulator = gazelight::tools::BirdEmulator::start({}, &error);
   ASSERT_NE(emulator, nullptr) << error;
   const CliRun run = run_cli("track show fob:" + emulator->device_path() + ",range=72 --json --count 10");
-  ASSERT_EQ(run.exit_code, 0) << run.out;
+  ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(json_lines(run.out).size(), 10u);
 }
 
 TEST(TrackCommand, ErrorsNameTheProblem) {
-  CliRun run = run_cli("track show replay:/nonexistent/path.csv --count 1", false);
+  CliRun run = run_cli("track show replay:/nonexistent/path.csv --count 1");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.out.find("/nonexistent/path.csv: cannot open"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("/nonexistent/path.csv: cannot open"), std::string::npos) << run.err;
 
-  run = run_cli("track show serial:/dev/ttyS0 --count 1", false);
+  run = run_cli("track show serial:/dev/ttyS0 --count 1");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.out.find("unknown tracker source"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("unknown tracker source"), std::string::npos) << run.err;
 
-  run = run_cli("track show fob:/dev/ttyS0,range=12 --count 1", false);
+  run = run_cli("track show fob:/dev/ttyS0,range=12 --count 1");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.out.find("range=12 is not valid"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("range=12 is not valid"), std::string::npos) << run.err;
 
   gazelight::tools::BirdEmulatorOptions silent;
   silent.personality = gazelight::tools::EmulatorPersonality::silent;
   std::string error;
   auto emulator = gazelight::tools::BirdEmulator::start(silent, &error);
   ASSERT_NE(emulator, nullptr) << error;
-  run = run_cli("track show fob:" + emulator->device_path() + " --count 1", false);
+  run = run_cli("track show fob:" + emulator->device_path() + " --count 1");
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.out.find(emulator->device_path() + ": no answer"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find(emulator->device_path() + ": no answer"), std::string::npos) << run.err;
 
   const std::string corrupt = scratch("corrupt.csv");
   FILE* f = std::fopen(corrupt.c_str(), "w");
   ASSERT_NE(f, nullptr);
   std::fputs("t,x,y,z,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n0.01,0,0\n", f);
   std::fclose(f);
-  run = run_cli("track record replay:" + corrupt + " --out " + scratch("never.csv") + " --count 2", false);
+  run = run_cli("track record replay:" + corrupt + " --out " + scratch("never.csv") + " --count 2");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.out.find(corrupt + ":3: expected 8 fields, got 3"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find(corrupt + ":3: expected 8 fields, got 3"), std::string::npos) << run.err;
 
-  run = run_cli("track record replay:" + head_path() + " --out " + scratch("x.csv"), false);
+  run = run_cli("track record replay:" + head_path() + " --out " + scratch("x.csv"));
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.out.find("exactly one of --count"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("exactly one of --count"), std::string::npos) << run.err;
 }
 
 }  // namespace

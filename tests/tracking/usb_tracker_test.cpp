@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <cstdio>
 #include <string>
 
+#include "cli_run.hpp"
 #include "gazelight/hmd/tracking/usb_tracker.hpp"
 
 namespace {
@@ -77,33 +77,22 @@ TEST(UsbTracker, AbsentDeviceIsAClearErrorNotAHang) {
       << message;
 }
 
+// `gazelight track show SOURCE`, killed after 30 s so that a hang fails instead of stalling.
+gazelight::test::CliRun run_track_show(const std::string& source) {
+  return gazelight::test::run_shell(std::string("timeout 30 ") + GAZELIGHT_CLI + " track show " + source,
+                                    gazelight::test::per_test_dir("usb-tracker-cli"));
+}
+
 TEST(UsbTracker, TrackShowReportsAMissingDevice) {
-  const std::string command =
-      std::string("timeout 30 ") + GAZELIGHT_CLI + " track show usb:dead:beef --count 1 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  char buffer[1024];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 1) << out;  // kExitFailure: the device, not the command line
-  EXPECT_NE(out.find("gazelight track show: usb:dead:beef: "), std::string::npos) << out;
+  const gazelight::test::CliRun run = run_track_show("usb:dead:beef --count 1");
+  EXPECT_EQ(run.exit_code, 1) << run.err;  // kExitFailure: the device, not the command line
+  EXPECT_NE(run.err.find("gazelight track show: usb:dead:beef: "), std::string::npos) << run.err;
 }
 
 TEST(UsbTracker, TrackShowRejectsABadSpec) {
-  const std::string command = std::string("timeout 30 ") + GAZELIGHT_CLI + " track show usb:nonsense 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  char buffer[1024];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 2) << out;  // kExitBadInput
-  EXPECT_NE(out.find("expected VID:PID"), std::string::npos) << out;
+  const gazelight::test::CliRun run = run_track_show("usb:nonsense");
+  EXPECT_EQ(run.exit_code, 2) << run.err;  // kExitBadInput
+  EXPECT_NE(run.err.find("expected VID:PID"), std::string::npos) << run.err;
 }
 
 }  // namespace

@@ -1,42 +1,20 @@
 // `gazelight vdl-eval` end to end: the built binary, JSON in, JSON out, exit codes.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "cli_run.hpp"
+
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using gazelight::test::CliRun;
 
 CliRun run_vdl_eval(const std::string& input) {
-  // One directory per test: ctest runs the tests of this binary in parallel processes.
-  const std::string dir = std::string(GAZELIGHT_BINARY_DIR) + "/test-output/vdl-eval-cli/" +
-                          testing::UnitTest::GetInstance()->current_test_info()->name();
-  std::filesystem::create_directories(dir);
-  const std::string in_path = dir + "/vdl-eval-input.json";
-  const std::string err_path = dir + "/vdl-eval-stderr.txt";
-  std::ofstream(in_path) << input;
-  const std::string command = std::string(GAZELIGHT_CLI) + " vdl-eval < " + in_path + " 2> " + err_path;
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  run.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
-  return run;
+  return gazelight::test::run_shell(std::string(GAZELIGHT_CLI) + " vdl-eval",
+                                    gazelight::test::per_test_dir("vdl-eval-cli"), input);
 }
 
 TEST(VdlEvalCli, EvaluatesEveryControllerKind) {

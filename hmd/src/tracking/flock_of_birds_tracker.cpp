@@ -1,9 +1,10 @@
 #include "gazelight/hmd/tracking/flock_of_birds_tracker.hpp"
 
 #include <array>
-#include <charconv>
 #include <cstdio>
 #include <vector>
+
+#include "source_options.hpp"
 
 namespace gazelight::hmd::tracking {
 namespace {
@@ -38,11 +39,6 @@ std::array<std::uint8_t, 2> hemisphere_bytes(BirdHemisphere h) {
   return {0x00, 0x00};
 }
 
-bool parse_int(std::string_view text, int& out) {
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc{} && ptr == text.data() + text.size();
-}
-
 std::string hex_preview(std::span<const std::uint8_t> bytes) {
   std::string out;
   for (std::size_t i = 0; i < bytes.size() && i < 12; ++i) {
@@ -63,24 +59,17 @@ double to_seconds(std::chrono::milliseconds ms) {
 
 Result<FlockOfBirdsConfig> parse_flock_of_birds_spec(std::string_view spec) {
   FlockOfBirdsConfig config;
-  const std::size_t comma = spec.find(',');
-  config.device = std::string(spec.substr(0, comma));
+  SourceSpec parts = split_source_spec(spec);
+  config.device = std::string(parts.device);
   const std::string where = "fob:" + std::string(spec);
   if (config.device.empty()) return Error{where + ": missing device (fob:/dev/ttyUSB0[,options])"};
-  std::string_view rest = comma == std::string_view::npos ? std::string_view{} : spec.substr(comma + 1);
-  while (!rest.empty()) {
-    const std::size_t next = rest.find(',');
-    const std::string_view option = rest.substr(0, next);
-    rest = next == std::string_view::npos ? std::string_view{} : rest.substr(next + 1);
-    const std::size_t eq = option.find('=');
-    const std::string_view key = option.substr(0, eq);
-    const std::string_view value = eq == std::string_view::npos ? std::string_view{} : option.substr(eq + 1);
-    const auto bad = [&](const char* allowed) {
-      return Error{where + ": " + std::string(key) + "=" + std::string(value) + " is not valid (" + allowed +
-                   ")"};
-    };
+  SourceOption option;
+  while (take_source_option(parts.options, option)) {
+    const std::string_view key = option.key;
+    const std::string_view value = option.value;
+    const auto bad = [&](const char* allowed) { return invalid_source_option(where, option, allowed); };
     if (key == "baud") {
-      if (!parse_int(value, config.baud)) return bad("a baud rate such as 38400 or 115200");
+      if (!parse_source_int(value, config.baud)) return bad("a baud rate such as 38400 or 115200");
     } else if (key == "hemisphere") {
       static constexpr std::array<std::pair<std::string_view, BirdHemisphere>, 6> kNames{{
           {"forward", BirdHemisphere::forward},
@@ -117,7 +106,7 @@ Result<FlockOfBirdsConfig> parse_flock_of_birds_spec(std::string_view spec) {
       }
       config.format = *format;
     } else if (key == "birds") {
-      if (!parse_int(value, config.bird_count) || config.bird_count < 1 || config.bird_count > 14) {
+      if (!parse_source_int(value, config.bird_count) || config.bird_count < 1 || config.bird_count > 14) {
         return bad("1 to 14");
       }
     } else if (key == "report") {
@@ -130,10 +119,10 @@ Result<FlockOfBirdsConfig> parse_flock_of_birds_spec(std::string_view spec) {
       }
     } else if (key == "stall_ms") {
       int ms = 0;
-      if (!parse_int(value, ms) || ms < 10 || ms > 60000) return bad("10 to 60000 milliseconds");
+      if (!parse_source_int(value, ms) || ms < 10 || ms > 60000) return bad("10 to 60000 milliseconds");
       config.stall_timeout = std::chrono::milliseconds(ms);
     } else {
-      return Error{where + ": unknown option \"" + std::string(option) +
+      return Error{where + ": unknown option \"" + std::string(option.text) +
                    "\" (known: baud, hemisphere, range, mode, birds, report, stall_ms)"};
     }
   }

@@ -4,21 +4,19 @@
 #include <charconv>
 #include <thread>
 
+#include "source_options.hpp"
+
 namespace gazelight::hmd::tracking {
 
 Result<std::string> parse_replay_spec(std::string_view spec, ReplayOptions& options) {
   // Paths containing commas are not supported: the first comma starts the options.
-  const std::size_t comma = spec.find(',');
-  std::string path(spec.substr(0, comma));
+  SourceSpec parts = split_source_spec(spec);
+  std::string path(parts.device);
   if (path.empty()) return Error{"replay source needs a file: replay:FILE[,speed=1|max]"};
-  std::string_view rest = comma == std::string_view::npos ? std::string_view{} : spec.substr(comma + 1);
-  while (!rest.empty()) {
-    const std::size_t next = rest.find(',');
-    const std::string_view option = rest.substr(0, next);
-    rest = next == std::string_view::npos ? std::string_view{} : rest.substr(next + 1);
-    const std::size_t eq = option.find('=');
-    const std::string_view key = option.substr(0, eq);
-    const std::string_view value = eq == std::string_view::npos ? std::string_view{} : option.substr(eq + 1);
+  SourceOption option;
+  while (take_source_option(parts.options, option)) {
+    const std::string_view key = option.key;
+    const std::string_view value = option.value;
     if (key == "speed") {
       if (value == "max") {
         options.speed = 0.0;
@@ -32,7 +30,7 @@ Result<std::string> parse_replay_spec(std::string_view spec, ReplayOptions& opti
       }
       options.speed = speed;
     } else {
-      return Error{"replay:" + std::string(spec) + ": unknown option \"" + std::string(option) +
+      return Error{"replay:" + std::string(spec) + ": unknown option \"" + std::string(option.text) +
                    "\" (known: speed=1|max)"};
     }
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <utility>
 
@@ -210,6 +211,18 @@ void append_number(std::string& out, const char* format, double value) {
   out += text;
 }
 
+/// A JSON array "[a, b, c]" of numbers in one format.
+void append_number_array(std::string& out, const char* format, std::initializer_list<double> values) {
+  out += '[';
+  bool first = true;
+  for (const double value : values) {
+    if (!first) out += ", ";
+    append_number(out, format, value);
+    first = false;
+  }
+  out += ']';
+}
+
 }  // namespace
 
 Result<TraceFormat> trace_format_for_path(std::string_view path) {
@@ -276,27 +289,13 @@ std::string format_sample_json(const PoseSample& sample, double t) {
   out.reserve(200);
   out += "{\"t\": ";
   append_number(out, "%.6f", t);
-  out += ", \"position\": [";
-  append_number(out, "%.6f", sample.position_m.x);
-  out += ", ";
-  append_number(out, "%.6f", sample.position_m.y);
-  out += ", ";
-  append_number(out, "%.6f", sample.position_m.z);
-  out += "], \"euler_deg\": [";
-  append_number(out, "%.4f", euler.azimuth);
-  out += ", ";
-  append_number(out, "%.4f", euler.elevation);
-  out += ", ";
-  append_number(out, "%.4f", euler.roll);
-  out += "], \"quaternion\": [";
-  append_number(out, "%.7f", q.w);
-  out += ", ";
-  append_number(out, "%.7f", q.x);
-  out += ", ";
-  append_number(out, "%.7f", q.y);
-  out += ", ";
-  append_number(out, "%.7f", q.z);
-  out += "], \"faults\": " + std::to_string(sample.fault_count);
+  out += ", \"position\": ";
+  append_number_array(out, "%.6f", {sample.position_m.x, sample.position_m.y, sample.position_m.z});
+  out += ", \"euler_deg\": ";
+  append_number_array(out, "%.4f", {euler.azimuth, euler.elevation, euler.roll});
+  out += ", \"quaternion\": ";
+  append_number_array(out, "%.7f", {q.w, q.x, q.y, q.z});
+  out += ", \"faults\": " + std::to_string(sample.fault_count);
   if (sample.sensor != 0) out += ", \"sensor\": " + std::to_string(sample.sensor);
   out += "}";
   return out;

@@ -4,6 +4,7 @@
 
 #include "gazelight/hmd/tracking/usb_gazelight_report.hpp"
 #include "gazelight/hmd/tracking/usb_tracker.hpp"
+#include "source_options.hpp"
 
 namespace gazelight::hmd::tracking {
 namespace {
@@ -12,11 +13,6 @@ bool parse_hex16(std::string_view text, std::uint16_t& out) {
   if (text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X')) text.remove_prefix(2);
   if (text.empty() || text.size() > 4) return false;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out, 16);
-  return ec == std::errc{} && ptr == text.data() + text.size();
-}
-
-bool parse_int(std::string_view text, int& out) {
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
   return ec == std::errc{} && ptr == text.data() + text.size();
 }
 
@@ -51,8 +47,8 @@ std::string UsbTrackerConfig::source() const {
 Result<UsbTrackerConfig> parse_usb_tracker_spec(std::string_view spec) {
   UsbTrackerConfig config;
   const std::string where = "usb:" + std::string(spec);
-  const std::size_t comma = spec.find(',');
-  const std::string_view device = spec.substr(0, comma);
+  SourceSpec parts = split_source_spec(spec);
+  const std::string_view device = parts.device;
   if (const std::size_t colon = device.find(':'); colon != std::string_view::npos) {
     std::uint16_t vendor = 0;
     std::uint16_t product = 0;
@@ -67,18 +63,11 @@ Result<UsbTrackerConfig> parse_usb_tracker_spec(std::string_view spec) {
     return Error{where +
                  ": expected VID:PID in hex (usb:1209:0001) or a bus path BUS-PORT[.PORT…] (usb:1-1.2)"};
   }
-  std::string_view rest = comma == std::string_view::npos ? std::string_view{} : spec.substr(comma + 1);
-  while (!rest.empty()) {
-    const std::size_t next = rest.find(',');
-    const std::string_view option = rest.substr(0, next);
-    rest = next == std::string_view::npos ? std::string_view{} : rest.substr(next + 1);
-    const std::size_t eq = option.find('=');
-    const std::string_view key = option.substr(0, eq);
-    const std::string_view value = eq == std::string_view::npos ? std::string_view{} : option.substr(eq + 1);
-    const auto bad = [&](const char* allowed) {
-      return Error{where + ": " + std::string(key) + "=" + std::string(value) + " is not valid (" + allowed +
-                   ")"};
-    };
+  SourceOption option;
+  while (take_source_option(parts.options, option)) {
+    const std::string_view key = option.key;
+    const std::string_view value = option.value;
+    const auto bad = [&](const char* allowed) { return invalid_source_option(where, option, allowed); };
     int number = 0;
     if (key == "decoder") {
       if (value == "gazelight") {
@@ -89,17 +78,19 @@ Result<UsbTrackerConfig> parse_usb_tracker_spec(std::string_view spec) {
         return bad("gazelight or wrap920");
       }
     } else if (key == "interface") {
-      if (!parse_int(value, number) || number < 0 || number > 255) return bad("an interface number 0 to 255");
+      if (!parse_source_int(value, number) || number < 0 || number > 255)
+        return bad("an interface number 0 to 255");
       config.interface_number = number;
     } else if (key == "stall_ms") {
-      if (!parse_int(value, number) || number < 10 || number > 60000) return bad("10 to 60000 milliseconds");
+      if (!parse_source_int(value, number) || number < 10 || number > 60000)
+        return bad("10 to 60000 milliseconds");
       config.stall_timeout = std::chrono::milliseconds(number);
     } else if (key == "gyro_dps") {
-      if (!parse_int(value, number) || number < 1 || number > 10000)
+      if (!parse_source_int(value, number) || number < 1 || number > 10000)
         return bad("a gyro full scale of 1 to 10000 °/s");
       config.wrap920.gyro_full_scale_dps = number;
     } else {
-      return Error{where + ": unknown option \"" + std::string(option) +
+      return Error{where + ": unknown option \"" + std::string(option.text) +
                    "\" (known: decoder, interface, stall_ms, gyro_dps)"};
     }
   }

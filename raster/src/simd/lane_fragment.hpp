@@ -66,16 +66,33 @@ inline U32 depth_to_stored(F32 depth) {
   return stored | reinterpret_cast<U32>(depth >= 1.0f);
 }
 
-/// Packs 8-bit channels into one 32-bit pixel per lane, for the two 4-byte formats.
+/// round(v · max / 255) of every lane for v in [0, 255] and max 31 or 63 (store_pixel()'s
+/// narrowing): x · 0x8081 >> 23 is floor(x / 255) for every x below 2^16 (checked exhaustively),
+/// and here x <= 16,192, so the product fits 32 bits. Shifts and adds: SSE2 has no 32-bit lane
+/// multiply.
+template <int kMax>
+inline U32 narrow_channel(U32 v) {
+  static_assert(kMax == 31 || kMax == 63);
+  constexpr int kShift = kMax == 31 ? 5 : 6;
+  const U32 x = (v << kShift) - v + 127u;
+  return ((x << 15) + (x << 7) + x) >> 23;
+}
+
+/// Packs 8-bit channels into one pixel per lane: the 32-bit value of a 4-byte format, or the
+/// 16-bit value of RGB565 in a lane's low half (store_pixel()).
 inline U32 pack(PixelFormat format, I32 r, I32 g, I32 b, I32 a) {
   const U32 ur = reinterpret_cast<U32>(r);
   const U32 ug = reinterpret_cast<U32>(g);
   const U32 ub = reinterpret_cast<U32>(b);
   if (format == PixelFormat::kXrgb8888) return (ur << 16) | (ug << 8) | ub | 0xFF000000u;
+  if (format == PixelFormat::kRgb565) {
+    return (narrow_channel<31>(ur) << 11) | (narrow_channel<63>(ug) << 5) | narrow_channel<31>(ub);
+  }
   return ur | (ug << 8) | (ub << 16) | (reinterpret_cast<U32>(a) << 24);  // bytes R, G, B, A
 }
 
-/// The 8-bit channels of 4-byte pixels (load_pixel(): XRGB8888 reads alpha 255).
+/// The 8-bit channels of pixels (load_pixel(): XRGB8888 and RGB565 read alpha 255, RGB565 expands
+/// by bit replication).
 struct Channels {
   I32 r, g, b, a;
 };
@@ -83,7 +100,19 @@ inline Channels unpack(PixelFormat format, U32 pixels) {
   const I32 p = reinterpret_cast<I32>(pixels);
   if (format == PixelFormat::kXrgb8888)
     return {(p >> 16) & 0xFF, (p >> 8) & 0xFF, p & 0xFF, simd::splat(255)};
+  if (format == PixelFormat::kRgb565) {
+    const I32 r5 = (p >> 11) & 0x1F;
+    const I32 g6 = (p >> 5) & 0x3F;
+    const I32 b5 = p & 0x1F;
+    return {(r5 << 3) | (r5 >> 2), (g6 << 2) | (g6 >> 4), (b5 << 3) | (b5 >> 2), simd::splat(255)};
+  }
   return {p & 0xFF, (p >> 8) & 0xFF, (p >> 16) & 0xFF, reinterpret_cast<I32>(pixels >> 24)};
+}
+
+/// multiply_unorm8() of every lane: round(a · b / 255) for a, b in [0, 255].
+inline I32 multiply_unorm8(I32 a, I32 b) {
+  const I32 product = a * b + 128;
+  return (product + (product >> 8)) >> 8;
 }
 
 /// divide_by_255() of every lane: round(x / 255) for x in [0, 255 · 255].

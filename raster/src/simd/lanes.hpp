@@ -17,6 +17,8 @@ inline constexpr int kLanes = 4;
 using F32 = float __attribute__((vector_size(kLanes * sizeof(float))));
 using I32 = int32_t __attribute__((vector_size(kLanes * sizeof(int32_t))));
 using U32 = uint32_t __attribute__((vector_size(kLanes * sizeof(uint32_t))));
+/// 16-bit lanes, for loading and storing RGB565 pixels only (arithmetic stays in 32-bit lanes).
+using U16 = uint16_t __attribute__((vector_size(kLanes * sizeof(uint16_t))));
 
 inline F32 splat(float v) {
   return F32{} + v;

@@ -90,6 +90,9 @@ std::optional<raster::ColorBuffer> expected_dump(const std::string& name) {
     return test_card(w, h, w + h);
   }
   if (name == "kms-sbs-v8" || name == "fbdev-sbs-v8") return side_by_side_frame(640, 480);
+  // Two heads: frame 0 has each eye on its own card, frame 1 the eyes swapped.
+  if (name == "kms-2head-0-left" || name == "kms-2head-1-right") return eye_image(640, 480, hmd::Eye::kLeft);
+  if (name == "kms-2head-0-right" || name == "kms-2head-1-left") return eye_image(640, 480, hmd::Eye::kRight);
   if (std::regex_match(name, match, sequential)) {
     return frame_sequential_frame(800, 600, match[2] == "left" ? hmd::Eye::kLeft : hmd::Eye::kRight);
   }

@@ -25,7 +25,8 @@ raster::ColorBuffer side_by_side_frame(int eye_width, int eye_height);
 raster::ColorBuffer frame_sequential_frame(int width, int height, hmd::Eye eye);
 
 /// Screendumps the display guest takes. Names: kms-mode-WxH, kms-sbs-v8, kms-fs-5dt-I-EYE,
-/// fbdev-sbs-v8, fbdev-fs-5dt-I-EYE (I = frame number, EYE = left or right).
+/// fbdev-sbs-v8, fbdev-fs-5dt-I-EYE (I = frame number, EYE = left or right), kms-2head-I-HEAD (the
+/// left or right card of the two-head display; frame 1 shows the eyes swapped).
 inline constexpr int kFrameSequentialDumps = 4;
 std::string kms_mode_dump(int width, int height);
 std::string frame_sequential_dump(const std::string& backend, int frame, hmd::Eye eye);

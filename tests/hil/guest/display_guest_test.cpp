@@ -10,8 +10,6 @@
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <xf86drm.h>
-#include <xf86drmMode.h>
 
 #include <csignal>
 #include <cstring>
@@ -21,6 +19,7 @@
 #include "gazelight/hmd/sync_code.hpp"
 #include "gazelight/platform/display_backends.hpp"
 #include "gazelight/platform/display_convert.hpp"
+#include "guest_display_state.hpp"
 #include "hil_channel.hpp"
 #include "hil_patterns.hpp"
 
@@ -335,31 +334,6 @@ TEST(FbdevVfb, FrameSequentialSyncCodeOnScreen) {
 
 // -------------------------------------------------------------------------------------- KMS
 
-/// The CRTC driving the first connector of card0, as the kernel reports it.
-struct CrtcState {
-  uint32_t buffer_id = 0;
-  int width = 0;
-  int height = 0;
-};
-CrtcState crtc_state() {
-  CrtcState state;
-  const int fd = open("/dev/dri/card0", O_RDWR | O_CLOEXEC);
-  if (fd < 0) return state;
-  if (drmModeRes* res = drmModeGetResources(fd)) {
-    if (res->count_crtcs > 0) {
-      if (drmModeCrtc* crtc = drmModeGetCrtc(fd, res->crtcs[0])) {
-        state.buffer_id = crtc->buffer_id;
-        state.width = crtc->mode_valid ? crtc->mode.hdisplay : 0;
-        state.height = crtc->mode_valid ? crtc->mode.vdisplay : 0;
-        drmModeFreeCrtc(crtc);
-      }
-    }
-    drmModeFreeResources(res);
-  }
-  close(fd);
-  return state;
-}
-
 /// Timings for the modes bochs does not list: 1280x480 is the V8's side-by-side scan-out
 /// (640x480@60 DMT doubled), 1600x600 the same for 800x600@60 DMT.
 DisplayRequest kms_request(int width, int height) {
@@ -443,16 +417,6 @@ TEST(KmsBochs, UnknownConnectorListsConnectors) {
   EXPECT_NE(display.error().message.find("Virtual-1"), std::string::npos) << display.error().message;
 }
 
-int console_mode() {
-  const int fd = open("/dev/tty0", O_RDWR | O_CLOEXEC);
-  int mode = -1;
-  if (fd >= 0) {
-    ioctl(fd, KDGETMODE, &mode);
-    close(fd);
-  }
-  return mode;
-}
-
 // The kernel restores the fbdev console's CRTC by itself when the last DRM client goes away, but
 // it leaves the VT in graphics mode: only gazelight's signal handler puts KD_TEXT back.
 TEST(KmsBochs, SigtermRestoresTheConsoleMode) {
@@ -513,6 +477,72 @@ TEST(PresentersKms, FrameSequential5dtWithSyncCode) {
   ASSERT_TRUE(display.ok()) << display.error().message;
   std::cout << notes((*display)->info()) << "\n";
   run_frame_sequential(**display, "kms", false);
+}
+
+// -------------------------------------------------------------- two heads: one card per eye
+
+// hil.py adds a second bochs card (QEMU -device bochs-display,id=eye2): card1, dumped by its id.
+// Each eye goes to its own card, both flipped per frame; swapping the eyes in the next frame
+// changes both scan-outs.
+TEST(KmsTwoHeads, SideBySideV8OneCardPerEye) {
+  const CrtcState console0 = crtc_state("/dev/dri/card0");
+  const CrtcState console1 = crtc_state("/dev/dri/card1");
+  const hmd::HmdProfile v8 = hmd::find_profile("v8").value();
+  {
+    Result<std::unique_ptr<platform::DisplayBackend>> display =
+        platform::open_display("kms:/dev/dri/card0+/dev/dri/card1", hmd::display_request(v8));
+    ASSERT_TRUE(display.ok()) << display.error().message;
+    const platform::DisplayInfo& info = (*display)->info();
+    std::cout << notes(info) << "\n";
+    EXPECT_EQ((*display)->head_count(), 2);
+    EXPECT_EQ(info.width, 1280);
+    EXPECT_EQ(info.height, 480);
+    EXPECT_TRUE(has_note(info, "two heads")) << notes(info);
+    Result<std::unique_ptr<hmd::Presenter>> presenter = hmd::make_presenter(v8, **display);
+    ASSERT_TRUE(presenter.ok()) << presenter.error().message;
+    raster::ColorBuffer left = eye_image(640, 480, hmd::Eye::kLeft);
+    raster::ColorBuffer right = eye_image(640, 480, hmd::Eye::kRight);
+    for (int frame = 0; frame < 2; ++frame) {
+      const bool swapped = frame == 1;
+      const hmd::EyeImage images[] = {{hmd::Eye::kLeft, swapped ? right.view() : left.view()},
+                                      {hmd::Eye::kRight, swapped ? left.view() : right.view()}};
+      Status shown = (*presenter)->present(images);
+      ASSERT_TRUE(shown.ok()) << shown.error().message;
+      for (const char* card : {"/dev/dri/card0", "/dev/dri/card1"}) {
+        const CrtcState now = crtc_state(card);
+        EXPECT_EQ(now.width, 640) << card;
+        EXPECT_EQ(now.height, 480) << card;
+      }
+      const std::string prefix = "kms-2head-" + std::to_string(frame);
+      Status dumped = request_screendump(prefix + "-left");
+      ASSERT_TRUE(dumped.ok()) << dumped.error().message;
+      dumped = request_screendump(prefix + "-right", "eye2");
+      ASSERT_TRUE(dumped.ok()) << dumped.error().message;
+    }
+    EXPECT_EQ((*presenter)->stats().frames_presented, 2u);
+  }
+  const CrtcState after0 = crtc_state("/dev/dri/card0");
+  const CrtcState after1 = crtc_state("/dev/dri/card1");
+  EXPECT_EQ(after0.buffer_id, console0.buffer_id);
+  EXPECT_EQ(after0.width, console0.width);
+  // card1 has no console: the kernel puts its fbdev emulation's mode back when the last client
+  // closes (seen: 1280x800 after the pair restored the CRTC as it found it, off).
+  EXPECT_TRUE(after1.buffer_id == console1.buffer_id || after1.width != 640)
+      << "card1 still shows " << after1.width << "x" << after1.height;
+}
+
+TEST(KmsTwoHeads, FailingRightHeadIsNamedAndLeavesTheLeftRestored) {
+  const CrtcState console0 = crtc_state("/dev/dri/card0");
+  Result<std::unique_ptr<platform::DisplayBackend>> display =
+      platform::open_display("kms:/dev/dri/card0+/dev/dri/card1,connector=Virtual-1+HDMI-A-9",
+                             hmd::display_request(hmd::find_profile("v8").value()));
+  ASSERT_FALSE(display.ok());
+  EXPECT_EQ(display.error().message.rfind("right eye: ", 0), 0u) << display.error().message;
+  // DRM numbers connectors of a type across cards: card1's is Virtual-2.
+  EXPECT_NE(display.error().message.find("no connector HDMI-A-9"), std::string::npos)
+      << display.error().message;
+  EXPECT_NE(display.error().message.find("Virtual-2"), std::string::npos) << display.error().message;
+  EXPECT_EQ(crtc_state("/dev/dri/card0").buffer_id, console0.buffer_id);
 }
 
 }  // namespace

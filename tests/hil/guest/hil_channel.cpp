@@ -7,7 +7,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 
 namespace gazelight::hil {
@@ -29,10 +28,10 @@ int open_channel() {
 
 }  // namespace
 
-Status request_screendump(const std::string& name) {
+Status request_screendump(const std::string& name, const std::string& device) {
   const int fd = open_channel();
   if (fd < 0) return Error{std::string("HIL channel /dev/ttyS1: ") + std::strerror(errno)};
-  const std::string request = "@hil screendump " + name + "\n";
+  const std::string request = "@hil screendump " + name + (device.empty() ? "" : " " + device) + "\n";
   if (write(fd, request.data(), request.size()) != static_cast<ssize_t>(request.size())) {
     return Error{"HIL channel: write failed"};
   }
@@ -54,13 +53,12 @@ Status request_screendump(const std::string& name) {
 }
 
 std::string find_framebuffer(const std::string& name_part) {
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator("/sys/class/graphics", ec)) {
-    const std::string node = entry.path().filename().string();
-    if (node.rfind("fb", 0) != 0 || node == "fbcon") continue;
-    std::ifstream in(entry.path() / "name");
+  // The lowest-numbered match: with two bochs cards, fb0 is the console's.
+  for (int number = 0; number < 32; ++number) {
+    const std::string node = "fb" + std::to_string(number);
+    std::ifstream in("/sys/class/graphics/" + node + "/name");
     std::string name;
-    std::getline(in, name);
+    if (!std::getline(in, name)) continue;
     if (name.find(name_part) != std::string::npos) return "/dev/" + node;
   }
   return "";

@@ -8,8 +8,9 @@
 
 namespace gazelight::hil {
 
-/// Asks the host to save the current scan-out as NAME.ppm; returns once it is written.
-Status request_screendump(const std::string& name);
+/// Asks the host to save the current scan-out as NAME.ppm; returns once it is written. `device`
+/// is the QEMU id of another display device (hil.py --device ...,id=NAME); empty: the first one.
+Status request_screendump(const std::string& name, const std::string& device = "");
 
 /// Path of the first /dev/fbN whose sysfs name contains `name_part`, or "" when none does.
 std::string find_framebuffer(const std::string& name_part);

@@ -9,6 +9,7 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -18,11 +19,14 @@
 #include <thread>
 #include <vector>
 
+#include "gazelight/engine/frame_loop.hpp"
+#include "gazelight/engine/video_texture.hpp"
 #include "gazelight/platform/display.hpp"
 #include "gazelight/platform/display_pacer.hpp"
 #include "gazelight/platform/v4l2_capture.hpp"
 #include "gazelight/platform/v4l2_device.hpp"
 #include "gazelight/platform/video_convert.hpp"
+#include "gazelight/scene/scene_loader.hpp"
 
 namespace gazelight::hil {
 namespace {
@@ -415,6 +419,147 @@ TEST(VividUnplug, DriverUnboundUnderACaptureIsReportedOnceAndRecovered) {
   std::lock_guard lock(mutex);
   ASSERT_EQ(reports.size(), 2u);
   EXPECT_NE(reports[1].find("streaming again"), std::string::npos) << reports[1];
+}
+
+// ------------------------------------------------------------------------------------ scene texture
+
+/// A TV (a luminous grid seen straight on, c1 5: the head lamp is 5 × its brightness) showing vivid.
+Result<std::unique_ptr<engine::FrameLoop>> tv_scene(const std::string& device) {
+  const std::string text = R"({"camera": {"position": [0, 0, 3], "target": [0, 0, 0]},
+    "lights": [{"position": [0, 0, 1, 0]}],
+    "objects": [{"name": "tv", "primitive": {"type": "grid", "size": [2, 1.5]},
+                 "transform": {"rotate_deg": [90, 0, 0]}, "texture": "v4l2:)" +
+                           device + R"("}],
+    "scene_graph": {"luminous": [{"object": "tv", "c1": 5}], "head_lamp": {}}})";
+  Result<scene::Scene> scene = scene::parse_scene(text, "tv.json");
+  if (!scene) return scene.error();
+  Result<scene::SceneGraphDesc> desc = scene::parse_scene_graph(text, "tv.json");
+  if (!desc) return desc.error();
+  return engine::FrameLoop::create(std::move(*scene), *desc);
+}
+
+/// The index of vivid's "Test Pattern" menu entry called `name`, or −1.
+int test_pattern_index(int fd, const std::string& name) {
+  const int id = find_control(fd, "Test Pattern");
+  if (id < 0) return -1;
+  v4l2_queryctrl query{};
+  query.id = static_cast<uint32_t>(id);
+  if (ioctl(fd, VIDIOC_QUERYCTRL, &query) != 0) return -1;
+  for (int index = query.minimum; index <= query.maximum; ++index) {
+    v4l2_querymenu item{};
+    item.id = query.id;
+    item.index = static_cast<uint32_t>(index);
+    if (ioctl(fd, VIDIOC_QUERYMENU, &item) == 0 && name == reinterpret_cast<const char*>(item.name))
+      return index;
+  }
+  return -1;
+}
+
+/// Mean texel luma (0..255) of the texture, as rendered content: the video really is in it.
+double texture_luma(const raster::Texture& texture) {
+  double sum = 0.0;
+  for (int y = 0; y < texture.height(); y += 8) {
+    for (int x = 0; x < texture.width(); x += 8) {
+      const raster::Rgba8 c = texture.texel(x, y);
+      sum += 0.299 * c.r + 0.587 * c.g + 0.114 * c.b;
+    }
+  }
+  return sum / ((texture.height() / 8) * (texture.width() / 8));
+}
+
+TEST(VividSceneTexture, TheTvShowsTheFeedAndTheHeadLampFollowsItsBrightness) {
+  const std::string node = capture_node();
+  ASSERT_FALSE(node.empty()) << "no vivid capture node under /dev/video*";
+  Result<std::unique_ptr<engine::FrameLoop>> loop = tv_scene(node);
+  ASSERT_TRUE(loop.ok()) << loop.error().message;
+  Result<std::unique_ptr<V4l2Capture>> capture = V4l2Capture::open(webcam_request(node));
+  ASSERT_TRUE(capture.ok()) << capture.error().message;
+  const platform::CaptureStats stats = (*capture)->stats();
+  engine::FrameLoop* const loops[] = {loop->get()};
+  const uint32_t textures[] = {(*loop)->scene().video_textures.at(0).texture};
+  Result<std::unique_ptr<engine::VideoTexture>> video =
+      engine::VideoTexture::create(**capture, loops, textures, stats.width, stats.height);
+  ASSERT_TRUE(video.ok()) << video.error().message;
+  const int control_fd = open(node.c_str(), O_RDWR);
+  ASSERT_GE(control_fd, 0) << node;
+  const hmd::Camera camera = (*loop)->scene().camera.camera(4.0f / 3.0f);
+  raster::ColorBuffer color(64, 48, raster::PixelFormat::kRgba8888);
+  raster::DepthBuffer depth(64, 48);
+  std::vector<double> latency_ms;
+  std::vector<double> update_ms;
+
+  // Shows frames for up to `timeout`, until `enough` frames of the current pattern were rendered;
+  // returns the brightness of the last. Every frame: the head lamp is c1 × brightness.
+  auto show = [&](int enough, std::chrono::milliseconds timeout, bool skip_first) {
+    int shown = 0;
+    const auto deadline = Clock::now() + timeout;
+    size_t changes = 0;
+    std::vector<raster::Rgba8> previous;
+    while (shown < enough && Clock::now() < deadline) {
+      const uint64_t start = platform::monotonic_ns();
+      if (!(*video)->update()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(4));
+        continue;
+      }
+      const uint64_t converted = platform::monotonic_ns();
+      (*loop)->update(0.0);
+      (*loop)->render_eye(camera, {color.view(), depth.view()}, {0, 0, 64, 48});
+      // The frame as good as presented: from the driver's capture stamp to a rendered eye.
+      // Signed: vivid stamps its ideal frame time, which can be ahead of CLOCK_MONOTONIC under TCG.
+      latency_ms.push_back(static_cast<double>(static_cast<int64_t>(platform::monotonic_ns() -
+                                                                    (*video)->shown_timestamp_ns())) /
+                           1e6);
+      update_ms.push_back(static_cast<double>(converted - start) / 1e6);
+      EXPECT_NEAR((*loop)->head_lamp_intensity(), 5.0f * (*video)->brightness(), 1e-3f);
+      const std::span<raster::Rgba8> texels = (*loop)->texture_for_update(textures[0]).texels_for_update();
+      if (!previous.empty() && !std::equal(texels.begin(), texels.end(), previous.begin())) ++changes;
+      previous.assign(texels.begin(), texels.end());
+      // The first frame after a pattern switch may still be the old pattern.
+      if (skip_first && shown == 0) previous.clear();
+      ++shown;
+    }
+    EXPECT_EQ(shown, enough) << "only " << shown << " frames within " << timeout.count() << " ms";
+    return std::pair<float, size_t>((*video)->brightness(), changes);
+  };
+
+  // Colour bars with vivid's frame counter: the texture changes frame to frame.
+  const auto [bars, bar_changes] = show(5, std::chrono::seconds(10), false);
+  EXPECT_GE(bar_changes, 3u) << "the TV texture changes from frame to frame";
+  EXPECT_GT(bars, 0.2f);
+  EXPECT_LT(bars, 0.8f);
+  const double bars_luma = texture_luma((*loop)->texture_for_update(textures[0]));
+
+  const int black = test_pattern_index(control_fd, "100% Black");
+  const int white = test_pattern_index(control_fd, "100% White");
+  ASSERT_GE(black, 0) << "vivid's Test Pattern menu has no \"100% Black\"";
+  ASSERT_GE(white, 0) << "vivid's Test Pattern menu has no \"100% White\"";
+  ASSERT_TRUE(set_control(control_fd, "Test Pattern", black));
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // frames already queued are old
+  const float dark = show(3, std::chrono::seconds(5), true).first;
+  ASSERT_TRUE(set_control(control_fd, "Test Pattern", white));
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  const float bright = show(3, std::chrono::seconds(5), true).first;
+  const double white_luma = texture_luma((*loop)->texture_for_update(textures[0]));
+  set_control(control_fd, "Test Pattern", 0);
+  close(control_fd);
+
+  // Black and white, each with vivid's counter text (about a tenth of the picture, measured 0.096 and
+  // 0.900): the brightness follows the picture.
+  EXPECT_LT(dark, 0.15f);
+  EXPECT_GT(bright, 0.85f);
+  EXPECT_LT(dark, bars);
+  EXPECT_GT(bright, bars);
+  EXPECT_GT(white_luma, bars_luma) << "the texture holds the white frame";
+  std::sort(latency_ms.begin(), latency_ms.end());
+  std::sort(update_ms.begin(), update_ms.end());
+  std::printf(
+      "scene texture: brightness bars %.3f, black %.3f, white %.3f; head lamp %.3f at white; %zu frames; "
+      "capture stamp -> eye rendered p50 %.1f ms max %.1f ms; update (take + convert 640x480 + luminance) "
+      "p50 "
+      "%.2f ms (TCG guest: not a hardware figure)\n",
+      static_cast<double>(bars), static_cast<double>(dark), static_cast<double>(bright),
+      static_cast<double>((*loop)->head_lamp_intensity()), latency_ms.size(),
+      latency_ms[latency_ms.size() / 2], latency_ms.back(), update_ms[update_ms.size() / 2]);
 }
 
 }  // namespace

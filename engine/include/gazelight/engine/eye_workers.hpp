@@ -3,9 +3,12 @@
 // other eye touches (two threads writing one side-by-side buffer were measured to gain nothing:
 // ../shared/design/performance-notes.md). The caller composes the eyes into its scan-out afterwards.
 //
-// With one thread both eyes render on the calling thread, left then right. With two, the right eye
-// has a persistent worker thread and the left eye renders on the calling thread meanwhile. After
-// create() nothing allocates and nothing throws; render() returns when both eyes are finished.
+// `threads` is the total number of render threads. With one, both eyes render on the calling
+// thread, left then right. With two or more, the right eye has a persistent worker thread and the
+// left eye renders on the calling thread meanwhile, and each eye's loop fills its tiles on its share
+// of the threads (FrameLoop::set_render_threads(): the left eye gets (threads + 1) / 2, the right
+// threads / 2). After create() nothing allocates and nothing throws; render() returns when both
+// eyes are finished.
 #pragma once
 
 #include <array>
@@ -28,11 +31,12 @@ struct EyeTimings {
   FrameTimings frame;
 };
 
-/// Colour (RGBA8888) and depth memory of one eye, each starting on a page boundary and padded to
-/// whole pages.
+/// Colour (RGBA8888 unless asked otherwise, e.g. the display's format) and depth memory of one eye,
+/// each starting on a page boundary and padded to whole pages.
 class EyeBuffers {
  public:
-  static Result<std::unique_ptr<EyeBuffers>> create(int width, int height);
+  static Result<std::unique_ptr<EyeBuffers>> create(
+      int width, int height, raster::PixelFormat format = raster::PixelFormat::kRgba8888);
   ~EyeBuffers();
   EyeBuffers(const EyeBuffers&) = delete;
   EyeBuffers& operator=(const EyeBuffers&) = delete;
@@ -50,12 +54,15 @@ class EyeBuffers {
 class EyeWorkers {
  public:
   /// The two eyes' loops (index 0 left, 1 right; independent instances of the same scene) and
-  /// buffers of eye_width × eye_height. `threads` is 1 or 2.
-  static Result<std::unique_ptr<EyeWorkers>> create(std::array<std::unique_ptr<FrameLoop>, 2> loops,
-                                                    int eye_width, int eye_height, int threads);
+  /// buffers of eye_width × eye_height. `threads` (render threads in total) is 1 ..
+  /// 2 · raster::kMaxRenderThreads.
+  static Result<std::unique_ptr<EyeWorkers>> create(
+      std::array<std::unique_ptr<FrameLoop>, 2> loops, int eye_width, int eye_height, int threads,
+      raster::PixelFormat format = raster::PixelFormat::kRgba8888);
   /// Loads `scene_path` once per eye.
-  static Result<std::unique_ptr<EyeWorkers>> load(const std::string& scene_path, int eye_width,
-                                                  int eye_height, int threads);
+  static Result<std::unique_ptr<EyeWorkers>> load(
+      const std::string& scene_path, int eye_width, int eye_height, int threads,
+      raster::PixelFormat format = raster::PixelFormat::kRgba8888);
   /// Stops and joins the worker.
   ~EyeWorkers();
   EyeWorkers(const EyeWorkers&) = delete;
@@ -64,8 +71,12 @@ class EyeWorkers {
   /// Renders both eyes at scene time `t`: each eye's loop runs update(t) and render_eye() with its
   /// camera into its own buffers. Returns when both eyes are done.
   void render(double t, const hmd::Camera& left, const hmd::Camera& right);
+  /// Renders eye `eye` (0 left, 1 right) alone at scene time `t` on the calling thread (and its
+  /// tile threads), e.g. one eye per refresh of frame-sequential output, each with its own late pose.
+  void render_single(int eye, double t, const hmd::Camera& camera);
 
-  int threads() const { return worker_.joinable() ? 2 : 1; }
+  /// Render threads in total (the eye worker and every tile worker counted, the caller too).
+  int threads() const { return threads_; }
   FrameLoop& loop(int eye) { return *eyes_[static_cast<size_t>(eye)].loop; }
   const raster::ColorView& color(int eye) const { return eyes_[static_cast<size_t>(eye)].buffers->color(); }
   /// Timings of eye `eye` in the last render().
@@ -84,6 +95,7 @@ class EyeWorkers {
 
   std::array<Eye, 2> eyes_;
   double t_ = 0.0;
+  int threads_ = 1;
   std::thread worker_;
   std::binary_semaphore start_{0};
   std::binary_semaphore done_{0};

@@ -20,6 +20,7 @@
 #include "gazelight/lighting/view_dependent.hpp"
 #include "gazelight/raster/rasterizer.hpp"
 #include "gazelight/raster/render_target.hpp"
+#include "gazelight/raster/tile_renderer.hpp"
 #include "gazelight/scene/scene.hpp"
 #include "gazelight/scene/scene_graph_desc.hpp"
 #include "gazelight/scene/scene_renderer.hpp"
@@ -45,6 +46,18 @@ class FrameLoop {
   /// and allocates everything a frame needs.
   static Result<std::unique_ptr<FrameLoop>> create(scene::Scene scene, const scene::SceneGraphDesc& desc);
 
+  /// Rasterizes through tile binning (raster/tile_renderer.hpp) on `threads` threads in total: the
+  /// calling thread and threads − 1 persistent workers filling tiles of the eye in parallel. The
+  /// frames are bit-identical for every count. create() sets 1 (binned, calling thread only). Not
+  /// for the frame loop itself: it allocates. Fails, leaving the previous setting, when `threads`
+  /// is outside 1 .. raster::kMaxRenderThreads or a thread cannot be started.
+  Status set_render_threads(int threads);
+  int render_threads() const;
+  /// Off: every draw call is rasterized at once with draw_triangles() (the reference; one thread,
+  /// whatever set_render_threads() said). On (the default after create()): binned.
+  void set_tile_binning(bool enabled) { tile_binning_ = enabled; }
+  bool tile_binning() const { return tile_binning_; }
+
   /// Off: standard GL lighting (every controller intensity 1, no head lamp), for comparisons.
   void set_view_dependent(bool enabled) { view_dependent_ = enabled; }
   bool view_dependent() const { return view_dependent_; }
@@ -67,6 +80,15 @@ class FrameLoop {
   /// a controller), and the head lamp's intensity (Σ c1·A·D).
   float light_intensity(size_t light) const { return intensity_[light]; }
   float head_lamp_intensity() const { return head_lamp_intensity_; }
+
+  /// Live textures (engine/video_texture.hpp): scene texture `index`, to rewrite its texels between
+  /// frames (never while an eye renders); replacing it with another size is for setup only.
+  raster::Texture& texture_for_update(size_t index) { return scene_.textures[index]; }
+  /// True when scene object `object` is one of the scene graph's luminous objects.
+  bool is_luminous(uint32_t object) const { return luminous_[object] != 0; }
+  /// Scales luminous object `object`'s c1 by `brightness` (a video frame's mean luminance, 0..1) from
+  /// the next render_eye() on; 1 restores the scene file's c1. Ignored for other objects. No allocation.
+  void set_luminous_brightness(uint32_t object, float brightness);
   /// Strength of flare `flare` in the last render_eye(): its light's intensity × facing ×
   /// unoccluded fraction (0 when it was not drawn).
   float flare_strength(size_t flare) const { return flare_strength_[flare]; }
@@ -83,6 +105,10 @@ class FrameLoop {
                    const raster::RenderTarget& target, const raster::PixelRect& viewport,
                    FrameTimings& timings, raster::DrawStats* stats);
   bool light_object(uint32_t object, const glm::mat4& modelview);
+  // Draws through the tile renderer when binning, else at once.
+  void rasterize(const raster::RenderState& state, std::span<const raster::ClipVertex> vertices,
+                 std::span<const uint32_t> indices, const raster::RenderTarget& target,
+                 raster::DrawStats* stats);
   void draw_flares(const hmd::Camera& camera, const glm::mat4& view, const glm::mat4& projection,
                    const raster::RenderTarget& target, const raster::PixelRect& viewport,
                    raster::DrawStats* stats);
@@ -93,6 +119,8 @@ class FrameLoop {
   HeadPath head_path_;
   double duration_s_ = 10.0;
   bool view_dependent_ = true;
+  bool tile_binning_ = true;
+  std::unique_ptr<raster::TileRenderer> tiles_;
 
   // Per scene light: attachment, controller slot (index into its set, −1 none).
   std::vector<LightParent> light_parent_kind_;
@@ -110,6 +138,7 @@ class FrameLoop {
   /// Local bounds of each luminous object's mesh (its rectangle before the transform).
   std::vector<scene::Bounds> luminous_bounds_;
   lighting::LuminousObjectSet luminous_set_;
+  std::vector<float> luminous_c1_;  // the scene file's c1 of each, before set_luminous_brightness()
   bool has_head_lamp_ = false;
   lighting::Light head_lamp_base_;
   float head_lamp_intensity_ = 0.0f;

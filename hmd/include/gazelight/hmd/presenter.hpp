@@ -1,6 +1,7 @@
 // Presenters: put already-rendered eye images on an HMD through a display backend.
 //
-//  - side-by-side: both eyes into one 2W×H scan-out, left eye in the left half;
+//  - side-by-side: both eyes into one 2W×H scan-out, left eye in the left half, or, on a display
+//    with two heads (DisplayBackend::head_count()), each eye on its own output, both flipped together;
 //  - frame-sequential: one eye per refresh, the eye chosen by the parity of the refresh the frame
 //    will go out at (from the backend's flip/vsync counter), with an optional sync code;
 //  - mono: one centred eye.
@@ -51,7 +52,7 @@ struct PresenterOptions {
   bool sync_code = false;
 };
 
-/// Side-by-side into one scan-out of at least 2W×H.
+/// Side-by-side into one scan-out of at least 2W×H, or one eye per head of a two-head display.
 std::unique_ptr<Presenter> make_side_by_side_presenter(platform::DisplayBackend& display, int eye_width,
                                                        int eye_height);
 /// Alternate eyes per refresh; eye = left on even refresh indices.
@@ -62,7 +63,7 @@ std::unique_ptr<Presenter> make_mono_presenter(platform::DisplayBackend& display
                                                int eye_height);
 
 /// The presenter the profile's stereo mode calls for. Fails when the display is smaller than
-/// the scan-out the profile needs.
+/// the scan-out the profile needs, or has two heads and the profile is frame-sequential.
 Result<std::unique_ptr<Presenter>> make_presenter(const HmdProfile& profile,
                                                   platform::DisplayBackend& display,
                                                   PresenterOptions options = {});

@@ -140,10 +140,21 @@ class DisplayBackend {
     (void)parity;
     return present();
   }
+  /// A display with one scan-out per eye (two KMS outputs) has two heads: head 0 shows the left
+  /// eye, head 1 the right, and present() puts both on screen for the same refresh. info() then
+  /// describes the pair (width: both heads side by side) and back_buffer() is head 0's.
+  virtual int head_count() const { return 1; }
+  /// The back buffer of head 0 or 1, each of its own output's mode size; head 0 is back_buffer().
+  virtual raster::ColorView head_back_buffer(int head) {
+    (void)head;
+    return back_buffer();
+  }
 };
 
 /// Opens a display from a `--display` spec:
 ///   "kms[:/dev/dri/cardN][,connector=NAME]"
+///   "kms:/dev/dri/cardN+/dev/dri/cardM" or "kms[:/dev/dri/cardN],connector=NAME+NAME"  (two heads,
+///       one output per eye, left first: two cards, or two connectors of one card)
 ///   "fbdev[:/dev/fbN][,set-mode][,pan|,single-buffer]"  (set-mode: ask the driver for the
 ///       requested mode with FBIOPUT_VSCREENINFO, otherwise the current mode is used; pan and
 ///       single-buffer override the buffering choice, see FbdevOptions)

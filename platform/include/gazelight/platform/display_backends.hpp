@@ -31,6 +31,14 @@ struct KmsOptions {
 };
 Result<std::unique_ptr<DisplayBackend>> open_kms_display(const KmsOptions& options,
                                                          const DisplayRequest& request);
+/// Two KMS outputs, one per eye (left, right), as one display with two heads (see
+/// DisplayBackend::head_count()). `request` is the side-by-side scan-out (2W×H, its timing the
+/// per-eye timing doubled horizontally, as hmd::display_request() makes it): each head gets W×H
+/// and the per-eye timing. The two may be outputs of one card (the same device) or of two cards.
+/// present() queues both page flips before waiting for either, so both show the same frame;
+/// a head that fails is named in the error.
+Result<std::unique_ptr<DisplayBackend>> open_kms_pair(const KmsOptions& left, const KmsOptions& right,
+                                                      const DisplayRequest& request);
 
 struct PngSinkOptions {
   std::string directory;

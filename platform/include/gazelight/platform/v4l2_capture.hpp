@@ -69,20 +69,20 @@ struct CaptureStats {
   std::string last_error;
 };
 
-class V4l2Capture {
+class V4l2Capture final : public VideoFrameSource {
  public:
   /// Opens and starts the device. The first configuration is synchronous: a missing device, a
   /// node that cannot capture or a format the device will not give is an error here (naming the
   /// device and what it offers); faults after this are handled by the capture thread.
   static Result<std::unique_ptr<V4l2Capture>> open(const CaptureRequest& request);
 
-  ~V4l2Capture();
+  ~V4l2Capture() override;
   V4l2Capture(const V4l2Capture&) = delete;
   V4l2Capture& operator=(const V4l2Capture&) = delete;
 
   /// The newest frame published since the last call, or nullptr when none arrived (the held
   /// frame is still valid). Never blocks; the frame is not copied.
-  const VideoFrame* take_newest() { return exchange_.take_newest(); }
+  const VideoFrame* take_newest() override { return exchange_.take_newest(); }
   /// The frame the frame loop holds: the last good frame, empty before the first.
   const VideoFrame& held() const { return exchange_.held(); }
 
@@ -92,6 +92,7 @@ class V4l2Capture {
 
   CaptureStats stats() const;
   const std::string& device() const { return request_.device; }
+  const std::string& name() const override { return request_.device; }
 
  private:
   struct Stream;

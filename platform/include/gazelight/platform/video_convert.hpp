@@ -33,6 +33,10 @@ void yuyv_to_rgba_row(const uint8_t* __restrict src, uint8_t* __restrict dst, in
 /// width must be even for YUYV. No allocation.
 void video_frame_to_rgba(const VideoFrame& frame, std::span<raster::Rgba8> dst);
 
+/// The same with the rows in the other order: the frame's top row becomes the last row of `dst`,
+/// as a raster::Texture wants it (t = 0 is the bottom of the picture). No allocation.
+void video_frame_to_rgba_bottom_up(const VideoFrame& frame, std::span<raster::Rgba8> dst);
+
 /// The frame's mean luminance in [0, 1]: the mean of BT.601 luma over every pixel, for YUYV
 /// straight from Y ((Y − 16) / 219, clamped), for RGB frames from 0.299 R + 0.587 G + 0.114 B
 /// over 255. Sampled on every `step`-th pixel of every `step`-th row.

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace gazelight::platform {
@@ -47,6 +48,19 @@ struct VideoFrame {
     return {bytes.data() + static_cast<size_t>(y) * static_cast<size_t>(stride),
             static_cast<size_t>(width) * static_cast<size_t>(video_bytes_per_pixel(format))};
   }
+};
+
+/// Where the frame loop takes video frames from: a capture device (V4l2Capture) or, in tests, a
+/// synthetic source. Faults are the source's business; a source that lost its device simply has
+/// no new frame.
+class VideoFrameSource {
+ public:
+  virtual ~VideoFrameSource() = default;
+  /// The newest frame since the last call, or nullptr when none arrived. Never blocks; the frame
+  /// stays valid and unchanged until the next call.
+  virtual const VideoFrame* take_newest() = 0;
+  /// Names the source in messages (the device path).
+  virtual const std::string& name() const = 0;
 };
 
 /// Single-producer, single-consumer triple buffer that keeps only the newest frame.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "gazelight/raster/pixel_format.hpp"
@@ -23,6 +24,9 @@ class Texture {
   int height() const { return height_; }
   const Rgba8& texel(int x, int y) const { return texels_[static_cast<size_t>(y) * width_ + x]; }
   bool empty() const { return texels_.empty(); }
+  /// Every texel, row after row, for rewriting the image in place (a live video texture): the size
+  /// stays fixed and nothing is allocated. Not while a draw call samples this texture.
+  std::span<Rgba8> texels_for_update() { return texels_; }
 
  private:
   int width_ = 0;

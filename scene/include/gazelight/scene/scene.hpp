@@ -55,6 +55,24 @@ struct TextureBinding {
   glm::vec2 uv_scale{1.0f};
 };
 
+/// A texture fed by a live video device ("texture": "v4l2:/dev/video0", or {"video": ...}). The
+/// loader only records it and gives the texture a mid-grey placeholder of the wanted capture size;
+/// loading never opens the device, the application does (engine/video_texture.hpp).
+struct VideoTextureSource {
+  /// The V4L2 capture node, e.g. "/dev/video0".
+  std::string device;
+  /// Index into Scene::textures of the placeholder the frames are written into.
+  uint32_t texture = 0;
+  /// Capture size asked for (the placeholder's size).
+  int width = 640;
+  int height = 480;
+  /// Where it was first named, e.g. "/objects/6/texture", for messages.
+  std::string json_path;
+};
+
+/// The placeholder texel of a video texture until its first frame: mid grey, opaque.
+inline constexpr raster::Rgba8 kVideoPlaceholderTexel{128, 128, 128, 255};
+
 struct SceneObject {
   /// Optional, unique within the scene when given (a later scene graph refers to objects by name).
   std::string name;
@@ -91,6 +109,8 @@ struct Scene {
   std::vector<Mesh> meshes;
   /// Textures, rows flipped on load so that t = 0 is the bottom of the image (GL's convention).
   std::vector<raster::Texture> textures;
+  /// Textures fed by video devices, one per device (objects naming the same device share it).
+  std::vector<VideoTextureSource> video_textures;
   std::vector<SceneObject> objects;
   SceneLighting lighting;
 

@@ -1,4 +1,4 @@
-#include "allocation_counter.hpp"
+#include "gazelight/core/allocation_counter.hpp"
 
 #include <atomic>
 #include <cstdlib>
@@ -6,7 +6,22 @@
 
 namespace {
 std::atomic<uint64_t> g_allocations{0};
+}  // namespace
 
+namespace gazelight {
+
+bool allocation_counting_available() {
+  return GAZELIGHT_COUNT_ALLOCATIONS != 0;
+}
+
+uint64_t allocations_so_far() {
+  return g_allocations.load(std::memory_order_relaxed);
+}
+
+}  // namespace gazelight
+
+#if GAZELIGHT_COUNT_ALLOCATIONS
+namespace {
 void* counted_allocate(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
@@ -14,13 +29,7 @@ void* counted_allocate(std::size_t size) {
 }
 }  // namespace
 
-namespace gazelight::test {
-uint64_t allocation_count() {
-  return g_allocations.load(std::memory_order_relaxed);
-}
-}  // namespace gazelight::test
-
-// Replaceable global allocation functions (the aligned forms are left to the library: nothing in
+// Replaceable global allocation functions; the aligned forms stay the library's (nothing in
 // gazelight over-aligns heap objects).
 void* operator new(std::size_t size) {
   return counted_allocate(size);
@@ -48,3 +57,4 @@ void operator delete(void* p, std::size_t) noexcept {
 void operator delete[](void* p, std::size_t) noexcept {
   std::free(p);
 }
+#endif

@@ -1,0 +1,22 @@
+// gazelight's lighting description as OpenGL 1.x fixed-function state (glLight, glMaterial,
+// glLightModel) in the current GL context: the Mesa side of the lighting conformance tests and of
+// `gazelight bench`. Built only with OSMesa (GAZELIGHT_WITH_OSMESA); not installed.
+#pragma once
+
+#include <GL/gl.h>
+
+#include "gazelight/lighting/types.hpp"
+
+namespace gazelight::lighting {
+
+/// Enables light `id` (GL_LIGHT0 + i) and sets every parameter of `light`. GL moves the position
+/// and spot direction to eye space with the modelview matrix current at this call.
+void load_gl_light(GLenum id, const Light& light);
+
+/// Sets the material of `face` (GL_FRONT or GL_BACK).
+void load_gl_material(GLenum face, const MaterialFace& material);
+
+/// Sets the light model: global ambient, local viewer, two-sided lighting, colour control.
+void load_gl_light_model(const LightModel& model);
+
+}  // namespace gazelight::lighting

@@ -1,0 +1,443 @@
+// The block fill's kernel (private to raster/): one triangle, every stage in the lanes (coverage,
+// depth test, perspective-correct Gouraud, texture sampling and environment, secondary colour,
+// blending, format conversion), with the same operations in the same order as fill_scalar.cpp, so
+// every bit matches. fill_blocks.cpp instantiates it for untextured triangles,
+// fill_blocks_textured.cpp for textured ones (two files, so the two halves compile in parallel).
+//
+// A block is 4 pixels of a row (4 lanes) or 4 × 2 pixels (8 lanes, AVX2), so both lane widths walk
+// 4-pixel columns, one band of block rows at a time. Each band visits only the blocks between the
+// bounds its three edges allow (the covered pixels of a row are contiguous), so lanes stay busy on
+// small triangles and no block outside a large one is touched; inside those bounds every block is
+// shaded under its coverage mask, with no "any pixel covered?" branch for untextured triangles
+// (those mispredict more than they save; sampling a texture costs more than the mispredict). Blocks
+// the depth test hides entirely skip their colour work. Blocks inside the writable rectangle are
+// read and written as whole vectors (lanes outside the triangle write back what they read); blocks
+// reaching past it go lane by lane.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
+
+#include "fill.hpp"
+#include "fragment.hpp"
+#include "simd/lane_fragment.hpp"
+#include "simd/lane_texture.hpp"
+#include "simd/lanes.hpp"
+
+namespace gazelight::raster::detail::blocks {
+
+using lanes::FoldedEdge;
+using lanes::LaneTexture;
+using simd::F32;
+using simd::I32;
+using simd::kLanes;
+using simd::U16;
+using simd::U32;
+
+inline constexpr int kBlockWidth = 4;
+inline constexpr int kBlockHeight = kLanes / kBlockWidth;
+static_assert(kBlockWidth * kBlockHeight == kLanes);
+
+/// The depth test, with the two common functions compiled in.
+enum class DepthTest : uint8_t { kOff, kLess, kLequal, kOther };
+
+/// Whether and how the kernel samples the state's texture.
+enum class Texturing : uint8_t { kNone, kNearest, kBilinear };
+
+/// What every kernel instantiation takes: the triangle, its folded edges and where it draws.
+struct BlockJob {
+  const RenderState& state;
+  const TriangleSetup& t;
+  const ClipRect& rect;
+  const RenderTarget& target;
+  const FoldedEdge (&edges)[3];
+  /// The state's texture as the lanes read it (unused without texturing).
+  const LaneTexture& texture;
+  DrawStats& stats;
+};
+
+/// Fills the textured triangle of `job` (fill_blocks_textured.cpp).
+void fill_textured(const BlockJob& job, DepthTest depth);
+
+namespace kernel {
+
+constexpr float kToPixels = 1.0f / static_cast<float>(kSubpixelOne);
+
+// Column and row of each lane inside its block.
+#if defined(__AVX2__)
+constexpr I32 kLaneColumn = {0, 1, 2, 3, 0, 1, 2, 3};
+constexpr I32 kLaneRow = {0, 0, 0, 0, 1, 1, 1, 1};
+#else
+constexpr I32 kLaneColumn = {0, 1, 2, 3};
+constexpr I32 kLaneRow = {0, 0, 0, 0};
+#endif
+
+// The plane bases (f0 + dfdy·oy) of one band of kBlockHeight rows, per lane.
+struct BandBase {
+  F32 depth, q, r, g, b, a, sr, sg, sb, s, t;
+};
+
+// Memory of one band: the rows of colour and depth its blocks touch, as bytes (a colour stride need
+// not be a multiple of the pixel size, so every access is a memcpy).
+struct BandMemory {
+  uint8_t* color[kBlockHeight];
+  uint8_t* depth[kBlockHeight];
+};
+
+// Whole blocks of kBytes-sized pixels (4: a 32-bit pixel per lane; 2: RGB565, a 16-bit pixel in
+// each lane's low half).
+template <int kBytes>
+U32 load_block(uint8_t* const (&rows)[kBlockHeight], int x) {
+  constexpr size_t kRowBytes = size_t{kBlockWidth} * kBytes;
+  if constexpr (kBytes == 4) {
+    U32 v;
+    for (int r = 0; r < kBlockHeight; ++r) {
+      std::memcpy(reinterpret_cast<uint8_t*>(&v) + r * kRowBytes,
+                  rows[r] + static_cast<ptrdiff_t>(x) * kBytes, kRowBytes);
+    }
+    return v;
+  } else {
+    U16 v;
+    for (int r = 0; r < kBlockHeight; ++r) {
+      std::memcpy(reinterpret_cast<uint8_t*>(&v) + r * kRowBytes,
+                  rows[r] + static_cast<ptrdiff_t>(x) * kBytes, kRowBytes);
+    }
+    return __builtin_convertvector(v, U32);
+  }
+}
+template <int kBytes>
+void store_block(uint8_t* const (&rows)[kBlockHeight], int x, U32 v) {
+  constexpr size_t kRowBytes = size_t{kBlockWidth} * kBytes;
+  if constexpr (kBytes == 4) {
+    for (int r = 0; r < kBlockHeight; ++r) {
+      std::memcpy(rows[r] + static_cast<ptrdiff_t>(x) * kBytes,
+                  reinterpret_cast<const uint8_t*>(&v) + r * kRowBytes, kRowBytes);
+    }
+  } else {
+    const U16 narrow = __builtin_convertvector(v, U16);
+    for (int r = 0; r < kBlockHeight; ++r) {
+      std::memcpy(rows[r] + static_cast<ptrdiff_t>(x) * kBytes,
+                  reinterpret_cast<const uint8_t*>(&narrow) + r * kRowBytes, kRowBytes);
+    }
+  }
+}
+// Lane by lane, for blocks reaching past the writable rectangle: only lanes set in `selected` are
+// read or written.
+template <int kBytes>
+U32 load_lanes(uint8_t* const (&rows)[kBlockHeight], int x, I32 selected) {
+  U32 v{};
+  for (int i = 0; i < kLanes; ++i) {
+    if (selected[i] != 0) {
+      uint32_t value = 0;  // little-endian: a 2-byte pixel lands in the low half
+      std::memcpy(&value, rows[i / kBlockWidth] + static_cast<ptrdiff_t>(x + i % kBlockWidth) * kBytes,
+                  kBytes);
+      v[i] = value;
+    }
+  }
+  return v;
+}
+template <int kBytes>
+void store_lanes(uint8_t* const (&rows)[kBlockHeight], int x, I32 selected, U32 v) {
+  for (int i = 0; i < kLanes; ++i) {
+    if (selected[i] != 0) {
+      const uint32_t value = v[i];
+      std::memcpy(rows[i / kBlockWidth] + static_cast<ptrdiff_t>(x + i % kBlockWidth) * kBytes, &value,
+                  kBytes);
+    }
+  }
+}
+
+}  // namespace kernel
+
+template <PixelFormat kFormat, BlendMode kBlend, bool kSecondary, DepthTest kDepthTest, Texturing kTexturing>
+void fill_with(const BlockJob& job) {
+  using namespace kernel;
+  constexpr int kBytes = bytes_per_pixel(kFormat);
+  constexpr bool kTextured = kTexturing != Texturing::kNone;
+  // Alpha reaches memory only in RGBA8888, and the colour only through alpha blending otherwise.
+  constexpr bool kNeedsAlpha = kFormat == PixelFormat::kRgba8888 || kBlend == BlendMode::kAlpha;
+  const TriangleSetup& t = job.t;
+  // Everything the loops read is copied into locals first: the colour and depth stores are byte
+  // copies that could alias any memory reachable from outside, which would force reloads.
+  const Plane planes[kInterpolantCount] = {t.planes[0], t.planes[1], t.planes[2], t.planes[3],
+                                           t.planes[4], t.planes[5], t.planes[6], t.planes[7],
+                                           t.planes[8], t.planes[9], t.planes[10]};
+  const DepthFunc depth_func = job.state.depth_func;
+  const bool depth_write = job.state.depth_write;
+  const TexEnv tex_env = job.state.tex_env;
+  const LaneTexture texture = job.texture;
+  const int box_x = t.x;
+  const int box_y = t.y;
+  const int width = t.width;
+  const int height = t.height;
+  const int rect_x1 = job.rect.x1;
+  const int rect_y1 = job.rect.y1;
+  const int32_t anchor_x = t.anchor_x;
+  const int32_t anchor_y = t.anchor_y;
+  const FoldedEdge e0 = job.edges[0];
+  const FoldedEdge e1 = job.edges[1];
+  const FoldedEdge e2 = job.edges[2];
+  const I32 lane_offset0 = kLaneRow * e0.step_y + kLaneColumn * e0.step_x;
+  const I32 lane_offset1 = kLaneRow * e1.step_y + kLaneColumn * e1.step_x;
+  const I32 lane_offset2 = kLaneRow * e2.step_y + kLaneColumn * e2.step_x;
+  const ColorView color = job.target.color;
+  const DepthView depth = job.target.depth;
+  I32 written{};
+
+  // The folded edge values of the block at (column, row) of the box; every term fits (fold_edge()).
+  auto edge_at = [](const FoldedEdge& e, I32 lane_offset, int row, int column) {
+    const auto start =
+        static_cast<int32_t>(int64_t{e.row_start} + int64_t{row} * e.step_y + int64_t{column} * e.step_x);
+    return start + lane_offset;
+  };
+
+  struct Band {
+    BandBase base;
+    BandMemory memory;
+    I32 rows_inside;
+    // The band's rows all lie inside the writable rectangle; rows past it are never touched.
+    bool rows_writable;
+  };
+  auto begin_band = [&](int row) __attribute__((always_inline)) {
+    Band band;
+    const int y = box_y + row;
+    const I32 y_subpixels = (y + kLaneRow) * kSubpixelOne + (kPixelCentre - anchor_y);
+    const F32 oy = simd::to_float(y_subpixels) * kToPixels;
+    auto base = [&](Interpolant i) { return planes[i].f0 + planes[i].dfdy * oy; };
+    band.base = BandBase{};
+    band.base.q = base(kQ);
+    band.base.r = base(kColorR);
+    band.base.g = base(kColorG);
+    band.base.b = base(kColorB);
+    if constexpr (kDepthTest != DepthTest::kOff) band.base.depth = base(kDepth);
+    if constexpr (kNeedsAlpha) band.base.a = base(kColorA);
+    if constexpr (kSecondary) {
+      band.base.sr = base(kSecondaryR);
+      band.base.sg = base(kSecondaryG);
+      band.base.sb = base(kSecondaryB);
+    }
+    if constexpr (kTextured) {
+      band.base.s = base(kTexS);
+      band.base.t = base(kTexT);
+    }
+    band.rows_inside = (row + kLaneRow) < height;
+    band.rows_writable = y + kBlockHeight <= rect_y1;
+    for (int r = 0; r < kBlockHeight; ++r) {
+      const int clamped_y = std::min(y + r, rect_y1 - 1);
+      band.memory.color[r] = color.row(clamped_y);
+      band.memory.depth[r] =
+          depth.values != nullptr ? reinterpret_cast<uint8_t*>(depth.row(clamped_y)) : nullptr;
+    }
+    return band;
+  };
+
+  // Shades the block at box column `column` of the band: `mask` marks the lanes whose centres pass
+  // the edge test, `ox` the lanes' pixel-centre offsets from the anchor. Lanes outside the bounding
+  // box fail the edge test unless the box was cut by the writable rectangle; only blocks reaching
+  // past that rectangle need the box test.
+  auto shade = [&](const Band& band, int column, F32 ox, I32 mask) __attribute__((always_inline)) {
+    const int x = box_x + column;
+    const bool whole = band.rows_writable && x + kBlockWidth <= rect_x1;
+    if (!whole) mask &= band.rows_inside & ((column + kLaneColumn) < width);
+    const BandBase& base = band.base;
+    const BandMemory& memory = band.memory;
+    auto evaluate = [&](F32 row_base, Interpolant i) { return row_base + planes[i].dfdx * ox; };
+    if constexpr (kDepthTest != DepthTest::kOff) {
+      const U32 fragment_depth = lanes::depth_to_stored(evaluate(base.depth, kDepth));
+      const U32 stored = whole ? load_block<4>(memory.depth, x) : load_lanes<4>(memory.depth, x, mask);
+      if constexpr (kDepthTest == DepthTest::kLess) {
+        mask &= fragment_depth < stored;
+      } else if constexpr (kDepthTest == DepthTest::kLequal) {
+        mask &= fragment_depth <= stored;
+      } else {
+        mask &= depth_passes(depth_func, fragment_depth, stored);
+      }
+      if (depth_write) {
+        const U32 updated = reinterpret_cast<U32>(mask) ? fragment_depth : stored;
+        if (whole) {
+          store_block<4>(memory.depth, x, updated);
+        } else {
+          store_lanes<4>(memory.depth, x, mask, updated);
+        }
+      }
+      // Hidden blocks come in runs (behind a nearer surface), so this branch predicts well.
+      if constexpr (!kTextured) {
+        if (!simd::any(mask)) return;
+      }
+    }
+    if constexpr (kTextured) {
+      if (!simd::any(mask)) return;
+    }
+    const F32 w = 1.0f / evaluate(base.q, kQ);
+    auto primary = [&](F32 row_base, Interpolant i) { return lanes::to_unorm8(evaluate(row_base, i) * w); };
+    I32 r{}, g{}, b{}, a{};
+    if constexpr (kTextured) {
+      const F32 s = evaluate(base.s, kTexS) * w;
+      const F32 tc = evaluate(base.t, kTexT) * w;
+      lanes::Channels texel;
+      if constexpr (kTexturing == Texturing::kNearest) {
+        texel = lanes::sample_nearest(texture, s, tc);
+      } else {
+        // The texel's alpha matters when it reaches memory or blending, and to DECAL's colour.
+        texel = lanes::sample_bilinear(texture, s, tc, kNeedsAlpha || tex_env == TexEnv::kDecal);
+      }
+      // apply_tex_env(); the primary colour's channels a mode ignores are not computed.
+      switch (tex_env) {
+        case TexEnv::kReplace:
+          r = texel.r;
+          g = texel.g;
+          b = texel.b;
+          a = texel.a;
+          break;
+        case TexEnv::kModulate:
+          r = lanes::multiply_unorm8(primary(base.r, kColorR), texel.r);
+          g = lanes::multiply_unorm8(primary(base.g, kColorG), texel.g);
+          b = lanes::multiply_unorm8(primary(base.b, kColorB), texel.b);
+          if constexpr (kNeedsAlpha) a = lanes::multiply_unorm8(primary(base.a, kColorA), texel.a);
+          break;
+        case TexEnv::kDecal: {
+          const I32 keep = 255 - texel.a;
+          r = lanes::divide_by_255(primary(base.r, kColorR) * keep + texel.r * texel.a);
+          g = lanes::divide_by_255(primary(base.g, kColorG) * keep + texel.g * texel.a);
+          b = lanes::divide_by_255(primary(base.b, kColorB) * keep + texel.b * texel.a);
+          if constexpr (kNeedsAlpha) a = primary(base.a, kColorA);
+          break;
+        }
+      }
+    } else {
+      r = primary(base.r, kColorR);
+      g = primary(base.g, kColorG);
+      b = primary(base.b, kColorB);
+      if constexpr (kNeedsAlpha) a = primary(base.a, kColorA);
+    }
+    if constexpr (kSecondary) {
+      r = lanes::add_saturate(r, primary(base.sr, kSecondaryR));
+      g = lanes::add_saturate(g, primary(base.sg, kSecondaryG));
+      b = lanes::add_saturate(b, primary(base.sb, kSecondaryB));
+    }
+    const U32 old = whole ? load_block<kBytes>(memory.color, x) : load_lanes<kBytes>(memory.color, x, mask);
+    if constexpr (kBlend == BlendMode::kAlpha) {
+      const lanes::Channels d = lanes::unpack(kFormat, old);
+      const I32 keep = 255 - a;
+      r = lanes::divide_by_255(r * a + d.r * keep);
+      g = lanes::divide_by_255(g * a + d.g * keep);
+      b = lanes::divide_by_255(b * a + d.b * keep);
+      a = lanes::divide_by_255(a * a + d.a * keep);
+    } else if constexpr (kBlend == BlendMode::kAdditive) {
+      const lanes::Channels d = lanes::unpack(kFormat, old);
+      r = lanes::add_saturate(r, d.r);
+      g = lanes::add_saturate(g, d.g);
+      b = lanes::add_saturate(b, d.b);
+      if constexpr (kNeedsAlpha) a = lanes::add_saturate(a, d.a);
+    }
+    const U32 pixels = lanes::pack(kFormat, r, g, b, a);
+    if (whole) {
+      store_block<kBytes>(memory.color, x, reinterpret_cast<U32>(mask) ? pixels : old);
+    } else {
+      store_lanes<kBytes>(memory.color, x, mask, pixels);
+    }
+    written -= mask;  // a set lane is −1
+  };
+
+  // Pixel-centre offsets of a block's lanes from the anchor; stepping them by whole pixels is
+  // exact (they are multiples of 2^-8 below 2^15).
+  const F32 first_ox =
+      simd::to_float((box_x + kLaneColumn) * kSubpixelOne + (kPixelCentre - anchor_x)) * kToPixels;
+  constexpr auto kBlockStep = static_cast<float>(kBlockWidth);
+
+  // Along a row an edge's folded value is K + step_x·column, so the columns where it is >= 0 form
+  // one interval, bounded where K + step_x·column crosses 0. A band's bounds (the union over its
+  // rows) come from one float multiply per edge, truncated and widened by a column (the float error
+  // is far below one column). They only choose which blocks to visit: the exact edge test still
+  // decides every pixel.
+  const FoldedEdge* const all_edges[3] = {&e0, &e1, &e2};
+  float inverse_step_x[3];
+  for (int e = 0; e < 3; ++e) {
+    inverse_step_x[e] = all_edges[e]->step_x != 0 ? 1.0f / static_cast<float>(all_edges[e]->step_x) : 0.0f;
+  }
+  const float column_limit = static_cast<float>(width) + 2.0f;
+  auto band_columns = [&](int row, int& first, int& last) {
+    first = 0;
+    last = width - 1;
+    for (int e = 0; e < 3; ++e) {
+      const FoldedEdge& edge = *all_edges[e];
+      const int64_t top = int64_t{edge.row_start} + int64_t{row} * edge.step_y;
+      // The band's row that reaches furthest along the edge.
+      const int64_t reach = std::max(top, top + int64_t{edge.step_y} * (kBlockHeight - 1));
+      if (edge.step_x == 0) {
+        if (reach < 0) first = width;  // outside along the whole band
+        continue;
+      }
+      const float crossing = std::clamp(static_cast<float>(-reach) * inverse_step_x[e], -2.0f, column_limit);
+      const int column = static_cast<int>(crossing);
+      if (edge.step_x > 0) {
+        first = std::max(first, column - 1);
+      } else {
+        last = std::min(last, column + 1);
+      }
+    }
+  };
+
+  for (int row = 0; row < height; row += kBlockHeight) {
+    int first = 0;
+    int last = 0;
+    band_columns(row, first, last);
+    if (first > last) continue;
+    const Band band = begin_band(row);
+    I32 k0 = edge_at(e0, lane_offset0, row, first);
+    I32 k1 = edge_at(e1, lane_offset1, row, first);
+    I32 k2 = edge_at(e2, lane_offset2, row, first);
+    F32 ox = first_ox + static_cast<float>(first);
+    for (int column = first; column <= last; column += kBlockWidth) {
+      shade(band, column, ox, (k0 | k1 | k2) >= 0);
+      k0 += e0.step_x * kBlockWidth;
+      k1 += e1.step_x * kBlockWidth;
+      k2 += e2.step_x * kBlockWidth;
+      ox += kBlockStep;
+    }
+  }
+  job.stats.fragments_written += lanes::sum(written);
+}
+
+/// fill_with() for the state's blend mode and secondary colour (the format, depth test and
+/// texturing chosen by the caller).
+template <PixelFormat kFormat, DepthTest kDepthTest, Texturing kTexturing>
+void fill_with_blend(const BlockJob& job) {
+  auto with_blend = [&]<BlendMode kBlend>() {
+    if (job.state.secondary_color) {
+      fill_with<kFormat, kBlend, true, kDepthTest, kTexturing>(job);
+    } else {
+      fill_with<kFormat, kBlend, false, kDepthTest, kTexturing>(job);
+    }
+  };
+  switch (job.state.blend) {
+    case BlendMode::kOff:
+      with_blend.template operator()<BlendMode::kOff>();
+      return;
+    case BlendMode::kAlpha:
+      with_blend.template operator()<BlendMode::kAlpha>();
+      return;
+    case BlendMode::kAdditive:
+      with_blend.template operator()<BlendMode::kAdditive>();
+      return;
+  }
+}
+
+/// fill_with_blend() for the target's pixel format.
+template <DepthTest kDepthTest, Texturing kTexturing>
+void fill_with_format(const BlockJob& job) {
+  switch (job.target.color.format) {
+    case PixelFormat::kRgba8888:
+      fill_with_blend<PixelFormat::kRgba8888, kDepthTest, kTexturing>(job);
+      return;
+    case PixelFormat::kXrgb8888:
+      fill_with_blend<PixelFormat::kXrgb8888, kDepthTest, kTexturing>(job);
+      return;
+    case PixelFormat::kRgb565:
+      fill_with_blend<PixelFormat::kRgb565, kDepthTest, kTexturing>(job);
+      return;
+  }
+}
+
+}  // namespace gazelight::raster::detail::blocks

@@ -1,0 +1,153 @@
+// Texture sampling in the lanes (private to raster/): sample() of texture.cpp for kLanes coordinates
+// at once, with the same operations in the same order, so every bit matches. Texel reads are a lane
+// loop (SSE2 and NEON have no gather); everything around them is vector arithmetic.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "gazelight/raster/texture.hpp"
+#include "lane_fragment.hpp"
+#include "lanes.hpp"
+
+namespace gazelight::raster::detail::lanes {
+
+/// How one texture axis maps an integer texel index into [0, size) (texture.cpp's wrap_index()).
+struct TextureAxis {
+  enum class Wrap : uint8_t { kClamp, kRepeatPowerOfTwo, kRepeat };
+  Wrap wrap = Wrap::kClamp;
+  int32_t size = 1;
+  float scale = 1.0f;  // the size as a float, the factor from texture coordinates to texels
+};
+
+/// A texture as the lanes read it: texels as little-endian uint32 (bytes R, G, B, A).
+struct LaneTexture {
+  const uint8_t* texels = nullptr;
+  int32_t row_texels = 1;
+  TextureAxis s;
+  TextureAxis t;
+};
+
+inline TextureAxis make_texture_axis(int size, TextureWrap wrap) {
+  TextureAxis axis;
+  axis.size = size;
+  axis.scale = static_cast<float>(size);
+  if (wrap == TextureWrap::kClampToEdge) {
+    axis.wrap = TextureAxis::Wrap::kClamp;
+  } else {
+    // For a power of two, index & (size − 1) is index % size made non-negative.
+    axis.wrap = (size & (size - 1)) == 0 ? TextureAxis::Wrap::kRepeatPowerOfTwo : TextureAxis::Wrap::kRepeat;
+  }
+  return axis;
+}
+
+/// The lane view of `texture`; an empty texture samples as white (sample()), which a 1×1 white
+/// texture gives for every coordinate, filter and wrap.
+inline LaneTexture make_lane_texture(const Texture& texture, const Sampler& sampler) {
+  static constexpr Rgba8 kWhite{255, 255, 255, 255};
+  LaneTexture lane;
+  const bool empty = texture.empty();
+  lane.texels = reinterpret_cast<const uint8_t*>(empty ? &kWhite : &texture.texel(0, 0));
+  lane.row_texels = empty ? 1 : texture.width();
+  lane.s = make_texture_axis(empty ? 1 : texture.width(), sampler.wrap_s);
+  lane.t = make_texture_axis(empty ? 1 : texture.height(), sampler.wrap_t);
+  return lane;
+}
+
+/// wrap_index() of every lane.
+inline I32 wrap_index(const TextureAxis& axis, I32 index) {
+  switch (axis.wrap) {
+    case TextureAxis::Wrap::kClamp: {
+      const I32 low = index < 0 ? simd::splat(0) : index;
+      return low >= axis.size ? simd::splat(axis.size - 1) : low;
+    }
+    case TextureAxis::Wrap::kRepeatPowerOfTwo:
+      return index & (axis.size - 1);
+    case TextureAxis::Wrap::kRepeat:
+      break;
+  }
+  I32 wrapped;
+  for (int i = 0; i < kLanes; ++i) {
+    const int32_t r = index[i] % axis.size;
+    wrapped[i] = r < 0 ? r + axis.size : r;
+  }
+  return wrapped;
+}
+
+/// A lane mask: the value is neither infinite nor NaN (its exponent bits are not all set).
+inline I32 is_finite(F32 v) {
+  return (reinterpret_cast<I32>(v) & 0x7F800000) != 0x7F800000;
+}
+
+/// to_texel_space() of every lane, with sample()'s rule that a non-finite s or t reads texel (0, 0):
+/// lanes outside `finite` read 0 on both axes, which wraps to texel 0 and gives bilinear weights 0.
+inline F32 to_texel_space(F32 coordinate, float scale, float offset, I32 finite) {
+  constexpr float kCoordinateLimit = 16777216.0f;
+  const F32 scaled = coordinate * scale - offset;
+  const I32 usable = (scaled > -kCoordinateLimit) & (scaled < kCoordinateLimit) & finite;
+  return usable ? scaled : simd::splat(0.0f);
+}
+
+/// floor() of lanes inside ±2^24, as integers (exact there).
+inline I32 floor_to_int(F32 v) {
+  const I32 truncated = simd::to_int_truncate(v);
+  return truncated + (simd::to_float(truncated) > v);  // a true lane is −1
+}
+
+/// The texels at row-major indices `index`, one per lane.
+inline U32 read_texels(const LaneTexture& texture, I32 index) {
+  U32 texels;
+  for (int i = 0; i < kLanes; ++i) {
+    uint32_t texel = 0;
+    std::memcpy(&texel, texture.texels + static_cast<size_t>(index[i]) * 4, sizeof(texel));
+    texels[i] = texel;
+  }
+  return texels;
+}
+
+/// sample() with the nearest filter, for every lane.
+[[gnu::always_inline]] inline Channels sample_nearest(const LaneTexture& texture, F32 s, F32 t) {
+  const I32 finite = is_finite(s) & is_finite(t);
+  const I32 x = wrap_index(texture.s, floor_to_int(to_texel_space(s, texture.s.scale, 0.0f, finite)));
+  const I32 y = wrap_index(texture.t, floor_to_int(to_texel_space(t, texture.t.scale, 0.0f, finite)));
+  return unpack(PixelFormat::kRgba8888, read_texels(texture, y * texture.row_texels + x));
+}
+
+/// sample() with the bilinear filter, for every lane; alpha only `with_alpha` (else 0). The blend
+/// runs in float, where every product and sum of it is an integer below 2^24 and so exact: the
+/// same values as texture.cpp's integer arithmetic, in instructions SSE2 has. Inlined into the
+/// fill, so that `with_alpha` folds and the channels stay in registers.
+[[gnu::always_inline]] inline Channels sample_bilinear(const LaneTexture& texture, F32 s, F32 t,
+                                                       bool with_alpha) {
+  const I32 finite = is_finite(s) & is_finite(t);
+  const F32 fs = to_texel_space(s, texture.s.scale, 0.5f, finite);
+  const F32 ft = to_texel_space(t, texture.t.scale, 0.5f, finite);
+  const I32 floor_s = floor_to_int(fs);
+  const I32 floor_t = floor_to_int(ft);
+  // 8-bit weights: the fraction truncated to 1/256 (0..256: a fraction just below 1 rounds up).
+  const F32 wx = simd::to_float(simd::to_int_truncate((fs - simd::to_float(floor_s)) * 256.0f));
+  const F32 wy = simd::to_float(simd::to_int_truncate((ft - simd::to_float(floor_t)) * 256.0f));
+  const F32 keep_x = 256.0f - wx;
+  const F32 keep_y = 256.0f - wy;
+  const I32 x0 = wrap_index(texture.s, floor_s);
+  const I32 x1 = wrap_index(texture.s, floor_s + 1);
+  const I32 y0 = wrap_index(texture.t, floor_t);
+  const I32 y1 = wrap_index(texture.t, floor_t + 1);
+  const I32 row0 = y0 * texture.row_texels;
+  const I32 row1 = y1 * texture.row_texels;
+  const U32 t00 = read_texels(texture, row0 + x0);
+  const U32 t10 = read_texels(texture, row0 + x1);
+  const U32 t01 = read_texels(texture, row1 + x0);
+  const U32 t11 = read_texels(texture, row1 + x1);
+  auto blend = [&](int shift) {
+    auto channel = [&](U32 texels) {
+      return simd::to_float(reinterpret_cast<I32>((texels >> shift) & 0xFFu));
+    };
+    const F32 top = channel(t00) * keep_x + channel(t10) * wx;
+    const F32 bottom = channel(t01) * keep_x + channel(t11) * wx;
+    return simd::to_int_truncate(top * keep_y + bottom * wy + 32768.0f) >> 16;
+  };
+  return {blend(0), blend(8), blend(16), with_alpha ? blend(24) : I32{}};
+}
+
+}  // namespace gazelight::raster::detail::lanes

@@ -1,0 +1,356 @@
+// The tile renderer gives draw_triangles()' bits for every tile size and thread count: random
+// triangles under every render state, 10,000 small and large random triangles (loose and indexed)
+// under the states each fill kernel handles, early flushes, clears between draws, and the counters.
+// A failure prints both frames' hashes and the first differing pixel.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gazelight/raster/rasterizer.hpp"
+#include "gazelight/raster/tile_renderer.hpp"
+
+namespace gazelight::raster {
+namespace {
+
+struct Frame {
+  Frame(int width, int height, PixelFormat format) : color(width, height, format), depth(width, height) {
+    color.clear({30, 60, 90, 200});
+    depth.clear(0.75);
+  }
+  RenderTarget target() { return {color.view(), depth.view()}; }
+  ColorBuffer color;
+  DepthBuffer depth;
+};
+
+// One draw call of a recorded sequence.
+struct Draw {
+  RenderState state;
+  std::vector<ClipVertex> vertices;
+  std::vector<uint32_t> indices;  // empty: non-indexed
+};
+
+std::vector<ClipVertex> random_triangles(std::mt19937& rng, int count, float reach) {
+  std::uniform_real_distribution<float> position(-reach, reach);
+  std::uniform_real_distribution<float> depth(-1.2f, 1.2f);  // beyond near and far: clipping
+  std::uniform_real_distribution<float> w(0.3f, 3.0f);
+  std::uniform_real_distribution<float> unit(-0.2f, 1.2f);  // outside [0, 1]: clamping
+  std::vector<ClipVertex> vertices;
+  for (int i = 0; i < count * 3; ++i) {
+    ClipVertex v;
+    const float vw = w(rng);
+    v.clip = {position(rng) * vw, position(rng) * vw, depth(rng) * vw, vw};
+    v.color = {unit(rng), unit(rng), unit(rng), unit(rng)};
+    v.secondary = {unit(rng), unit(rng), unit(rng)};
+    v.back_color = {unit(rng), unit(rng), unit(rng), unit(rng)};
+    v.uv = {position(rng) * 2.0f, position(rng) * 2.0f};
+    vertices.push_back(v);
+  }
+  return vertices;
+}
+
+Texture checker_texture() {
+  std::vector<Rgba8> texels;
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 16; ++x) {
+      const auto v = static_cast<uint8_t>(((x ^ y) & 1) ? 230 : 40);
+      texels.push_back(
+          {v, static_cast<uint8_t>(x * 16), static_cast<uint8_t>(y * 16), static_cast<uint8_t>(x * 15)});
+    }
+  }
+  return Texture(16, 16, std::move(texels));
+}
+
+// FNV-1a over colour bytes and depth values.
+uint64_t frame_hash(const Frame& frame) {
+  uint64_t hash = 14695981039346656037ull;
+  auto add = [&](uint8_t byte) { hash = (hash ^ byte) * 1099511628211ull; };
+  for (uint8_t byte : frame.color.bytes()) add(byte);
+  for (int y = 0; y < frame.color.height(); ++y) {
+    for (int x = 0; x < frame.color.width(); ++x) {
+      const uint32_t depth = frame.depth.value(x, y);
+      for (int shift = 0; shift < 32; shift += 8) add(static_cast<uint8_t>(depth >> shift));
+    }
+  }
+  return hash;
+}
+
+void expect_identical(const Frame& reference, const Frame& candidate, const std::string& what) {
+  const auto a = reference.color.bytes();
+  const auto b = candidate.color.bytes();
+  ASSERT_EQ(a.size(), b.size());
+  std::ostringstream hashes;
+  hashes << what << ": frame hash " << std::hex << frame_hash(reference) << " (immediate) vs "
+         << frame_hash(candidate) << std::dec << " (binned); ";
+  const int bpp = bytes_per_pixel(reference.color.format());
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (a[i] != b[i]) {
+      const size_t pixel = i / bpp;
+      FAIL() << hashes.str() << "colour differs first at pixel (" << pixel % reference.color.width() << ", "
+             << pixel / reference.color.width() << ") byte " << i % bpp << ": " << int{a[i]} << " vs "
+             << int{b[i]};
+    }
+  }
+  for (int y = 0; y < reference.color.height(); ++y) {
+    for (int x = 0; x < reference.color.width(); ++x) {
+      if (reference.depth.value(x, y) != candidate.depth.value(x, y)) {
+        FAIL() << hashes.str() << "depth differs first at (" << x << ", " << y
+               << "): " << reference.depth.value(x, y) << " vs " << candidate.depth.value(x, y);
+      }
+    }
+  }
+}
+
+void expect_same_counters(const DrawStats& a, const DrawStats& b, const std::string& what) {
+  EXPECT_EQ(a.triangles_submitted, b.triangles_submitted) << what;
+  EXPECT_EQ(a.triangles_clipped_away, b.triangles_clipped_away) << what;
+  EXPECT_EQ(a.triangles_culled, b.triangles_culled) << what;
+  EXPECT_EQ(a.triangles_degenerate, b.triangles_degenerate) << what;
+  EXPECT_EQ(a.triangles_rasterized, b.triangles_rasterized) << what;
+  EXPECT_EQ(a.fragments_written, b.fragments_written) << what;
+}
+
+Frame render_immediate(const std::vector<Draw>& draws, PixelFormat format, int width, int height,
+                       DrawStats& stats) {
+  Frame frame(width, height, format);
+  for (const Draw& d : draws) {
+    if (d.indices.empty()) {
+      draw_triangles(d.state, d.vertices, frame.target(), &stats);
+    } else {
+      draw_triangles(d.state, d.vertices, d.indices, frame.target(), &stats);
+    }
+  }
+  return frame;
+}
+
+Frame render_binned(TileRenderer& tiles, const std::vector<Draw>& draws, PixelFormat format, int width,
+                    int height, DrawStats& stats) {
+  Frame frame(width, height, format);
+  tiles.begin(frame.target());
+  for (const Draw& d : draws) {
+    if (d.indices.empty()) {
+      tiles.submit(d.state, d.vertices, &stats);
+    } else {
+      tiles.submit(d.state, d.vertices, d.indices, &stats);
+    }
+  }
+  tiles.flush(&stats);
+  return frame;
+}
+
+std::unique_ptr<TileRenderer> make_renderer(int threads, int tile_size, size_t triangles = 8192,
+                                            size_t draws = 512) {
+  TileRendererOptions options;
+  options.threads = threads;
+  options.tile_size = tile_size;
+  options.triangle_capacity = triangles;
+  options.draw_capacity = draws;
+  Result<std::unique_ptr<TileRenderer>> renderer = TileRenderer::create(options);
+  EXPECT_TRUE(renderer.ok()) << renderer.error().message;
+  return renderer.ok() ? std::move(renderer.value()) : nullptr;
+}
+
+// Every render state combination of the equivalence test, small random batches, through a small
+// target with an offset viewport and a scissor: binned on one and three threads with 16-pixel tiles.
+TEST(TileRenderer, RandomTrianglesUnderEveryStateMatchImmediate) {
+  std::mt19937 rng(20261213);
+  const Texture texture = checker_texture();
+  constexpr int kWidth = 67;
+  constexpr int kHeight = 45;
+  std::unique_ptr<TileRenderer> one = make_renderer(1, 16);
+  std::unique_ptr<TileRenderer> three = make_renderer(3, 16);
+  ASSERT_TRUE(one && three);
+  int combinations = 0;
+  for (PixelFormat format : {PixelFormat::kRgba8888, PixelFormat::kXrgb8888, PixelFormat::kRgb565}) {
+    for (int func = 0; func < 8; ++func) {
+      for (int variant = 0; variant < 6; ++variant) {
+        Draw draw;
+        RenderState& state = draw.state;
+        state.viewport = {-3, 2, kWidth + 5, kHeight - 4};
+        state.scissor_enabled = variant % 3 == 2;
+        state.scissor = {5, 3, 50, 30};
+        state.depth_test = variant != 5;
+        state.depth_func = static_cast<DepthFunc>(func);
+        state.depth_write = variant % 2 == 0;
+        state.blend = static_cast<BlendMode>(variant % 3);
+        state.texture = variant >= 3 ? &texture : nullptr;
+        state.sampler.filter = variant == 4 ? TextureFilter::kBilinear : TextureFilter::kNearest;
+        state.tex_env = static_cast<TexEnv>(func % 3);
+        state.secondary_color = func % 2 == 1;
+        state.cull = static_cast<CullMode>(variant % 3);
+        state.two_sided = variant == 1;
+        state.fill_path = func == 7 ? FillPath::kScalar : FillPath::kVector;
+        draw.vertices = random_triangles(rng, 40, variant == 2 ? 6.0f : 1.3f);
+        const std::vector<Draw> draws{draw};
+        DrawStats reference_stats;
+        const Frame reference = render_immediate(draws, format, kWidth, kHeight, reference_stats);
+        for (TileRenderer* tiles : {one.get(), three.get()}) {
+          DrawStats stats;
+          const Frame binned = render_binned(*tiles, draws, format, kWidth, kHeight, stats);
+          const std::string what = std::string(pixel_format_name(format)) + " func " + std::to_string(func) +
+                                   " variant " + std::to_string(variant) + ", " +
+                                   std::to_string(tiles->threads()) + " threads";
+          expect_identical(reference, binned, what);
+          expect_same_counters(reference_stats, stats, what);
+        }
+        ++combinations;
+      }
+    }
+  }
+  EXPECT_EQ(combinations, 3 * 8 * 6);
+}
+
+// The equivalence test's 10,000 triangles (9,900 small, 100 far into and beyond the guard band, and
+// 1,000 repeated at equal depths) under untextured and textured states, loose and indexed (in
+// reverse order), on 1..4 threads and two tile sizes.
+TEST(TileRenderer, TenThousandTrianglesOnOneToFourThreadsMatchImmediate) {
+  std::mt19937 rng(7);
+  std::vector<ClipVertex> vertices = random_triangles(rng, 9900, 1.1f);
+  const std::vector<ClipVertex> large = random_triangles(rng, 100, 40.0f);
+  vertices.insert(vertices.end(), large.begin(), large.end());
+  for (size_t i = 0; i < 3000; ++i) {
+    ClipVertex again = vertices[i];
+    again.color = {again.color.b, again.color.r, again.color.g, again.color.a};
+    vertices.push_back(again);
+  }
+  std::vector<uint32_t> reversed(vertices.size());
+  for (size_t i = 0; i < reversed.size(); ++i) reversed[i] = static_cast<uint32_t>(reversed.size() - 1 - i);
+  const Texture texture = checker_texture();
+
+  RenderState base;
+  base.viewport = {0, 0, 320, 240};
+  // Each draw is one case (the whole set per draw keeps the test to a few seconds in sanitizer builds).
+  struct Case {
+    RenderState state;
+    PixelFormat format;
+    bool indexed;
+  };
+  std::vector<Case> cases;
+  {
+    Case c{base, PixelFormat::kXrgb8888, false};  // the reference scene's state, secondary colour
+    c.state.cull = CullMode::kBack;
+    c.state.secondary_color = true;
+    cases.push_back(c);
+  }
+  {
+    Case c{base, PixelFormat::kRgb565, true};  // textured, alpha-blended, scissored, into RGB565
+    c.state.texture = &texture;
+    c.state.sampler.filter = TextureFilter::kBilinear;
+    c.state.blend = BlendMode::kAlpha;
+    c.state.depth_func = DepthFunc::kLequal;
+    c.state.scissor_enabled = true;
+    c.state.scissor = {13, 7, 281, 219};
+    cases.push_back(c);
+  }
+  struct Config {
+    int threads, tile_size;
+  };
+  const Config configs[] = {{1, 64}, {2, 64}, {3, 64}, {4, 64}, {3, 16}};
+  std::vector<std::unique_ptr<TileRenderer>> renderers;
+  for (const Config& config : configs) {
+    renderers.push_back(make_renderer(config.threads, config.tile_size, 16384));
+    ASSERT_NE(renderers.back(), nullptr);
+  }
+  int index = 0;
+  for (const Case& c : cases) {
+    const std::vector<Draw> draws{{c.state, vertices, c.indexed ? reversed : std::vector<uint32_t>{}}};
+    DrawStats reference_stats;
+    const Frame reference = render_immediate(draws, c.format, 320, 240, reference_stats);
+    EXPECT_GT(reference_stats.fragments_written, 50000u) << "the frame must actually draw";
+    // The untextured case on every thread count, the textured one on the smallest tiles (sanitizer
+    // builds take seconds per frame of these).
+    for (size_t r = index == 0 ? 0 : renderers.size() - 1; r < renderers.size(); ++r) {
+      TileRenderer* tiles = renderers[r].get();
+      DrawStats stats;
+      const Frame binned = render_binned(*tiles, draws, c.format, 320, 240, stats);
+      const std::string what = "10,000 triangles, case " + std::to_string(index) + ", " +
+                               std::to_string(tiles->threads()) + " threads, " +
+                               std::to_string(tiles->tile_size()) + "-pixel tiles";
+      expect_identical(reference, binned, what);
+      expect_same_counters(reference_stats, stats, what);
+    }
+    ++index;
+  }
+}
+
+// Tiny capacities force early flushes in the middle of draws, between draws and before clears; each
+// tile's order is kept, so the frame is still the immediate one. A clear between draws is ordered.
+TEST(TileRenderer, EarlyFlushesAndClearsKeepTheOrder) {
+  std::mt19937 rng(3);
+  std::vector<Draw> draws;
+  for (int i = 0; i < 6; ++i) {
+    Draw d;
+    d.state.viewport = {0, 0, 100, 80};
+    d.state.blend = static_cast<BlendMode>(i % 3);
+    d.state.depth_func = i % 2 == 0 ? DepthFunc::kLequal : DepthFunc::kLess;
+    d.vertices = random_triangles(rng, 50, 1.2f);
+    draws.push_back(d);
+  }
+  auto immediate = [&]() {
+    Frame frame(100, 80, PixelFormat::kRgba8888);
+    for (size_t i = 0; i < draws.size(); ++i) {
+      draw_triangles(draws[i].state, draws[i].vertices, frame.target());
+      if (i == 2) {
+        const PixelRect rect{10, 5, 60, 50};
+        clear_color(frame.target(), {1, 2, 3, 4}, &rect);
+        clear_depth(frame.target(), 0.5, &rect);
+      }
+    }
+    return frame;
+  };
+  const Frame reference = immediate();
+  for (int threads : {1, 3}) {
+    for (auto [triangles, draw_capacity] : {std::pair<size_t, size_t>{7, 2}, {1, 1}, {64, 3}}) {
+      std::unique_ptr<TileRenderer> tiles = make_renderer(threads, 16, triangles, draw_capacity);
+      ASSERT_NE(tiles, nullptr);
+      Frame frame(100, 80, PixelFormat::kRgba8888);
+      tiles->begin(frame.target());
+      for (size_t i = 0; i < draws.size(); ++i) {
+        tiles->submit(draws[i].state, draws[i].vertices);
+        if (i == 2) tiles->clear(Rgba8{1, 2, 3, 4}, 0.5, PixelRect{10, 5, 60, 50});
+      }
+      tiles->flush();
+      const std::string what = std::to_string(threads) + " threads, capacity " + std::to_string(triangles) +
+                               " triangles, " + std::to_string(draw_capacity) + " draws";
+      expect_identical(reference, frame, what);
+      EXPECT_GT(tiles->early_flushes(), 0u) << what;
+    }
+  }
+}
+
+TEST(TileRenderer, InvalidOptionsAndTargetsAreReportedNotDrawn) {
+  TileRendererOptions options;
+  options.threads = 0;
+  Result<std::unique_ptr<TileRenderer>> bad = TileRenderer::create(options);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("threads = 0"), std::string::npos) << bad.error().message;
+  options.threads = 2;
+  options.tile_size = 20;
+  bad = TileRenderer::create(options);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("tile_size = 20"), std::string::npos) << bad.error().message;
+
+  // A target without pixels records nothing and flushes nothing; a valid one afterwards draws.
+  std::unique_ptr<TileRenderer> tiles = make_renderer(2, 64);
+  ASSERT_NE(tiles, nullptr);
+  std::mt19937 rng(5);
+  Draw d;
+  d.state.viewport = {0, 0, 40, 30};
+  d.vertices = random_triangles(rng, 20, 1.0f);
+  tiles->begin(RenderTarget{});
+  DrawStats nothing;
+  tiles->submit(d.state, d.vertices, &nothing);
+  tiles->flush(&nothing);
+  EXPECT_EQ(nothing.triangles_submitted, 0u);
+  EXPECT_EQ(nothing.fragments_written, 0u);
+  DrawStats reference_stats, stats;
+  const Frame reference = render_immediate({d}, PixelFormat::kXrgb8888, 40, 30, reference_stats);
+  const Frame binned = render_binned(*tiles, {d}, PixelFormat::kXrgb8888, 40, 30, stats);
+  expect_identical(reference, binned, "after an invalid target");
+  EXPECT_GT(stats.fragments_written, 0u);
+}
+
+}  // namespace
+}  // namespace gazelight::raster
