@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "frame_compare.hpp"
 #include "gazelight/raster/rasterizer.hpp"
 #include "gazelight/scene/scene_loader.hpp"
 #include "gazelight/scene/scene_renderer.hpp"
@@ -27,34 +28,7 @@ struct Frame {
 };
 
 std::vector<ClipVertex> random_triangles(std::mt19937& rng, int count, float reach) {
-  std::uniform_real_distribution<float> position(-reach, reach);
-  std::uniform_real_distribution<float> depth(-1.2f, 1.2f);
-  std::uniform_real_distribution<float> w(0.3f, 3.0f);
-  std::uniform_real_distribution<float> unit(-0.2f, 1.2f);  // colours outside [0, 1] exercise clamping
-  std::vector<ClipVertex> vertices;
-  for (int i = 0; i < count * 3; ++i) {
-    ClipVertex v;
-    const float vw = w(rng);
-    v.clip = {position(rng) * vw, position(rng) * vw, depth(rng) * vw, vw};
-    v.color = {unit(rng), unit(rng), unit(rng), unit(rng)};
-    v.secondary = {unit(rng), unit(rng), unit(rng)};
-    v.back_color = {unit(rng), unit(rng), unit(rng), unit(rng)};
-    v.uv = {position(rng) * 2.0f, position(rng) * 2.0f};
-    vertices.push_back(v);
-  }
-  return vertices;
-}
-
-Texture checker_texture() {
-  std::vector<Rgba8> texels;
-  for (int y = 0; y < 16; ++y) {
-    for (int x = 0; x < 16; ++x) {
-      const auto v = static_cast<uint8_t>(((x ^ y) & 1) ? 230 : 40);
-      texels.push_back(
-          {v, static_cast<uint8_t>(x * 16), static_cast<uint8_t>(y * 16), static_cast<uint8_t>(x * 15)});
-    }
-  }
-  return Texture(16, 16, std::move(texels));
+  return gazelight::test::random_clip_triangles(rng, count, reach);
 }
 
 // Sizes that are not powers of two: repeat wraps with a remainder there, not a mask.
@@ -79,44 +53,9 @@ std::string describe(const RenderState& s, PixelFormat format) {
   return out.str();
 }
 
-// FNV-1a over the colour bytes and the depth values: one number to compare in a failure message.
-uint64_t frame_hash(const Frame& frame) {
-  uint64_t hash = 14695981039346656037ull;
-  auto add = [&](uint8_t byte) { hash = (hash ^ byte) * 1099511628211ull; };
-  for (uint8_t byte : frame.color.bytes()) add(byte);
-  for (int y = 0; y < frame.color.height(); ++y) {
-    for (int x = 0; x < frame.color.width(); ++x) {
-      const uint32_t depth = frame.depth.value(x, y);
-      for (int shift = 0; shift < 32; shift += 8) add(static_cast<uint8_t>(depth >> shift));
-    }
-  }
-  return hash;
-}
-
 void expect_identical(const Frame& reference, const Frame& candidate, const std::string& what) {
-  const auto a = reference.color.bytes();
-  const auto b = candidate.color.bytes();
-  ASSERT_EQ(a.size(), b.size());
-  std::ostringstream hashes;
-  hashes << what << ": frame hash " << std::hex << frame_hash(reference) << " (scalar) vs "
-         << frame_hash(candidate) << std::dec << "; ";
-  const int bpp = bytes_per_pixel(reference.color.format());
-  for (size_t i = 0; i < a.size(); ++i) {
-    if (a[i] != b[i]) {
-      const size_t pixel = i / bpp;
-      FAIL() << hashes.str() << "colour differs first at pixel (" << pixel % reference.color.width() << ", "
-             << pixel / reference.color.width() << ") byte " << i % bpp << ": " << int{a[i]} << " vs "
-             << int{b[i]};
-    }
-  }
-  for (int y = 0; y < reference.color.height(); ++y) {
-    for (int x = 0; x < reference.color.width(); ++x) {
-      if (reference.depth.value(x, y) != candidate.depth.value(x, y)) {
-        FAIL() << hashes.str() << "depth differs first at (" << x << ", " << y
-               << "): " << reference.depth.value(x, y) << " vs " << candidate.depth.value(x, y);
-      }
-    }
-  }
+  gazelight::test::expect_identical_frames(reference.color, reference.depth, candidate.color, candidate.depth,
+                                           what, "scalar", "vector");
 }
 
 Frame render(const RenderState& state, PixelFormat format, const std::vector<ClipVertex>& vertices, int width,
@@ -130,7 +69,7 @@ Frame render(const RenderState& state, PixelFormat format, const std::vector<Cli
 
 TEST(FillPathEquivalence, RandomTrianglesUnderEveryState) {
   std::mt19937 rng(20261213);
-  const Texture texture = checker_texture();
+  const Texture texture = gazelight::test::checker_texture();
   const Texture odd = odd_texture();
   const Texture empty;
   constexpr int kWidth = 67;  // not a multiple of any lane count
@@ -259,7 +198,7 @@ TEST(FillPathEquivalence, TenThousandSmallAndLargeTriangles) {
     const float wild[] = {3e38f, -1e30f, 2e7f, -3e38f};
     for (size_t k = 0; k < 3; ++k) vertices[i + k].uv = {wild[(i + k) % 4], wild[(i + 2 * k + 1) % 4]};
   }
-  const Texture texture = checker_texture();
+  const Texture texture = gazelight::test::checker_texture();
   const Texture odd = odd_texture();
   int index = 0;
   // The first six states only (one textured, two RGB565): the scalar reference's large textured
@@ -306,7 +245,7 @@ TEST(FillPathEquivalence, IndexedMeshMatchesExpandedTriangles) {
   }
   std::vector<ClipVertex> expanded;
   for (uint32_t i : indices) expanded.push_back(pool[i]);
-  const Texture texture = checker_texture();
+  const Texture texture = gazelight::test::checker_texture();
   const Texture odd = odd_texture();
   for (const auto& [state, format] : kernel_states(texture, odd)) {
     RenderState scalar = state;

@@ -12,7 +12,7 @@ gazelight_add_test(raster_unit_tests
   SOURCES watertight_test.cpp fill_rule_test.cpp fill_path_test.cpp depth_test.cpp cull_test.cpp
           attribute_test.cpp texture_test.cpp target_test.cpp hostile_test.cpp
           tile_renderer_test.cpp
-  LIBS gazelight_raster_test_helpers
+  LIBS gazelight_raster_test_helpers gazelight_test_frames
   LABELS raster)
 
 # Regenerate the golden files with tools/update-golden.sh.

@@ -5,10 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "frame_compare.hpp"
 #include "gazelight/raster/rasterizer.hpp"
 #include "gazelight/raster/tile_renderer.hpp"
 
@@ -33,74 +33,12 @@ struct Draw {
 };
 
 std::vector<ClipVertex> random_triangles(std::mt19937& rng, int count, float reach) {
-  std::uniform_real_distribution<float> position(-reach, reach);
-  std::uniform_real_distribution<float> depth(-1.2f, 1.2f);  // beyond near and far: clipping
-  std::uniform_real_distribution<float> w(0.3f, 3.0f);
-  std::uniform_real_distribution<float> unit(-0.2f, 1.2f);  // outside [0, 1]: clamping
-  std::vector<ClipVertex> vertices;
-  for (int i = 0; i < count * 3; ++i) {
-    ClipVertex v;
-    const float vw = w(rng);
-    v.clip = {position(rng) * vw, position(rng) * vw, depth(rng) * vw, vw};
-    v.color = {unit(rng), unit(rng), unit(rng), unit(rng)};
-    v.secondary = {unit(rng), unit(rng), unit(rng)};
-    v.back_color = {unit(rng), unit(rng), unit(rng), unit(rng)};
-    v.uv = {position(rng) * 2.0f, position(rng) * 2.0f};
-    vertices.push_back(v);
-  }
-  return vertices;
-}
-
-Texture checker_texture() {
-  std::vector<Rgba8> texels;
-  for (int y = 0; y < 16; ++y) {
-    for (int x = 0; x < 16; ++x) {
-      const auto v = static_cast<uint8_t>(((x ^ y) & 1) ? 230 : 40);
-      texels.push_back(
-          {v, static_cast<uint8_t>(x * 16), static_cast<uint8_t>(y * 16), static_cast<uint8_t>(x * 15)});
-    }
-  }
-  return Texture(16, 16, std::move(texels));
-}
-
-// FNV-1a over colour bytes and depth values.
-uint64_t frame_hash(const Frame& frame) {
-  uint64_t hash = 14695981039346656037ull;
-  auto add = [&](uint8_t byte) { hash = (hash ^ byte) * 1099511628211ull; };
-  for (uint8_t byte : frame.color.bytes()) add(byte);
-  for (int y = 0; y < frame.color.height(); ++y) {
-    for (int x = 0; x < frame.color.width(); ++x) {
-      const uint32_t depth = frame.depth.value(x, y);
-      for (int shift = 0; shift < 32; shift += 8) add(static_cast<uint8_t>(depth >> shift));
-    }
-  }
-  return hash;
+  return gazelight::test::random_clip_triangles(rng, count, reach);
 }
 
 void expect_identical(const Frame& reference, const Frame& candidate, const std::string& what) {
-  const auto a = reference.color.bytes();
-  const auto b = candidate.color.bytes();
-  ASSERT_EQ(a.size(), b.size());
-  std::ostringstream hashes;
-  hashes << what << ": frame hash " << std::hex << frame_hash(reference) << " (immediate) vs "
-         << frame_hash(candidate) << std::dec << " (binned); ";
-  const int bpp = bytes_per_pixel(reference.color.format());
-  for (size_t i = 0; i < a.size(); ++i) {
-    if (a[i] != b[i]) {
-      const size_t pixel = i / bpp;
-      FAIL() << hashes.str() << "colour differs first at pixel (" << pixel % reference.color.width() << ", "
-             << pixel / reference.color.width() << ") byte " << i % bpp << ": " << int{a[i]} << " vs "
-             << int{b[i]};
-    }
-  }
-  for (int y = 0; y < reference.color.height(); ++y) {
-    for (int x = 0; x < reference.color.width(); ++x) {
-      if (reference.depth.value(x, y) != candidate.depth.value(x, y)) {
-        FAIL() << hashes.str() << "depth differs first at (" << x << ", " << y
-               << "): " << reference.depth.value(x, y) << " vs " << candidate.depth.value(x, y);
-      }
-    }
-  }
+  gazelight::test::expect_identical_frames(reference.color, reference.depth, candidate.color, candidate.depth,
+                                           what, "immediate", "binned");
 }
 
 void expect_same_counters(const DrawStats& a, const DrawStats& b, const std::string& what) {
@@ -156,7 +94,7 @@ std::unique_ptr<TileRenderer> make_renderer(int threads, int tile_size, size_t t
 // target with an offset viewport and a scissor: binned on one and three threads with 16-pixel tiles.
 TEST(TileRenderer, RandomTrianglesUnderEveryStateMatchImmediate) {
   std::mt19937 rng(20261213);
-  const Texture texture = checker_texture();
+  const Texture texture = gazelight::test::checker_texture();
   constexpr int kWidth = 67;
   constexpr int kHeight = 45;
   std::unique_ptr<TileRenderer> one = make_renderer(1, 16);
@@ -217,7 +155,7 @@ TEST(TileRenderer, TenThousandTrianglesOnOneToFourThreadsMatchImmediate) {
   }
   std::vector<uint32_t> reversed(vertices.size());
   for (size_t i = 0; i < reversed.size(); ++i) reversed[i] = static_cast<uint32_t>(reversed.size() - 1 - i);
-  const Texture texture = checker_texture();
+  const Texture texture = gazelight::test::checker_texture();
 
   RenderState base;
   base.viewport = {0, 0, 320, 240};

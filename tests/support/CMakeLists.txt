@@ -20,3 +20,9 @@ target_include_directories(gazelight_test_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(gazelight_test_cli PUBLIC GTest::gtest)
 target_compile_definitions(gazelight_test_cli PRIVATE GAZELIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gazelight_configure_target(gazelight_test_cli)
+
+# Bit-exactness helpers: random triangles, a test texture, frame hash and first differing pixel.
+add_library(gazelight_test_frames STATIC frame_compare.cpp)
+target_include_directories(gazelight_test_frames PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gazelight_test_frames PUBLIC gazelight::raster GTest::gtest)
+gazelight_configure_target(gazelight_test_frames)
