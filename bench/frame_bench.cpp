@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -17,17 +18,24 @@ namespace {
 constexpr const char* kScenes[] = {"helicopter.json", "tv-room.json"};
 constexpr float kIpd = 0.064f;
 
-void BM_Frame(benchmark::State& state) {
-  const std::string scene = kScenes[state.range(0)];
-  const int width = static_cast<int>(state.range(1));
-  const int height = static_cast<int>(state.range(2));
+// The scene's frame loop, or null after marking the benchmark skipped with the loader's error.
+std::unique_ptr<FrameLoop> load_scene_or_skip(benchmark::State& state, const std::string& scene) {
   Result<std::unique_ptr<FrameLoop>> loaded =
       FrameLoop::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/" + scene);
   if (!loaded.ok()) {
     state.SkipWithError(loaded.error().message.c_str());
-    return;
+    return nullptr;
   }
-  FrameLoop& loop = *loaded.value();
+  return std::move(loaded.value());
+}
+
+void BM_Frame(benchmark::State& state) {
+  const std::string scene = kScenes[state.range(0)];
+  const int width = static_cast<int>(state.range(1));
+  const int height = static_cast<int>(state.range(2));
+  const std::unique_ptr<FrameLoop> loaded = load_scene_or_skip(state, scene);
+  if (loaded == nullptr) return;
+  FrameLoop& loop = *loaded;
   raster::ColorBuffer color(2 * width, height, raster::PixelFormat::kRgba8888);
   raster::DepthBuffer depth(2 * width, height);
   const raster::RenderTarget target{color.view(), depth.view()};
@@ -70,13 +78,9 @@ BENCHMARK(BM_Frame)
 void BM_Eye(benchmark::State& state) {
   const std::string scene = kScenes[state.range(0)];
   const int threads = static_cast<int>(state.range(1));
-  Result<std::unique_ptr<FrameLoop>> loaded =
-      FrameLoop::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/" + scene);
-  if (!loaded.ok()) {
-    state.SkipWithError(loaded.error().message.c_str());
-    return;
-  }
-  FrameLoop& loop = *loaded.value();
+  const std::unique_ptr<FrameLoop> loaded = load_scene_or_skip(state, scene);
+  if (loaded == nullptr) return;
+  FrameLoop& loop = *loaded;
   loop.set_tile_binning(threads > 0);
   if (threads > 0 && !loop.set_render_threads(threads).ok()) {
     state.SkipWithError("cannot start the render threads");
