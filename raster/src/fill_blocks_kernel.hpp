@@ -163,6 +163,9 @@ void fill_with(const BlockJob& job) {
   const Plane planes[kInterpolantCount] = {t.planes[0], t.planes[1], t.planes[2], t.planes[3],
                                            t.planes[4], t.planes[5], t.planes[6], t.planes[7],
                                            t.planes[8], t.planes[9], t.planes[10]};
+  // The planes' x steps, splatted once per triangle rather than per block.
+  F32 dfdx[kInterpolantCount];
+  for (int i = 0; i < kInterpolantCount; ++i) dfdx[i] = simd::splat(planes[i].dfdx);
   const DepthFunc depth_func = job.state.depth_func;
   const bool depth_write = job.state.depth_write;
   const TexEnv tex_env = job.state.tex_env;
@@ -242,7 +245,7 @@ void fill_with(const BlockJob& job) {
     if (!whole) mask &= band.rows_inside & ((column + kLaneColumn) < width);
     const BandBase& base = band.base;
     const BandMemory& memory = band.memory;
-    auto evaluate = [&](F32 row_base, Interpolant i) { return row_base + planes[i].dfdx * ox; };
+    auto evaluate = [&](F32 row_base, Interpolant i) { return row_base + dfdx[i] * ox; };
     if constexpr (kDepthTest != DepthTest::kOff) {
       const U32 fragment_depth = lanes::depth_to_stored(evaluate(base.depth, kDepth));
       const U32 stored = whole ? load_block<4>(memory.depth, x) : load_lanes<4>(memory.depth, x, mask);
@@ -298,9 +301,12 @@ void fill_with(const BlockJob& job) {
           break;
         case TexEnv::kDecal: {
           const I32 keep = 255 - texel.a;
-          r = lanes::divide_by_255(primary(base.r, kColorR) * keep + texel.r * texel.a);
-          g = lanes::divide_by_255(primary(base.g, kColorG) * keep + texel.g * texel.a);
-          b = lanes::divide_by_255(primary(base.b, kColorB) * keep + texel.b * texel.a);
+          r = lanes::divide_by_255(
+              simd::multiply_add_small(primary(base.r, kColorR), keep, texel.r, texel.a));
+          g = lanes::divide_by_255(
+              simd::multiply_add_small(primary(base.g, kColorG), keep, texel.g, texel.a));
+          b = lanes::divide_by_255(
+              simd::multiply_add_small(primary(base.b, kColorB), keep, texel.b, texel.a));
           if constexpr (kNeedsAlpha) a = primary(base.a, kColorA);
           break;
         }
@@ -320,10 +326,10 @@ void fill_with(const BlockJob& job) {
     if constexpr (kBlend == BlendMode::kAlpha) {
       const lanes::Channels d = lanes::unpack(kFormat, old);
       const I32 keep = 255 - a;
-      r = lanes::divide_by_255(r * a + d.r * keep);
-      g = lanes::divide_by_255(g * a + d.g * keep);
-      b = lanes::divide_by_255(b * a + d.b * keep);
-      a = lanes::divide_by_255(a * a + d.a * keep);
+      r = lanes::divide_by_255(simd::multiply_add_small(r, a, d.r, keep));
+      g = lanes::divide_by_255(simd::multiply_add_small(g, a, d.g, keep));
+      b = lanes::divide_by_255(simd::multiply_add_small(b, a, d.b, keep));
+      a = lanes::divide_by_255(simd::multiply_add_small(a, a, d.a, keep));
     } else if constexpr (kBlend == BlendMode::kAdditive) {
       const lanes::Channels d = lanes::unpack(kFormat, old);
       r = lanes::add_saturate(r, d.r);

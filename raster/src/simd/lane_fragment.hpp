@@ -44,10 +44,10 @@ inline bool fold_edge(const Edge& e, int columns, int rows, FoldedEdge& out) {
 
 /// to_unorm8() of every lane: clamp to [0, 1] (NaN reads 0), scale, round.
 inline I32 to_unorm8(F32 channel) {
-  // Two selects in the scalar code's order; each maps onto one max/min instruction (their NaN
-  // rule picks the second operand, 0, as the scalar code does).
-  const F32 positive = channel > 0.0f ? channel : simd::splat(0.0f);
-  const F32 clamped = positive < 1.0f ? positive : simd::splat(1.0f);
+  // Two selects in the scalar code's order, as one max and one min instruction (their NaN rule
+  // picks the second operand, 0, as the scalar code does).
+  const F32 positive = simd::max_else_second(channel, simd::splat(0.0f));
+  const F32 clamped = simd::min_else_second(positive, simd::splat(1.0f));
   return simd::to_int_truncate(clamped * 255.0f + 0.5f);
 }
 
@@ -111,7 +111,7 @@ inline Channels unpack(PixelFormat format, U32 pixels) {
 
 /// multiply_unorm8() of every lane: round(a · b / 255) for a, b in [0, 255].
 inline I32 multiply_unorm8(I32 a, I32 b) {
-  const I32 product = a * b + 128;
+  const I32 product = simd::multiply_small(a, b) + 128;
   return (product + (product >> 8)) >> 8;
 }
 

@@ -24,6 +24,8 @@ struct TextureAxis {
 struct LaneTexture {
   const uint8_t* texels = nullptr;
   int32_t row_texels = 1;
+  /// Both sizes below 2^15, so a row's first texel index y · row_texels is a 16-bit product.
+  bool small = true;
   TextureAxis s;
   TextureAxis t;
 };
@@ -51,6 +53,7 @@ inline LaneTexture make_lane_texture(const Texture& texture, const Sampler& samp
   lane.row_texels = empty ? 1 : texture.width();
   lane.s = make_texture_axis(empty ? 1 : texture.width(), sampler.wrap_s);
   lane.t = make_texture_axis(empty ? 1 : texture.height(), sampler.wrap_t);
+  lane.small = lane.s.size < 32768 && lane.t.size < 32768;
   return lane;
 }
 
@@ -105,12 +108,65 @@ inline U32 read_texels(const LaneTexture& texture, I32 index) {
   return texels;
 }
 
+/// The four taps of every lane's bilinear footprint when they are texels side by side in two
+/// adjacent rows (no wrap or clamp between them): `index` is the top-left tap. One 8-byte load per
+/// row and lane instead of two 4-byte ones, then split into the taps.
+struct TexelSquare {
+  U32 t00, t10, t01, t11;
+};
+inline TexelSquare read_texel_squares(const LaneTexture& texture, I32 index) {
+  using Pairs = uint64_t __attribute__((vector_size(sizeof(U32))));  // kLanes / 2 pairs
+  constexpr int kPairs = kLanes / 2;
+  const size_t row_bytes = static_cast<size_t>(texture.row_texels) * 4;
+  // Lanes 0 .. kPairs − 1 and kPairs .. kLanes − 1 of the top and bottom rows.
+  Pairs top_low, top_high, bottom_low, bottom_high;
+  auto load_pair = [](const uint8_t* p) {
+    uint64_t pair = 0;
+    std::memcpy(&pair, p, sizeof(pair));
+    return pair;
+  };
+  for (int i = 0; i < kPairs; ++i) {
+    // Indices are non-negative: zero-extending them is free.
+    const uint8_t* low = texture.texels + size_t{static_cast<uint32_t>(index[i])} * 4;
+    const uint8_t* high = texture.texels + size_t{static_cast<uint32_t>(index[i + kPairs])} * 4;
+    top_low[i] = load_pair(low);
+    bottom_low[i] = load_pair(low + row_bytes);
+    top_high[i] = load_pair(high);
+    bottom_high[i] = load_pair(high + row_bytes);
+  }
+  auto left = [](Pairs l, Pairs h) {
+    const auto a = reinterpret_cast<U32>(l);
+    const auto b = reinterpret_cast<U32>(h);
+#if defined(__AVX2__)
+    return __builtin_shufflevector(a, b, 0, 2, 4, 6, 8, 10, 12, 14);
+#else
+    return __builtin_shufflevector(a, b, 0, 2, 4, 6);
+#endif
+  };
+  auto right = [](Pairs l, Pairs h) {
+    const auto a = reinterpret_cast<U32>(l);
+    const auto b = reinterpret_cast<U32>(h);
+#if defined(__AVX2__)
+    return __builtin_shufflevector(a, b, 1, 3, 5, 7, 9, 11, 13, 15);
+#else
+    return __builtin_shufflevector(a, b, 1, 3, 5, 7);
+#endif
+  };
+  return {left(top_low, top_high), right(top_low, top_high), left(bottom_low, bottom_high),
+          right(bottom_low, bottom_high)};
+}
+
+/// The index of the first texel of each lane's row `y` (in [0, height)).
+inline I32 row_start(const LaneTexture& texture, I32 y) {
+  return texture.small ? simd::multiply_small(y, simd::splat(texture.row_texels)) : y * texture.row_texels;
+}
+
 /// sample() with the nearest filter, for every lane.
 [[gnu::always_inline]] inline Channels sample_nearest(const LaneTexture& texture, F32 s, F32 t) {
   const I32 finite = is_finite(s) & is_finite(t);
   const I32 x = wrap_index(texture.s, floor_to_int(to_texel_space(s, texture.s.scale, 0.0f, finite)));
   const I32 y = wrap_index(texture.t, floor_to_int(to_texel_space(t, texture.t.scale, 0.0f, finite)));
-  return unpack(PixelFormat::kRgba8888, read_texels(texture, y * texture.row_texels + x));
+  return unpack(PixelFormat::kRgba8888, read_texels(texture, row_start(texture, y) + x));
 }
 
 /// sample() with the bilinear filter, for every lane; alpha only `with_alpha` (else 0). The blend
@@ -133,12 +189,22 @@ inline U32 read_texels(const LaneTexture& texture, I32 index) {
   const I32 x1 = wrap_index(texture.s, floor_s + 1);
   const I32 y0 = wrap_index(texture.t, floor_t);
   const I32 y1 = wrap_index(texture.t, floor_t + 1);
-  const I32 row0 = y0 * texture.row_texels;
-  const I32 row1 = y1 * texture.row_texels;
-  const U32 t00 = read_texels(texture, row0 + x0);
-  const U32 t10 = read_texels(texture, row0 + x1);
-  const U32 t01 = read_texels(texture, row1 + x0);
-  const U32 t11 = read_texels(texture, row1 + x1);
+  const I32 row0 = row_start(texture, y0);
+  U32 t00, t10, t01, t11;
+  // Mostly no wrap or clamp falls between the taps: they are a 2 × 2 square of texels.
+  if (!simd::any(((x1 - x0) != 1) | ((y1 - y0) != 1))) {
+    const TexelSquare square = read_texel_squares(texture, row0 + x0);
+    t00 = square.t00;
+    t10 = square.t10;
+    t01 = square.t01;
+    t11 = square.t11;
+  } else {
+    const I32 row1 = row_start(texture, y1);
+    t00 = read_texels(texture, row0 + x0);
+    t10 = read_texels(texture, row0 + x1);
+    t01 = read_texels(texture, row1 + x0);
+    t11 = read_texels(texture, row1 + x1);
+  }
   auto blend = [&](int shift) {
     auto channel = [&](U32 texels) {
       return simd::to_float(reinterpret_cast<I32>((texels >> shift) & 0xFFu));

@@ -5,6 +5,11 @@
 
 #include <cstdint>
 #include <cstring>
+#include <utility>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace gazelight::raster::simd {
 
@@ -20,14 +25,23 @@ using U32 = uint32_t __attribute__((vector_size(kLanes * sizeof(uint32_t))));
 /// 16-bit lanes, for loading and storing RGB565 pixels only (arithmetic stays in 32-bit lanes).
 using U16 = uint16_t __attribute__((vector_size(kLanes * sizeof(uint16_t))));
 
-inline F32 splat(float v) {
-  return F32{} + v;
+/// Every lane set to v. Written as a brace list so that a constant becomes a vector constant the
+/// instructions read from memory (`F32{} + v` makes GCC re-broadcast it with two instructions).
+template <typename V, typename T>
+constexpr V splat_lanes(T v) {
+  return [v]<size_t... kLane>(std::index_sequence<kLane...>) {
+    return V{((void)kLane, v)...};
+  }
+  (std::make_index_sequence<kLanes>());
 }
-inline I32 splat(int32_t v) {
-  return I32{} + v;
+constexpr F32 splat(float v) {
+  return splat_lanes<F32>(v);
 }
-inline U32 splat(uint32_t v) {
-  return U32{} + v;
+constexpr I32 splat(int32_t v) {
+  return splat_lanes<I32>(v);
+}
+constexpr U32 splat(uint32_t v) {
+  return splat_lanes<U32>(v);
 }
 
 /// {0, 1, 2, ..., kLanes − 1}.
@@ -43,6 +57,56 @@ inline F32 to_float(I32 v) {
 /// Truncating conversion (as static_cast<int32_t>) for values inside int32 range.
 inline I32 to_int_truncate(F32 v) {
   return __builtin_convertvector(v, I32);
+}
+
+/// a > b ? a : b in every lane, so the second operand when either is NaN: x86's maxps exactly
+/// (GCC does not fold the select into it, and emits four instructions).
+inline F32 max_else_second(F32 a, F32 b) {
+#if defined(__AVX2__)
+  return reinterpret_cast<F32>(_mm256_max_ps(reinterpret_cast<__m256>(a), reinterpret_cast<__m256>(b)));
+#elif defined(__SSE2__)
+  return reinterpret_cast<F32>(_mm_max_ps(reinterpret_cast<__m128>(a), reinterpret_cast<__m128>(b)));
+#else
+  return a > b ? a : b;
+#endif
+}
+/// a < b ? a : b in every lane (the second operand when either is NaN): x86's minps exactly.
+inline F32 min_else_second(F32 a, F32 b) {
+#if defined(__AVX2__)
+  return reinterpret_cast<F32>(_mm256_min_ps(reinterpret_cast<__m256>(a), reinterpret_cast<__m256>(b)));
+#elif defined(__SSE2__)
+  return reinterpret_cast<F32>(_mm_min_ps(reinterpret_cast<__m128>(a), reinterpret_cast<__m128>(b)));
+#else
+  return a < b ? a : b;
+#endif
+}
+
+/// a · b + c · d for lanes whose four values all lie in [0, 2^15) (products of 8-bit channels and
+/// weights). On x86 one pmaddwd: SSE2 has no 32-bit lane multiply (GCC emulates each with about six
+/// instructions) and AVX2's is slower than pmaddwd. With a and c in the low and high 16 bits of one
+/// lane, and b and d likewise, pmaddwd's a·b + c·d is exact. NEON multiplies 32-bit lanes directly.
+inline I32 multiply_add_small(I32 a, I32 b, I32 c, I32 d) {
+#if defined(__AVX2__)
+  return reinterpret_cast<I32>(
+      _mm256_madd_epi16(reinterpret_cast<__m256i>(a | (c << 16)), reinterpret_cast<__m256i>(b | (d << 16))));
+#elif defined(__SSE2__)
+  return reinterpret_cast<I32>(
+      _mm_madd_epi16(reinterpret_cast<__m128i>(a | (c << 16)), reinterpret_cast<__m128i>(b | (d << 16))));
+#else
+  return a * b + c * d;
+#endif
+}
+
+/// a · b for lanes with a in [0, 2^15) and b in [−2^15, 2^15): pmaddwd on x86 (a's zero high half
+/// cancels the high product), a plain multiply elsewhere.
+inline I32 multiply_small(I32 a, I32 b) {
+#if defined(__AVX2__)
+  return reinterpret_cast<I32>(_mm256_madd_epi16(reinterpret_cast<__m256i>(a), reinterpret_cast<__m256i>(b)));
+#elif defined(__SSE2__)
+  return reinterpret_cast<I32>(_mm_madd_epi16(reinterpret_cast<__m128i>(a), reinterpret_cast<__m128i>(b)));
+#else
+  return a * b;
+#endif
 }
 
 /// A lane mask (all bits set where true) has any lane set.
