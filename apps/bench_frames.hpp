@@ -2,11 +2,18 @@
 // of the HMD (half the profile's IPD to each side of the head), at the profile's per-eye size.
 #pragma once
 
+#include "gazelight/engine/eye_workers.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/hmd/camera.hpp"
 #include "gazelight/hmd/profile.hpp"
+#include "gazelight/raster/pixel_format.hpp"
 
 namespace gazelight::apps {
+
+/// The bench presents into an XRGB8888 side-by-side scan-out (KMS, fbdev, SDL and the PNG sink are
+/// XRGB8888), so its eyes render in the format `gazelight run` renders for such a display.
+inline constexpr raster::PixelFormat kBenchEyeFormat =
+    engine::eye_format_for_display(raster::PixelFormat::kXrgb8888);
 
 struct StereoCameras {
   hmd::Camera left;

@@ -24,6 +24,7 @@
 #include "gazelight/platform/display_restore.hpp"
 #include "gazelight/platform/display_sdl.hpp"
 #include "gazelight/platform/image_io.hpp"
+#include "gazelight/raster/pixel_format.hpp"
 #include "gazelight/raster/tile_renderer.hpp"
 #include "run_latency_chart.hpp"
 #include "run_loop.hpp"
@@ -171,8 +172,9 @@ int run_scene(const RunOptions& options) {
   const double duration_s = frames.duration_s();
   hmd::PresenterOptions presenter_options;
   presenter_options.sync_code = options.sync_code;
-  Result<std::unique_ptr<engine::EyeWorkers>> workers = engine::EyeWorkers::create(
-      std::move(eye_loops), profile->eye_width, profile->eye_height, options.threads, display->info().format);
+  Result<std::unique_ptr<engine::EyeWorkers>> workers =
+      engine::EyeWorkers::create(std::move(eye_loops), profile->eye_width, profile->eye_height,
+                                 options.threads, engine::eye_format_for_display(display->info().format));
   if (!workers)
     return fail(kExitBadInput,
                 "--threads " + std::to_string(options.threads) + ": " + workers.error().message);
@@ -186,7 +188,8 @@ int run_scene(const RunOptions& options) {
                std::string(hmd::stereo_mode_name(profile->stereo)).c_str(), profile->eye_width,
                profile->eye_height, profile->ipd_m * 1000.0, platform::describe(display->info()).c_str());
   std::fprintf(stderr, "head: %s\n", scripted ? "the scene's scripted head path" : options.tracker.c_str());
-  std::fprintf(stderr, "render threads: %d\n", workers.value()->threads());
+  std::fprintf(stderr, "render threads: %d, eyes in %s\n", workers.value()->threads(),
+               std::string(raster::pixel_format_name(workers.value()->color(0).format)).c_str());
 
   const bool show_progress = isatty(fileno(stderr)) != 0;
   const auto finished = [&] {

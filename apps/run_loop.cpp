@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gazelight/hmd/tracking/pose.hpp"
+#include "gazelight/raster/pixel_format.hpp"
 
 namespace gazelight::apps {
 namespace {
@@ -30,13 +31,17 @@ Result<std::unique_ptr<StereoRunLoop>> StereoRunLoop::create(engine::EyeWorkers&
                                                              platform::DisplayBackend& display,
                                                              HeadPoseSource& poses, size_t report_capacity,
                                                              hmd::PresenterOptions presenter_options) {
+  const raster::PixelFormat eye_format = engine::eye_format_for_display(display.info().format);
   for (int eye = 0; eye < 2; ++eye) {
     const raster::ColorView& color = eyes.color(eye);
     if (color.width != profile.eye_width || color.height != profile.eye_height ||
-        color.format != display.info().format) {
+        color.format != eye_format) {
       return Error{"eye buffers of " + std::to_string(color.width) + "x" + std::to_string(color.height) +
+                   " " + std::string(raster::pixel_format_name(color.format)) +
                    " do not match the profile's eye (" + std::to_string(profile.eye_width) + "x" +
-                   std::to_string(profile.eye_height) + ") in the display's pixel format"};
+                   std::to_string(profile.eye_height) + ") in " +
+                   std::string(raster::pixel_format_name(eye_format)) + ", the eye format for a " +
+                   std::string(raster::pixel_format_name(display.info().format)) + " display"};
     }
   }
   std::unique_ptr<StereoRunLoop> loop(new StereoRunLoop(eyes, profile, display, poses, report_capacity));

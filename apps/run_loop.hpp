@@ -37,9 +37,10 @@ struct EyeRender {
 class StereoRunLoop {
  public:
   /// Builds the presenter the profile's stereo mode calls for on `display` and a log of the newest
-  /// `report_capacity` frames. `eyes` renders (its buffers: the profile's eye size in the display's
-  /// pixel format; loop(0) is the left and centre eye's, loop(1) the right's). Fails when the display
-  /// is smaller than the profile's scan-out or the eye buffers do not match.
+  /// `report_capacity` frames. `eyes` renders (its buffers: the profile's eye size in
+  /// engine::eye_format_for_display() of the display's format; loop(0) is the left and centre eye's,
+  /// loop(1) the right's). Fails when the display is smaller than the profile's scan-out or the eye
+  /// buffers do not match.
   static Result<std::unique_ptr<StereoRunLoop>> create(engine::EyeWorkers& eyes,
                                                        const hmd::HmdProfile& profile,
                                                        platform::DisplayBackend& display,

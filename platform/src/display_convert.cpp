@@ -29,6 +29,24 @@ void blit(const raster::ColorView& src, const raster::ColorView& dst, int dst_x,
         out[2] = in[0];
         out[3] = 0xFF;
       }
+    } else if (src.format == PixelFormat::kXrgb8888 && dst.format == PixelFormat::kRgba8888) {
+      // XRGB8888 eyes into the PNG sink or an RGBA8888 framebuffer: opaque, as load_pixel reads them.
+      for (int i = 0; i < count; ++i, in += 4, out += 4) {
+        out[0] = in[2];
+        out[1] = in[1];
+        out[2] = in[0];
+        out[3] = 0xFF;
+      }
+    } else if (src.format == PixelFormat::kXrgb8888 && dst.format == PixelFormat::kRgb565) {
+      // XRGB8888 eyes into an RGB565 framebuffer, rounded to nearest as store_pixel does.
+      for (int i = 0; i < count; ++i, in += 4, out += 2) {
+        const uint32_t r5 = (in[2] * 31u + 127u) / 255u;
+        const uint32_t g6 = (in[1] * 63u + 127u) / 255u;
+        const uint32_t b5 = (in[0] * 31u + 127u) / 255u;
+        const uint32_t packed = (r5 << 11) | (g6 << 5) | b5;
+        out[0] = static_cast<uint8_t>(packed & 0xFF);
+        out[1] = static_cast<uint8_t>(packed >> 8);
+      }
     } else {
       for (int i = 0; i < count; ++i, in += src_bpp, out += dst_bpp) {
         raster::store_pixel(dst.format, out, raster::load_pixel(src.format, in));

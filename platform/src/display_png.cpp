@@ -1,8 +1,10 @@
-// PNG sink: the headless display. Frames are kept in RGBA and every Nth is written to a file.
+// PNG sink: the headless display. Its back buffer is XRGB8888, like a scan-out, so that eyes render
+// in XRGB8888 and present by row copies; every Nth frame is converted to opaque RGBA and written.
 #include <cstdio>
 #include <filesystem>
 
 #include "gazelight/platform/display_backends.hpp"
+#include "gazelight/platform/display_convert.hpp"
 #include "gazelight/platform/display_pacer.hpp"
 #include "gazelight/platform/image_io.hpp"
 
@@ -12,13 +14,15 @@ namespace {
 class PngSink final : public DisplayBackend {
  public:
   PngSink(const PngSinkOptions& options, const DisplayRequest& request)
-      : options_(options), frame_(request.width, request.height, raster::PixelFormat::kRgba8888) {
+      : options_(options),
+        frame_(request.width, request.height, raster::PixelFormat::kXrgb8888),
+        rgba_(request.width, request.height, raster::PixelFormat::kRgba8888) {
     info_.backend = "png";
     info_.device = options.directory;
     info_.width = request.width;
     info_.height = request.height;
     info_.refresh_hz = request.refresh_hz;
-    info_.format = raster::PixelFormat::kRgba8888;
+    info_.format = raster::PixelFormat::kXrgb8888;
     info_.buffering = Buffering::kOffscreen;
     info_.vsync = VsyncSource::kNone;
     info_.notes.push_back((options.every == 1 ? std::string("writing every frame")
@@ -37,7 +41,8 @@ class PngSink final : public DisplayBackend {
       std::snprintf(name, sizeof name, "/frame-%06llu.png", static_cast<unsigned long long>(index));
       path_.assign(options_.directory);
       path_.append(name);
-      if (Status s = write_png(path_, frame_.width(), frame_.height(), frame_.bytes()); !s) return s.error();
+      blit(frame_.view(), rgba_.view(), 0, 0);  // alpha 255 everywhere
+      if (Status s = write_png(path_, rgba_.width(), rgba_.height(), rgba_.bytes()); !s) return s.error();
     }
     return PresentResult{index, monotonic_ns()};
   }
@@ -46,6 +51,7 @@ class PngSink final : public DisplayBackend {
   PngSinkOptions options_;
   DisplayInfo info_;
   raster::ColorBuffer frame_;
+  raster::ColorBuffer rgba_;  // the written frame, converted from frame_
   std::string path_;
   uint64_t presents_ = 0;
 };

@@ -82,6 +82,7 @@ TEST_F(RunCli, V8WritesSideBySideFramesOf1280x480AndTheLatencyReports) {
   EXPECT_GT(chart->width, 0);
   EXPECT_THAT(r.out, HasSubstr("side-by-side"));
   EXPECT_THAT(r.err, HasSubstr("IPD 64.0 mm"));
+  EXPECT_THAT(r.err, HasSubstr("eyes in xrgb8888")) << "the PNG sink takes XRGB8888 eyes by row copies";
 }
 
 TEST_F(RunCli, FrameSequentialProfileWritesOneEyePerFrame) {

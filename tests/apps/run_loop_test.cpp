@@ -86,6 +86,53 @@ TEST(RunLoop, SideBySideEyeImagesDifferAndLandInTheirHalves) {
   EXPECT_GT(differing, profile.eye_width * profile.eye_height / 100);
 }
 
+// Scan-outs of every format get XRGB8888 eyes: a row copy into XRGB8888, a conversion into RGBA8888 and
+// RGB565 (RGB565 keeps rendering in 8 bits per channel; store_pixel rounds once, at present).
+TEST(RunLoop, EveryDisplayFormatShowsTheXrgbEyesThroughStorePixel) {
+  const hmd::HmdProfile profile = small_profile("v8", 64, 48);
+  for (raster::PixelFormat format :
+       {raster::PixelFormat::kXrgb8888, raster::PixelFormat::kRgba8888, raster::PixelFormat::kRgb565}) {
+    const std::string name(raster::pixel_format_name(format));
+    auto eyes_workers = load_eye_workers("tv-room.json", profile, 1, format);
+    ASSERT_NE(eyes_workers, nullptr);
+    ASSERT_EQ(eyes_workers->color(0).format, raster::PixelFormat::kXrgb8888) << name;
+    MemoryDisplay display(2 * profile.eye_width, profile.eye_height, format);
+    ScriptedPoseSource poses(eyes_workers->loop(0).head_path());
+    auto loop = StereoRunLoop::create(*eyes_workers, profile, display, poses, 4);
+    ASSERT_TRUE(loop.ok()) << name << ": " << loop.error().message;
+    ASSERT_TRUE((*loop)->step().ok());
+    const int bpp = raster::bytes_per_pixel(format);
+    for (const hmd::Eye eye : {hmd::Eye::kLeft, hmd::Eye::kRight}) {
+      const raster::ColorView& image = (*loop)->eye_color(eye);
+      const int column = eye == hmd::Eye::kLeft ? 0 : profile.eye_width;
+      for (int y = 0; y < profile.eye_height; ++y) {
+        for (int x = 0; x < profile.eye_width; ++x) {
+          uint8_t expected[4] = {};
+          raster::store_pixel(format, expected, pixel_at(image, x, y));
+          const uint8_t* shown = display.frame().bytes().data() +
+                                 (static_cast<size_t>(y) * display.frame().width() + column + x) * bpp;
+          ASSERT_EQ(std::memcmp(shown, expected, static_cast<size_t>(bpp)), 0)
+              << name << " at " << x << "," << y;
+        }
+      }
+    }
+  }
+}
+
+TEST(RunLoop, RefusesEyesInAnotherFormatThanTheDisplaysEyeFormat) {
+  const hmd::HmdProfile profile = small_profile("v8", 32, 24);
+  Result<std::unique_ptr<engine::EyeWorkers>> rgb565_eyes =
+      engine::EyeWorkers::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/tv-room.json", profile.eye_width,
+                               profile.eye_height, 1, raster::PixelFormat::kRgb565);
+  ASSERT_TRUE(rgb565_eyes.ok()) << rgb565_eyes.error().message;
+  MemoryDisplay display(2 * profile.eye_width, profile.eye_height, raster::PixelFormat::kRgb565);
+  ScriptedPoseSource poses(rgb565_eyes.value()->loop(0).head_path());
+  auto loop = StereoRunLoop::create(*rgb565_eyes.value(), profile, display, poses, 4);
+  ASSERT_FALSE(loop.ok());
+  EXPECT_NE(loop.error().message.find("rgb565"), std::string::npos) << loop.error().message;
+  EXPECT_NE(loop.error().message.find("xrgb8888"), std::string::npos) << loop.error().message;
+}
+
 class RunLoopThreads : public ::testing::TestWithParam<int> {};
 
 // With any thread count a frame-sequential frame is one eye, latched just before it renders.

@@ -16,14 +16,16 @@
 
 namespace gazelight::apps::test {
 
-/// A display with no device: the frame stays in memory, every present is the next refresh.
+/// A display with no device: the frame stays in memory, every present is the next refresh. XRGB8888
+/// unless asked otherwise, like a scan-out.
 class MemoryDisplay final : public platform::DisplayBackend {
  public:
-  MemoryDisplay(int width, int height) : frame_(width, height, raster::PixelFormat::kRgba8888) {
+  MemoryDisplay(int width, int height, raster::PixelFormat format = raster::PixelFormat::kXrgb8888)
+      : frame_(width, height, format) {
     info_.backend = "memory";
     info_.width = width;
     info_.height = height;
-    info_.format = raster::PixelFormat::kRgba8888;
+    info_.format = format;
   }
   const platform::DisplayInfo& info() const override { return info_; }
   raster::ColorView back_buffer() override { return frame_.view(); }
@@ -48,12 +50,14 @@ inline hmd::HmdProfile small_profile(const std::string& name, int eye_width = 16
   return small;
 }
 
-/// Both eyes' loops of a scene, rendering into `profile`'s eye size in MemoryDisplay's format.
-inline std::unique_ptr<engine::EyeWorkers> load_eye_workers(const std::string& name,
-                                                            const hmd::HmdProfile& profile, int threads = 1) {
+/// Both eyes' loops of a scene, rendering into `profile`'s eye size in the format `gazelight run`
+/// renders for a display of `display_format`.
+inline std::unique_ptr<engine::EyeWorkers> load_eye_workers(
+    const std::string& name, const hmd::HmdProfile& profile, int threads = 1,
+    raster::PixelFormat display_format = raster::PixelFormat::kXrgb8888) {
   Result<std::unique_ptr<engine::EyeWorkers>> workers =
       engine::EyeWorkers::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/" + name, profile.eye_width,
-                               profile.eye_height, threads, raster::PixelFormat::kRgba8888);
+                               profile.eye_height, threads, engine::eye_format_for_display(display_format));
   EXPECT_TRUE(workers.ok()) << (workers.ok() ? "" : workers.error().message);
   return workers.ok() ? std::move(workers.value()) : nullptr;
 }

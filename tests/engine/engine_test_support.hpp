@@ -21,7 +21,8 @@ inline std::unique_ptr<FrameLoop> load_shipped(const std::string& name) {
 
 /// A colour + depth target of one eye.
 struct EyeTarget {
-  EyeTarget(int w, int h) : color(w, h, raster::PixelFormat::kRgba8888), depth(w, h) {}
+  EyeTarget(int w, int h, raster::PixelFormat format = raster::PixelFormat::kRgba8888)
+      : color(w, h, format), depth(w, h) {}
   raster::RenderTarget target() { return {color.view(), depth.view()}; }
   raster::PixelRect viewport() const { return {0, 0, color.width(), color.height()}; }
   raster::ColorBuffer color;

@@ -1,9 +1,13 @@
 // Eye-parallel rendering: one and two threads give the same pixels as a single FrameLoop rendering
-// each eye in turn, and the eyes' buffers share no page.
+// each eye in turn, the eyes' buffers share no page, and XRGB8888 eyes (what `gazelight run` renders)
+// have the RGB of RGBA8888 eyes on every shipped scene.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -52,7 +56,7 @@ void expect_threads_match_reference(const std::string& scene) {
   EXPECT_EQ(three.value()->threads(), 3);
   EXPECT_EQ(three.value()->loop(0).render_threads(), 2);
   EXPECT_EQ(three.value()->loop(1).render_threads(), 1);
-  EyeTarget expected(kWidth, kHeight);
+  EyeTarget expected(kWidth, kHeight, raster::PixelFormat::kXrgb8888);  // EyeWorkers' default
   const double step = reference->duration_s() / 8.0;
   size_t nonblank_frames = 0;
   for (int frame = 0; frame < 8; ++frame) {
@@ -83,6 +87,69 @@ TEST(EyeWorkers, HelicopterOneAndTwoThreadsMatchTheSingleLoop) {
 
 TEST(EyeWorkers, TvRoomOneAndTwoThreadsMatchTheSingleLoop) {
   expect_threads_match_reference("tv-room.json");
+}
+
+/// Every scene file shipped in scenes/.
+std::vector<std::string> shipped_scenes() {
+  std::vector<std::string> scenes;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes")) {
+    if (entry.is_regular_file() && entry.path().extension() == ".json")
+      scenes.push_back(entry.path().string());
+  }
+  std::sort(scenes.begin(), scenes.end());
+  return scenes;
+}
+
+/// "" when `xrgb` has the RGB of `rgba` at every pixel, else the first pixel that differs.
+std::string rgb_difference(const raster::ColorView& rgba, const raster::ColorView& xrgb) {
+  for (int y = 0; y < rgba.height; ++y) {
+    for (int x = 0; x < rgba.width; ++x) {
+      const raster::Rgba8 a = raster::load_pixel(rgba.format, rgba.row(y) + static_cast<ptrdiff_t>(x) * 4);
+      const raster::Rgba8 b = raster::load_pixel(xrgb.format, xrgb.row(y) + static_cast<ptrdiff_t>(x) * 4);
+      if (a.r != b.r || a.g != b.g || a.b != b.b) {
+        return "first differing pixel " + std::to_string(x) + "," + std::to_string(y) + ": rgba8888 " +
+               std::to_string(a.r) + "," + std::to_string(a.g) + "," + std::to_string(a.b) + " vs xrgb8888 " +
+               std::to_string(b.r) + "," + std::to_string(b.g) + "," + std::to_string(b.b);
+      }
+    }
+  }
+  return "";
+}
+
+// Why the eyes may render in XRGB8888 for RGBA8888 displays and the PNG sink: blending reads only the
+// source alpha, so dropping the destination alpha changes no RGB bit. Both eyes, frames across each
+// scene's duration, the tiled path `gazelight run` uses.
+TEST(EyeWorkers, XrgbEyesHaveTheRgbOfRgbaEyesOnEveryScene) {
+  const std::vector<std::string> scenes = shipped_scenes();
+  ASSERT_GE(scenes.size(), 4u) << "scenes/ should hold the demo, lit-demo, helicopter and tv-room scenes";
+  size_t translucent_pixels = 0;
+  for (const std::string& path : scenes) {
+    Result<std::unique_ptr<EyeWorkers>> rgba =
+        EyeWorkers::load(path, kWidth, kHeight, 1, raster::PixelFormat::kRgba8888);
+    Result<std::unique_ptr<EyeWorkers>> xrgb =
+        EyeWorkers::load(path, kWidth, kHeight, 1, raster::PixelFormat::kXrgb8888);
+    ASSERT_TRUE(rgba.ok()) << rgba.error().message;
+    ASSERT_TRUE(xrgb.ok()) << xrgb.error().message;
+    ASSERT_EQ(xrgb.value()->color(0).format, raster::PixelFormat::kXrgb8888);
+    const FrameLoop& reference = xrgb.value()->loop(0);
+    for (int frame = 0; frame < 4; ++frame) {
+      const double t = reference.duration_s() * frame / 4.0;
+      const StereoCameras eyes = cameras_at(reference, t);
+      rgba.value()->render(t, eyes.left, eyes.right);
+      xrgb.value()->render(t, eyes.left, eyes.right);
+      for (int eye = 0; eye < 2; ++eye) {
+        const raster::ColorView& a = rgba.value()->color(eye);
+        EXPECT_EQ(rgb_difference(a, xrgb.value()->color(eye)), "")
+            << path << " frame " << frame << " eye " << eye;
+        for (int y = 0; y < a.height; ++y) {
+          for (int x = 0; x < a.width; ++x) translucent_pixels += a.row(y)[x * 4 + 3] != 255 ? 1 : 0;
+        }
+      }
+    }
+  }
+  // The RGBA renders carry alpha other than 255 somewhere, i.e. the alpha work XRGB8888 drops was real.
+  EXPECT_GT(translucent_pixels, 0u);
 }
 
 TEST(EyeWorkers, EyeBuffersShareNoPage) {

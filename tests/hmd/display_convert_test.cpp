@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "gazelight/platform/display_convert.hpp"
 
 namespace gazelight::platform {
@@ -56,6 +58,7 @@ INSTANTIATE_TEST_SUITE_P(Formats, Blit,
                          ::testing::Values(Conversion{PixelFormat::kRgba8888, PixelFormat::kXrgb8888},
                                            Conversion{PixelFormat::kRgba8888, PixelFormat::kRgb565},
                                            Conversion{PixelFormat::kXrgb8888, PixelFormat::kRgb565},
+                                           Conversion{PixelFormat::kXrgb8888, PixelFormat::kRgba8888},
                                            Conversion{PixelFormat::kRgb565, PixelFormat::kXrgb8888},
                                            Conversion{PixelFormat::kXrgb8888, PixelFormat::kXrgb8888},
                                            Conversion{PixelFormat::kRgba8888, PixelFormat::kRgba8888}));
@@ -76,6 +79,32 @@ TEST(BlitConversion, RgbaToXrgbByteOrderAndRgb565Rounding) {
   EXPECT_EQ(value >> 11, 31);
   EXPECT_EQ((value >> 5) & 63, 32);  // 128/255*63 = 31.6 rounds to 32
   EXPECT_EQ(value & 31, 0);
+}
+
+// The direct XRGB8888 loops (eyes into RGB565 and RGBA8888 displays) against store_pixel for every
+// channel value, each channel on its own so that a swapped channel shows.
+TEST(BlitConversion, XrgbToRgb565AndRgbaMatchStorePixelForEveryChannelValue) {
+  raster::ColorBuffer src(256, 3, PixelFormat::kXrgb8888);
+  for (int v = 0; v < 256; ++v) {
+    const auto c = static_cast<uint8_t>(v);
+    const auto other = static_cast<uint8_t>(255 - v);
+    const raster::Rgba8 rows[3] = {{c, other, 0, 255}, {0, c, other, 255}, {other, 0, c, 255}};
+    for (int y = 0; y < 3; ++y)
+      raster::store_pixel(PixelFormat::kXrgb8888, src.view().row(y) + v * 4, rows[y]);
+  }
+  for (PixelFormat to : {PixelFormat::kRgb565, PixelFormat::kRgba8888}) {
+    raster::ColorBuffer dst(256, 3, to);
+    blit(src.view(), dst.view(), 0, 0);
+    const int bpp = raster::bytes_per_pixel(to);
+    for (int y = 0; y < 3; ++y) {
+      for (int x = 0; x < 256; ++x) {
+        uint8_t expected[4] = {};
+        raster::store_pixel(to, expected, src.pixel(x, y));
+        ASSERT_EQ(std::memcmp(dst.view().row(y) + x * bpp, expected, static_cast<size_t>(bpp)), 0)
+            << raster::pixel_format_name(to) << " at " << x << "," << y;
+      }
+    }
+  }
 }
 
 TEST(BlitConversion, ClipsAtEveryEdge) {

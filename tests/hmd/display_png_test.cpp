@@ -24,6 +24,9 @@ TEST(PngSink, WritesEveryNthFrameWithItsContent) {
   ASSERT_TRUE(display.ok()) << display.error().message;
   DisplayBackend& sink = **display;
   EXPECT_EQ(sink.info().vsync, VsyncSource::kNone);
+  // A scan-out's format, so that eyes present into it by row copies (eye_format_for_display()).
+  EXPECT_EQ(sink.info().format, raster::PixelFormat::kXrgb8888);
+  EXPECT_EQ(sink.back_buffer().format, raster::PixelFormat::kXrgb8888);
   for (int frame = 0; frame < 5; ++frame) {
     const raster::ColorView back = sink.back_buffer();
     fill_rect(back, 0, 0, back.width, back.height, {0, 0, 0, 255});
@@ -45,6 +48,11 @@ TEST(PngSink, WritesEveryNthFrameWithItsContent) {
     const auto at = [&](int x, int y) { return image->rgba[static_cast<size_t>(y * 48 + x) * 4]; };
     EXPECT_EQ(at(frame * 8 + 3, 10), 50 * frame) << name;
     EXPECT_EQ(image->rgba[static_cast<size_t>(10 * 48 + frame * 8) * 4 + 1], 200) << name;
+    EXPECT_EQ(image->rgba[static_cast<size_t>(10 * 48 + frame * 8) * 4 + 2], 0)
+        << name << ": R and B swapped";
+    for (size_t alpha = 3; alpha < image->rgba.size(); alpha += 4) {
+      ASSERT_EQ(image->rgba[alpha], 255) << name << ": the PNG of an XRGB8888 frame is opaque";
+    }
     if (frame > 0) {
       EXPECT_EQ(image->rgba[static_cast<size_t>(10 * 48) * 4 + 1], 0) << name;
     }

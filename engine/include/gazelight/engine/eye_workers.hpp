@@ -31,12 +31,23 @@ struct EyeTimings {
   FrameTimings frame;
 };
 
-/// Colour (RGBA8888 unless asked otherwise, e.g. the display's format) and depth memory of one eye,
-/// each starting on a page boundary and padded to whole pages.
+/// The pixel format the eyes render in for a display (or sink) of `display_format`: XRGB8888 for
+/// every format. For XRGB8888 scan-outs the present is then a row copy; for RGBA8888 displays and the
+/// PNG sink the RGB channels are the same bits an RGBA8888 render gives (blending reads only the
+/// source alpha, tests/engine/eye_workers_test.cpp checks it on every scene) without the per-pixel
+/// alpha work. RGB565 displays also get XRGB8888 eyes, converted at present: rendering in RGB565
+/// would blend against the 5/6-bit destination and so change the colours, not only round them.
+/// (One place for this choice, so that `gazelight run` and `gazelight bench` render the same.)
+constexpr raster::PixelFormat eye_format_for_display([[maybe_unused]] raster::PixelFormat display_format) {
+  return raster::PixelFormat::kXrgb8888;
+}
+
+/// Colour (XRGB8888 unless asked otherwise) and depth memory of one eye, each starting on a page
+/// boundary and padded to whole pages.
 class EyeBuffers {
  public:
   static Result<std::unique_ptr<EyeBuffers>> create(
-      int width, int height, raster::PixelFormat format = raster::PixelFormat::kRgba8888);
+      int width, int height, raster::PixelFormat format = raster::PixelFormat::kXrgb8888);
   ~EyeBuffers();
   EyeBuffers(const EyeBuffers&) = delete;
   EyeBuffers& operator=(const EyeBuffers&) = delete;
@@ -54,15 +65,15 @@ class EyeBuffers {
 class EyeWorkers {
  public:
   /// The two eyes' loops (index 0 left, 1 right; independent instances of the same scene) and
-  /// buffers of eye_width × eye_height. `threads` (render threads in total) is 1 ..
-  /// 2 · raster::kMaxRenderThreads.
+  /// buffers of eye_width × eye_height in `format` (eye_format_for_display() of the display's).
+  /// `threads` (render threads in total) is 1 .. 2 · raster::kMaxRenderThreads.
   static Result<std::unique_ptr<EyeWorkers>> create(
       std::array<std::unique_ptr<FrameLoop>, 2> loops, int eye_width, int eye_height, int threads,
-      raster::PixelFormat format = raster::PixelFormat::kRgba8888);
+      raster::PixelFormat format = raster::PixelFormat::kXrgb8888);
   /// Loads `scene_path` once per eye.
   static Result<std::unique_ptr<EyeWorkers>> load(
       const std::string& scene_path, int eye_width, int eye_height, int threads,
-      raster::PixelFormat format = raster::PixelFormat::kRgba8888);
+      raster::PixelFormat format = raster::PixelFormat::kXrgb8888);
   /// Stops and joins the worker.
   ~EyeWorkers();
   EyeWorkers(const EyeWorkers&) = delete;

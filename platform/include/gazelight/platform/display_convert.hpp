@@ -7,7 +7,8 @@ namespace gazelight::platform {
 
 /// Copies `src` into `dst` with its top-left pixel at (dst_x, dst_y), converting the pixel
 /// format (same as raster::store_pixel(load_pixel())), clipped to `dst`. Same-format rows are
-/// copied with memcpy; RGBA8888 → XRGB8888 and → RGB565 have direct loops. No allocation.
+/// copied with memcpy; RGBA8888 → XRGB8888, XRGB8888 → RGBA8888 and XRGB8888 → RGB565 have direct
+/// loops. No allocation.
 void blit(const raster::ColorView& src, const raster::ColorView& dst, int dst_x, int dst_y);
 
 /// Fills the rectangle (x, y, width, height) of `dst`, clipped, with `color`.
