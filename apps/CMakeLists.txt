@@ -16,6 +16,8 @@ gazelight_configure_target(gazelight)
 target_sources(gazelight PRIVATE cmd_bench.cpp bench_frames.cpp bench_report.cpp bench_mesa.cpp)
 # --latency measures a Flock of Birds on a pty too: the project's bird emulator runs in-process.
 target_sources(gazelight PRIVATE bench_latency.cpp)
+# --video DEVICE: the live video texture section (issue 8), through gazelight_run_loop's RunVideoSources.
+target_sources(gazelight PRIVATE bench_video.cpp)
 target_link_libraries(gazelight PRIVATE gazelight_bird_emulator)
 target_link_libraries(gazelight PRIVATE gazelight_allocation_counter)
 target_compile_definitions(gazelight PRIVATE GAZELIGHT_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -56,6 +56,84 @@ std::string format_tracker_latency(const BenchReport& r) {
   return out;
 }
 
+std::string format_video(const BenchReport& r) {
+  std::string out;
+  char line[512];
+  for (const VideoTextureRow& row : r.video) {
+    std::snprintf(line, sizeof line, "\nlive video texture: %s", row.device.c_str());
+    out += line;
+    if (!row.failure.empty()) {
+      out += "\n  not measured: " + row.failure + "\n";
+      continue;
+    }
+    std::snprintf(line, sizeof line, " (%s %dx%d, capture at %.0f Hz), eyes on %d thread%s\n",
+                  row.fourcc.c_str(), row.width, row.height, row.capture_rate_hz, row.render_threads,
+                  row.render_threads > 1 ? "s" : "");
+    out += line;
+    char title[64];
+    std::snprintf(title, sizeof title, "  frames paced at the HMD's %.0f Hz", r.refresh_hz);
+    std::snprintf(line, sizeof line, "%-34s %9s %9s %9s\n", title, "p50 ms", "p99 ms", "max ms");
+    out += line;
+    for (const StageRow& s : row.stages) {
+      std::snprintf(line, sizeof line, "  %-32s", s.stage.c_str());
+      out += line + format(" %9.3f %9.3f %9.3f\n", s.ms.p50, s.ms.p99, s.ms.max);
+    }
+    const std::pair<const char*, const Percentiles*> extra_rows[] = {
+        {"video texture, new frames", &row.update_new_frames},
+        {"video frame age, every frame", &row.age_every_frame},
+        {"video frame age, new frames", &row.age_new_frames}};
+    for (const auto& [name, p] : extra_rows) {
+      std::snprintf(line, sizeof line, "  %-32s", name);
+      out += line + format(" %9.3f %9.3f %9.3f\n", p->p50, p->p99, p->max);
+    }
+    const uint64_t frames = row.new_frames + row.repeated_frames;
+    std::snprintf(
+        line, sizeof line,
+        "  %llu frames at %.0f Hz: %llu showed a new video frame, %llu repeated one; %llu heap "
+        "allocations%s; capture: %llu frames, %llu corrupt, %llu faults\n",
+        static_cast<unsigned long long>(frames), r.refresh_hz,
+        static_cast<unsigned long long>(row.new_frames), static_cast<unsigned long long>(row.repeated_frames),
+        static_cast<unsigned long long>(row.allocations),
+        r.allocations_counted ? "" : " (not counted: sanitizer build)",
+        static_cast<unsigned long long>(row.captured_frames),
+        static_cast<unsigned long long>(row.corrupt_frames), static_cast<unsigned long long>(row.faults));
+    out += line;
+  }
+  out +=
+      "Video texture: RunVideoSources::update(), the newest frame taken from the capture's exchange and\n"
+      "converted into the scene texture (+ mean luminance), as `gazelight run --video` does per frame.\n"
+      "Video frame age: the driver's capture stamp (V4L2 buffer timestamp, CLOCK_MONOTONIC) of the frame\n"
+      "shown -> present returned (both eyes copied into the side-by-side scan-out, no display wait).\n";
+  return out;
+}
+
+nlohmann::json video_json(const VideoTextureRow& row) {
+  nlohmann::json e = {{"device", row.device}};
+  if (!row.failure.empty()) {
+    e["failure"] = row.failure;
+    return e;
+  }
+  nlohmann::json stages = nlohmann::json::object();
+  for (const StageRow& s : row.stages) stages[s.stage] = to_json(s.ms);
+  e["format"] = row.fourcc;
+  e["width"] = row.width;
+  e["height"] = row.height;
+  e["capture_rate_hz"] = row.capture_rate_hz;
+  e["paced"] = true;
+  e["stages"] = stages;
+  e["video_texture_new_frames"] = to_json(row.update_new_frames);
+  e["frame_age_every_frame"] = to_json(row.age_every_frame);
+  e["frame_age_new_frames"] = to_json(row.age_new_frames);
+  e["new_frames"] = row.new_frames;
+  e["repeated_frames"] = row.repeated_frames;
+  e["allocations"] = row.allocations;
+  e["render_threads"] = row.render_threads;
+  e["captured_frames"] = row.captured_frames;
+  e["corrupt_frames"] = row.corrupt_frames;
+  e["faults"] = row.faults;
+  return e;
+}
+
 }  // namespace
 
 Percentiles percentiles(std::vector<double> values) {
@@ -124,6 +202,7 @@ std::string format_report(const BenchReport& r) {
       "first\n"
       "call of the frame to glFinish, with the frame's lights computed beforehand.\n";
   if (!r.tracker_latency.empty()) out += format_tracker_latency(r);
+  if (!r.video.empty()) out += format_video(r);
   return out;
 }
 
@@ -180,6 +259,12 @@ std::string report_json(const BenchReport& r) {
     j["tracker_latency"] = latency;
     j["refresh_hz"] = r.refresh_hz;
   }
+  if (!r.video.empty()) {
+    nlohmann::json video = nlohmann::json::array();
+    for (const VideoTextureRow& row : r.video) video.push_back(video_json(row));
+    j["video"] = video;
+    j["refresh_hz"] = r.refresh_hz;
+  }
   return j.dump(2) + "\n";
 }
 
@@ -206,6 +291,12 @@ Status write_report_chart(const BenchReport& r, const std::string& path) {
     const bool ran = row.failure.empty();
     bars.push_back({ran ? &row.sample_to_latch : nullptr, 230, 140, 20});
     bars.push_back({ran ? &row.latch_to_present : nullptr, 130, 60, 170});
+  }
+  // Live video: the texture update of new frames teal, the frame age (every frame) grey.
+  for (const VideoTextureRow& row : r.video) {
+    const bool ran = row.failure.empty();
+    bars.push_back({ran ? &row.update_new_frames : nullptr, 20, 150, 150});
+    bars.push_back({ran ? &row.age_every_frame : nullptr, 110, 110, 110});
   }
   constexpr int kWidth = 640;
   constexpr int kBar = 24;

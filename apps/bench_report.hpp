@@ -55,6 +55,39 @@ struct TrackerLatencyRow {
   uint64_t faults = 0;
 };
 
+/// The live video texture section (`gazelight bench --video DEVICE`): frames paced at the HMD's
+/// refresh, each taking the newest camera frame into the scene's screen texture first.
+struct VideoTextureRow {
+  /// The capture node measured.
+  std::string device;
+  /// Empty when it ran; otherwise why not, naming the device.
+  std::string failure;
+  /// The negotiated capture format ("YUYV") and size, and the rate the driver accepted (0: none set).
+  std::string fourcc;
+  int width = 0;
+  int height = 0;
+  double capture_rate_hz = 0.0;
+  /// "video texture" (RunVideoSources::update(): take + convert + mean luminance) first, then the
+  /// stages of the stereo frame as in BenchReport::stages, ms per stereo frame.
+  std::vector<StageRow> stages;
+  /// The "video texture" stage over the frames that showed a new video frame only (the conversion's
+  /// cost; a repeated frame's update takes nothing from the exchange).
+  Percentiles update_new_frames;
+  /// Capture stamp of the video frame shown → present returned: over every frame, and over the
+  /// frames that showed a new video frame (its age when first shown).
+  Percentiles age_every_frame;
+  Percentiles age_new_frames;
+  uint64_t new_frames = 0;
+  uint64_t repeated_frames = 0;
+  /// Heap allocations in the measured frames, any thread (the capture thread's included).
+  uint64_t allocations = 0;
+  int render_threads = 1;
+  /// The capture's counters at the end.
+  uint64_t captured_frames = 0;
+  uint64_t corrupt_frames = 0;
+  uint64_t faults = 0;
+};
+
 struct BenchReport {
   std::string scene;
   std::string hmd;
@@ -75,12 +108,15 @@ struct BenchReport {
   /// Empty unless the latency section ran.
   std::vector<TrackerLatencyRow> tracker_latency;
   double refresh_hz = 60.0;
+  /// Empty unless the video section ran (one row per --video device).
+  std::vector<VideoTextureRow> video;
 };
 
 std::string format_report(const BenchReport& report);
 std::string report_json(const BenchReport& report);
-/// Horizontal bars, one per renderer row and then two per tracker latency row (sample → latch,
-/// latch → present), length ∝ p50 (p99 as a thin mark), as RGBA pixels.
+/// Horizontal bars, one per renderer row, then two per tracker latency row (sample → latch,
+/// latch → present) and two per video row (video texture, frame age), length ∝ p50 (p99 as a thin
+/// mark), as RGBA pixels.
 Status write_report_chart(const BenchReport& report, const std::string& path);
 
 }  // namespace gazelight::apps

@@ -22,6 +22,7 @@
 #include "bench_latency.hpp"
 #include "bench_mesa.hpp"
 #include "bench_report.hpp"
+#include "bench_video.hpp"
 #include "commands.hpp"
 #include "gazelight/core/allocation_counter.hpp"
 #include "gazelight/engine/eye_workers.hpp"
@@ -54,6 +55,8 @@ struct BenchOptions {
   bool latency = false;
   std::vector<std::string> trackers;
   int latency_frames = 120;
+  /// Live video section (--video DEVICE): the device on the scene's screen texture, paced frames.
+  std::string video;
   // Hidden: this process is a Mesa child measuring frames [first, first + frames).
   std::string mesa_child;
   int mesa_first_frame = 0;
@@ -298,13 +301,31 @@ int run_bench(const BenchOptions& options) {
   const hmd::HmdProfile& hmd = profile.value();
   if (!options.mesa_child.empty()) return run_mesa_child_mode(options, hmd, scene.value());
 
+  // The video section first, on its own copy of the scene, and its capture closed before the other
+  // sections: no capture thread runs while they are measured. A device that does not open is bad input.
+  std::vector<VideoTextureRow> video;
+  if (!options.video.empty()) {
+    Result<std::unique_ptr<VideoTextureBench>> video_bench =
+        VideoTextureBench::open(scene.value(), options.video, hmd, options.threads);
+    if (!video_bench.ok()) {
+      std::fprintf(stderr, "gazelight bench: --video: %s\n", video_bench.error().message.c_str());
+      return kExitBadInput;
+    }
+    if (isatty(fileno(stderr)) != 0) std::fprintf(stderr, "\rlive video texture: %s", options.video.c_str());
+    VideoBenchRequest request;
+    request.device = options.video;
+    request.warmup_frames = options.warmup;
+    request.frames = options.frames;
+    video.push_back(video_bench.value()->measure(request));
+  }
+
   // gazelight with one thread, and with two when asked.
   std::vector<int> thread_counts{1};
   if (options.threads > 1) thread_counts.push_back(options.threads);
   std::vector<GazelightSeries> series(thread_counts.size());
   for (size_t i = 0; i < series.size(); ++i) {
-    Result<std::unique_ptr<engine::EyeWorkers>> workers =
-        engine::EyeWorkers::load(scene.value(), hmd.eye_width, hmd.eye_height, thread_counts[i]);
+    Result<std::unique_ptr<engine::EyeWorkers>> workers = engine::EyeWorkers::load(
+        scene.value(), hmd.eye_width, hmd.eye_height, thread_counts[i], kBenchEyeFormat);
     if (!workers.ok()) {
       std::fprintf(stderr, "gazelight bench: %s\n", workers.error().message.c_str());
       return kExitBadInput;
@@ -384,6 +405,7 @@ int run_bench(const BenchOptions& options) {
   report.allocations_counted = allocation_counting_available();
   report.tracker_latency = latency;
   report.refresh_hz = hmd.input_refresh_hz > 0.0 ? hmd.input_refresh_hz : 60.0;
+  report.video = video;
   uint64_t measured_frames = 0;
   for (size_t i = 0; i < series.size(); ++i) {
     report.stage_titles.push_back("gazelight, " + std::to_string(thread_counts[i]) + " thread" +
@@ -433,6 +455,17 @@ int run_bench(const BenchOptions& options) {
       code = kExitFailure;
     }
   }
+  for (const VideoTextureRow& row : report.video) {
+    if (!row.failure.empty()) {
+      std::fprintf(stderr, "gazelight bench: live video texture not measured: %s\n", row.failure.c_str());
+      code = kExitFailure;
+    } else if (report.allocations_counted && row.allocations != 0) {
+      std::fprintf(stderr,
+                   "gazelight bench: the frame loop allocated %llu times in the video frames (must be 0)\n",
+                   static_cast<unsigned long long>(row.allocations));
+      code = kExitFailure;
+    }
+  }
   for (const TrackerLatencyRow& row : report.tracker_latency) {
     if (row.failure.empty()) continue;
     std::fprintf(stderr, "gazelight bench: tracker latency not measured: %s\n", row.failure.c_str());
@@ -462,8 +495,12 @@ void add_bench_command(CLI::App& app) {
       "--latency (or --tracker SOURCE) adds tracker latency: frames paced at the HMD's refresh rate, each\n"
       "latching one pose from the source as `gazelight run` does; p50/p99/max of tracker read -> pose\n"
       "latched and pose latched -> present returned (docs/performance.md, Tracking latency).\n"
-      "Exit codes: 0 ok, 1 a measurement (a tracker source included) or output failed or the frame loop\n"
-      "allocated, 2 bad input.");
+      "--video DEVICE adds a live video section first: DEVICE on the scene's screen texture as `gazelight\n"
+      "run --video` binds it, --warmup + --frames frames paced at the HMD's refresh rate, each taking the\n"
+      "newest camera frame into the texture; p50/p99/max of that update and of the shown frame's age\n"
+      "(capture stamp -> present returned), new vs repeated frames (docs/video.md, Benchmark).\n"
+      "Exit codes: 0 ok, 1 a measurement (a tracker source or the video device included) or output failed\n"
+      "or the frame loop allocated, 2 bad input (a --video device that does not open included).");
   bench->add_option("--scene", options->scene, "Scene name (scenes/NAME.json) or file")
       ->capture_default_str();
   bench->add_option("--hmd", options->hmd, "HMD profile (v8, 5dt-800, z800, ... or a .json file)")
@@ -496,6 +533,11 @@ void add_bench_command(CLI::App& app) {
       "--tracker", options->trackers,
       "Tracker latency of this source instead (repeatable): fob:DEVICE[,...], usb:VID:PID[,...], "
       "replay:FILE[,speed=S] or bird-emulator");
+  bench
+      ->add_option("--video", options->video,
+                   "Live video section: this V4L2 capture device on the scene's \"v4l2:\" textures or its "
+                   "first luminous screen, as `gazelight run --video`")
+      ->type_name("DEVICE");
   bench->add_option("--latency-frames", options->latency_frames, "Measured frames per tracker source")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();

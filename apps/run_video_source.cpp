@@ -91,8 +91,10 @@ Result<std::unique_ptr<RunVideoSources>> RunVideoSources::open(std::span<engine:
   return sources;
 }
 
-void RunVideoSources::update() {
-  for (const std::unique_ptr<engine::VideoTexture>& texture : textures_) texture->update();
+size_t RunVideoSources::update() {
+  size_t shown = 0;
+  for (const std::unique_ptr<engine::VideoTexture>& texture : textures_) shown += texture->update() ? 1 : 0;
+  return shown;
 }
 
 std::string RunVideoSources::summary() const {

@@ -33,10 +33,15 @@ class RunVideoSources {
                                                        const std::string& override_device);
 
   /// Per frame, before the eyes render: each texture takes its device's newest frame (never waits).
-  /// Allocates nothing.
-  void update();
+  /// Allocates nothing. Returns how many textures showed a new frame.
+  size_t update();
 
   bool empty() const { return textures_.empty(); }
+  /// The devices in the order opened, for measurements (`gazelight bench --video`): texture `i`
+  /// shows capture `i`.
+  size_t size() const { return textures_.size(); }
+  const engine::VideoTexture& texture(size_t i) const { return *textures_[i]; }
+  const platform::V4l2Capture& capture(size_t i) const { return *captures_[i]; }
   /// One line per device: frames shown, brightness, capture faults and recoveries.
   std::string summary() const;
 

@@ -176,4 +176,30 @@ TEST(BenchCli, TrackerThatCannotOpenFailsNamingIt) {
   EXPECT_NE(run.out.find("not measured"), std::string::npos) << run.out;
 }
 
+// Live video (issue 8): the host has no capture device, so here --video must name the device that
+// does not open (or the scene that has no screen for it) and exit 2 before anything is measured or
+// written. The measurement itself runs against vivid in the HIL guest (hil_video_guest, VividBench).
+TEST(BenchCli, VideoDeviceThatDoesNotOpenIsBadInputNamingIt) {
+  const std::string dir = test_dir();
+  const std::string json_path = dir + "/bench.json";
+  for (const std::string device : {dir + "/no-such-video", std::string("/dev/null")}) {
+    const CliRun run =
+        run_bench(dir, "--scene tv-room --hmd " + small_hmd(dir) +
+                           " --frames 2 --warmup 0 --no-mesa --video " + device + " --json " + json_path);
+    EXPECT_EQ(run.exit_code, 2) << device << ": " << run.err;
+    EXPECT_NE(run.err.find("--video: video texture: " + device), std::string::npos) << run.err;
+    EXPECT_FALSE(std::ifstream(json_path).good()) << "nothing written for " << device;
+    EXPECT_EQ(run.out.find("stereo frame"), std::string::npos) << "nothing measured: " << run.out;
+  }
+}
+
+TEST(BenchCli, VideoOnASceneWithoutAScreenIsBadInputNamingTheDevice) {
+  const std::string dir = test_dir();
+  const CliRun run = run_bench(
+      dir, "--scene helicopter --hmd " + small_hmd(dir) + " --frames 2 --no-mesa --video /dev/video0");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("--video /dev/video0"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("no luminous screen"), std::string::npos) << run.err;
+}
+
 }  // namespace

@@ -74,9 +74,11 @@ set(HIL_EXTRA_ARGS --file hil/bin/gazelight=$<TARGET_FILE:gazelight>
     --device bochs-display,id=eye2)
 gazelight_add_hil_guest(hil_video_guest
   SOURCES guest/video_guest_test.cpp
-  LIBS gazelight::engine
+  LIBS gazelight::engine nlohmann_json::nlohmann_json
   MODULES vivid
-  SUITES VividCapture VividOutput VividLoopback VividFaults VividUnplug VividSceneTexture)
+  SUITES VividCapture VividOutput VividLoopback VividFaults VividUnplug VividSceneTexture VividBench)
+# VividBench runs the CLI's `gazelight bench --video` (the --file above puts it into the initramfs).
+add_dependencies(hil_video_guest gazelight)
 gazelight_add_hil_guest(hil_usb_guest
   SOURCES guest/usb_guest_test.cpp
   MODULES usb-gadget usb-hid-host

@@ -1,12 +1,15 @@
 // V4L2 tests that run inside the HIL guest (Debian's kernel under QEMU) against the vivid driver:
 // capture (formats, streaming, a changing texture, YUYV conversion checked against vivid's own
-// RGB), the v4l2out display backend, the output → capture loopback, and faults (stream stopped,
-// device closed mid-stream, the driver unbound and rebound under a running capture).
+// RGB), the v4l2out display backend, the output → capture loopback, faults (stream stopped,
+// device closed mid-stream, the driver unbound and rebound under a running capture), and the real
+// CLI's `gazelight bench --video` (put into the initramfs by hil.py --file) on vivid's webcam.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <linux/v4l2-dv-timings.h>
 #include <linux/videodev2.h>
+#include <signal.h>
 #include <sys/ioctl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,9 +18,14 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <mutex>
+#include <sstream>
+#include <string>
 #include <thread>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/engine/video_texture.hpp"
@@ -438,9 +446,10 @@ Result<std::unique_ptr<engine::FrameLoop>> tv_scene(const std::string& device) {
   return engine::FrameLoop::create(std::move(*scene), *desc);
 }
 
-/// The index of vivid's "Test Pattern" menu entry called `name`, or −1.
-int test_pattern_index(int fd, const std::string& name) {
-  const int id = find_control(fd, "Test Pattern");
+/// The index of the entry called `name` in the menu control `control` (vivid's "Test Pattern",
+/// "Timestamp Source"), or −1.
+int menu_index(int fd, const std::string& control, const std::string& name) {
+  const int id = find_control(fd, control);
   if (id < 0) return -1;
   v4l2_queryctrl query{};
   query.id = static_cast<uint32_t>(id);
@@ -453,6 +462,10 @@ int test_pattern_index(int fd, const std::string& name) {
       return index;
   }
   return -1;
+}
+
+int test_pattern_index(int fd, const std::string& name) {
+  return menu_index(fd, "Test Pattern", name);
 }
 
 /// Mean texel luma (0..255) of the texture, as rendered content: the video really is in it.
@@ -560,6 +573,117 @@ TEST(VividSceneTexture, TheTvShowsTheFeedAndTheHeadLampFollowsItsBrightness) {
       static_cast<double>(bars), static_cast<double>(dark), static_cast<double>(bright),
       static_cast<double>((*loop)->head_lamp_intensity()), latency_ms.size(),
       latency_ms[latency_ms.size() / 2], latency_ms.back(), update_ms[update_ms.size() / 2]);
+}
+
+// ------------------------------------------------------------------------------------ bench
+
+constexpr const char* kCli = "/hil/bin/gazelight";
+
+/// Runs `gazelight ARGS...` to its end with stdout and stderr in `log`; the wait status, or −1 when
+/// it did not end within `limit` (then it is killed).
+int run_cli(const std::vector<std::string>& args, const std::string& log, std::chrono::seconds limit) {
+  std::vector<std::string> argv{kCli};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> pointers;
+    for (std::string& arg : argv) pointers.push_back(arg.data());
+    pointers.push_back(nullptr);
+    execv(kCli, pointers.data());
+    _exit(127);
+  }
+  if (pid < 0) return -1;
+  const auto deadline = Clock::now() + limit;
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) != pid) {
+    if (Clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return status;
+}
+
+std::string read_file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(VividBench, GazelightBenchMeasuresTheLiveVideoTexture) {
+  const std::string node = capture_node();
+  ASSERT_FALSE(node.empty()) << "no vivid capture node under /dev/video*";
+  ASSERT_TRUE(std::filesystem::exists(kCli)) << kCli << " is not in the initramfs (hil.py --file)";
+  // The webcam input (the loopback suite selected HDMI), stamped at the start of exposure: vivid's
+  // default, end of frame, adds 90 % of a period to its ideal frame time, ahead of the delivery.
+  const int control_fd = open(node.c_str(), O_RDWR);
+  ASSERT_GE(control_fd, 0) << node;
+  int input = 0;
+  EXPECT_EQ(ioctl(control_fd, VIDIOC_S_INPUT, &input), 0) << "S_INPUT 0 (webcam): " << std::strerror(errno);
+  const int start_of_exposure = menu_index(control_fd, "Timestamp Source", "Start of Exposure");
+  EXPECT_GE(start_of_exposure, 0) << "vivid's Timestamp Source menu has no \"Start of Exposure\"";
+  EXPECT_TRUE(set_control(control_fd, "Timestamp Source", start_of_exposure));
+  close(control_fd);
+
+  // A luminous TV (the device feeds its "v4l2:" texture) on a 160x120-per-eye HMD: the TCG guest
+  // rasterises slowly, and the 640x480 frame's conversion is the same at any eye size. Small eyes
+  // let frames keep the 60 Hz pace, so some repeat the 25 Hz camera's frame, as on a headset.
+  const std::string scene = "/tmp/bench-tv.json";
+  std::ofstream(scene) << R"({"camera": {"position": [0, 0, 3], "target": [0, 0, 0]},
+    "lights": [{"position": [0, 0, 1, 0]}],
+    "objects": [{"name": "tv", "primitive": {"type": "grid", "size": [2, 1.5]},
+                 "transform": {"rotate_deg": [90, 0, 0]}, "texture": "v4l2:/dev/video0"}],
+    "scene_graph": {"luminous": [{"object": "tv", "c1": 5}], "head_lamp": {}}})";
+  const std::string hmd = "/tmp/bench-hmd.json";
+  std::ofstream(hmd) << R"({"name": "small", "eye_width": 160, "eye_height": 120, "fov_diagonal_deg": 40,
+                            "stereo": "side-by-side"})";
+  const std::string json_path = "/tmp/bench-video.json";
+  const std::string log = "/tmp/bench-video.log";
+  const uint64_t start = platform::monotonic_ns();
+  const int status = run_cli({"bench", "--scene", scene, "--hmd", hmd, "--video", node, "--no-mesa",
+                              "--frames", "30", "--warmup", "5", "--json", json_path},
+                             log, std::chrono::seconds(120));
+  const double seconds = static_cast<double>(platform::monotonic_ns() - start) / 1e9;
+  // vivid's default stamps again for whatever runs next.
+  if (const int fd = open(node.c_str(), O_RDWR); fd >= 0) {
+    set_control(fd, "Timestamp Source", menu_index(fd, "Timestamp Source", "End of Frame"));
+    close(fd);
+  }
+  const std::string output = read_file_text(log);
+  std::cout << output;
+  std::printf("gazelight bench --video took %.1f s in the guest\n", seconds);
+  ASSERT_NE(status, -1) << "gazelight bench did not end within 120 s:\n" << output;
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "wait status " << status;
+  EXPECT_NE(output.find("frames paced at the HMD's 60 Hz"), std::string::npos);
+
+  const nlohmann::json report = nlohmann::json::parse(read_file_text(json_path), nullptr, false);
+  ASSERT_FALSE(report.is_discarded()) << json_path << " is not JSON";
+  ASSERT_TRUE(report.contains("video") && report["video"].size() == 1) << report.dump(2);
+  const nlohmann::json& video = report["video"][0];
+  ASSERT_FALSE(video.contains("failure")) << video["failure"];
+  EXPECT_EQ(video["device"], node);
+  EXPECT_EQ(video["format"], "YUYV");
+  EXPECT_EQ(video["width"], 640);
+  EXPECT_EQ(video["height"], 480);
+  EXPECT_EQ(video["new_frames"].get<int>() + video["repeated_frames"].get<int>(), 30);
+  EXPECT_GT(video["new_frames"].get<int>(), 0) << "frames were new";
+  const nlohmann::json& update = video["stages"]["video texture (take + convert)"];
+  EXPECT_EQ(update["frames"], 30);
+  EXPECT_GT(video["video_texture_new_frames"]["p50_ms"].get<double>(), 0.0) << "a new frame is converted";
+  EXPECT_EQ(video["video_texture_new_frames"]["frames"], video["new_frames"]);
+  for (const char* age : {"frame_age_every_frame", "frame_age_new_frames"}) {
+    EXPECT_GT(video[age]["p50_ms"].get<double>(), 0.0) << age << ": the capture stamp precedes the present";
+    EXPECT_LT(video[age]["max_ms"].get<double>(), 1000.0) << age;
+  }
+  EXPECT_TRUE(report["allocations_counted"].get<bool>()) << "the release CLI counts allocations";
+  EXPECT_EQ(video["allocations"], 0) << "the video frames allocate nothing";
+  EXPECT_EQ(video["faults"], 0);
 }
 
 }  // namespace
