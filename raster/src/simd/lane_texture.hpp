@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <utility>
 
 #include "gazelight/raster/texture.hpp"
 #include "lane_fragment.hpp"
@@ -134,26 +135,20 @@ inline TexelSquare read_texel_squares(const LaneTexture& texture, I32 index) {
     top_high[i] = load_pair(high);
     bottom_high[i] = load_pair(high + row_bytes);
   }
-  auto left = [](Pairs l, Pairs h) {
+  // The even 32-bit lanes of a row's pairs are its left taps, the odd ones its right taps.
+  auto split = [](Pairs l, Pairs h) {
     const auto a = reinterpret_cast<U32>(l);
     const auto b = reinterpret_cast<U32>(h);
 #if defined(__AVX2__)
-    return __builtin_shufflevector(a, b, 0, 2, 4, 6, 8, 10, 12, 14);
+    return std::pair{__builtin_shufflevector(a, b, 0, 2, 4, 6, 8, 10, 12, 14),
+                     __builtin_shufflevector(a, b, 1, 3, 5, 7, 9, 11, 13, 15)};
 #else
-    return __builtin_shufflevector(a, b, 0, 2, 4, 6);
+    return std::pair{__builtin_shufflevector(a, b, 0, 2, 4, 6), __builtin_shufflevector(a, b, 1, 3, 5, 7)};
 #endif
   };
-  auto right = [](Pairs l, Pairs h) {
-    const auto a = reinterpret_cast<U32>(l);
-    const auto b = reinterpret_cast<U32>(h);
-#if defined(__AVX2__)
-    return __builtin_shufflevector(a, b, 1, 3, 5, 7, 9, 11, 13, 15);
-#else
-    return __builtin_shufflevector(a, b, 1, 3, 5, 7);
-#endif
-  };
-  return {left(top_low, top_high), right(top_low, top_high), left(bottom_low, bottom_high),
-          right(bottom_low, bottom_high)};
+  const auto [t00, t10] = split(top_low, top_high);
+  const auto [t01, t11] = split(bottom_low, bottom_high);
+  return {t00, t10, t01, t11};
 }
 
 /// The index of the first texel of each lane's row `y` (in [0, height)).
