@@ -5,7 +5,6 @@
 
 #include <cstdint>
 #include <cstring>
-#include <utility>
 
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -25,23 +24,14 @@ using U32 = uint32_t __attribute__((vector_size(kLanes * sizeof(uint32_t))));
 /// 16-bit lanes, for loading and storing RGB565 pixels only (arithmetic stays in 32-bit lanes).
 using U16 = uint16_t __attribute__((vector_size(kLanes * sizeof(uint16_t))));
 
-/// Every lane set to v. Written as a brace list so that a constant becomes a vector constant the
-/// instructions read from memory (`F32{} + v` makes GCC re-broadcast it with two instructions).
-template <typename V, typename T>
-constexpr V splat_lanes(T v) {
-  return [v]<size_t... kLane>(std::index_sequence<kLane...>) {
-    return V{((void)kLane, v)...};
-  }
-  (std::make_index_sequence<kLanes>());
+inline F32 splat(float v) {
+  return F32{} + v;
 }
-constexpr F32 splat(float v) {
-  return splat_lanes<F32>(v);
+inline I32 splat(int32_t v) {
+  return I32{} + v;
 }
-constexpr I32 splat(int32_t v) {
-  return splat_lanes<I32>(v);
-}
-constexpr U32 splat(uint32_t v) {
-  return splat_lanes<U32>(v);
+inline U32 splat(uint32_t v) {
+  return U32{} + v;
 }
 
 /// {0, 1, 2, ..., kLanes − 1}.
