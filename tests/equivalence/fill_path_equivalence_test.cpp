@@ -78,23 +78,11 @@ TEST(FillPathEquivalence, RandomTrianglesUnderEveryState) {
   for (PixelFormat format : {PixelFormat::kRgba8888, PixelFormat::kXrgb8888, PixelFormat::kRgb565}) {
     for (int func = 0; func < 8; ++func) {
       for (int variant = 0; variant < 6; ++variant) {
-        RenderState state;
-        state.viewport = {-3, 2, kWidth + 5, kHeight - 4};
-        state.scissor_enabled = variant % 3 == 2;
-        state.scissor = {5, 3, 50, 30};
-        state.depth_test = variant != 5;
-        state.depth_func = static_cast<DepthFunc>(func);
-        state.depth_write = variant % 2 == 0;
-        state.blend = static_cast<BlendMode>(variant % 3);
+        RenderState state = gazelight::test::combination_state(func, variant, kWidth, kHeight);
         // Variant 5 samples an empty texture, which reads white.
         const Texture* textures[6] = {nullptr, nullptr, nullptr, &odd, &texture, &empty};
         state.texture = textures[variant];
-        state.sampler.filter = variant == 4 ? TextureFilter::kBilinear : TextureFilter::kNearest;
         state.sampler.wrap_s = variant == 3 ? TextureWrap::kClampToEdge : TextureWrap::kRepeat;
-        state.tex_env = static_cast<TexEnv>(func % 3);
-        state.secondary_color = func % 2 == 1;
-        state.cull = static_cast<CullMode>(variant % 3);
-        state.two_sided = variant == 1;
         std::vector<ClipVertex> vertices = random_triangles(rng, 40, variant == 2 ? 6.0f : 1.3f);
         // Texture coordinates beyond 2^24 texels, overflowing to infinity and (inf − inf) NaN.
         const float wild[] = {3e38f, -1e30f, 2e7f, -3e38f};

@@ -106,19 +106,8 @@ TEST(TileRenderer, RandomTrianglesUnderEveryStateMatchImmediate) {
       for (int variant = 0; variant < 6; ++variant) {
         Draw draw;
         RenderState& state = draw.state;
-        state.viewport = {-3, 2, kWidth + 5, kHeight - 4};
-        state.scissor_enabled = variant % 3 == 2;
-        state.scissor = {5, 3, 50, 30};
-        state.depth_test = variant != 5;
-        state.depth_func = static_cast<DepthFunc>(func);
-        state.depth_write = variant % 2 == 0;
-        state.blend = static_cast<BlendMode>(variant % 3);
+        state = gazelight::test::combination_state(func, variant, kWidth, kHeight);
         state.texture = variant >= 3 ? &texture : nullptr;
-        state.sampler.filter = variant == 4 ? TextureFilter::kBilinear : TextureFilter::kNearest;
-        state.tex_env = static_cast<TexEnv>(func % 3);
-        state.secondary_color = func % 2 == 1;
-        state.cull = static_cast<CullMode>(variant % 3);
-        state.two_sided = variant == 1;
         state.fill_path = func == 7 ? FillPath::kScalar : FillPath::kVector;
         draw.vertices = random_triangles(rng, 40, variant == 2 ? 6.0f : 1.3f);
         const std::vector<Draw> draws{draw};

@@ -9,6 +9,24 @@
 
 namespace gazelight::test {
 
+raster::RenderState combination_state(int func, int variant, int width, int height) {
+  using namespace raster;
+  RenderState state;
+  state.viewport = {-3, 2, width + 5, height - 4};
+  state.scissor_enabled = variant % 3 == 2;
+  state.scissor = {5, 3, 50, 30};
+  state.depth_test = variant != 5;
+  state.depth_func = static_cast<DepthFunc>(func);
+  state.depth_write = variant % 2 == 0;
+  state.blend = static_cast<BlendMode>(variant % 3);
+  state.sampler.filter = variant == 4 ? TextureFilter::kBilinear : TextureFilter::kNearest;
+  state.tex_env = static_cast<TexEnv>(func % 3);
+  state.secondary_color = func % 2 == 1;
+  state.cull = static_cast<CullMode>(variant % 3);
+  state.two_sided = variant == 1;
+  return state;
+}
+
 using raster::ClipVertex;
 using raster::Rgba8;
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gazelight/raster/render_state.hpp"
 #include "gazelight/raster/render_target.hpp"
 #include "gazelight/raster/texture.hpp"
 #include "gazelight/raster/vertex.hpp"
@@ -17,6 +18,12 @@ namespace gazelight::test {
 /// `count` random triangles (3·count vertices) with clip coordinates within ±reach·w, depths beyond
 /// the near and far planes (clipping) and colours outside [0, 1] (clamping).
 std::vector<raster::ClipVertex> random_clip_triangles(std::mt19937& rng, int count, float reach);
+
+/// Combination (func 0..7, variant 0..5) of the states the bit-exactness tests walk for a
+/// width × height target: every depth function, blend, cull mode and texture environment, depth
+/// test and write on and off, scissor, secondary colour, a viewport reaching past the target, and
+/// the bilinear filter for variant 4. The caller picks the texture (variants 3..5) and its wrap.
+raster::RenderState combination_state(int func, int variant, int width, int height);
 
 /// A 16×16 checker with varying colour and alpha.
 raster::Texture checker_texture();
