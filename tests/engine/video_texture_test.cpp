@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "engine_test_support.hpp"
@@ -78,15 +80,29 @@ void expect_texture_is_frame(const raster::Texture& texture, const platform::Vid
   EXPECT_EQ(mismatches, 0);
 }
 
-TEST(VideoTexture, PlaceholderIsGreyUntilTheFirstFrame) {
-  auto loop = video_scene();
-  ASSERT_NE(loop, nullptr);
+/// A video scene's loop with the synthetic source bound to its tv texture; reports are collected.
+class BoundVideoTexture : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    loop = video_scene();
+    ASSERT_NE(loop, nullptr);
+    video = bind(source, loop.get(), &reports);
+    ASSERT_NE(video, nullptr);
+    texture = loop->scene().video_textures[0].texture;
+  }
+
+  // Declared before the binding, which refers to them: destroyed after it.
+  std::unique_ptr<FrameLoop> loop;
   SyntheticVideoSource source;
-  auto video = bind(source, loop.get());
-  ASSERT_NE(video, nullptr);
-  const raster::Texture& texture = loop->scene().textures[loop->scene().video_textures[0].texture];
-  EXPECT_EQ(texture.width(), kFrameWidth) << "resized to the capture's size";
-  EXPECT_EQ(texture.texel(5, 7), scene::kVideoPlaceholderTexel);
+  std::vector<std::string> reports;
+  std::unique_ptr<VideoTexture> video;
+  uint32_t texture = 0;
+};
+
+TEST_F(BoundVideoTexture, PlaceholderIsGreyUntilTheFirstFrame) {
+  const raster::Texture& shown = loop->scene().textures[texture];
+  EXPECT_EQ(shown.width(), kFrameWidth) << "resized to the capture's size";
+  EXPECT_EQ(shown.texel(5, 7), scene::kVideoPlaceholderTexel);
   ASSERT_EQ(video->luminous_objects().size(), 1u);
   EXPECT_EQ(video->luminous_objects()[0], 0u) << "the tv";
   EXPECT_FALSE(video->update()) << "no frame yet";
@@ -94,13 +110,7 @@ TEST(VideoTexture, PlaceholderIsGreyUntilTheFirstFrame) {
   EXPECT_NEAR(placeholder_brightness(), 128.0f / 255.0f, 1e-6f);
 }
 
-TEST(VideoTexture, TexelsEqualTheConvertedFrameAndBrightnessIsItsMeanLuminance) {
-  auto loop = video_scene();
-  ASSERT_NE(loop, nullptr);
-  SyntheticVideoSource source;
-  auto video = bind(source, loop.get());
-  ASSERT_NE(video, nullptr);
-  const uint32_t texture = loop->scene().video_textures[0].texture;
+TEST_F(BoundVideoTexture, TexelsEqualTheConvertedFrameAndBrightnessIsItsMeanLuminance) {
   const hmd::Camera camera = loop->scene().camera.camera(4.0f / 3.0f);
   EyeTarget eye(32, 24);
   for (const VideoPixelFormat format : {VideoPixelFormat::kYuyv, VideoPixelFormat::kRgb24}) {
@@ -137,13 +147,7 @@ TEST(VideoTexture, TexelsEqualTheConvertedFrameAndBrightnessIsItsMeanLuminance) 
   }
 }
 
-TEST(VideoTexture, ALostDeviceKeepsTheLastGoodFrameAndBrightness) {
-  auto loop = video_scene();
-  ASSERT_NE(loop, nullptr);
-  SyntheticVideoSource source;
-  auto video = bind(source, loop.get());
-  ASSERT_NE(video, nullptr);
-  const uint32_t texture = loop->scene().video_textures[0].texture;
+TEST_F(BoundVideoTexture, ALostDeviceKeepsTheLastGoodFrameAndBrightness) {
   source.publish(VideoPixelFormat::kYuyv, kFrameWidth, kFrameHeight, 42);
   ASSERT_TRUE(video->update());
   const std::vector<raster::Rgba8> shown(loop->texture_for_update(texture).texels_for_update().begin(),
@@ -158,13 +162,7 @@ TEST(VideoTexture, ALostDeviceKeepsTheLastGoodFrameAndBrightness) {
   EXPECT_EQ(video->frames_shown(), 1u);
 }
 
-TEST(VideoTexture, AFrameOfAnotherSizeIsDroppedAndReportedOnce) {
-  auto loop = video_scene();
-  ASSERT_NE(loop, nullptr);
-  SyntheticVideoSource source;
-  std::vector<std::string> reports;
-  auto video = bind(source, loop.get(), &reports);
-  ASSERT_NE(video, nullptr);
+TEST_F(BoundVideoTexture, AFrameOfAnotherSizeIsDroppedAndReportedOnce) {
   source.publish(VideoPixelFormat::kYuyv, kFrameWidth, kFrameHeight, 1);
   ASSERT_TRUE(video->update());
   const float brightness = video->brightness();
