@@ -25,6 +25,14 @@ std::string small_hmd(const std::string& dir) {
   return path;
 }
 
+/// The file at `path` starts with the PNG signature (the chart `--chart` writes).
+void expect_png_file(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::array<char, 8> signature{};
+  file.read(signature.data(), signature.size());
+  EXPECT_EQ(std::string(signature.data(), 8), std::string("\x89PNG\r\n\x1a\n", 8)) << path;
+}
+
 CliRun run_bench(const std::string& dir, const std::string& arguments) {
   return gazelight::test::run_shell(std::string(GAZELIGHT_CLI) + " bench " + arguments, dir);
 }
@@ -79,10 +87,7 @@ TEST(BenchCli, MeasuresGazelightAndEveryMesaRowAndWritesJsonAndChart) {
   EXPECT_EQ(renderers[4]["name"], "Mesa softpipe");
   // The table on stdout, and a PNG chart.
   EXPECT_NE(run.out.find("gazelight/Mesa"), std::string::npos) << run.out;
-  std::ifstream chart(chart_path, std::ios::binary);
-  std::array<char, 8> signature{};
-  chart.read(signature.data(), signature.size());
-  EXPECT_EQ(std::string(signature.data(), 8), std::string("\x89PNG\r\n\x1a\n", 8)) << chart_path;
+  expect_png_file(chart_path);
 }
 
 TEST(BenchCli, SceneByNameWithoutMesaRows) {
@@ -160,10 +165,7 @@ TEST(BenchCli, TrackerLatencyOfTheReplayedHeadPathAndTheEmulatedBird) {
   }
   EXPECT_NE(run.out.find("tracker read -> pose latched"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("pose latched -> present returned"), std::string::npos) << run.out;
-  std::ifstream chart(chart_path, std::ios::binary);
-  std::array<char, 8> signature{};
-  chart.read(signature.data(), signature.size());
-  EXPECT_EQ(std::string(signature.data(), 8), std::string("\x89PNG\r\n\x1a\n", 8)) << chart_path;
+  expect_png_file(chart_path);
 }
 
 TEST(BenchCli, TrackerThatCannotOpenFailsNamingIt) {
