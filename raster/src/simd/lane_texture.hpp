@@ -78,18 +78,31 @@ inline I32 wrap_index(const TextureAxis& axis, I32 index) {
   return wrapped;
 }
 
-/// A lane mask: the value is neither infinite nor NaN (its exponent bits are not all set).
-inline I32 is_finite(F32 v) {
-  return (reinterpret_cast<I32>(v) & 0x7F800000) != 0x7F800000;
+/// A lane mask: wrap_index(axis, index + 1) is wrapped + 1, where wrapped is wrap_index(axis, index)
+/// (so the bilinear taps of the lane are neighbours in memory), without computing the second wrap.
+/// Repeat: the next index wraps to wrapped + 1 unless wrapped is the last texel. Clamp: only indices
+/// inside [0, size − 2] clamp to themselves and have a neighbour that does too.
+inline I32 next_is_adjacent(const TextureAxis& axis, I32 index, I32 wrapped) {
+  const I32 not_last = wrapped != axis.size - 1;
+  return axis.wrap == TextureAxis::Wrap::kClamp ? not_last & (index == wrapped) : not_last;
+}
+
+/// A lane mask: both values are neither infinite nor NaN. x − x is +0 for a finite x and NaN for an
+/// infinite or NaN one (IEEE 754; no fast-math here), so the sum is 0 exactly when both are finite.
+inline I32 are_finite(F32 a, F32 b) {
+  return (a - a) + (b - b) == 0.0f;
 }
 
 /// to_texel_space() of every lane, with sample()'s rule that a non-finite s or t reads texel (0, 0):
 /// lanes outside `finite` read 0 on both axes, which wraps to texel 0 and gives bilinear weights 0.
+/// |x| < limit is −limit < x < limit, false for NaN, in one compare; the select is a bitwise AND
+/// (0.0f is all zero bits).
 inline F32 to_texel_space(F32 coordinate, float scale, float offset, I32 finite) {
   constexpr float kCoordinateLimit = 16777216.0f;
   const F32 scaled = coordinate * scale - offset;
-  const I32 usable = (scaled > -kCoordinateLimit) & (scaled < kCoordinateLimit) & finite;
-  return usable ? scaled : simd::splat(0.0f);
+  const F32 magnitude = reinterpret_cast<F32>(reinterpret_cast<I32>(scaled) & 0x7FFFFFFF);
+  const I32 usable = (magnitude < kCoordinateLimit) & finite;
+  return reinterpret_cast<F32>(reinterpret_cast<I32>(scaled) & usable);
 }
 
 /// floor() of lanes inside ±2^24, as integers (exact there).
@@ -158,7 +171,7 @@ inline I32 row_start(const LaneTexture& texture, I32 y) {
 
 /// sample() with the nearest filter, for every lane.
 [[gnu::always_inline]] inline Channels sample_nearest(const LaneTexture& texture, F32 s, F32 t) {
-  const I32 finite = is_finite(s) & is_finite(t);
+  const I32 finite = are_finite(s, t);
   const I32 x = wrap_index(texture.s, floor_to_int(to_texel_space(s, texture.s.scale, 0.0f, finite)));
   const I32 y = wrap_index(texture.t, floor_to_int(to_texel_space(t, texture.t.scale, 0.0f, finite)));
   return unpack(PixelFormat::kRgba8888, read_texels(texture, row_start(texture, y) + x));
@@ -170,7 +183,7 @@ inline I32 row_start(const LaneTexture& texture, I32 y) {
 /// fill, so that `with_alpha` folds and the channels stay in registers.
 [[gnu::always_inline]] inline Channels sample_bilinear(const LaneTexture& texture, F32 s, F32 t,
                                                        bool with_alpha) {
-  const I32 finite = is_finite(s) & is_finite(t);
+  const I32 finite = are_finite(s, t);
   const F32 fs = to_texel_space(s, texture.s.scale, 0.5f, finite);
   const F32 ft = to_texel_space(t, texture.t.scale, 0.5f, finite);
   const I32 floor_s = floor_to_int(fs);
@@ -181,20 +194,19 @@ inline I32 row_start(const LaneTexture& texture, I32 y) {
   const F32 keep_x = 256.0f - wx;
   const F32 keep_y = 256.0f - wy;
   const I32 x0 = wrap_index(texture.s, floor_s);
-  const I32 x1 = wrap_index(texture.s, floor_s + 1);
   const I32 y0 = wrap_index(texture.t, floor_t);
-  const I32 y1 = wrap_index(texture.t, floor_t + 1);
   const I32 row0 = row_start(texture, y0);
   U32 t00, t10, t01, t11;
   // Mostly no wrap or clamp falls between the taps: they are a 2 × 2 square of texels.
-  if (!simd::any(((x1 - x0) != 1) | ((y1 - y0) != 1))) {
+  if (!simd::any(~(next_is_adjacent(texture.s, floor_s, x0) & next_is_adjacent(texture.t, floor_t, y0)))) {
     const TexelSquare square = read_texel_squares(texture, row0 + x0);
     t00 = square.t00;
     t10 = square.t10;
     t01 = square.t01;
     t11 = square.t11;
   } else {
-    const I32 row1 = row_start(texture, y1);
+    const I32 x1 = wrap_index(texture.s, floor_s + 1);
+    const I32 row1 = row_start(texture, wrap_index(texture.t, floor_t + 1));
     t00 = read_texels(texture, row0 + x0);
     t10 = read_texels(texture, row0 + x1);
     t01 = read_texels(texture, row1 + x0);

@@ -99,13 +99,20 @@ inline I32 multiply_small(I32 a, I32 b) {
 #endif
 }
 
-/// A lane mask (all bits set where true) has any lane set.
+/// A lane mask (all bits set where true) has any lane set. On x86 the lanes' sign bits in one
+/// movmskps; elsewhere the OR of the mask's 64-bit words.
 inline bool any(I32 mask) {
+#if defined(__AVX2__)
+  return _mm256_movemask_ps(reinterpret_cast<__m256>(mask)) != 0;
+#elif defined(__SSE2__)
+  return _mm_movemask_ps(reinterpret_cast<__m128>(mask)) != 0;
+#else
   uint64_t words[sizeof(I32) / sizeof(uint64_t)];
   std::memcpy(words, &mask, sizeof(I32));
   uint64_t bits = 0;
   for (uint64_t w : words) bits |= w;
   return bits != 0;
+#endif
 }
 
 template <typename V, typename T>
