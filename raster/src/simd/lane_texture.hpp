@@ -18,13 +18,17 @@ struct TextureAxis {
   enum class Wrap : uint8_t { kClamp, kRepeatPowerOfTwo, kRepeat };
   Wrap wrap = Wrap::kClamp;
   int32_t size = 1;
-  float scale = 1.0f;  // the size as a float, the factor from texture coordinates to texels
+  // Splatted once per triangle rather than per block: the size as a float (the factor from texture
+  // coordinates to texels) and size − 1 (the last texel, and the power-of-two wrap mask).
+  F32 scale_lanes = simd::splat(1.0f);
+  I32 last_lanes = simd::splat(0);
 };
 
 /// A texture as the lanes read it: texels as little-endian uint32 (bytes R, G, B, A).
 struct LaneTexture {
   const uint8_t* texels = nullptr;
   int32_t row_texels = 1;
+  I32 row_texels_lanes = simd::splat(1);
   /// Both sizes below 2^15, so a row's first texel index y · row_texels is a 16-bit product.
   bool small = true;
   TextureAxis s;
@@ -34,7 +38,8 @@ struct LaneTexture {
 inline TextureAxis make_texture_axis(int size, TextureWrap wrap) {
   TextureAxis axis;
   axis.size = size;
-  axis.scale = static_cast<float>(size);
+  axis.scale_lanes = simd::splat(static_cast<float>(size));
+  axis.last_lanes = simd::splat(size - 1);
   if (wrap == TextureWrap::kClampToEdge) {
     axis.wrap = TextureAxis::Wrap::kClamp;
   } else {
@@ -52,6 +57,7 @@ inline LaneTexture make_lane_texture(const Texture& texture, const Sampler& samp
   const bool empty = texture.empty();
   lane.texels = reinterpret_cast<const uint8_t*>(empty ? &kWhite : &texture.texel(0, 0));
   lane.row_texels = empty ? 1 : texture.width();
+  lane.row_texels_lanes = simd::splat(lane.row_texels);
   lane.s = make_texture_axis(empty ? 1 : texture.width(), sampler.wrap_s);
   lane.t = make_texture_axis(empty ? 1 : texture.height(), sampler.wrap_t);
   lane.small = lane.s.size < 32768 && lane.t.size < 32768;
@@ -63,10 +69,10 @@ inline I32 wrap_index(const TextureAxis& axis, I32 index) {
   switch (axis.wrap) {
     case TextureAxis::Wrap::kClamp: {
       const I32 low = index < 0 ? simd::splat(0) : index;
-      return low >= axis.size ? simd::splat(axis.size - 1) : low;
+      return low > axis.last_lanes ? axis.last_lanes : low;
     }
     case TextureAxis::Wrap::kRepeatPowerOfTwo:
-      return index & (axis.size - 1);
+      return index & axis.last_lanes;
     case TextureAxis::Wrap::kRepeat:
       break;
   }
@@ -83,7 +89,7 @@ inline I32 wrap_index(const TextureAxis& axis, I32 index) {
 /// Repeat: the next index wraps to wrapped + 1 unless wrapped is the last texel. Clamp: only indices
 /// inside [0, size − 2] clamp to themselves and have a neighbour that does too.
 inline I32 next_is_adjacent(const TextureAxis& axis, I32 index, I32 wrapped) {
-  const I32 not_last = wrapped != axis.size - 1;
+  const I32 not_last = wrapped != axis.last_lanes;
   return axis.wrap == TextureAxis::Wrap::kClamp ? not_last & (index == wrapped) : not_last;
 }
 
@@ -97,7 +103,7 @@ inline I32 are_finite(F32 a, F32 b) {
 /// lanes outside `finite` read 0 on both axes, which wraps to texel 0 and gives bilinear weights 0.
 /// |x| < limit is −limit < x < limit, false for NaN, in one compare; the select is a bitwise AND
 /// (0.0f is all zero bits).
-inline F32 to_texel_space(F32 coordinate, float scale, float offset, I32 finite) {
+inline F32 to_texel_space(F32 coordinate, F32 scale, float offset, I32 finite) {
   constexpr float kCoordinateLimit = 16777216.0f;
   const F32 scaled = coordinate * scale - offset;
   const F32 magnitude = reinterpret_cast<F32>(reinterpret_cast<I32>(scaled) & 0x7FFFFFFF);
@@ -166,32 +172,34 @@ inline TexelSquare read_texel_squares(const LaneTexture& texture, I32 index) {
 
 /// The index of the first texel of each lane's row `y` (in [0, height)).
 inline I32 row_start(const LaneTexture& texture, I32 y) {
-  return texture.small ? simd::multiply_small(y, simd::splat(texture.row_texels)) : y * texture.row_texels;
+  return texture.small ? simd::multiply_small(y, texture.row_texels_lanes) : y * texture.row_texels_lanes;
 }
 
 /// sample() with the nearest filter, for every lane.
 [[gnu::always_inline]] inline Channels sample_nearest(const LaneTexture& texture, F32 s, F32 t) {
   const I32 finite = are_finite(s, t);
-  const I32 x = wrap_index(texture.s, floor_to_int(to_texel_space(s, texture.s.scale, 0.0f, finite)));
-  const I32 y = wrap_index(texture.t, floor_to_int(to_texel_space(t, texture.t.scale, 0.0f, finite)));
+  const I32 x = wrap_index(texture.s, floor_to_int(to_texel_space(s, texture.s.scale_lanes, 0.0f, finite)));
+  const I32 y = wrap_index(texture.t, floor_to_int(to_texel_space(t, texture.t.scale_lanes, 0.0f, finite)));
   return unpack(PixelFormat::kRgba8888, read_texels(texture, row_start(texture, y) + x));
 }
 
-/// sample() with the bilinear filter, for every lane; alpha only `with_alpha` (else 0). The blend
-/// runs in float, where every product and sum of it is an integer below 2^24 and so exact: the
-/// same values as texture.cpp's integer arithmetic, in instructions SSE2 has. Inlined into the
-/// fill, so that `with_alpha` folds and the channels stay in registers.
+/// sample() with the bilinear filter, for every lane; alpha only `with_alpha` (else 0). Each row's
+/// horizontal blend (c0 · (256 − wx) + c1 · wx, at most 255 · 256 < 2^16) runs on two channels at
+/// once, red and blue (or green and alpha) in the 16-bit halves of a lane: exact, since no product or
+/// sum leaves its half. The vertical blend runs in float, where every product and sum is an integer
+/// below 2^24 and so exact: the same values as texture.cpp's integer arithmetic, in instructions SSE2
+/// has. Inlined into the fill, so that `with_alpha` folds and the channels stay in registers.
 [[gnu::always_inline]] inline Channels sample_bilinear(const LaneTexture& texture, F32 s, F32 t,
                                                        bool with_alpha) {
+  using Halves = uint16_t __attribute__((vector_size(sizeof(U32))));  // two 16-bit halves per lane
   const I32 finite = are_finite(s, t);
-  const F32 fs = to_texel_space(s, texture.s.scale, 0.5f, finite);
-  const F32 ft = to_texel_space(t, texture.t.scale, 0.5f, finite);
+  const F32 fs = to_texel_space(s, texture.s.scale_lanes, 0.5f, finite);
+  const F32 ft = to_texel_space(t, texture.t.scale_lanes, 0.5f, finite);
   const I32 floor_s = floor_to_int(fs);
   const I32 floor_t = floor_to_int(ft);
   // 8-bit weights: the fraction truncated to 1/256 (0..256: a fraction just below 1 rounds up).
-  const F32 wx = simd::to_float(simd::to_int_truncate((fs - simd::to_float(floor_s)) * 256.0f));
+  const I32 wx = simd::to_int_truncate((fs - simd::to_float(floor_s)) * 256.0f);
   const F32 wy = simd::to_float(simd::to_int_truncate((ft - simd::to_float(floor_t)) * 256.0f));
-  const F32 keep_x = 256.0f - wx;
   const F32 keep_y = 256.0f - wy;
   const I32 x0 = wrap_index(texture.s, floor_s);
   const I32 y0 = wrap_index(texture.t, floor_t);
@@ -212,15 +220,29 @@ inline I32 row_start(const LaneTexture& texture, I32 y) {
     t01 = read_texels(texture, row1 + x0);
     t11 = read_texels(texture, row1 + x1);
   }
-  auto blend = [&](int shift) {
-    auto channel = [&](U32 texels) {
-      return simd::to_float(reinterpret_cast<I32>((texels >> shift) & 0xFFu));
-    };
-    const F32 top = channel(t00) * keep_x + channel(t10) * wx;
-    const F32 bottom = channel(t01) * keep_x + channel(t11) * wx;
-    return simd::to_int_truncate(top * keep_y + bottom * wy + 32768.0f) >> 16;
+  // The x weights in both halves of each lane.
+  const auto weight_pair = [](I32 w) { return reinterpret_cast<Halves>(w | (w << 16)); };
+  const Halves wx_pair = weight_pair(wx);
+  const Halves keep_x_pair = weight_pair(256 - wx);
+  constexpr uint32_t kEvenBytes = 0x00FF00FFu;
+  // One row's blend of red and blue (shift 0) or green and alpha (shift 8), channel c0 of the lane's
+  // left tap in the low half and c1 in the high half.
+  auto row_pair = [&](U32 left, U32 right, int shift) {
+    return reinterpret_cast<U32>(reinterpret_cast<Halves>((left >> shift) & kEvenBytes) * keep_x_pair +
+                                 reinterpret_cast<Halves>((right >> shift) & kEvenBytes) * wx_pair);
   };
-  return {blend(0), blend(8), blend(16), with_alpha ? blend(24) : I32{}};
+  const U32 top_rb = row_pair(t00, t10, 0);
+  const U32 bottom_rb = row_pair(t01, t11, 0);
+  const U32 top_ga = row_pair(t00, t10, 8);
+  const U32 bottom_ga = row_pair(t01, t11, 8);
+  auto finish = [&](U32 top, U32 bottom, bool high) {
+    auto half = [high](U32 pair) {
+      return simd::to_float(reinterpret_cast<I32>(high ? pair >> 16 : pair & 0xFFFFu));
+    };
+    return simd::to_int_truncate(half(top) * keep_y + half(bottom) * wy + 32768.0f) >> 16;
+  };
+  return {finish(top_rb, bottom_rb, false), finish(top_ga, bottom_ga, false), finish(top_rb, bottom_rb, true),
+          with_alpha ? finish(top_ga, bottom_ga, true) : I32{}};
 }
 
 }  // namespace gazelight::raster::detail::lanes
