@@ -42,8 +42,9 @@ static_assert(kBlockWidth * kBlockHeight == kLanes);
 /// The depth test, with the two common functions compiled in.
 enum class DepthTest : uint8_t { kOff, kLess, kLequal, kOther };
 
-/// Whether and how the kernel samples the state's texture.
-enum class Texturing : uint8_t { kNone, kNearest, kBilinear };
+/// Whether and how the kernel samples the state's texture. kBilinearRepeat: bilinear from a texture
+/// for which lanes::repeats_power_of_two() holds.
+enum class Texturing : uint8_t { kNone, kNearest, kBilinear, kBilinearRepeat };
 
 /// What every kernel instantiation takes: the triangle, its folded edges and where it draws.
 struct BlockJob {
@@ -283,7 +284,8 @@ void fill_with(const BlockJob& job) {
         texel = lanes::sample_nearest(texture, s, tc);
       } else {
         // The texel's alpha matters when it reaches memory or blending, and to DECAL's colour.
-        texel = lanes::sample_bilinear(texture, s, tc, kNeedsAlpha || tex_env == TexEnv::kDecal);
+        texel = lanes::sample_bilinear<kTexturing == Texturing::kBilinearRepeat>(
+            texture, s, tc, kNeedsAlpha || tex_env == TexEnv::kDecal);
       }
       // apply_tex_env(); the primary colour's channels a mode ignores are not computed.
       switch (tex_env) {

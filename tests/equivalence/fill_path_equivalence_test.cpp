@@ -103,7 +103,8 @@ TEST(FillPathEquivalence, RandomTrianglesUnderEveryState) {
 // States that route the fill through each compiled-in variant of the block kernel: untextured in
 // every format and blend, with secondary colour, each compiled-in depth function and the general
 // one; textured nearest and bilinear, repeat (power of two and not) and clamp, every texture
-// environment, into every format.
+// environment, into every format, and the XRGB8888 power-of-two repeat bilinear kernels with and
+// without the depth test.
 std::vector<std::pair<RenderState, PixelFormat>> kernel_states(const Texture& texture, const Texture& odd) {
   std::vector<std::pair<RenderState, PixelFormat>> states;
   RenderState base;
@@ -163,6 +164,16 @@ std::vector<std::pair<RenderState, PixelFormat>> kernel_states(const Texture& te
   additive565.blend = BlendMode::kAdditive;
   additive565.secondary_color = true;
   states.emplace_back(additive565, PixelFormat::kRgb565);
+  // Bilinear power-of-two repeat into XRGB8888 (its own kernels): no depth test, additive, secondary
+  // colour, DECAL.
+  RenderState glowing = base;
+  glowing.texture = &texture;
+  glowing.sampler.filter = TextureFilter::kBilinear;
+  glowing.tex_env = TexEnv::kDecal;
+  glowing.depth_test = false;
+  glowing.blend = BlendMode::kAdditive;
+  glowing.secondary_color = true;
+  states.emplace_back(glowing, PixelFormat::kXrgb8888);
   return states;
 }
 

@@ -183,12 +183,22 @@ inline I32 row_start(const LaneTexture& texture, I32 y) {
   return unpack(PixelFormat::kRgba8888, read_texels(texture, row_start(texture, y) + x));
 }
 
+/// Whether `texture` repeats with a power-of-two size on both axes and is small (the bilinear
+/// sampling of a `kRepeatPowerOfTwo` kernel: GL's default wrap, and what most scenes' textures are).
+inline bool repeats_power_of_two(const LaneTexture& texture) {
+  return texture.small && texture.s.wrap == TextureAxis::Wrap::kRepeatPowerOfTwo &&
+         texture.t.wrap == TextureAxis::Wrap::kRepeatPowerOfTwo;
+}
+
 /// sample() with the bilinear filter, for every lane; alpha only `with_alpha` (else 0). Each row's
 /// horizontal blend (c0 · (256 − wx) + c1 · wx, at most 255 · 256 < 2^16) runs on two channels at
 /// once, red and blue (or green and alpha) in the 16-bit halves of a lane: exact, since no product or
 /// sum leaves its half. The vertical blend runs in float, where every product and sum is an integer
 /// below 2^24 and so exact: the same values as texture.cpp's integer arithmetic, in instructions SSE2
 /// has. Inlined into the fill, so that `with_alpha` folds and the channels stay in registers.
+/// `kRepeatPowerOfTwo`: the caller has checked repeats_power_of_two(texture), so the wrap and the
+/// row multiply need no per-block branch.
+template <bool kRepeatPowerOfTwo>
 [[gnu::always_inline]] inline Channels sample_bilinear(const LaneTexture& texture, F32 s, F32 t,
                                                        bool with_alpha) {
   using Halves = uint16_t __attribute__((vector_size(sizeof(U32))));  // two 16-bit halves per lane
@@ -201,12 +211,21 @@ inline I32 row_start(const LaneTexture& texture, I32 y) {
   const I32 wx = simd::to_int_truncate((fs - simd::to_float(floor_s)) * 256.0f);
   const F32 wy = simd::to_float(simd::to_int_truncate((ft - simd::to_float(floor_t)) * 256.0f));
   const F32 keep_y = 256.0f - wy;
-  const I32 x0 = wrap_index(texture.s, floor_s);
-  const I32 y0 = wrap_index(texture.t, floor_t);
-  const I32 row0 = row_start(texture, y0);
+  I32 x0, y0, row0, adjacent;
+  if constexpr (kRepeatPowerOfTwo) {
+    x0 = floor_s & texture.s.last_lanes;
+    y0 = floor_t & texture.t.last_lanes;
+    row0 = simd::multiply_small(y0, texture.row_texels_lanes);
+    adjacent = (x0 != texture.s.last_lanes) & (y0 != texture.t.last_lanes);
+  } else {
+    x0 = wrap_index(texture.s, floor_s);
+    y0 = wrap_index(texture.t, floor_t);
+    row0 = row_start(texture, y0);
+    adjacent = next_is_adjacent(texture.s, floor_s, x0) & next_is_adjacent(texture.t, floor_t, y0);
+  }
   U32 t00, t10, t01, t11;
   // Mostly no wrap or clamp falls between the taps: they are a 2 × 2 square of texels.
-  if (!simd::any(~(next_is_adjacent(texture.s, floor_s, x0) & next_is_adjacent(texture.t, floor_t, y0)))) {
+  if (!simd::any(~adjacent)) {
     const TexelSquare square = read_texel_squares(texture, row0 + x0);
     t00 = square.t00;
     t10 = square.t10;
