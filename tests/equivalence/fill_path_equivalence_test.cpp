@@ -103,8 +103,8 @@ TEST(FillPathEquivalence, RandomTrianglesUnderEveryState) {
 // States that route the fill through each compiled-in variant of the block kernel: untextured in
 // every format and blend, with secondary colour, each compiled-in depth function and the general
 // one; textured nearest and bilinear, repeat (power of two and not) and clamp, every texture
-// environment, into every format, and the XRGB8888 power-of-two repeat bilinear kernels with and
-// without the depth test.
+// environment, into every format, and the XRGB8888 power-of-two repeat bilinear kernels without
+// the depth test, with kLess and with another function.
 std::vector<std::pair<RenderState, PixelFormat>> kernel_states(const Texture& texture, const Texture& odd) {
   std::vector<std::pair<RenderState, PixelFormat>> states;
   RenderState base;
@@ -174,6 +174,10 @@ std::vector<std::pair<RenderState, PixelFormat>> kernel_states(const Texture& te
   glowing.blend = BlendMode::kAdditive;
   glowing.secondary_color = true;
   states.emplace_back(glowing, PixelFormat::kXrgb8888);
+  RenderState behind = modulated;  // the same with depth kGequal, alpha blending
+  behind.depth_func = DepthFunc::kGequal;
+  behind.blend = BlendMode::kAlpha;
+  states.emplace_back(behind, PixelFormat::kXrgb8888);
   return states;
 }
 
