@@ -160,13 +160,25 @@ void fill_with(const BlockJob& job) {
   constexpr bool kNeedsAlpha = kFormat == PixelFormat::kRgba8888 || kBlend == BlendMode::kAlpha;
   const TriangleSetup& t = job.t;
   // Everything the loops read is copied into locals first: the colour and depth stores are byte
-  // copies that could alias any memory reachable from outside, which would force reloads.
-  const Plane planes[kInterpolantCount] = {t.planes[0], t.planes[1], t.planes[2], t.planes[3],
-                                           t.planes[4], t.planes[5], t.planes[6], t.planes[7],
-                                           t.planes[8], t.planes[9], t.planes[10]};
-  // The planes' x steps, splatted once per triangle rather than per block.
-  F32 dfdx[kInterpolantCount];
-  for (int i = 0; i < kInterpolantCount; ++i) dfdx[i] = simd::splat(planes[i].dfdx);
+  // copies that could alias any memory reachable from outside, which would force reloads. The planes
+  // the variant reads are splatted once per triangle rather than per band or block.
+  struct PlaneLanes {
+    F32 f0, dfdx, dfdy;
+  };
+  PlaneLanes planes[kInterpolantCount];
+  auto splat_plane = [&](Interpolant i) {
+    planes[i] = {simd::splat(t.planes[i].f0), simd::splat(t.planes[i].dfdx), simd::splat(t.planes[i].dfdy)};
+  };
+  for (Interpolant i : {kQ, kColorR, kColorG, kColorB}) splat_plane(i);
+  if constexpr (kDepthTest != DepthTest::kOff) splat_plane(kDepth);
+  if constexpr (kNeedsAlpha) splat_plane(kColorA);
+  if constexpr (kSecondary) {
+    for (Interpolant i : {kSecondaryR, kSecondaryG, kSecondaryB}) splat_plane(i);
+  }
+  if constexpr (kTextured) {
+    splat_plane(kTexS);
+    splat_plane(kTexT);
+  }
   const DepthFunc depth_func = job.state.depth_func;
   const bool depth_write = job.state.depth_write;
   const TexEnv tex_env = job.state.tex_env;
@@ -246,7 +258,7 @@ void fill_with(const BlockJob& job) {
     if (!whole) mask &= band.rows_inside & ((column + kLaneColumn) < width);
     const BandBase& base = band.base;
     const BandMemory& memory = band.memory;
-    auto evaluate = [&](F32 row_base, Interpolant i) { return row_base + dfdx[i] * ox; };
+    auto evaluate = [&](F32 row_base, Interpolant i) { return row_base + planes[i].dfdx * ox; };
     if constexpr (kDepthTest != DepthTest::kOff) {
       const U32 fragment_depth = lanes::depth_to_stored(evaluate(base.depth, kDepth));
       const U32 stored = whole ? load_block<4>(memory.depth, x) : load_lanes<4>(memory.depth, x, mask);

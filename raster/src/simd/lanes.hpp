@@ -24,8 +24,16 @@ using U32 = uint32_t __attribute__((vector_size(kLanes * sizeof(uint32_t))));
 /// 16-bit lanes, for loading and storing RGB565 pixels only (arithmetic stays in 32-bit lanes).
 using U16 = uint16_t __attribute__((vector_size(kLanes * sizeof(uint16_t))));
 
+/// v in every lane. On x86 a broadcast: F32{} + v would first add +0.0, which the compiler must keep
+/// (it turns −0.0 into +0.0), an extra instruction for every value splatted at run time.
 inline F32 splat(float v) {
+#if defined(__AVX2__)
+  return reinterpret_cast<F32>(_mm256_set1_ps(v));
+#elif defined(__SSE2__)
+  return reinterpret_cast<F32>(_mm_set1_ps(v));
+#else
   return F32{} + v;
+#endif
 }
 inline I32 splat(int32_t v) {
   return I32{} + v;
