@@ -67,12 +67,16 @@ Result<std::unique_ptr<EyeWorkers>> EyeWorkers::create(std::array<std::unique_pt
     workers->eyes_[i].buffers = std::move(buffers.value());
   }
   // One thread renders both eyes in turn; more split between the eyes, which then run in parallel
-  // (the left eye's share includes the calling thread, the right eye's its eye worker).
+  // (the left eye's share includes the calling thread, the right eye's its eye worker), and each
+  // eye's thread may help the other eye's renderer (one helper slot).
   const int left_threads = threads == 1 ? 1 : (threads + 1) / 2;
   const int right_threads = threads == 1 ? 1 : threads / 2;
+  const int helpers = threads == 1 ? 0 : 1;
   for (size_t i = 0; i < 2; ++i) {
-    Status status = workers->eyes_[i].loop->set_render_threads(i == 0 ? left_threads : right_threads);
+    FrameLoop& loop = *workers->eyes_[i].loop;
+    Status status = loop.set_render_threads(i == 0 ? left_threads : right_threads, helpers);
     if (!status.ok()) return Error{"eye workers: eye " + std::to_string(i) + ": " + status.error().message};
+    loop.tile_renderer().set_publish_signal(&workers->signals_[i].wake);
   }
   workers->threads_ = threads;
   if (threads >= 2) {
@@ -114,11 +118,36 @@ void EyeWorkers::render_one(Eye& eye) {
   eye.loop->render_eye(eye.camera, eye.buffers->target(), eye.buffers->viewport(), &eye.timings.frame);
 }
 
+void EyeWorkers::finish_eye(int eye) {
+  EyeSignal& signal = signals_[static_cast<size_t>(eye)];
+  signal.done_frame.store(frame_, std::memory_order_release);
+  signal.wake.fetch_add(1, std::memory_order_release);
+  signal.wake.notify_all();
+}
+
+void EyeWorkers::help_until_done(int eye) {
+  EyeSignal& signal = signals_[static_cast<size_t>(eye)];
+  raster::TileRenderer& tiles = eyes_[static_cast<size_t>(eye)].loop->tile_renderer();
+  for (;;) {
+    // Read `wake` before looking: a publish or finish after this makes the wait return at once.
+    const uint32_t seen = signal.wake.load(std::memory_order_acquire);
+    if (signal.done_frame.load(std::memory_order_acquire) == frame_) return;
+    tiles.help_fill(0);
+    signal.wake.wait(seen, std::memory_order_acquire);
+  }
+}
+
 void EyeWorkers::worker_main() {
   for (;;) {
-    start_.acquire();
+    start_.acquire();  // orders the caller's writes (time, cameras, frame_, job) before our reads
     if (stopping_) return;
-    render_one(eyes_[1]);
+    if (single_eye_ < 0) {
+      render_one(eyes_[1]);
+      finish_eye(1);
+      help_until_done(0);
+    } else {
+      help_until_done(single_eye_);
+    }
     done_.release();
   }
 }
@@ -127,21 +156,46 @@ void EyeWorkers::render_single(int eye, double t, const hmd::Camera& camera) {
   t_ = t;
   Eye& one = eyes_[static_cast<size_t>(eye)];
   one.camera = camera;
-  render_one(one);
+  ++frame_;
+  if (worker_.joinable()) {
+    single_eye_ = eye;
+    start_.release();
+    render_one(one);
+    finish_eye(eye);
+    done_.acquire();
+  } else {
+    render_one(one);
+  }
 }
 
 void EyeWorkers::render(double t, const hmd::Camera& left, const hmd::Camera& right) {
   t_ = t;
   eyes_[0].camera = left;
   eyes_[1].camera = right;
+  ++frame_;
   if (worker_.joinable()) {
+    single_eye_ = -1;
     start_.release();  // the semaphore orders the writes above before the worker reads them
     render_one(eyes_[0]);
+    finish_eye(0);
+    help_until_done(1);
     done_.acquire();
   } else {
     render_one(eyes_[0]);
     render_one(eyes_[1]);
   }
+}
+
+uint64_t EyeWorkers::tiles_stolen(int eye) const {
+  return eyes_[static_cast<size_t>(eye)].loop->tile_renderer().helped_tiles();
+}
+
+Status EyeWorkers::set_right_eye_tiles_all_stolen(bool enabled) {
+  if (threads_ < 2) {
+    return Error{"eye workers: stealing the right eye's tiles needs 2 threads or more; this has " +
+                 std::to_string(threads_)};
+  }
+  return eyes_[1].loop->tile_renderer().set_fill_by_helpers_only(enabled);
 }
 
 }  // namespace gazelight::engine

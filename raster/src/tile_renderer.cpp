@@ -5,7 +5,10 @@
 // into per-tile lists by counting (two passes over the items, in submission order, so each list
 // keeps that order), then the pool's threads take tiles from an atomic counter and fill each one's
 // list with the draw's rectangle cut to the tile. Tiles are disjoint, so threads never write the
-// same pixel, and which thread fills a tile does not change its bits.
+// same pixel, and which thread fills a tile does not change its bits. Helper threads from outside
+// (help_fill()) take tiles from the same counter while the flush is open to them: one atomic word
+// holds the open bit and how many helpers are inside, so that closing it and waiting for the last
+// helper to leave needs no lock.
 #include "gazelight/raster/tile_renderer.hpp"
 
 #include <sched.h>
@@ -60,10 +63,15 @@ struct BinItem {
 
 constexpr uint32_t kNoTriangle = 0xFFFFFFFFu;
 
-// Per-thread fragment counts, a cache line each (threads add to them in every fill).
+// Per-thread fragment counts, a cache line each (threads add to them in every fill), and the tiles
+// a helper filled.
 struct alignas(64) ThreadStats {
   DrawStats stats;
+  uint64_t tiles = 0;
 };
+
+// helper_state_: the flush is open to helpers, and (the low bits) how many are inside it.
+constexpr uint32_t kOpenToHelpers = 0x80000000u;
 
 }  // namespace
 
@@ -74,6 +82,11 @@ class TileRendererImpl {
   int threads() const { return pool_ != nullptr ? pool_->threads() : 1; }
   int tile_size() const { return tile_size_; }
   uint64_t early_flushes() const { return early_flushes_; }
+  uint64_t helped_tiles() const { return helped_tiles_; }
+  int helpers() const { return options_.helpers; }
+  void set_publish_signal(std::atomic<uint32_t>* signal) { publish_signal_ = signal; }
+  void set_fill_by_helpers_only(bool enabled) { fill_by_helpers_only_ = enabled; }
+  int help_fill(int helper);
 
   void begin(const RenderTarget& target);
   void clear(std::optional<Rgba8> color, std::optional<double> depth, const PixelRect& rect);
@@ -94,7 +107,11 @@ class TileRendererImpl {
   void fill_recorded();
   void bin();
   void fill_tiles(int thread_index);
+  int fill_unclaimed_tiles(DrawStats& stats);
   void fill_tile(int tile, DrawStats& stats);
+  void open_to_helpers();
+  void wait_until_helpers_claimed_every_tile();
+  void close_to_helpers();
 
   TileRendererOptions options_;
   int tile_size_ = 64;
@@ -123,6 +140,12 @@ class TileRendererImpl {
   std::atomic<int> next_tile_{0};
   DrawStats fill_stats_;
   uint64_t early_flushes_ = 0;
+
+  // Helpers (help_fill()): its own cache line, since helpers and the owner all write it.
+  alignas(64) std::atomic<uint32_t> helper_state_{0};
+  std::atomic<uint32_t>* publish_signal_ = nullptr;
+  bool fill_by_helpers_only_ = false;
+  uint64_t helped_tiles_ = 0;
 };
 
 namespace {
@@ -153,6 +176,10 @@ Result<std::unique_ptr<TileRendererImpl>> TileRendererImpl::create(const TileRen
     return Error{"tile renderer: draw_capacity = " + std::to_string(options.draw_capacity) +
                  "; must be 1..1048576"};
   }
+  if (options.helpers < 0 || options.helpers > kMaxRenderThreads) {
+    return Error{"tile renderer: helpers = " + std::to_string(options.helpers) + "; must be 0.." +
+                 std::to_string(kMaxRenderThreads)};
+  }
   std::unique_ptr<TileRendererImpl> impl(new TileRendererImpl());
   impl->options_ = options;
   impl->tile_size_ = options.tile_size;
@@ -167,7 +194,9 @@ Result<std::unique_ptr<TileRendererImpl>> TileRendererImpl::create(const TileRen
   impl->tile_start_ = std::make_unique<uint32_t[]>(max_tiles + 1);
   impl->tile_cursor_ = std::make_unique<uint32_t[]>(max_tiles);
   impl->entries_ = std::make_unique<uint32_t[]>(impl->entry_capacity_);
-  impl->thread_stats_ = std::make_unique<ThreadStats[]>(static_cast<size_t>(options.threads));
+  // The renderer's threads first, then one slot per helper.
+  impl->thread_stats_ = std::make_unique<ThreadStats[]>(static_cast<size_t>(options.threads) +
+                                                        static_cast<size_t>(options.helpers));
   if (options.threads > 1) {
     Result<std::unique_ptr<detail::TileWorkerPool>> pool = detail::TileWorkerPool::create(options.threads);
     if (!pool.ok()) return Error{"tile renderer: " + pool.error().message};
@@ -297,18 +326,24 @@ void TileRendererImpl::fill_recorded() {
   if (item_count_ > 0 && target_valid_) {
     bin();
     next_tile_.store(0, std::memory_order_relaxed);
+    open_to_helpers();
     auto task = [](void* context, int thread_index) {
       static_cast<TileRendererImpl*>(context)->fill_tiles(thread_index);
     };
     // The pool's hand-offs order the binning above before the workers read it.
-    if (pool_ != nullptr) {
+    if (fill_by_helpers_only_) {
+      wait_until_helpers_claimed_every_tile();
+    } else if (pool_ != nullptr) {
       pool_->run(task, this);
     } else {
       task(this, 0);
     }
-    for (int i = 0; i < threads(); ++i) {
-      fill_stats_.fragments_written += thread_stats_[static_cast<size_t>(i)].stats.fragments_written;
-      thread_stats_[static_cast<size_t>(i)].stats = DrawStats{};
+    close_to_helpers();
+    for (int i = 0; i < threads() + options_.helpers; ++i) {
+      ThreadStats& slot = thread_stats_[static_cast<size_t>(i)];
+      fill_stats_.fragments_written += slot.stats.fragments_written;
+      helped_tiles_ += slot.tiles;
+      slot = ThreadStats{};
     }
   }
   triangle_count_ = 0;
@@ -319,12 +354,67 @@ void TileRendererImpl::fill_recorded() {
 }
 
 void TileRendererImpl::fill_tiles(int thread_index) {
-  DrawStats& stats = thread_stats_[static_cast<size_t>(thread_index)].stats;
+  fill_unclaimed_tiles(thread_stats_[static_cast<size_t>(thread_index)].stats);
+}
+
+int TileRendererImpl::fill_unclaimed_tiles(DrawStats& stats) {
   const int tile_count = tiles_x_ * tiles_y_;
+  int filled = 0;
   for (int tile = next_tile_.fetch_add(1, std::memory_order_relaxed); tile < tile_count;
        tile = next_tile_.fetch_add(1, std::memory_order_relaxed)) {
     fill_tile(tile, stats);
+    ++filled;
   }
+  return filled;
+}
+
+void TileRendererImpl::open_to_helpers() {
+  if (options_.helpers == 0) return;
+  // Release: a helper that enters (acquire) sees the bins, the target and the reset counter.
+  helper_state_.fetch_or(kOpenToHelpers, std::memory_order_release);
+  if (publish_signal_ != nullptr) {
+    publish_signal_->fetch_add(1, std::memory_order_release);
+    publish_signal_->notify_all();
+  }
+}
+
+void TileRendererImpl::wait_until_helpers_claimed_every_tile() {
+  // The counter only grows while the flush is open (helper_state_ could return to a value it had,
+  // and a wait on it would miss the change); a helper notifies it after exhausting it.
+  const int tile_count = tiles_x_ * tiles_y_;
+  for (int claimed = next_tile_.load(std::memory_order_relaxed); claimed < tile_count;
+       claimed = next_tile_.load(std::memory_order_relaxed)) {
+    next_tile_.wait(claimed, std::memory_order_relaxed);
+  }
+}
+
+void TileRendererImpl::close_to_helpers() {
+  if (options_.helpers == 0) return;
+  // Every tile is claimed by now; a helper entering after this finds the flush closed. The ones
+  // inside finish their last tile: wait for them (acquire: their pixels before our return).
+  helper_state_.fetch_and(~kOpenToHelpers, std::memory_order_acq_rel);
+  for (uint32_t state = helper_state_.load(std::memory_order_acquire); state != 0;
+       state = helper_state_.load(std::memory_order_acquire)) {
+    helper_state_.wait(state, std::memory_order_acquire);
+  }
+}
+
+int TileRendererImpl::help_fill(int helper) {
+  if (helper < 0 || helper >= options_.helpers) return 0;
+  uint32_t state = helper_state_.load(std::memory_order_relaxed);
+  do {
+    if ((state & kOpenToHelpers) == 0) return 0;
+  } while (!helper_state_.compare_exchange_weak(state, state + 1, std::memory_order_acquire,
+                                                std::memory_order_relaxed));
+  ThreadStats& slot = thread_stats_[static_cast<size_t>(threads()) + static_cast<size_t>(helper)];
+  const int filled = fill_unclaimed_tiles(slot.stats);
+  next_tile_.notify_all();  // for wait_until_helpers_claimed_every_tile()
+  slot.tiles += static_cast<uint64_t>(filled);
+  // Release: our pixels and counters before the owner's acquire in close_to_helpers().
+  // Once closed the state only falls, so close_to_helpers()' wait on it cannot miss a change.
+  helper_state_.fetch_sub(1, std::memory_order_release);
+  helper_state_.notify_all();
+  return filled;
 }
 
 void TileRendererImpl::fill_tile(int tile, DrawStats& stats) {
@@ -378,6 +468,24 @@ int TileRenderer::tile_size() const {
 }
 uint64_t TileRenderer::early_flushes() const {
   return impl_->early_flushes();
+}
+uint64_t TileRenderer::helped_tiles() const {
+  return impl_->helped_tiles();
+}
+
+int TileRenderer::help_fill(int helper) {
+  return impl_->help_fill(helper);
+}
+
+void TileRenderer::set_publish_signal(std::atomic<uint32_t>* signal) {
+  impl_->set_publish_signal(signal);
+}
+
+Status TileRenderer::set_fill_by_helpers_only(bool enabled) {
+  if (enabled && impl_->helpers() == 0)
+    return Error{"tile renderer: fill by helpers only needs helpers > 0 (TileRendererOptions::helpers)"};
+  impl_->set_fill_by_helpers_only(enabled);
+  return {};
 }
 
 void TileRenderer::begin(const RenderTarget& target) {

@@ -1,5 +1,6 @@
-// Steady-state stereo frames through EyeWorkers allocate nothing, with one thread and with two
-// (the allocation counter is process-wide, so the worker thread's allocations count too).
+// Steady-state stereo frames through EyeWorkers allocate nothing, with one thread and with two, also
+// when every tile of the right eye is stolen by the left eye's thread (the allocation counter is
+// process-wide, so the worker thread's allocations count too).
 #include <gtest/gtest.h>
 
 #include "engine_test_support.hpp"
@@ -10,11 +11,14 @@
 namespace gazelight::engine::test {
 namespace {
 
-void expect_no_allocation(const std::string& scene, int threads) {
+void expect_no_allocation(const std::string& scene, int threads, bool all_stolen = false) {
   Result<std::unique_ptr<EyeWorkers>> loaded =
       EyeWorkers::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/" + scene, 64, 48, threads);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   EyeWorkers& workers = *loaded.value();
+  if (all_stolen) {
+    ASSERT_TRUE(workers.set_right_eye_tiles_all_stolen(true).ok());
+  }
   auto frame = [&](double t) {
     const hmd::Camera camera =
         head_camera(workers.loop(0).head_path().pose(t), workers.loop(0).scene().camera, 64.0f / 48.0f);
@@ -34,6 +38,9 @@ TEST(EyeWorkersAllocation, HelicopterTwoThreads) {
 }
 TEST(EyeWorkersAllocation, TvRoomTwoThreads) {
   expect_no_allocation("tv-room.json", 2);
+}
+TEST(EyeWorkersAllocation, HelicopterTwoThreadsRightEyeTilesAllStolen) {
+  expect_no_allocation("helicopter.json", 2, true);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
-// Eye-parallel rendering: one and two threads give the same pixels as a single FrameLoop rendering
-// each eye in turn, the eyes' buffers share no page, and XRGB8888 eyes (what `gazelight run` renders)
-// have the RGB of RGBA8888 eyes on every shipped scene.
+// Eye-parallel rendering: 1..4 threads give the same pixels as a single FrameLoop rendering each eye
+// in turn on every shipped scene, also when the right eye's tiles are all stolen by the left eye's
+// thread (the balance path) and in render_single(), the eyes' buffers share no page, and XRGB8888
+// eyes (what `gazelight run` renders) have the RGB of RGBA8888 eyes on every shipped scene.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -42,51 +43,93 @@ bool same_pixels(const raster::ColorView& a, const raster::ColorView& b) {
   return true;
 }
 
+std::string thread_config_name(int threads, bool all_stolen) {
+  return std::to_string(threads) + " threads" + (all_stolen ? ", right eye's tiles all stolen" : "");
+}
+
 void expect_threads_match_reference(const std::string& scene) {
   const std::string path = std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/" + scene;
   auto reference = load_shipped(scene);
   ASSERT_NE(reference, nullptr);
-  Result<std::unique_ptr<EyeWorkers>> one = EyeWorkers::load(path, kWidth, kHeight, 1);
-  Result<std::unique_ptr<EyeWorkers>> two = EyeWorkers::load(path, kWidth, kHeight, 2);
-  // Eyes in parallel, and the left eye's tiles on two threads.
-  Result<std::unique_ptr<EyeWorkers>> three = EyeWorkers::load(path, kWidth, kHeight, 3);
-  ASSERT_TRUE(one.ok() && two.ok() && three.ok());
-  EXPECT_EQ(one.value()->threads(), 1);
-  EXPECT_EQ(two.value()->threads(), 2);
-  EXPECT_EQ(three.value()->threads(), 3);
-  EXPECT_EQ(three.value()->loop(0).render_threads(), 2);
-  EXPECT_EQ(three.value()->loop(1).render_threads(), 1);
+  struct Config {
+    int threads;
+    bool all_stolen;  // the test hook: the left eye's thread fills every tile of the right eye
+  };
+  // 3 and 4 threads also fill each eye's tiles on two threads (3: the left eye's only).
+  const Config configs[] = {{1, false}, {2, false}, {3, false}, {4, false}, {2, true}, {3, true}};
+  std::vector<std::unique_ptr<EyeWorkers>> workers;
+  for (const Config& config : configs) {
+    Result<std::unique_ptr<EyeWorkers>> loaded = EyeWorkers::load(path, kWidth, kHeight, config.threads);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded.value()->threads(), config.threads);
+    if (config.all_stolen) {
+      ASSERT_TRUE(loaded.value()->set_right_eye_tiles_all_stolen(true).ok());
+    }
+    workers.push_back(std::move(loaded.value()));
+  }
+  EXPECT_EQ(workers[2]->loop(0).render_threads(), 2);
+  EXPECT_EQ(workers[2]->loop(1).render_threads(), 1);
+  EXPECT_EQ(workers[3]->loop(1).render_threads(), 2);
   EyeTarget expected(kWidth, kHeight, raster::PixelFormat::kXrgb8888);  // EyeWorkers' default
   const double step = reference->duration_s() / 8.0;
   size_t nonblank_frames = 0;
   for (int frame = 0; frame < 8; ++frame) {
     const double t = step * frame;
     const StereoCameras eyes = cameras_at(*reference, t);
-    one.value()->render(t, eyes.left, eyes.right);
-    two.value()->render(t, eyes.left, eyes.right);
-    three.value()->render(t, eyes.left, eyes.right);
+    for (auto& w : workers) w->render(t, eyes.left, eyes.right);
     for (int eye = 0; eye < 2; ++eye) {
       reference->update(t);
       reference->render_eye(eye == 0 ? eyes.left : eyes.right, expected.target(), expected.viewport());
       const raster::ColorView want = expected.color.view();
-      EXPECT_TRUE(same_pixels(one.value()->color(eye), want))
-          << scene << " frame " << frame << " eye " << eye << ", one thread";
-      EXPECT_TRUE(same_pixels(two.value()->color(eye), want))
-          << scene << " frame " << frame << " eye " << eye << ", two threads";
-      EXPECT_TRUE(same_pixels(three.value()->color(eye), want))
-          << scene << " frame " << frame << " eye " << eye << ", three threads";
+      for (size_t c = 0; c < workers.size(); ++c) {
+        EXPECT_TRUE(same_pixels(workers[c]->color(eye), want))
+            << scene << " frame " << frame << " eye " << eye << ", "
+            << thread_config_name(configs[c].threads, configs[c].all_stolen);
+      }
       if (mean_luma(expected.color, 0, 0, kWidth, kHeight) > 1.0) ++nonblank_frames;
     }
   }
   EXPECT_GT(nonblank_frames, 8u) << "the comparison needs rendered content";
+  // Each frame opens at least one flush of 2×2 tiles (96×72 in 64-pixel tiles); all were stolen.
+  EXPECT_GE(workers[4]->tiles_stolen(1), 8u * 4u) << scene;
+  EXPECT_GE(workers[5]->tiles_stolen(1), 8u * 4u) << scene;
+  EXPECT_EQ(workers[0]->tiles_stolen(0) + workers[0]->tiles_stolen(1), 0u)
+      << "one thread has no one to steal";
+
+  // render_single(): the worker fills the right eye's tiles while the caller waits for them.
+  const double t = reference->duration_s() / 3.0;
+  const StereoCameras eyes = cameras_at(*reference, t);
+  reference->update(t);
+  reference->render_eye(eyes.right, expected.target(), expected.viewport());
+  const uint64_t stolen_before = workers[4]->tiles_stolen(1);
+  workers[4]->render_single(1, t, eyes.right);
+  EXPECT_TRUE(same_pixels(workers[4]->color(1), expected.color.view())) << scene << ", render_single";
+  EXPECT_GE(workers[4]->tiles_stolen(1) - stolen_before, 4u) << scene;
 }
 
-TEST(EyeWorkers, HelicopterOneAndTwoThreadsMatchTheSingleLoop) {
+TEST(EyeWorkers, HelicopterOneToFourThreadsMatchTheSingleLoop) {
   expect_threads_match_reference("helicopter.json");
 }
 
-TEST(EyeWorkers, TvRoomOneAndTwoThreadsMatchTheSingleLoop) {
+TEST(EyeWorkers, TvRoomOneToFourThreadsMatchTheSingleLoop) {
   expect_threads_match_reference("tv-room.json");
+}
+
+TEST(EyeWorkers, DemoOneToFourThreadsMatchTheSingleLoop) {
+  expect_threads_match_reference("demo.json");
+}
+
+TEST(EyeWorkers, LitDemoOneToFourThreadsMatchTheSingleLoop) {
+  expect_threads_match_reference("lit-demo.json");
+}
+
+TEST(EyeWorkers, StealingEveryTileNeedsASecondThread) {
+  Result<std::unique_ptr<EyeWorkers>> workers =
+      EyeWorkers::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/helicopter.json", kWidth, kHeight, 1);
+  ASSERT_TRUE(workers.ok());
+  const Status status = workers.value()->set_right_eye_tiles_all_stolen(true);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error().message.find("needs 2 threads"), std::string::npos) << status.error().message;
 }
 
 /// Every scene file shipped in scenes/.

@@ -1,11 +1,14 @@
 // The tile renderer gives draw_triangles()' bits for every tile size and thread count: random
 // triangles under every render state, 10,000 small and large random triangles (loose and indexed)
-// under the states each fill kernel handles, early flushes, clears between draws, and the counters.
+// under the states each fill kernel handles, early flushes, clears between draws, and the counters;
+// also when a helper thread from outside steals tiles (help_fill()), or is made to fill them all.
 // A failure prints both frames' hashes and the first differing pixel.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "frame_compare.hpp"
@@ -247,6 +250,107 @@ TEST(TileRenderer, EarlyFlushesAndClearsKeepTheOrder) {
   }
 }
 
+// A thread outside the renderer that fills its open flushes until destroyed, as the other eye's
+// thread does in engine::EyeWorkers: it waits on the publish signal while no flush is open.
+class HelperThread {
+ public:
+  explicit HelperThread(TileRenderer& tiles) : tiles_(tiles) {
+    tiles_.set_publish_signal(&wake_);
+    thread_ = std::thread([this] { run(); });
+  }
+  ~HelperThread() {
+    stopping_.store(true, std::memory_order_release);
+    wake_.fetch_add(1, std::memory_order_release);
+    wake_.notify_all();
+    thread_.join();
+    tiles_.set_publish_signal(nullptr);
+  }
+  HelperThread(const HelperThread&) = delete;
+  HelperThread& operator=(const HelperThread&) = delete;
+
+ private:
+  void run() {
+    for (;;) {
+      const uint32_t seen = wake_.load(std::memory_order_acquire);
+      if (stopping_.load(std::memory_order_acquire)) return;
+      tiles_.help_fill(0);
+      wake_.wait(seen, std::memory_order_acquire);
+    }
+  }
+  TileRenderer& tiles_;
+  std::atomic<uint32_t> wake_{0};
+  std::atomic<bool> stopping_{false};
+  std::thread thread_;
+};
+
+std::unique_ptr<TileRenderer> make_helped_renderer(int threads, int tile_size, size_t triangles = 16384,
+                                                   size_t draws = 512) {
+  TileRendererOptions options;
+  options.threads = threads;
+  options.tile_size = tile_size;
+  options.triangle_capacity = triangles;
+  options.draw_capacity = draws;
+  options.helpers = 1;
+  Result<std::unique_ptr<TileRenderer>> renderer = TileRenderer::create(options);
+  EXPECT_TRUE(renderer.ok()) << renderer.error().message;
+  return renderer.ok() ? std::move(renderer.value()) : nullptr;
+}
+
+// Stolen tiles: with the owner filling none (the test hook), the helper fills every tile of every
+// flush; with the owner filling too, they race for the counter. Either way the immediate bits and
+// counters, on one and two owner threads, 16- and 64-pixel tiles, with early flushes and a clear.
+TEST(TileRenderer, TilesFilledByAHelperThreadMatchImmediate) {
+  std::mt19937 rng(11);
+  std::vector<ClipVertex> vertices = random_triangles(rng, 3000, 1.1f);
+  const std::vector<ClipVertex> large = random_triangles(rng, 30, 40.0f);
+  vertices.insert(vertices.end(), large.begin(), large.end());
+  RenderState state;
+  state.viewport = {0, 0, 320, 240};
+  state.cull = CullMode::kBack;
+  state.secondary_color = true;
+  const std::vector<Draw> draws{{state, vertices, {}}};
+  DrawStats reference_stats;
+  const Frame reference = render_immediate(draws, PixelFormat::kXrgb8888, 320, 240, reference_stats);
+  EXPECT_GT(reference_stats.fragments_written, 30000u) << "the frame must actually draw";
+  struct Config {
+    int threads, tile_size;
+    bool helpers_only;
+  };
+  for (const Config config :
+       {Config{1, 16, true}, Config{2, 64, true}, Config{1, 64, false}, Config{2, 16, false}}) {
+    std::unique_ptr<TileRenderer> tiles = make_helped_renderer(config.threads, config.tile_size);
+    ASSERT_NE(tiles, nullptr);
+    ASSERT_TRUE(tiles->set_fill_by_helpers_only(config.helpers_only).ok());
+    const HelperThread helper(*tiles);
+    const std::string what = std::to_string(config.threads) + " owner threads, " +
+                             std::to_string(config.tile_size) + "-pixel tiles, " +
+                             (config.helpers_only ? "every tile stolen" : "racing for tiles");
+    const uint64_t helped_before = tiles->helped_tiles();
+    const uint64_t early_before = tiles->early_flushes();
+    DrawStats stats;
+    const Frame binned = render_binned(*tiles, draws, PixelFormat::kXrgb8888, 320, 240, stats);
+    expect_identical(reference, binned, what);
+    expect_same_counters(reference_stats, stats, what);
+    const int tile_count =
+        ((320 + config.tile_size - 1) / config.tile_size) * ((240 + config.tile_size - 1) / config.tile_size);
+    // Every tile of every flush (the guard-band triangles fill the bins: early flushes too).
+    const uint64_t flushes = tiles->early_flushes() - early_before + 1;
+    if (config.helpers_only) {
+      EXPECT_EQ(tiles->helped_tiles() - helped_before, flushes * uint64_t(tile_count)) << what;
+    }
+  }
+  // Early flushes (tiny capacities) open one flush after another; the helper takes all of each.
+  std::unique_ptr<TileRenderer> tiles = make_helped_renderer(1, 16, 500, 4);
+  ASSERT_NE(tiles, nullptr);
+  ASSERT_TRUE(tiles->set_fill_by_helpers_only(true).ok());
+  const HelperThread helper(*tiles);
+  DrawStats stats;
+  const Frame binned = render_binned(*tiles, draws, PixelFormat::kXrgb8888, 320, 240, stats);
+  expect_identical(reference, binned, "every tile stolen, early flushes");
+  EXPECT_GE(tiles->early_flushes(), 4u);
+  EXPECT_EQ(tiles->helped_tiles(), (tiles->early_flushes() + 1) * 300u);
+}
+
 TEST(TileRenderer, InvalidOptionsAndTargetsAreReportedNotDrawn) {
   TileRendererOptions options;
   options.threads = 0;
@@ -258,10 +362,19 @@ TEST(TileRenderer, InvalidOptionsAndTargetsAreReportedNotDrawn) {
   bad = TileRenderer::create(options);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("tile_size = 20"), std::string::npos) << bad.error().message;
+  options.tile_size = 64;
+  options.helpers = -1;
+  bad = TileRenderer::create(options);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("helpers = -1"), std::string::npos) << bad.error().message;
 
   // A target without pixels records nothing and flushes nothing; a valid one afterwards draws.
   std::unique_ptr<TileRenderer> tiles = make_renderer(2, 64);
   ASSERT_NE(tiles, nullptr);
+  // Filling by helpers only without any would wait for ever: refused.
+  const Status no_helpers = tiles->set_fill_by_helpers_only(true);
+  ASSERT_FALSE(no_helpers.ok());
+  EXPECT_NE(no_helpers.error().message.find("helpers > 0"), std::string::npos) << no_helpers.error().message;
   std::mt19937 rng(5);
   Draw d;
   d.state.viewport = {0, 0, 40, 30};

@@ -7,11 +7,22 @@
 // thread, left then right. With two or more, the right eye has a persistent worker thread and the
 // left eye renders on the calling thread meanwhile, and each eye's loop fills its tiles on its share
 // of the threads (FrameLoop::set_render_threads(): the left eye gets (threads + 1) / 2, the right
-// threads / 2). After create() nothing allocates and nothing throws; render() returns when both
-// eyes are finished.
+// threads / 2).
+//
+// The split is balanced at run time: an eye's thread that has finished its own eye does not wait
+// idle but takes the other eye's unclaimed tiles (raster::TileRenderer::help_fill(), the same atomic
+// tile counter the owner's threads use) until that eye is done too, blocking on an atomic wait
+// (futex) whenever the other eye has no tiles open. So two cores of unequal speed (big.LITTLE, or
+// this machine's two CPUs) finish a frame together as long as the slower eye is still filling
+// tiles; its serial part (update, controllers, lighting, vertex stage, binning) is not shared.
+// render_single() lets the worker fill tiles of the one eye the same way. Which thread fills a tile
+// does not change its bits. After create() nothing allocates and nothing throws; render() returns
+// when both eyes are finished.
 #pragma once
 
 #include <array>
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <semaphore>
 #include <string>
@@ -83,7 +94,8 @@ class EyeWorkers {
   /// camera into its own buffers. Returns when both eyes are done.
   void render(double t, const hmd::Camera& left, const hmd::Camera& right);
   /// Renders eye `eye` (0 left, 1 right) alone at scene time `t` on the calling thread (and its
-  /// tile threads), e.g. one eye per refresh of frame-sequential output, each with its own late pose.
+  /// tile threads; with two threads or more the eye worker helps fill its tiles), e.g. one eye per
+  /// refresh of frame-sequential output, each with its own late pose.
   void render_single(int eye, double t, const hmd::Camera& camera);
 
   /// Render threads in total (the eye worker and every tile worker counted, the caller too).
@@ -92,6 +104,13 @@ class EyeWorkers {
   const raster::ColorView& color(int eye) const { return eyes_[static_cast<size_t>(eye)].buffers->color(); }
   /// Timings of eye `eye` in the last render().
   const EyeTimings& timings(int eye) const { return eyes_[static_cast<size_t>(eye)].timings; }
+  /// Tiles of eye `eye` filled by the other eye's thread so far (0 with one thread).
+  uint64_t tiles_stolen(int eye) const;
+
+  /// Test hook: when on, the right eye's own threads fill none of its tiles, so every one is stolen
+  /// (by the left eye's thread in render(), by the worker in render_single(1)) and a test can check
+  /// that stolen tiles give the same bits. Needs two threads or more (an error otherwise).
+  Status set_right_eye_tiles_all_stolen(bool enabled);
 
  private:
   struct Eye {
@@ -100,12 +119,27 @@ class EyeWorkers {
     hmd::Camera camera;
     EyeTimings timings;
   };
+  // What an eye's helpers wait on, a cache line per eye: `wake` changes whenever the eye opens tiles
+  // to helpers (its TileRenderer's publish signal) and when it is done (done_frame = frame_).
+  struct alignas(64) EyeSignal {
+    std::atomic<uint32_t> wake{0};
+    std::atomic<uint64_t> done_frame{0};
+  };
   EyeWorkers() = default;
   void render_one(Eye& eye);
+  // Tells eye `eye`'s helpers that it is done for this frame.
+  void finish_eye(int eye);
+  // Fills tiles of eye `eye` whenever it opens some, until it is done.
+  void help_until_done(int eye);
   void worker_main();
 
   std::array<Eye, 2> eyes_;
+  std::array<EyeSignal, 2> signals_;
   double t_ = 0.0;
+  uint64_t frame_ = 0;
+  // The worker's job: −1 renders the right eye and then helps the left; 0 or 1 helps only that eye
+  // (render_single()).
+  int single_eye_ = -1;
   int threads_ = 1;
   std::thread worker_;
   std::binary_semaphore start_{0};

@@ -50,9 +50,13 @@ class FrameLoop {
   /// calling thread and threads − 1 persistent workers filling tiles of the eye in parallel. The
   /// frames are bit-identical for every count. create() sets 1 (binned, calling thread only). Not
   /// for the frame loop itself: it allocates. Fails, leaving the previous setting, when `threads`
-  /// is outside 1 .. raster::kMaxRenderThreads or a thread cannot be started.
-  Status set_render_threads(int threads);
+  /// is outside 1 .. raster::kMaxRenderThreads or a thread cannot be started. `helpers` threads
+  /// from outside may join its flushes through tile_renderer().help_fill() (EyeWorkers' other eye).
+  Status set_render_threads(int threads, int helpers = 0);
   int render_threads() const;
+  /// The renderer the binned path draws through (replaced by set_render_threads()).
+  raster::TileRenderer& tile_renderer() { return *tiles_; }
+  const raster::TileRenderer& tile_renderer() const { return *tiles_; }
   /// Off: every draw call is rasterized at once with draw_triangles() (the reference; one thread,
   /// whatever set_render_threads() said). On (the default after create()): binned.
   void set_tile_binning(bool enabled) { tile_binning_ = enabled; }

@@ -15,8 +15,15 @@
 // flushed early, which keeps every tile's order). Recording and flushing allocate nothing and
 // throw nothing. The vertex and index spans passed to submit() are read during the call only; the
 // texture a RenderState points to must stay valid until flush().
+//
+// Helpers: threads outside the renderer (e.g. the other eye's thread once its own eye is done) can
+// join a flush with help_fill() and take tiles from the same atomic counter as the renderer's own
+// threads. A flush publishes its bins with a release before the first tile is handed out and, before
+// it returns, waits (blocking, not spinning) until every helper inside it has left, acquiring their
+// pixels; so the target is complete when flush() returns, whoever filled which tile.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -45,6 +52,9 @@ struct TileRendererOptions {
   size_t triangle_capacity = 8192;
   /// Draw calls and clears held before an early flush.
   size_t draw_capacity = 512;
+  /// Threads outside the renderer that may call help_fill() at the same time, 0 .. kMaxRenderThreads
+  /// (each needs its own fragment counters). 0: flushes are never opened to helpers.
+  int helpers = 0;
 };
 
 /// The number of CPUs this process may run on (at least 1): the default thread count.
@@ -86,6 +96,21 @@ class TileRenderer {
 
   /// Early flushes so far (capacity reached), for tests and tuning.
   uint64_t early_flushes() const;
+
+  /// For a helper thread: fills unclaimed tiles of the flush in progress, if there is one, and
+  /// returns how many it filled (0 when no flush is open or its tiles are all taken). Never blocks
+  /// and may be called at any time, concurrently with anything the owning thread does; `helper`
+  /// (0 .. helpers − 1) is the caller's own counter slot: two concurrent callers use two slots.
+  int help_fill(int helper);
+  /// `signal` (or nullptr) is incremented (release) and notified every time a flush opens its tiles
+  /// to helpers, so that a helper can std::atomic::wait() on it instead of polling. Not during a flush.
+  void set_publish_signal(std::atomic<uint32_t>* signal);
+  /// Tiles filled by helpers so far (summed when each flush ends).
+  uint64_t helped_tiles() const;
+  /// Test hook: when on, the renderer's own threads fill no tile and flush() waits until helpers have
+  /// filled them all, so a test can check that stolen tiles give the same bits. Needs helpers > 0 (an
+  /// error otherwise) and a helper that does come, or flush() waits for ever.
+  Status set_fill_by_helpers_only(bool enabled);
 
  private:
   explicit TileRenderer(std::unique_ptr<TileRendererImpl> impl);
