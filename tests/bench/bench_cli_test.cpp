@@ -19,7 +19,7 @@ std::string test_dir() {
 
 /// A 160×120-per-eye side-by-side HMD, so that softpipe's rows take seconds, not minutes.
 std::string small_hmd(const std::string& dir) {
-  const std::string path = dir + "/small-hmd.json";
+  std::string path = dir + "/small-hmd.json";
   std::ofstream(path) << R"({"name": "small", "eye_width": 160, "eye_height": 120, "fov_diagonal_deg": 40,
                              "stereo": "side-by-side"})";
   return path;
@@ -37,18 +37,26 @@ CliRun run_bench(const std::string& dir, const std::string& arguments) {
   return gazelight::test::run_shell(std::string(GAZELIGHT_CLI) + " bench " + arguments, dir);
 }
 
-TEST(BenchCli, MeasuresGazelightAndEveryMesaRowAndWritesJsonAndChart) {
-  const std::string dir = test_dir();
-  const std::string json_path = dir + "/bench.json";
-  const std::string chart_path = dir + "/bench.png";
-  const CliRun run =
-      run_bench(dir, "--scene " + std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/helicopter.json --hmd " +
-                         small_hmd(dir) + " --threads 2 --frames 4 --warmup 2 --rounds 2 --json " +
-                         json_path + " --chart " + chart_path);
+/// `gazelight bench` of the helicopter on the small HMD with one and two threads and every Mesa row
+/// asked for, writing dir/bench.json and dir/bench.png.
+CliRun bench_helicopter_with_mesa_rows(const std::string& dir) {
+  return run_bench(dir, "--scene " + std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/helicopter.json --hmd " +
+                            small_hmd(dir) + " --threads 2 --frames 4 --warmup 2 --rounds 2 --json " + dir +
+                            "/bench.json --chart " + dir + "/bench.png");
+}
+
+/// The JSON report at `path`, or a discarded value (not an object) if it is missing or invalid.
+nlohmann::json read_report(const std::string& path) {
+  std::ifstream file(path);
+  if (!file.good()) return nlohmann::json(nlohmann::json::value_t::discarded);
+  return nlohmann::json::parse(file, nullptr, false);
+}
+
+/// What both builds report the same way: the run succeeded, the JSON header, the per-stage split
+/// of both gazelight configurations, their two renderer rows, and the chart.
+void expect_gazelight_measured(const CliRun& run, const nlohmann::json& report, const std::string& dir) {
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
-  std::ifstream json_file(json_path);
-  ASSERT_TRUE(json_file.good()) << json_path;
-  const nlohmann::json report = nlohmann::json::parse(json_file);
+  ASSERT_TRUE(report.is_object()) << "no valid JSON in " << dir << "/bench.json";
   EXPECT_EQ(report["eye_width"], 160);
   EXPECT_EQ(report["frames"], 4);
   EXPECT_EQ(report["rounds"], 2);
@@ -68,27 +76,66 @@ TEST(BenchCli, MeasuresGazelightAndEveryMesaRowAndWritesJsonAndChart) {
     EXPECT_GT(stages["raster"]["p50_ms"].get<double>(), 0.0);
   }
   const nlohmann::json& renderers = report["renderers"];
-  ASSERT_EQ(renderers.size(), 5u);
+  ASSERT_EQ(renderers.size(), 5u) << "two gazelight rows and three Mesa rows, measured or not";
   EXPECT_EQ(renderers[0]["name"], "gazelight, 1 thread");
   EXPECT_EQ(renderers[1]["name"], "gazelight, 2 threads");
-  for (const nlohmann::json& row : renderers) {
-    const std::string name = row["name"].get<std::string>();
-    ASSERT_FALSE(row.contains("failure")) << name << ": " << row["failure"];
-    EXPECT_GT(row["frame"]["p50_ms"].get<double>(), 0.0) << name;
-    EXPECT_EQ(row["frame"]["frames"], 4) << name;
-    if (!row["gazelight"].get<bool>()) {
-      EXPECT_GT(row["gazelight_over_mesa"].get<double>(), 0.0) << name;
-    }
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_TRUE(renderers[i]["gazelight"].get<bool>());
+    ASSERT_FALSE(renderers[i].contains("failure")) << renderers[i]["failure"];
+    EXPECT_GT(renderers[i]["frame"]["p50_ms"].get<double>(), 0.0);
+    EXPECT_EQ(renderers[i]["frame"]["frames"], 4);
   }
   EXPECT_EQ(renderers[2]["name"], "Mesa llvmpipe LP_NUM_THREADS=0");
-  EXPECT_EQ(renderers[2]["compared_with"], "gazelight, 1 thread");
   EXPECT_EQ(renderers[3]["name"], "Mesa llvmpipe LP_NUM_THREADS=2");
-  EXPECT_EQ(renderers[3]["compared_with"], "gazelight, 2 threads");
   EXPECT_EQ(renderers[4]["name"], "Mesa softpipe");
-  // The table on stdout, and a PNG chart.
-  EXPECT_NE(run.out.find("gazelight/Mesa"), std::string::npos) << run.out;
-  expect_png_file(chart_path);
+  expect_png_file(dir + "/bench.png");
 }
+
+// GAZELIGHT_BENCH_HAS_OSMESA (tests/bench/CMakeLists.txt) follows GAZELIGHT_WITH_OSMESA: the x86
+// builds have OSMesa (tools/install-deps.sh installs it; if it is missing this test fails saying
+// "built without OSMesa"), the ARM cross builds do not (llvmpipe's LLVM JIT under qemu-user).
+#if GAZELIGHT_BENCH_HAS_OSMESA
+TEST(BenchCli, MeasuresGazelightAndEveryMesaRowAndWritesJsonAndChart) {
+  const std::string dir = test_dir();
+  const CliRun run = bench_helicopter_with_mesa_rows(dir);
+  const nlohmann::json report = read_report(dir + "/bench.json");
+  ASSERT_NO_FATAL_FAILURE(expect_gazelight_measured(run, report, dir));
+  const nlohmann::json& renderers = report["renderers"];
+  for (int i = 2; i < 5; ++i) {
+    const std::string name = renderers[i]["name"].get<std::string>();
+    ASSERT_FALSE(renderers[i].contains("failure")) << name << ": " << renderers[i]["failure"];
+    EXPECT_FALSE(renderers[i]["gazelight"].get<bool>()) << name;
+    EXPECT_GT(renderers[i]["frame"]["p50_ms"].get<double>(), 0.0) << name;
+    EXPECT_EQ(renderers[i]["frame"]["frames"], 4) << name;
+    EXPECT_GT(renderers[i]["gazelight_over_mesa"].get<double>(), 0.0) << name;
+  }
+  EXPECT_EQ(renderers[2]["compared_with"], "gazelight, 1 thread");
+  EXPECT_EQ(renderers[3]["compared_with"], "gazelight, 2 threads");
+  EXPECT_EQ(renderers[4]["compared_with"], "gazelight, 1 thread");
+  // The table on stdout.
+  EXPECT_NE(run.out.find("gazelight/Mesa"), std::string::npos) << run.out;
+}
+#else
+// Built without OSMesa, `gazelight bench` still measures gazelight and succeeds; each Mesa row is
+// in the table and the JSON as not measured, saying why, with no times and no ratio.
+TEST(BenchCli, WithoutOsmesaMeasuresGazelightAndReportsEachMesaRowNotMeasured) {
+  const std::string dir = test_dir();
+  const CliRun run = bench_helicopter_with_mesa_rows(dir);
+  const nlohmann::json report = read_report(dir + "/bench.json");
+  ASSERT_NO_FATAL_FAILURE(expect_gazelight_measured(run, report, dir));
+  const nlohmann::json& renderers = report["renderers"];
+  for (int i = 2; i < 5; ++i) {
+    const std::string name = renderers[i]["name"].get<std::string>();
+    EXPECT_FALSE(renderers[i]["gazelight"].get<bool>()) << name;
+    ASSERT_TRUE(renderers[i].contains("failure")) << name << " was measured in a build without OSMesa";
+    EXPECT_NE(renderers[i]["failure"].get<std::string>().find("built without OSMesa"), std::string::npos)
+        << name << ": " << renderers[i]["failure"];
+    EXPECT_FALSE(renderers[i].contains("frame")) << name;
+    EXPECT_FALSE(renderers[i].contains("gazelight_over_mesa")) << name;
+  }
+  EXPECT_NE(run.out.find("not measured: built without OSMesa"), std::string::npos) << run.out;
+}
+#endif
 
 TEST(BenchCli, SceneByNameWithoutMesaRows) {
   const std::string dir = test_dir();
@@ -184,7 +231,7 @@ TEST(BenchCli, TrackerThatCannotOpenFailsNamingIt) {
 TEST(BenchCli, VideoDeviceThatDoesNotOpenIsBadInputNamingIt) {
   const std::string dir = test_dir();
   const std::string json_path = dir + "/bench.json";
-  for (const std::string device : {dir + "/no-such-video", std::string("/dev/null")}) {
+  for (const std::string& device : {dir + "/no-such-video", std::string("/dev/null")}) {
     const CliRun run =
         run_bench(dir, "--scene tv-room --hmd " + small_hmd(dir) +
                            " --frames 2 --warmup 0 --no-mesa --video " + device + " --json " + json_path);
