@@ -63,8 +63,15 @@ endif()
 # on the build type).
 if(NOT GAZELIGHT_SANITIZE)
   add_test(NAME lint.clang_format COMMAND ${PROJECT_SOURCE_DIR}/tools/lint.sh format)
-  add_test(NAME lint.clang_tidy COMMAND ${PROJECT_SOURCE_DIR}/tools/lint.sh tidy ${PROJECT_BINARY_DIR})
-  set_tests_properties(lint.clang_format lint.clang_tidy PROPERTIES LABELS lint TIMEOUT 1800)
+  set_tests_properties(lint.clang_format PROPERTIES LABELS lint TIMEOUT 1800)
+  # clang-tidy in shards of one process each, the costliest tests of the suite: COST makes ctest
+  # start them first (before it has timings of its own), so the short tests fill the other core.
+  set(tidy_shards 4)
+  foreach(shard RANGE 1 ${tidy_shards})
+    add_test(NAME lint.clang_tidy.${shard}
+             COMMAND ${PROJECT_SOURCE_DIR}/tools/lint.sh tidy ${PROJECT_BINARY_DIR} ${shard}/${tidy_shards})
+    set_tests_properties(lint.clang_tidy.${shard} PROPERTIES LABELS lint TIMEOUT 1800 COST 150)
+  endforeach()
 endif()
 
 # The shipped demo textures are exactly what tools/make-textures generates.

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Style checks: clang-format (every C++ file) and clang-tidy (every module and app source, with the
-# compile commands of BUILD_DIR). Usage: tools/lint.sh format|tidy [BUILD_DIR]
+# compile commands of BUILD_DIR). Usage: tools/lint.sh format|tidy [BUILD_DIR [SHARD/SHARDS]]
+# SHARD/SHARDS (e.g. 2/4) analyses only every SHARDS-th source from the SHARD-th on, one at a time,
+# so that ctest can run the shards next to the other tests instead of one long test on every core.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-mode=${1:?usage: tools/lint.sh format|tidy [BUILD_DIR]}
+mode=${1:?usage: tools/lint.sh format|tidy [BUILD_DIR [SHARD/SHARDS]]}
 build_dir=${2:-build/release}
+shard=${3:-}
 case "$mode" in
   format)
     # Existing files only: a tracked file deleted in the working tree is not there to check.
@@ -14,13 +17,29 @@ case "$mode" in
     ;;
   tidy)
     [ -f "$build_dir/compile_commands.json" ] || { echo "no $build_dir/compile_commands.json" >&2; exit 2; }
+    jobs=$(nproc)
+    shard_index=1
+    shard_count=1
+    if [ -n "$shard" ]; then
+      [[ "$shard" =~ ^([0-9]+)/([0-9]+)$ ]] && ((BASH_REMATCH[1] >= 1 && BASH_REMATCH[1] <= BASH_REMATCH[2])) ||
+        { echo "shard '$shard' is not K/N with 1 <= K <= N" >&2; exit 2; }
+      shard_index=${BASH_REMATCH[1]}
+      shard_count=${BASH_REMATCH[2]}
+      jobs=1
+    fi
     out=$(mktemp)
     # clang rejects libstdc++'s long double declarations under -mgeneral-regs-only (the fixed-point
-    # lighting kernel's no-FPU guard, which GCC honours): analyse that file without the flag.
+    # lighting kernel's no-FPU guard, which GCC honours): analyse that file without the flag. GCC's
+    # precompiled headers (.gch, found next to CMake's cmake_pch.hxx) are unreadable to clang, so the
+    # forced include goes too: each source is analysed with its own includes, as without a PCH.
     database=$(mktemp -d)
-    sed 's/ -mgeneral-regs-only//g' "$build_dir/compile_commands.json" >"$database/compile_commands.json"
+    sed -e 's/ -mgeneral-regs-only//g' -e 's/ -Winvalid-pch//g' -e 's/ -include [^ ]*cmake_pch\.hxx//g' \
+      "$build_dir/compile_commands.json" >"$database/compile_commands.json"
+    # Round robin over the sorted list spreads the costly apps/ sources (CLI11) evenly over shards.
     git ls-files -co --exclude-standard '*.cpp' | grep -E '^(raster|lighting|platform|hmd|scene|engine|apps)/' |
-      while read -r f; do [ -f "$f" ] && echo "$f"; done | xargs -P "$(nproc)" -n 4 clang-tidy --quiet -p "$database" >"$out" 2>/dev/null || true
+      while read -r f; do [ -f "$f" ] && echo "$f"; done |
+      awk -v k="$shard_index" -v n="$shard_count" '(NR - k) % n == 0' |
+      xargs -r -P "$jobs" -n 4 clang-tidy --quiet -p "$database" >"$out" 2>/dev/null || true
     rm -rf "$database"
     if grep -E "(warning|error):" "$out"; then
       echo "clang-tidy: findings above" >&2
@@ -28,7 +47,7 @@ case "$mode" in
       exit 1
     fi
     rm -f "$out"
-    echo "clang-tidy: clean"
+    echo "clang-tidy: clean${shard:+ (shard $shard)}"
     ;;
   *) echo "unknown mode $mode" >&2; exit 2 ;;
 esac

@@ -94,7 +94,7 @@ string(JOIN " " HIL_APPEND ${HIL_KERNEL_ARGS})
 add_test(NAME hil.boot
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/hil.py boot --cache ${GAZELIGHT_HIL_CACHE}
                  --out ${HIL_OUT} ${HIL_GUEST_ARGS} ${HIL_MODULE_ARGS} ${HIL_EXTRA_ARGS} "--append=${HIL_APPEND}")
-set_tests_properties(hil.boot PROPERTIES LABELS hil FIXTURES_SETUP hil TIMEOUT 600)
+set_tests_properties(hil.boot PROPERTIES LABELS hil FIXTURES_SETUP hil TIMEOUT 600 COST 60)
 
 # Host side: the screendumps the guests asked for must equal the frames they rendered.
 add_executable(hil_screendump_check host/screendump_check_test.cpp)
