@@ -82,12 +82,13 @@ Frame render_binned(TileRenderer& tiles, const std::vector<Draw>& draws, PixelFo
 }
 
 std::unique_ptr<TileRenderer> make_renderer(int threads, int tile_size, size_t triangles = 8192,
-                                            size_t draws = 512) {
+                                            size_t draws = 512, int helpers = 0) {
   TileRendererOptions options;
   options.threads = threads;
   options.tile_size = tile_size;
   options.triangle_capacity = triangles;
   options.draw_capacity = draws;
+  options.helpers = helpers;
   Result<std::unique_ptr<TileRenderer>> renderer = TileRenderer::create(options);
   EXPECT_TRUE(renderer.ok()) << renderer.error().message;
   return renderer.ok() ? std::move(renderer.value()) : nullptr;
@@ -285,15 +286,7 @@ class HelperThread {
 
 std::unique_ptr<TileRenderer> make_helped_renderer(int threads, int tile_size, size_t triangles = 16384,
                                                    size_t draws = 512) {
-  TileRendererOptions options;
-  options.threads = threads;
-  options.tile_size = tile_size;
-  options.triangle_capacity = triangles;
-  options.draw_capacity = draws;
-  options.helpers = 1;
-  Result<std::unique_ptr<TileRenderer>> renderer = TileRenderer::create(options);
-  EXPECT_TRUE(renderer.ok()) << renderer.error().message;
-  return renderer.ok() ? std::move(renderer.value()) : nullptr;
+  return make_renderer(threads, tile_size, triangles, draws, 1);
 }
 
 // Stolen tiles: with the owner filling none (the test hook), the helper fills every tile of every
