@@ -208,9 +208,20 @@ TEST(FlockDriver, ResynchronisesAfterGarbageAndDroppedBytesAndCountsEachFault) {
   auto tracker = FlockOfBirdsTracker::open(test_config(*emulator));
   ASSERT_TRUE(tracker) << tracker.error().message;
   std::vector<PoseSample> samples = collect(**tracker, 10);
-  // One fault of each kind, each followed by clean records.
+  // One fault of each kind, each followed by clean records. The emulator applies an injection to the
+  // next record it sends, and records sent before it may still be queued in the pty: read until the
+  // driver has met the fault before collecting, or on a loaded machine the next fault could be
+  // injected right behind it and both fall into one resynchronisation.
+  uint64_t faults_injected = 0;
   const auto inject_and_collect = [&](auto inject) {
     inject();
+    ++faults_injected;
+    const auto deadline = std::chrono::steady_clock::now() + kWait;
+    while ((*tracker)->counters().framing_faults < faults_injected &&
+           std::chrono::steady_clock::now() < deadline) {
+      PoseSample s;
+      if ((*tracker)->next(s, std::chrono::milliseconds(100)) == NextResult::sample) samples.push_back(s);
+    }
     const auto more = collect(**tracker, 10);
     samples.insert(samples.end(), more.begin(), more.end());
   };
@@ -218,7 +229,7 @@ TEST(FlockDriver, ResynchronisesAfterGarbageAndDroppedBytesAndCountsEachFault) {
   inject_and_collect([&] { emulator->drop_bytes_from_next_record(3, 1); });
   inject_and_collect([&] { emulator->drop_bytes_from_next_record(0, 1); });  // the phasing byte
   inject_and_collect([&] { emulator->inject_garbage({0x00, 0x7F, 0x01, 0x02}); });
-  ASSERT_EQ(samples.size(), 50u);
+  ASSERT_GE(samples.size(), 50u);
   const auto counters = (*tracker)->counters();
   tracker->reset();
   EXPECT_EQ(counters.framing_faults, 4u);
