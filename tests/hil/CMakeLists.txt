@@ -28,7 +28,7 @@ set(GAZELIGHT_HIL_CACHE "${PROJECT_BINARY_DIR}/hil-cache" CACHE PATH
     "Where the HIL harness keeps Debian's kernel package (fetched with apt-get download)")
 set(HIL_OUT "${CMAKE_CURRENT_BINARY_DIR}/out")
 
-add_library(gazelight_hil_common STATIC common/hil_patterns.cpp guest/hil_channel.cpp)
+add_library(gazelight_hil_common STATIC common/hil_patterns.cpp guest/hil_channel.cpp guest/guest_process.cpp)
 target_include_directories(gazelight_hil_common PUBLIC common guest)
 target_link_libraries(gazelight_hil_common PUBLIC gazelight::hmd gazelight::platform gazelight::raster)
 gazelight_configure_target(gazelight_hil_common)

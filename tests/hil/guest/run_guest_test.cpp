@@ -17,15 +17,14 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <fstream>
 #include <functional>
 #include <set>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "guest_display_state.hpp"
+#include "guest_process.hpp"
 #include "hil_channel.hpp"
 
 namespace gazelight::hil {
@@ -36,69 +35,18 @@ constexpr const char* kScene = "/hil/scenes/run_guest_scene.json";
 // Generous: TCG on a loaded two-core machine renders a frame in a few hundred milliseconds.
 constexpr auto kFirstFrameTimeout = std::chrono::seconds(60);
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/// `gazelight run SCENE ARGS...` in a child process, its output in a log file.
-class CliRun {
+/// `gazelight run SCENE --out /tmp/NAME ARGS...` in a child process, its output in /tmp/NAME.log.
+class CliRun : public ChildProcess {
  public:
-  CliRun(const std::string& name, const std::vector<std::string>& args) : log_("/tmp/" + name + ".log") {
-    std::vector<std::string> argv{kCli, "run", kScene, "--out", "/tmp/" + name};
-    argv.insert(argv.end(), args.begin(), args.end());
-    pid_ = fork();
-    if (pid_ == 0) {
-      const int log = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-      dup2(log, 1);
-      dup2(log, 2);
-      std::vector<char*> pointers;
-      for (std::string& arg : argv) pointers.push_back(arg.data());
-      pointers.push_back(nullptr);
-      execv(kCli, pointers.data());
-      _exit(127);
-    }
-  }
-  ~CliRun() {
-    if (pid_ > 0 && !exited_) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  CliRun(const CliRun&) = delete;
-  CliRun& operator=(const CliRun&) = delete;
-
-  bool started() const { return pid_ > 0; }
-  bool running() {
-    if (exited_) return false;
-    if (waitpid(pid_, &status_, WNOHANG) == pid_) exited_ = true;
-    return !exited_;
-  }
-  std::string log() const { return read_text(log_); }
-  void signal(int number) const { kill(pid_, number); }
-
-  /// Waits for the exit (SIGKILL after `limit`); the wait status, or -1 when it had to be killed.
-  int wait_exit(std::chrono::seconds limit) {
-    const auto deadline = std::chrono::steady_clock::now() + limit;
-    while (running()) {
-      if (std::chrono::steady_clock::now() > deadline) {
-        kill(pid_, SIGKILL);
-        waitpid(pid_, nullptr, 0);
-        exited_ = true;
-        return -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return status_;
-  }
+  CliRun(const std::string& name, const std::vector<std::string>& args)
+      : ChildProcess(command(name, args), "/tmp/" + name + ".log") {}
 
  private:
-  std::string log_;
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = 0;
+  static std::vector<std::string> command(const std::string& name, const std::vector<std::string>& args) {
+    std::vector<std::string> argv{kCli, "run", kScene, "--out", "/tmp/" + name};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return argv;
+  }
 };
 
 /// Polls `shown` every 50 ms while the run lives; false when it exits or the time runs out.

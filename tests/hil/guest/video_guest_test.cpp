@@ -20,7 +20,6 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -35,6 +34,7 @@
 #include "gazelight/platform/v4l2_device.hpp"
 #include "gazelight/platform/video_convert.hpp"
 #include "gazelight/scene/scene_loader.hpp"
+#include "guest_process.hpp"
 
 namespace gazelight::hil {
 namespace {
@@ -584,36 +584,8 @@ constexpr const char* kCli = "/hil/bin/gazelight";
 int run_cli(const std::vector<std::string>& args, const std::string& log, std::chrono::seconds limit) {
   std::vector<std::string> argv{kCli};
   argv.insert(argv.end(), args.begin(), args.end());
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> pointers;
-    for (std::string& arg : argv) pointers.push_back(arg.data());
-    pointers.push_back(nullptr);
-    execv(kCli, pointers.data());
-    _exit(127);
-  }
-  if (pid < 0) return -1;
-  const auto deadline = Clock::now() + limit;
-  int status = 0;
-  while (waitpid(pid, &status, WNOHANG) != pid) {
-    if (Clock::now() > deadline) {
-      kill(pid, SIGKILL);
-      waitpid(pid, nullptr, 0);
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return status;
-}
-
-std::string read_file_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  ChildProcess cli(std::move(argv), log);
+  return cli.wait_exit(limit);
 }
 
 TEST(VividBench, GazelightBenchMeasuresTheLiveVideoTexture) {
@@ -655,14 +627,14 @@ TEST(VividBench, GazelightBenchMeasuresTheLiveVideoTexture) {
     set_control(fd, "Timestamp Source", menu_index(fd, "Timestamp Source", "End of Frame"));
     close(fd);
   }
-  const std::string output = read_file_text(log);
+  const std::string output = read_text_file(log);
   std::cout << output;
   std::printf("gazelight bench --video took %.1f s in the guest\n", seconds);
   ASSERT_NE(status, -1) << "gazelight bench did not end within 120 s:\n" << output;
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "wait status " << status;
   EXPECT_NE(output.find("frames paced at the HMD's 60 Hz"), std::string::npos);
 
-  const nlohmann::json report = nlohmann::json::parse(read_file_text(json_path), nullptr, false);
+  const nlohmann::json report = nlohmann::json::parse(read_text_file(json_path), nullptr, false);
   ASSERT_FALSE(report.is_discarded()) << json_path << " is not JSON";
   ASSERT_TRUE(report.contains("video") && report["video"].size() == 1) << report.dump(2);
   const nlohmann::json& video = report["video"][0];
