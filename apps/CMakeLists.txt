@@ -1,11 +1,13 @@
 # The stereo frame loop of `gazelight run`, a library so that tests drive it in-process.
 add_library(gazelight_run_loop STATIC run_loop.cpp run_pose_source.cpp run_tracker_source.cpp run_latency_chart.cpp)
 target_include_directories(gazelight_run_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gazelight_run_loop PUBLIC gazelight::engine gazelight::hmd gazelight::platform CLI11::CLI11)
+target_link_libraries(gazelight_run_loop PUBLIC gazelight::engine gazelight::hmd gazelight::platform)
 # Live V4L2 video textures of `gazelight run --video` (issue 8).
 target_sources(gazelight_run_loop PRIVATE run_video_source.cpp)
 gazelight_configure_target(gazelight_run_loop)
-add_executable(gazelight main.cpp text_input.cpp cmd_vdl_eval.cpp cmd_render.cpp cmd_light_eval.cpp cmd_track.cpp cmd_hmd.cpp cmd_run.cpp cmd_figure.cpp cmd_video.cpp)
+# cli_app.cpp is the only TU that includes CLI11 (each one that does pays 9-18 s of compile CPU): the
+# cmd_*.cpp subcommands take the plain option structs of their cmd_*.hpp.
+add_executable(gazelight main.cpp cli_app.cpp text_input.cpp cmd_vdl_eval.cpp cmd_render.cpp cmd_light_eval.cpp cmd_track.cpp cmd_hmd.cpp cmd_run.cpp cmd_figure.cpp cmd_video.cpp)
 target_link_libraries(gazelight PRIVATE gazelight_run_loop gazelight_display_window gazelight::engine gazelight::scene gazelight::lighting gazelight::raster
                                         gazelight::platform gazelight::hmd CLI11::CLI11
                                         nlohmann_json::nlohmann_json)

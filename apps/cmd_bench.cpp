@@ -23,7 +23,7 @@
 #include "bench_mesa.hpp"
 #include "bench_report.hpp"
 #include "bench_video.hpp"
-#include "commands.hpp"
+#include "cmd_bench.hpp"
 #include "gazelight/core/allocation_counter.hpp"
 #include "gazelight/engine/eye_workers.hpp"
 #include "gazelight/engine/frame_stats.hpp"
@@ -38,31 +38,6 @@ namespace gazelight::apps {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct BenchOptions {
-  std::string scene = "helicopter";
-  std::string hmd = "v8";
-  int threads = 1;
-  int frames = 200;
-  int warmup = 30;
-  int rounds = 2;
-  std::string json_path;
-  std::string chart_path;
-  std::string cpus;
-  bool skip_mesa = false;
-  /// Tracker latency section: --latency (the scene's head path replayed and the bird emulator) or
-  /// the --tracker sources.
-  bool latency = false;
-  std::vector<std::string> trackers;
-  int latency_frames = 120;
-  /// Live video section (--video DEVICE): the device on the scene's screen texture, paced frames.
-  std::string video;
-  // Hidden: this process is a Mesa child measuring frames [first, first + frames).
-  std::string mesa_child;
-  int mesa_first_frame = 0;
-  /// Hidden: the Mesa child writes its last frame there; gazelight writes its own beside it.
-  std::string image_path;
-};
 
 double ms_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
@@ -281,6 +256,8 @@ Status write_text(const std::string& path, const std::string& text) {
       path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
+}  // namespace
+
 int run_bench(const BenchOptions& options) {
   if (!options.cpus.empty()) {
     if (Status pinned = pin_to_cpus(options.cpus); !pinned.ok()) {
@@ -478,73 +455,6 @@ int run_bench(const BenchOptions& options) {
     code = kExitFailure;
   }
   return code;
-}
-
-}  // namespace
-
-void add_bench_command(CLI::App& app) {
-  auto options = std::make_shared<BenchOptions>();
-  CLI::App* bench =
-      app.add_subcommand("bench", "Frame-latency harness: gazelight against Mesa on the same frames");
-  bench->footer(
-      "Renders warm-up frames, then measured stereo frames of the scene over its head path at the HMD's\n"
-      "per-eye size; prints p50/p99/max per stage (pose, controllers, lighting, raster, present) and heap\n"
-      "allocations per frame (must be 0), then the same frames through Mesa (llvmpipe LP_NUM_THREADS=0 and\n"
-      "=N, softpipe) in child processes, alternating with gazelight, with the ratio gazelight/Mesa.\n"
-      "Pin with --cpu (children inherit it), e.g. --cpu 1 for single-thread rows.\n"
-      "--latency (or --tracker SOURCE) adds tracker latency: frames paced at the HMD's refresh rate, each\n"
-      "latching one pose from the source as `gazelight run` does; p50/p99/max of tracker read -> pose\n"
-      "latched and pose latched -> present returned (docs/performance.md, Tracking latency).\n"
-      "--video DEVICE adds a live video section first: DEVICE on the scene's screen texture as `gazelight\n"
-      "run --video` binds it, --warmup + --frames frames paced at the HMD's refresh rate, each taking the\n"
-      "newest camera frame into the texture; p50/p99/max of that update and of the shown frame's age\n"
-      "(capture stamp -> present returned), new vs repeated frames (docs/video.md, Benchmark).\n"
-      "Exit codes: 0 ok, 1 a measurement (a tracker source or the video device included) or output failed\n"
-      "or the frame loop allocated, 2 bad input (a --video device that does not open included).");
-  bench->add_option("--scene", options->scene, "Scene name (scenes/NAME.json) or file")
-      ->capture_default_str();
-  bench->add_option("--hmd", options->hmd, "HMD profile (v8, 5dt-800, z800, ... or a .json file)")
-      ->capture_default_str();
-  bench
-      ->add_option("--threads", options->threads,
-                   "Render threads of the second gazelight row: 2 renders the eyes at once, more also "
-                   "splits each eye into tiles")
-      ->check(CLI::Range(1, 2 * raster::kMaxRenderThreads))
-      ->capture_default_str();
-  bench->add_option("--frames", options->frames, "Measured frames per renderer")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  bench
-      ->add_option("--warmup", options->warmup,
-                   "Warm-up frames per renderer (Mesa compiles shaders on first use)")
-      ->check(CLI::Range(0, 100000))
-      ->capture_default_str();
-  bench->add_option("--rounds", options->rounds, "Alternating rounds (A B A B) the frames are split into")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  bench->add_option("--json", options->json_path, "Write the results as JSON to FILE");
-  bench->add_option("--chart", options->chart_path,
-                    "Write a PNG bar chart of the stereo-frame table to FILE");
-  bench->add_option("--cpu", options->cpus, "Pin to these CPUs (e.g. 1 or 0,1), Mesa children included");
-  bench->add_flag("--no-mesa", options->skip_mesa, "gazelight rows only");
-  bench->add_flag("--latency", options->latency,
-                  "Tracker latency section: the scene's head path replayed and the bird emulator on a pty");
-  bench->add_option(
-      "--tracker", options->trackers,
-      "Tracker latency of this source instead (repeatable): fob:DEVICE[,...], usb:VID:PID[,...], "
-      "replay:FILE[,speed=S] or bird-emulator");
-  bench
-      ->add_option("--video", options->video,
-                   "Live video section: this V4L2 capture device on the scene's \"v4l2:\" textures or its "
-                   "first luminous screen, as `gazelight run --video`")
-      ->type_name("DEVICE");
-  bench->add_option("--latency-frames", options->latency_frames, "Measured frames per tracker source")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  bench->add_option("--mesa-child", options->mesa_child)->group("");  // internal: a Mesa row's process
-  bench->add_option("--mesa-first-frame", options->mesa_first_frame)->group("");
-  bench->add_option("--image", options->image_path)->group("");  // a Mesa child's last frame as PNG
-  bench->callback([options] { exit_code() = run_bench(*options); });
 }
 
 }  // namespace gazelight::apps

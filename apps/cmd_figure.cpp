@@ -1,12 +1,13 @@
 // `gazelight figure 3|5|6 --out DIR`: the paper's Figures 3, 5 and 6 as PNG panels, standard GL
 // lighting next to view-dependent lighting for the same frame (and a strip of all panels).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "commands.hpp"
+#include "cmd_figure.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/engine/frame_stats.hpp"
 #include "gazelight/platform/image_io.hpp"
@@ -16,12 +17,6 @@ namespace {
 
 constexpr int kPanelWidth = 320;
 constexpr int kPanelHeight = 240;
-
-struct FigureOptions {
-  int figure = 3;
-  std::string out_dir = "out/figures";
-  std::string scenes_dir = "scenes";
-};
 
 struct Panel {
   std::string name;
@@ -88,6 +83,8 @@ int write_panels(engine::FrameLoop& loop, const std::vector<Panel>& panels, cons
   return kExitOk;
 }
 
+}  // namespace
+
 int run_figure(const FigureOptions& options) {
   const bool helicopter = options.figure != 5;
   const std::string scene = options.scenes_dir + (helicopter ? "/helicopter.json" : "/tv-room.json");
@@ -127,23 +124,6 @@ int run_figure(const FigureOptions& options) {
     }
   }
   return write_panels(loop, panels, options.out_dir, prefix);
-}
-
-}  // namespace
-
-void add_figure_command(CLI::App& app) {
-  auto options = std::make_shared<FigureOptions>();
-  CLI::App* figure = app.add_subcommand("figure", "Render the paper's Figure 3, 5 or 6 as PNG panels");
-  figure->footer(
-      "3: helicopter lamp away / at the viewer with standard GL lighting / at the viewer amplified.\n"
-      "5: TV room, standard lighting / with the negative head lamp.  6: helicopter and office building,\n"
-      "beam on the viewer, standard / amplified. Panels are 320x240; DIR/figureN.png holds them side by "
-      "side.");
-  figure->add_option("figure", options->figure, "Figure number")->required()->check(CLI::IsMember({3, 5, 6}));
-  figure->add_option("--out,-o", options->out_dir, "Output directory")->capture_default_str();
-  figure->add_option("--scenes", options->scenes_dir, "Directory holding helicopter.json and tv-room.json")
-      ->capture_default_str();
-  figure->callback([options] { exit_code() = run_figure(*options); });
 }
 
 }  // namespace gazelight::apps

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "commands.hpp"
+#include "cmd_hmd.hpp"
 #include "gazelight/hmd/presenter.hpp"
 #include "gazelight/hmd/profile.hpp"
 #include "gazelight/platform/display.hpp"
@@ -13,9 +13,8 @@
 #include "gazelight/platform/display_restore.hpp"
 
 namespace gazelight::apps {
-namespace {
 
-int run_list() {
+int run_hmd_list() {
   std::printf("%-10s %-11s %-15s %-17s %s\n", "name", "eye pixels", "FOV H x V", "stereo", "input refresh");
   for (const hmd::HmdProfile& p : hmd::builtin_profiles()) {
     char pixels[24];
@@ -29,8 +28,8 @@ int run_list() {
   return kExitOk;
 }
 
-int run_show(const std::string& name) {
-  Result<hmd::HmdProfile> profile = hmd::find_profile(name);
+int run_hmd_show(const HmdShowOptions& options) {
+  Result<hmd::HmdProfile> profile = hmd::find_profile(options.name);
   if (!profile) {
     std::fprintf(stderr, "gazelight hmd show: %s\n", profile.error().message.c_str());
     return kExitBadInput;
@@ -38,6 +37,8 @@ int run_show(const std::string& name) {
   std::cout << hmd::describe_profile(*profile);
   return kExitOk;
 }
+
+namespace {
 
 /// A per-eye card: the eye's colour, a white frame and a large letter-like bar pattern (one bar
 /// for left, two for right) so crossed cables are obvious.
@@ -59,8 +60,13 @@ raster::ColorBuffer eye_card(int width, int height, hmd::Eye eye) {
   return card;
 }
 
-int run_test_pattern(const std::string& profile_name, const std::string& display_spec, int frames,
-                     bool sync_code) {
+}  // namespace
+
+int run_hmd_test_pattern(const HmdTestPatternOptions& options) {
+  const std::string& profile_name = options.hmd;
+  const std::string& display_spec = options.display;
+  const int frames = options.frames;
+  const bool sync_code = options.sync_code;
   Result<hmd::HmdProfile> profile = hmd::find_profile(profile_name);
   if (!profile) {
     std::fprintf(stderr, "gazelight hmd test-pattern: %s\n", profile.error().message.c_str());
@@ -95,35 +101,6 @@ int run_test_pattern(const std::string& profile_name, const std::string& display
                static_cast<unsigned long long>(stats.frames_presented),
                static_cast<unsigned long long>(stats.parity_slips));
   return kExitOk;
-}
-
-}  // namespace
-
-void add_hmd_command(CLI::App& app) {
-  CLI::App* command = app.add_subcommand("hmd", "HMD profiles and a display wiring check");
-  command->require_subcommand(1);
-  CLI::App* list = command->add_subcommand("list", "List the built-in HMD profiles");
-  list->callback([] { exit_code() = run_list(); });
-
-  CLI::App* show = command->add_subcommand("show", "Describe a profile (built-in NAME or a FILE.json)");
-  auto name = std::make_shared<std::string>();
-  show->add_option("NAME", *name, "Built-in profile name or user profile JSON file")->required();
-  show->callback([name] { exit_code() = run_show(*name); });
-
-  CLI::App* pattern = command->add_subcommand(
-      "test-pattern", "Show a card per eye (left: red, one bar; right: blue, two bars) to check the wiring");
-  auto hmd_name = std::make_shared<std::string>("v8");
-  auto display_spec = std::make_shared<std::string>("png:test-pattern");
-  auto frames = std::make_shared<int>(600);
-  auto sync_code = std::make_shared<bool>(false);
-  pattern->add_option("--hmd", *hmd_name, "HMD profile name or FILE.json")->capture_default_str();
-  pattern->add_option("--display", *display_spec, "kms[:DEV], fbdev[:DEV] or png:DIR[,every=N]")
-      ->capture_default_str();
-  pattern->add_option("--frames", *frames, "Frames to show (Ctrl-C stops early)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1000000));
-  pattern->add_flag("--sync-code", *sync_code, "Frame-sequential: draw the white-line sync code");
-  pattern->callback([=] { exit_code() = run_test_pattern(*hmd_name, *display_spec, *frames, *sync_code); });
 }
 
 }  // namespace gazelight::apps

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands.hpp"
+#include "cmd_light_eval.hpp"
 #include "gazelight/lighting/batch.hpp"
 #include "gazelight/scene/lighting_json.hpp"
 
@@ -158,8 +158,10 @@ std::string format_output(const std::vector<float>* primary, const std::vector<f
   return out;
 }
 
-// Returns the exit code.
-int run_light_eval(const std::string& input_file) {
+}  // namespace
+
+int run_light_eval(const LightEvalOptions& options) {
+  const std::string& input_file = options.input_file;
   std::string text;
   const std::string source = input_file.empty() ? "<stdin>" : input_file;
   if (input_file.empty()) {
@@ -208,18 +210,6 @@ int run_light_eval(const std::string& input_file) {
   std::fwrite(output.data(), 1, output.size(), stdout);
   std::fflush(stdout);
   return kExitOk;
-}
-
-}  // namespace
-
-void add_light_eval_command(CLI::App& app) {
-  CLI::App* command = app.add_subcommand(
-      "light-eval",
-      "Light vertices with the GL 1.x lighting model: one JSON document in (eye coordinates), "
-      "per-vertex colours out");
-  auto input_file = std::make_shared<std::string>();
-  command->add_option("--in", *input_file, "Read the JSON document from FILE instead of stdin");
-  command->callback([input_file] { exit_code() = run_light_eval(*input_file); });
 }
 
 }  // namespace gazelight::apps

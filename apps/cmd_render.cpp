@@ -1,12 +1,11 @@
 // `gazelight render SCENE.json --out FILE.png`: renders one frame of a scene file headless.
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "commands.hpp"
+#include "cmd_render.hpp"
 #include "gazelight/lighting/batch.hpp"
 #include "gazelight/platform/image_io.hpp"
 #include "gazelight/raster/fixed_point.hpp"
@@ -18,15 +17,6 @@
 
 namespace gazelight::apps {
 namespace {
-
-struct RenderOptions {
-  std::string scene_path;
-  std::string out_path;
-  int width = 640;
-  int height = 480;
-  std::string format = "rgba8888";
-  std::string lighting = "float";
-};
 
 /// Reads the colour buffer back as 8-bit RGBA, through the buffer's own pixel format (so RGB565's
 /// quantisation shows), with alpha 255: a display shows the colour channels only.
@@ -44,6 +34,8 @@ std::vector<uint8_t> displayed_rgba(const raster::ColorBuffer& buffer) {
   }
   return rgba;
 }
+
+}  // namespace
 
 int run_render(const RenderOptions& options) {
   const std::optional<raster::PixelFormat> format = raster::parse_pixel_format(options.format);
@@ -90,37 +82,6 @@ int run_render(const RenderOptions& options) {
               static_cast<unsigned long long>(stats.triangles_submitted),
               static_cast<unsigned long long>(stats.fragments_written));
   return kExitOk;
-}
-
-}  // namespace
-
-void add_render_command(CLI::App& app) {
-  auto options = std::make_shared<RenderOptions>();
-  CLI::App* render = app.add_subcommand("render", "Render one frame of a scene file to a PNG image");
-  render->footer(
-      "The scene format is documented in docs/scene-format.md. The frame is drawn into a buffer of the "
-      "chosen\n"
-      "pixel format and converted to RGBA, so the PNG shows what that framebuffer would display.\n"
-      "Exit codes: 0 written, 1 could not write the output, 2 bad input (scene, asset files or options).\n"
-      "On failure no output file is left behind.");
-  render->add_option("scene", options->scene_path, "Scene file to render")->required();
-  render
-      ->add_option("--out,-o", options->out_path,
-                   "PNG file to write (atomically: temporary file + rename; missing directories are created)")
-      ->required();
-  render->add_option("--width", options->width, "Image width in pixels")
-      ->check(CLI::Range(1, raster::kMaxTargetSize))
-      ->capture_default_str();
-  render->add_option("--height", options->height, "Image height in pixels")
-      ->check(CLI::Range(1, raster::kMaxTargetSize))
-      ->capture_default_str();
-  render->add_option("--lighting", options->lighting, "Lighting implementation: float (reference) or fixed")
-      ->check(CLI::IsMember({"float", "fixed"}))
-      ->capture_default_str();
-  render->add_option("--format", options->format, "Framebuffer pixel format: rgba8888, xrgb8888 or rgb565")
-      ->check(CLI::IsMember({"rgba8888", "xrgb8888", "rgb565"}))
-      ->capture_default_str();
-  render->callback([options] { exit_code() = run_render(*options); });
 }
 
 }  // namespace gazelight::apps

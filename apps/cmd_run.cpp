@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "commands.hpp"
+#include "cmd_run.hpp"
 #include "gazelight/engine/eye_workers.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/engine/frame_stats.hpp"
@@ -34,28 +34,13 @@
 #include "run_window_pointer.hpp"
 
 namespace gazelight::apps {
-namespace {
 
-/// Render threads unless --threads says otherwise: one per core (the eyes in parallel, then tiles
-/// within each eye: engine/eye_workers.hpp).
 int default_run_threads() {
   const auto most = static_cast<unsigned>(2 * raster::kMaxRenderThreads);
   return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, most));
 }
 
-struct RunOptions {
-  std::string scene_path;
-  std::string hmd = "v8";
-  std::string display;
-  std::string tracker;
-  std::string stereo;
-  std::string out_dir;
-  long frames = 0;  // 0: to the end of the head path (or of the tracker's samples)
-  bool sync_code = false;
-  bool standard_lighting = false;
-  int threads = default_run_threads();
-  std::string video;  // --video DEVICE: live texture on the scene's screen (run_video_source.hpp)
-};
+namespace {
 
 /// Frames a run logs: every frame of a short run, the newest ten minutes at 120 Hz (about 6 MB) of a
 /// longer or open-ended one.
@@ -78,6 +63,8 @@ Status write_text(const std::string& path, const std::string& text) {
   const std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(text.data()), text.size());
   return platform::write_file_atomically(path, bytes);
 }
+
+}  // namespace
 
 int run_scene(const RunOptions& options) {
   // First SIGINT/SIGTERM ends the loop normally, so the display restores its mode and console.
@@ -243,53 +230,6 @@ int run_scene(const RunOptions& options) {
   std::printf("reports: %s and %s\n", (out / "latency.txt").string().c_str(),
               (out / "latency.png").string().c_str());
   return kExitOk;
-}
-
-}  // namespace
-
-void add_run_command(CLI::App& app) {
-  auto options = std::make_shared<RunOptions>();
-  CLI::App* run = app.add_subcommand("run", "Play a view-dependent scene in stereo on an HMD display");
-  run->footer(
-      "Each eye is rendered with its own camera (the stereo rig: IPD, the profile's FOV) from a head pose\n"
-      "latched just before it and predicted to the refresh it goes out at (docs/tracking.md).\n"
-      "Scene time advances with the display's refresh counter; the run ends after --frames N, else at the\n"
-      "end of the scene's head path (or its \"duration\") or when the tracker's samples end; Ctrl-C and\n"
-      "SIGTERM stop it cleanly.\n"
-      "Writes DIR/latency.txt and DIR/latency.png (p50/p99/max of pose, scene, controllers, lighting,\n"
-      "raster, present and motion-to-photon). The default display writes DIR/frame-NNNNNN.png.\n"
-      "Exit codes: 0 ok, 1 runtime failure (output, device), 2 bad input (scene, --hmd, --display, "
-      "--tracker).");
-  run->add_option("scene", options->scene_path, "Scene file (docs/scene-format.md)")->required();
-  run->add_option("--hmd", options->hmd, "HMD profile: v8, v8-1280, 5dt-800, z800 or FILE.json")
-      ->capture_default_str();
-  run->add_option(
-      "--display", options->display,
-      "png:DIR[,every=N] | fbdev[:/dev/fbN][,...] | kms[:/dev/dri/cardN][,connector=NAME] | window "
-      "(default png:<out dir>; docs/hmd-setup.md)");
-  run->add_option("--tracker", options->tracker,
-                  "Head tracker instead of the scene's head path: fob:DEVICE[,...], usb:VID:PID[,...], "
-                  "replay:FILE[,speed=S] or "
-                  "window (mouse-look in --display window)");
-  run->add_option("--stereo", options->stereo,
-                  "Override the profile's stereo mode: side-by-side, frame-sequential or mono");
-  run->add_flag("--sync-code", options->sync_code, "Frame-sequential: draw the white-line sync code");
-  run->add_option("--frames", options->frames, "Stop after N presented frames (0: run to the end)")
-      ->check(CLI::Range(0L, 100000000L))
-      ->capture_default_str();
-  run->add_option("--out,-o", options->out_dir,
-                  "Report directory, and the default PNG display's (default out/<scene name>)");
-  run->add_option(
-      "--video", options->video,
-      "V4L2 capture node shown live on the scene's \"v4l2:\" textures, else its first luminous screen");
-  run->add_option("--threads", options->threads,
-                  "Render threads (default: one per core): side-by-side eyes render at once with 2 or "
-                  "more, tiles within an eye with 3 or more; output identical for any count")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  run->add_flag("--standard-lighting", options->standard_lighting,
-                "Turn the view-dependent controllers off (plain GL lighting)");
-  run->callback([options] { exit_code() = run_scene(*options); });
 }
 
 }  // namespace gazelight::apps

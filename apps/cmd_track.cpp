@@ -6,13 +6,12 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
-#include <memory>
 #include <string>
 
 #include <gazelight/hmd/tracking/trace.hpp>
 #include <gazelight/hmd/tracking/tracker.hpp>
 
-#include "commands.hpp"
+#include "cmd_track.hpp"
 #include "run_tracker_source.hpp"
 
 namespace gazelight::apps {
@@ -47,21 +46,6 @@ OpenedTracker open_source(const std::string& spec) {
   return open_tracker_source(spec, TrackerUse::kInspect);
 }
 
-struct ShowOptions {
-  std::string source;
-  bool json = false;
-  long count = 0;  // 0: until interrupted
-  double timeout_s = 5.0;
-};
-
-struct RecordOptions {
-  std::string source;
-  std::string out;
-  long count = 0;
-  double seconds = 0.0;
-  double timeout_s = 5.0;
-};
-
 std::chrono::milliseconds wait_slice() {
   return std::chrono::milliseconds(100);
 }
@@ -88,7 +72,9 @@ bool next_sample(Tracker& tracker, PoseSample& out, double timeout_s, bool& ende
   return false;
 }
 
-int run_show(const ShowOptions& options) {
+}  // namespace
+
+int run_track_show(const TrackShowOptions& options) {
   OpenedTracker opened = open_source(options.source);
   if (!opened.tracker) {
     std::fprintf(stderr, "gazelight track show: %s\n", opened.error.c_str());
@@ -149,7 +135,7 @@ int run_show(const ShowOptions& options) {
   return kExitOk;
 }
 
-int run_record(const RecordOptions& options) {
+int run_track_record(const TrackRecordOptions& options) {
   if ((options.count > 0) == (options.seconds > 0.0)) {
     std::fprintf(stderr, "gazelight track record: give exactly one of --count N or --seconds S\n");
     return kExitBadInput;
@@ -207,38 +193,6 @@ int run_record(const RecordOptions& options) {
                tracker.source().c_str(), options.out.c_str(),
                static_cast<unsigned long long>(counters.faults()));
   return recorded > 0 ? kExitOk : kExitFailure;
-}
-
-}  // namespace
-
-void add_track_command(CLI::App& app) {
-  CLI::App* track = app.add_subcommand("track", "Head trackers: show live poses, record traces for replay");
-  track->require_subcommand(1);
-  const char* source_help =
-      "fob:DEVICE[,baud=38400,hemisphere=forward,range=36|72|ert,mode=pos-angles|pos-quat|pos-matrix,birds=N,"
-      "report=stream|point], usb:VID:PID|BUS-PORT[.PORT][,decoder=gazelight|wrap920,interface=N,stall_ms=N,"
-      "gyro_dps=N] or replay:FILE[,speed=1|max]";
-
-  auto show_options = std::make_shared<ShowOptions>();
-  CLI::App* show =
-      track->add_subcommand("show", "Print live poses, the rate and the age of the newest sample");
-  show->add_option("SOURCE", show_options->source, source_help)->required();
-  show->add_flag("--json", show_options->json,
-                 "One JSON object a line: t, position, euler_deg, quaternion, faults");
-  show->add_option("--count", show_options->count, "Print N samples and exit")->check(CLI::PositiveNumber);
-  show->add_option("--timeout", show_options->timeout_s, "Fail after S seconds without a sample")
-      ->check(CLI::PositiveNumber);
-  show->callback([show_options] { exit_code() = run_show(*show_options); });
-
-  auto record_options = std::make_shared<RecordOptions>();
-  CLI::App* record = track->add_subcommand("record", "Record a trace file (.csv or .jsonl) for replay:FILE");
-  record->add_option("SOURCE", record_options->source, source_help)->required();
-  record->add_option("--out", record_options->out, "Trace file to write (.csv or .jsonl)")->required();
-  record->add_option("--count", record_options->count, "Record N samples")->check(CLI::PositiveNumber);
-  record->add_option("--seconds", record_options->seconds, "Record S seconds")->check(CLI::PositiveNumber);
-  record->add_option("--timeout", record_options->timeout_s, "Fail after S seconds without a sample")
-      ->check(CLI::PositiveNumber);
-  record->callback([record_options] { exit_code() = run_record(*record_options); });
 }
 
 }  // namespace gazelight::apps

@@ -2,19 +2,19 @@
 // --in FILE), JSON out. Schema and defaults: docs/view-dependent-lighting.md.
 #include <cstdio>
 #include <iostream>
-#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "commands.hpp"
+#include "cmd_vdl_eval.hpp"
 #include "gazelight/scene/vdl_request.hpp"
 #include "text_input.hpp"
 
 namespace gazelight::apps {
-namespace {
+namespace {}  // namespace
 
-int run_vdl_eval(const std::string& input_file) {
+int run_vdl_eval(const VdlEvalOptions& options) {
+  const std::string& input_file = options.input_file;
   const Result<std::string> text = read_text_input(input_file);
   if (!text) {
     std::cerr << "vdl-eval: " << text.error().message << "\n";
@@ -47,18 +47,6 @@ int run_vdl_eval(const std::string& input_file) {
   const std::string dumped = output.dump() + "\n";
   std::fwrite(dumped.data(), 1, dumped.size(), stdout);
   return kExitOk;
-}
-
-}  // namespace
-
-void add_vdl_eval_command(CLI::App& app) {
-  CLI::App* command = app.add_subcommand(
-      "vdl-eval",
-      "Evaluate the view-dependent light controllers (gaze factor, beam lamp, luminous objects) for "
-      "one camera: one JSON document in, intensities out");
-  auto input_file = std::make_shared<std::string>();
-  command->add_option("--in", *input_file, "Read the JSON document from FILE instead of stdin");
-  command->callback([input_file] { exit_code() = run_vdl_eval(*input_file); });
 }
 
 }  // namespace gazelight::apps

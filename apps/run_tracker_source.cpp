@@ -1,6 +1,6 @@
 #include "run_tracker_source.hpp"
 
-#include "commands.hpp"
+#include "exit_codes.hpp"
 #include "gazelight/hmd/tracking/flock_of_birds_tracker.hpp"
 #include "gazelight/hmd/tracking/replay_tracker.hpp"
 #include "gazelight/hmd/tracking/usb_tracker.hpp"

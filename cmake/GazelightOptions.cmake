@@ -36,3 +36,16 @@ function(gazelight_add_module name)
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
+
+# Test binaries compile their sources in unity batches: each gtest TU spends most of its compile
+# CPU on the same headers (gtest, GLM, the module headers), so one parse per batch of up to eight
+# sources instead of one per source saves it in every build (release, asan, the ARM ones). GCC
+# still reports a warning at its own source line. tools/unity-clash-check.py lists file-scope names
+# that two sources of a batch share (a redefinition, or a silent overload); rename them, or keep a
+# source out of its batch with the SKIP_UNITY_BUILD_INCLUSION source property.
+option(GAZELIGHT_UNITY_TESTS "Compile each test binary's sources in unity batches" ON)
+function(gazelight_unity_batches target)
+  if(GAZELIGHT_UNITY_TESTS)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()

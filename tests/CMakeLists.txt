@@ -1,5 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Compile options for the test programs and their helpers only, after the build type's: the ARM presets
+# build them at -O1 (a third less compile CPU per test file) while the libraries under test keep -O3.
+set(GAZELIGHT_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options for everything under tests/")
+add_compile_options(${GAZELIGHT_TEST_COMPILE_OPTIONS})
 include(${PROJECT_SOURCE_DIR}/cmake/GazelightEmulator.cmake)
 # The CLI as tests start it (a path, through the shell): under the emulator in a cross build.
 gazelight_runnable_path(GAZELIGHT_CLI_FOR_TESTS gazelight)
@@ -13,6 +17,7 @@ function(gazelight_add_test name)
   target_compile_definitions(${name} PRIVATE
     GAZELIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GAZELIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gazelight_configure_target(${name})
+  gazelight_unity_batches(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   # Labels are set by a second include that runs after the discovered tests' file (which lists the
   # binary's tests in ${name}_TESTS): a list passed through gtest_discover_tests' PROPERTIES loses
@@ -72,6 +77,11 @@ if(NOT GAZELIGHT_SANITIZE)
              COMMAND ${PROJECT_SOURCE_DIR}/tools/lint.sh tidy ${PROJECT_BINARY_DIR} ${shard}/${tidy_shards})
     set_tests_properties(lint.clang_tidy.${shard} PROPERTIES LABELS lint TIMEOUT 1800 COST 150)
   endforeach()
+endif()
+# The unity batches of the test binaries share no file-scope names (tools/unity-clash-check.py).
+if(GAZELIGHT_UNITY_TESTS)
+  add_test(NAME lint.unity_batches COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/unity-clash-check.py ${PROJECT_BINARY_DIR})
+  set_tests_properties(lint.unity_batches PROPERTIES LABELS lint TIMEOUT 60)
 endif()
 
 # The shipped demo textures are exactly what tools/make-textures generates.

@@ -11,6 +11,9 @@ gazelight_add_test(tracking_pty_test
   LABELS "tracking;pty")
 add_dependencies(tracking_pty_test gazelight)
 target_compile_definitions(tracking_pty_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
+# Out of the unity batch (GAZELIGHT_UNITY_TESTS): batched, GCC 12 -O3 reports a false -Wrestrict in
+# the std::string code of its test-name generator that it does not report for the file alone.
+set_source_files_properties(flock_driver_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # USB trackers: the report decoders and the IMU filter (pure), `usb:` specs and the missing-device
 # errors of the driver and the CLI. The driver against a real gadget runs in tests/hil (usb guest).

@@ -1,0 +1,40 @@
+// `gazelight bench`: the frame-latency harness, gazelight against Mesa on the same frames.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "exit_codes.hpp"
+
+namespace gazelight::apps {
+
+/// The options of `gazelight bench` (declared in cli_app.cpp).
+struct BenchOptions {
+  std::string scene = "helicopter";
+  std::string hmd = "v8";
+  int threads = 1;
+  int frames = 200;
+  int warmup = 30;
+  int rounds = 2;
+  std::string json_path;
+  std::string chart_path;
+  std::string cpus;
+  bool skip_mesa = false;
+  /// Tracker latency section: --latency (the scene's head path replayed and the bird emulator) or
+  /// the --tracker sources.
+  bool latency = false;
+  std::vector<std::string> trackers;
+  int latency_frames = 120;
+  /// Live video section (--video DEVICE): the device on the scene's screen texture, paced frames.
+  std::string video;
+  // Hidden: this process is a Mesa child measuring frames [first, first + frames).
+  std::string mesa_child;
+  int mesa_first_frame = 0;
+  /// Hidden: the Mesa child writes its last frame there; gazelight writes its own beside it.
+  std::string image_path;
+};
+
+/// Runs the benchmark (or, with mesa_child set, one Mesa child's share); returns the exit code.
+int run_bench(const BenchOptions& options);
+
+}  // namespace gazelight::apps
