@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <optional>
+#include <utility>
 
 #include "display_kms_head.hpp"
 #include "gazelight/platform/display_backends.hpp"
@@ -110,7 +111,7 @@ double mode_refresh(const drmModeModeInfo& mode) {
 struct DumbBuffer {
   uint32_t handle = 0;
   uint32_t pitch = 0;
-  uint64_t size = 0;
+  size_t size = 0;  // the kernel's 64-bit size, checked to fit mmap's size_t (32 bits on armhf)
   uint32_t framebuffer = 0;
   uint8_t* pixels = nullptr;
 };
@@ -427,7 +428,11 @@ class KmsDisplay final : public detail::KmsHead {
     }
     buffer.handle = create.handle;
     buffer.pitch = create.pitch;
-    buffer.size = create.size;
+    if (!std::in_range<size_t>(create.size)) {
+      return Error{info_.device + ": dumb buffer of " + std::to_string(create.size) +
+                   " bytes does not fit this process's address space"};
+    }
+    buffer.size = static_cast<size_t>(create.size);
     if (drmModeAddFB(fd_, create.width, create.height, rgb565 ? 16 : 24, static_cast<uint8_t>(create.bpp),
                      create.pitch, create.handle, &buffer.framebuffer) != 0) {
       return Error{info_.device + ": " + info_.driver + " does not scan out " +

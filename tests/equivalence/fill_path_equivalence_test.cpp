@@ -9,7 +9,6 @@
 #include <cstring>
 #include <filesystem>
 #include <random>
-#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -182,8 +181,11 @@ std::vector<std::pair<RenderState, PixelFormat>> kernel_states(const Texture& te
 }
 
 // 9,900 small and 100 large (guard band and beyond) random triangles under the first six kernel
-// states.
-TEST(FillPathEquivalence, TenThousandSmallAndLargeTriangles) {
+// states, one test per state: the suite's longest test under qemu, so ctest -j spreads it over the
+// cores instead of running it on one while the other idles.
+class FillPathEquivalenceTenThousand : public testing::TestWithParam<size_t> {};
+
+TEST_P(FillPathEquivalenceTenThousand, SmallAndLargeTriangles) {
   std::mt19937 rng(7);
   std::vector<ClipVertex> vertices = random_triangles(rng, 9900, 1.1f);
   const std::vector<ClipVertex> large = random_triangles(rng, 100, 40.0f);
@@ -203,19 +205,22 @@ TEST(FillPathEquivalence, TenThousandSmallAndLargeTriangles) {
   }
   const Texture texture = gazelight::test::checker_texture();
   const Texture odd = odd_texture();
-  int index = 0;
-  // The first six states only (one textured, two RGB565): the scalar reference's large textured
-  // triangles make each state cost most of a second; the indexed mesh below runs every state.
+  const size_t index = GetParam();
   const auto all_states = kernel_states(texture, odd);
-  for (const auto& [state, format] : std::span(all_states).first(6)) {
-    RenderState scalar = state;
-    scalar.fill_path = FillPath::kScalar;
-    RenderState vector = state;
-    vector.fill_path = FillPath::kVector;
-    expect_identical(render(scalar, format, vertices, 320, 240), render(vector, format, vertices, 320, 240),
-                     "10,000 triangles, state " + std::to_string(index++) + " " + describe(state, format));
-  }
+  ASSERT_LT(index, all_states.size());
+  const auto& [state, format] = all_states[index];
+  RenderState scalar = state;
+  scalar.fill_path = FillPath::kScalar;
+  RenderState vector = state;
+  vector.fill_path = FillPath::kVector;
+  expect_identical(render(scalar, format, vertices, 320, 240), render(vector, format, vertices, 320, 240),
+                   "10,000 triangles, state " + std::to_string(index) + " " + describe(state, format));
 }
+
+// The first six states only (one textured, two RGB565): the scalar reference's large textured
+// triangles make each state cost most of a second; the indexed mesh below runs every state.
+INSTANTIATE_TEST_SUITE_P(FirstSixKernelStates, FillPathEquivalenceTenThousand,
+                         testing::Range(size_t{0}, size_t{6}));
 
 // A jittered grid mesh (neighbouring indices are neighbours on screen, as in real meshes), drawn
 // through indices: shared vertices, and every 50th triangle reaching a vertex that collides with

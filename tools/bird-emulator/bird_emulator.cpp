@@ -166,7 +166,8 @@ void BirdEmulator::run() {
           next_emit += options_.stream_period;
           if (next_emit < now) next_emit = now + options_.stream_period;  // do not burst after a stall
         }
-        wait_ms = static_cast<int>(std::clamp<long>(
+        // milliseconds::rep is 64-bit everywhere; long is 32-bit on armhf.
+        wait_ms = static_cast<int>(std::clamp<std::chrono::milliseconds::rep>(
             std::chrono::duration_cast<std::chrono::milliseconds>(next_emit - Clock::now()).count(), 0, 5));
       } else {
         next_emit = Clock::now();
