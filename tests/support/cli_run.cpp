@@ -16,7 +16,12 @@ std::string read_text(const std::filesystem::path& path) {
 }
 
 std::string quoted(const std::filesystem::path& path) {
-  return "'" + path.string() + "'";
+  // Appended piece by piece: GCC 12 reports a false -Wrestrict for "'" + string + "'".
+  std::string text;
+  text += '\'';
+  text += path.string();
+  text += '\'';
+  return text;
 }
 
 }  // namespace
