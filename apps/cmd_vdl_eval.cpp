@@ -11,8 +11,6 @@
 #include "text_input.hpp"
 
 namespace gazelight::apps {
-namespace {}  // namespace
-
 int run_vdl_eval(const VdlEvalOptions& options) {
   const std::string& input_file = options.input_file;
   const Result<std::string> text = read_text_input(input_file);

@@ -7,8 +7,6 @@
 #include "gazelight/platform/v4l2_device.hpp"
 
 namespace gazelight::apps {
-namespace {}  // namespace
-
 int run_video_probe(const VideoProbeOptions& options) {
   Result<platform::V4l2DeviceInfo> info = platform::probe_v4l2(options.device);
   if (!info) {

@@ -29,13 +29,10 @@ case "$mode" in
     fi
     out=$(mktemp)
     # clang rejects libstdc++'s long double declarations under -mgeneral-regs-only (the fixed-point
-    # lighting kernel's no-FPU guard, which GCC honours): analyse that file without the flag. GCC's
-    # precompiled headers (.gch, found next to CMake's cmake_pch.hxx) are unreadable to clang, so the
-    # forced include goes too: each source is analysed with its own includes, as without a PCH.
+    # lighting kernel's no-FPU guard, which GCC honours): analyse that file without the flag.
     database=$(mktemp -d)
-    sed -e 's/ -mgeneral-regs-only//g' -e 's/ -Winvalid-pch//g' -e 's/ -include [^ ]*cmake_pch\.hxx//g' \
-      "$build_dir/compile_commands.json" >"$database/compile_commands.json"
-    # Round robin over the sorted list spreads the costly apps/ sources (CLI11) evenly over shards.
+    sed 's/ -mgeneral-regs-only//g' "$build_dir/compile_commands.json" >"$database/compile_commands.json"
+    # Round robin over the sorted list spreads neighbouring sources of similar cost over the shards.
     git ls-files -co --exclude-standard '*.cpp' | grep -E '^(raster|lighting|platform|hmd|scene|engine|apps)/' |
       while read -r f; do [ -f "$f" ] && echo "$f"; done |
       awk -v k="$shard_index" -v n="$shard_count" '(NR - k) % n == 0' |
