@@ -64,15 +64,7 @@ Scene make_scene(int light_count) {
 
 void light_vertices_bench(benchmark::State& state, Path path) {
   Scene scene = make_scene(static_cast<int>(state.range(0)));
-  // Member by member: a brace list leaving out the colour and back-facing spans warns
-  // -Wmissing-field-initializers in GCC 12.
-  VertexBatch in;
-  in.x = scene.x;
-  in.y = scene.y;
-  in.z = scene.z;
-  in.nx = scene.nx;
-  in.ny = scene.ny;
-  in.nz = scene.nz;
+  const VertexBatch in{scene.x, scene.y, scene.z, scene.nx, scene.ny, scene.nz};
   const LitBatch out{scene.r, scene.g, scene.b, scene.a, scene.sr, scene.sg, scene.sb};
   const NormalTransform normals;
   for (auto _ : state) {

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <numbers>
 #include <random>
-#include <span>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -362,35 +361,6 @@ TEST(Lighting, NoCapOnTheNumberOfLights) {
   expect_lit(s, lights, {}, {0.4f, 0.2f, 0.8f, 1});
 }
 
-// Batches are filled member by member: brace initialisation that leaves out the optional members
-// (colours, back_facing, the secondary colour) warns -Wmissing-field-initializers in GCC 12, even
-// with designated initializers.
-VertexBatch positions_and_normals(std::span<const float> x, std::span<const float> y,
-                                  std::span<const float> z, std::span<const float> nx,
-                                  std::span<const float> ny, std::span<const float> nz) {
-  VertexBatch in;
-  in.x = x;
-  in.y = y;
-  in.z = z;
-  in.nx = nx;
-  in.ny = ny;
-  in.nz = nz;
-  return in;
-}
-
-LitBatch lit_colors(std::span<float> r, std::span<float> g, std::span<float> b, std::span<float> a,
-                    std::span<float> sr = {}, std::span<float> sg = {}, std::span<float> sb = {}) {
-  LitBatch out;
-  out.r = r;
-  out.g = g;
-  out.b = b;
-  out.a = a;
-  out.sr = sr;
-  out.sg = sg;
-  out.sb = sb;
-  return out;
-}
-
 TEST(Lighting, BatchLightsEveryVertexAndChecksArrayLengths) {
   SurfaceState s;
   s.model.color_control = ColorControl::kSeparateSpecular;
@@ -400,8 +370,7 @@ TEST(Lighting, BatchLightsEveryVertexAndChecksArrayLengths) {
   const std::vector<float> x{0, 1, 2}, y{0, 0, 0}, z{-1, -1, -1}, nx{0, 1, 0}, ny{0, 0, 0}, nz{1, 0, -1};
   std::vector<float> r(3), g(3), b(3), a(3), sr(3), sg(3), sb(3);
   for (const Path path : {Path::kFloat, Path::kFixed}) {
-    ASSERT_TRUE(light_vertices(prepared, path, {}, positions_and_normals(x, y, z, nx, ny, nz),
-                               lit_colors(r, g, b, a, sr, sg, sb)));
+    ASSERT_TRUE(light_vertices(prepared, path, {}, {x, y, z, nx, ny, nz}, {r, g, b, a, sr, sg, sb}));
     // Vertex 0 faces the light, 1 is edge-on (n·L = 0), 2 faces away.
     EXPECT_NEAR(r[0], 0.84f, 1e-4f);
     EXPECT_NEAR(sr[0], 1.0f, 1e-4f);
@@ -409,22 +378,18 @@ TEST(Lighting, BatchLightsEveryVertexAndChecksArrayLengths) {
     EXPECT_NEAR(sr[1], 0.0f, 1e-4f);
     EXPECT_NEAR(r[2], 0.04f, 1e-4f);
     // Secondary arrays are optional.
-    EXPECT_TRUE(light_vertices(prepared, path, {}, positions_and_normals(x, y, z, nx, ny, nz),
-                               lit_colors(r, g, b, a)));
+    EXPECT_TRUE(light_vertices(prepared, path, {}, {x, y, z, nx, ny, nz}, {r, g, b, a}));
   }
   // Mismatched lengths: refused, nothing written.
   std::vector<float> short_r(2, -1.0f);
-  EXPECT_FALSE(light_vertices(prepared, Path::kFloat, {}, positions_and_normals(x, y, z, nx, ny, nz),
-                              lit_colors(short_r, g, b, a)));
+  EXPECT_FALSE(light_vertices(prepared, Path::kFloat, {}, {x, y, z, nx, ny, nz}, {short_r, g, b, a}));
   EXPECT_EQ(short_r[0], -1.0f);
   const std::vector<float> short_z{-1, -1};
-  EXPECT_FALSE(light_vertices(prepared, Path::kFixed, {}, positions_and_normals(x, y, short_z, nx, ny, nz),
-                              lit_colors(r, g, b, a)));
+  EXPECT_FALSE(light_vertices(prepared, Path::kFixed, {}, {x, y, short_z, nx, ny, nz}, {r, g, b, a}));
   // Colour material needs the colour arrays.
   s.color_material.enabled = true;
   ASSERT_TRUE(prepared.prepare(s, {}).ok());
-  EXPECT_FALSE(light_vertices(prepared, Path::kFloat, {}, positions_and_normals(x, y, z, nx, ny, nz),
-                              lit_colors(r, g, b, a)));
+  EXPECT_FALSE(light_vertices(prepared, Path::kFloat, {}, {x, y, z, nx, ny, nz}, {r, g, b, a}));
 }
 
 TEST(LightingValidation, RejectsOutOfRangeParametersNamingThem) {

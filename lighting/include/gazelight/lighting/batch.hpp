@@ -30,11 +30,12 @@ struct VertexBatch {
   std::span<const float> x, y, z;
   /// Normals before the NormalTransform (object space).
   std::span<const float> nx, ny, nz;
-  /// Current colour per vertex; read only when colour material is enabled (then required).
-  std::span<const float> r, g, b, a;
+  /// Current colour per vertex; read only when colour material is enabled (then required). The
+  /// optional members default to empty, so a brace list may leave them out.
+  std::span<const float> r{}, g{}, b{}, a{};
   /// Non-zero for a vertex of a back-facing primitive. Empty: every vertex is front-facing. Only
   /// matters with two-sided lighting (without it back faces are lit like front faces, as in GL).
-  std::span<const uint8_t> back_facing;
+  std::span<const uint8_t> back_facing{};
 };
 
 /// Where the lit colours go: n entries per array, each channel clamped to [0, 1].
@@ -43,7 +44,7 @@ struct LitBatch {
   std::span<float> r, g, b, a;
   /// Secondary colour (the specular sum under GL_SEPARATE_SPECULAR_COLOR, else zero). May be empty
   /// (not written).
-  std::span<float> sr, sg, sb;
+  std::span<float> sr{}, sg{}, sb{};
 };
 
 /// Validated lighting state with per-light constants for both paths, built once per frame.
