@@ -17,12 +17,12 @@
 namespace gazelight::apps {
 namespace {
 
-double ms_between(uint64_t from_ns, uint64_t to_ns) {
+double ms_between_ns(uint64_t from_ns, uint64_t to_ns) {
   // Signed: a driver's stamp may lie ahead of the clock (vivid stamps its ideal frame time).
   return static_cast<double>(static_cast<int64_t>(to_ns - from_ns)) / 1e6;
 }
 
-VideoTextureRow failed(VideoTextureRow row, std::string why) {
+VideoTextureRow video_row_failed(VideoTextureRow row, std::string why) {
   row.failure = std::move(why);
   return row;
 }
@@ -108,8 +108,8 @@ VideoTextureRow VideoTextureBench::measure(const VideoBenchRequest& request) {
       std::snprintf(why, sizeof why, "%llu of the %llu video frames warm-up needs within %.1f s",
                     static_cast<unsigned long long>(texture.frames_shown()),
                     static_cast<unsigned long long>(kVideoWarmupFrames), request.first_frame_timeout_s);
-      return failed(row,
-                    request.device + ": " + (texture.frames_shown() == 0 ? "no video frame: " : "") + why);
+      return video_row_failed(
+          row, request.device + ": " + (texture.frames_shown() == 0 ? "no video frame: " : "") + why);
     }
     VideoFrameTimes t;
     paced_frame(t);
@@ -123,20 +123,20 @@ VideoTextureRow VideoTextureBench::measure(const VideoBenchRequest& request) {
     shown_stamp_ns[i] = texture.shown_timestamp_ns();
     const engine::EyeTimings& left = workers_->timings(0);
     const engine::EyeTimings& right = workers_->timings(1);
-    pose.push_back(ms_between(t.updated, t.posed) + left.update_ms + right.update_ms);
+    pose.push_back(ms_between_ns(t.updated, t.posed) + left.update_ms + right.update_ms);
     controllers.push_back(left.frame.controllers_ms + right.frame.controllers_ms);
     lighting.push_back(left.frame.lighting_ms + right.frame.lighting_ms);
     raster.push_back(left.frame.raster_ms + right.frame.raster_ms);
-    present.push_back(ms_between(t.rendered, t.presented));
+    present.push_back(ms_between_ns(t.rendered, t.presented));
   }
   row.allocations = allocations.allocations();
 
   std::vector<double> update, update_new, frame, age_every, age_new;
   for (size_t i = 0; i < times.size(); ++i) {
     const VideoFrameTimes& t = times[i];
-    update.push_back(ms_between(t.start, t.updated));
-    frame.push_back(ms_between(t.start, t.presented));
-    const double age_ms = ms_between(shown_stamp_ns[i], t.presented);
+    update.push_back(ms_between_ns(t.start, t.updated));
+    frame.push_back(ms_between_ns(t.start, t.presented));
+    const double age_ms = ms_between_ns(shown_stamp_ns[i], t.presented);
     age_every.push_back(age_ms);
     if (t.new_video_frame) {
       update_new.push_back(update.back());

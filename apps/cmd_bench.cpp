@@ -251,11 +251,6 @@ std::vector<std::string> latency_sources(const BenchOptions& options, const std:
   return sources;
 }
 
-Status write_text(const std::string& path, const std::string& text) {
-  return platform::write_file_atomically(
-      path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
-}
-
 }  // namespace
 
 int run_bench(const BenchOptions& options) {
@@ -413,7 +408,8 @@ int run_bench(const BenchOptions& options) {
   std::printf("%s", format_report(report).c_str());
   int code = kExitOk;
   if (!options.json_path.empty()) {
-    if (Status written = write_text(options.json_path, report_json(report)); !written.ok()) {
+    if (Status written = platform::write_text_atomically(options.json_path, report_json(report));
+        !written.ok()) {
       std::fprintf(stderr, "gazelight bench: %s\n", written.error().message.c_str());
       code = kExitFailure;
     }

@@ -59,11 +59,6 @@ std::filesystem::path default_out_dir(const RunOptions& options) {
   return std::filesystem::path("out") / std::filesystem::path(options.scene_path).stem();
 }
 
-Status write_text(const std::string& path, const std::string& text) {
-  const std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(text.data()), text.size());
-  return platform::write_file_atomically(path, bytes);
-}
-
 }  // namespace
 
 int run_scene(const RunOptions& options) {
@@ -213,7 +208,7 @@ int run_scene(const RunOptions& options) {
                 static_cast<unsigned long long>(loop.frames_presented()),
                 static_cast<unsigned long long>(loop.presenter_stats().parity_slips));
   summary += facts;
-  if (Status written = write_text((out / "latency.txt").string(), summary); !written) {
+  if (Status written = platform::write_text_atomically((out / "latency.txt").string(), summary); !written) {
     return fail(kExitFailure, written.error().message);
   }
   const LatencyChart chart = draw_latency_chart(reports);

@@ -13,9 +13,20 @@ if(GAZELIGHT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Libraries and programs compile per source by default: clang-tidy reads the release build's
+# compile_commands.json one source at a time. The sanitizer and ARM presets, which nobody lints and
+# CI builds from scratch, batch them as the tests are batched (below): 40-55% less compile CPU for
+# hmd, scene and apps, measured with the asan flags.
+option(GAZELIGHT_UNITY_LIBRARIES "Compile the libraries' and programs' sources in unity batches" OFF)
+
 function(gazelight_configure_target target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                            -Wno-sign-conversion $<$<CONFIG:Debug>:-O0 -g>)
+  # Test targets are batched by gazelight_unity_batches() (GAZELIGHT_UNITY_TESTS).
+  file(RELATIVE_PATH relative_dir "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}")
+  if(GAZELIGHT_UNITY_LIBRARIES AND NOT relative_dir MATCHES "^tests(/|$)")
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 8)
+  endif()
 endfunction()
 
 # Declares a module library gazelight_<name> with alias gazelight::<name>, public headers in

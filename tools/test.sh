@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Quick start, step 2: every test, in the release build and in the ASan+UBSan build.
-# Usage: tools/test.sh [release|asan|debug|aarch64|armhf ...]   (default: release asan)
+# Quick start, step 2: every test, in the release build, the ASan+UBSan build and the two ARM cross
+# builds (aarch64 Cortex-A53, armhf Cortex-A7) under qemu-user.
+# Usage: tools/test.sh [release|asan|debug|aarch64|armhf ...]   (default: release asan aarch64 armhf)
 # The ARM presets (aarch64, armhf) go through tools/test-arm.sh after the x86 ones: cross packages,
 # cross build, the suite under qemu-user, and the images compared byte for byte with the x86 release
 # build's CLI (build/release: already built when `release` is in the list, else only its CLI is built;
@@ -9,17 +10,39 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
 presets=("$@")
-((${#presets[@]})) || presets=(release asan)
+((${#presets[@]})) || presets=(release asan aarch64 armhf)
 jobs=$(nproc)
+x86_presets=()
 arm_presets=()
 for preset in "${presets[@]}"; do
-  if [[ $preset == aarch64 || $preset == armhf ]]; then
-    arm_presets+=("$preset")
-    continue
+  if [[ $preset == aarch64 || $preset == armhf ]]; then arm_presets+=("$preset"); else x86_presets+=("$preset"); fi
+done
+# The cross packages (about 90 s of apt, mostly download and unpacking) install while the first x86
+# preset builds; they are waited for before its tests, since hil.boot runs apt-get itself.
+cross_install_pid=
+cross_install_log=build/install-cross-deps.log
+if ((${#arm_presets[@]})) && ((${#x86_presets[@]})); then
+  mkdir -p build
+  echo "=== gazelight: installing the ARM cross packages in the background (log: $cross_install_log)"
+  tools/install-cross-deps.sh "${arm_presets[@]}" >"$cross_install_log" 2>&1 &
+  cross_install_pid=$!
+fi
+finish_cross_install() {
+  [[ -n $cross_install_pid ]] || return 0
+  local status=0
+  wait "$cross_install_pid" || status=$?
+  cross_install_pid=
+  cat "$cross_install_log"
+  if ((status != 0)); then
+    echo "test: installing the ARM cross packages failed (exit $status, log above)" >&2
+    exit 1
   fi
+}
+for preset in "${x86_presets[@]}"; do
   echo "=== gazelight: building preset '$preset'"
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset" -j"$jobs"
+  finish_cross_install
   echo "=== gazelight: testing preset '$preset'"
   ctest --preset "$preset" -j"$jobs"
 done

@@ -168,10 +168,11 @@ Status FrameLoop::configure(const scene::SceneGraphDesc& desc) {
   return {};
 }
 
-Status FrameLoop::set_render_threads(int threads, int helpers) {
+Status FrameLoop::set_render_threads(int threads, int helpers, int tile_size) {
   raster::TileRendererOptions options;
   options.threads = threads;
   options.helpers = helpers;
+  options.tile_size = tile_size;
   // Room for a whole frame's triangles (and each flare's), so a frame flushes once before the
   // flares and once after them; clipping can add fan triangles, which at worst flush early.
   size_t triangles = 0;

@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "errno_message.hpp"
 #include "gazelight/platform/display_backends.hpp"
 #include "gazelight/platform/display_console.hpp"
 #include "gazelight/platform/display_convert.hpp"
@@ -21,10 +22,6 @@
 
 namespace gazelight::platform {
 namespace {
-
-std::string errno_text() {
-  return std::strerror(errno);
-}
 
 std::string read_first_line(const std::string& path) {
   std::ifstream in(path);
@@ -137,7 +134,7 @@ class FbdevDisplay final : public DisplayBackend {
     }
     fb_fix_screeninfo fix{};
     if (ioctl(fd_, FBIOGET_FSCREENINFO, &fix) != 0 || ioctl(fd_, FBIOGET_VSCREENINFO, &original_) != 0) {
-      const std::string why = errno_text();
+      const std::string why = errno_message();
       close(fd_);
       fd_ = -1;
       return Error{device_ + " is not a framebuffer device (FBIOGET_*SCREENINFO: " + why + ")"};
@@ -202,7 +199,7 @@ class FbdevDisplay final : public DisplayBackend {
     void* memory = mmap(nullptr, mapped_size_, PROT_READ | PROT_WRITE, MAP_SHARED, fd_, 0);
     if (memory == MAP_FAILED) {
       mapped_ = nullptr;
-      return Error{"mmap of " + device_ + " failed: " + errno_text()};
+      return Error{"mmap of " + device_ + " failed: " + errno_message()};
     }
     mapped_ = static_cast<uint8_t*>(memory);
     info_.buffering = double_buffered_ ? Buffering::kPanDouble : Buffering::kSingleCopy;
@@ -232,7 +229,7 @@ class FbdevDisplay final : public DisplayBackend {
     } else {
       uint32_t screen = 0;
       if (ioctl(fd_, FBIO_WAITFORVSYNC, &screen) != 0)
-        return Error{device_ + ": FBIO_WAITFORVSYNC: " + errno_text()};
+        return Error{device_ + ": FBIO_WAITFORVSYNC: " + errno_message()};
       result = {presents_, monotonic_ns()};
     }
     if (swap_red_blue_) copy_swapping_565(shadow_.view(), half(double_buffered_ ? back_half_ : 0));
@@ -240,7 +237,7 @@ class FbdevDisplay final : public DisplayBackend {
       fb_var_screeninfo var = current_;
       var.yoffset = static_cast<uint32_t>(back_half_ * info_.height);
       if (ioctl(fd_, FBIOPAN_DISPLAY, &var) != 0)
-        return Error{device_ + ": FBIOPAN_DISPLAY: " + errno_text()};
+        return Error{device_ + ": FBIOPAN_DISPLAY: " + errno_message()};
       back_half_ ^= 1;
     } else if (!swap_red_blue_) {
       blit(shadow_.view(), half(0), 0, 0);
@@ -301,7 +298,7 @@ class FbdevDisplay final : public DisplayBackend {
     if (ioctl(fd_, FBIOPUT_VSCREENINFO, &wanted) != 0 || ioctl(fd_, FBIOGET_VSCREENINFO, &var) != 0) {
       return Error{device_ + " (" + info_.driver + ") refused mode " + std::to_string(request.width) + "x" +
                    std::to_string(request.height) + " " + std::to_string(wanted.bits_per_pixel) +
-                   " bpp: " + errno_text() + "; current mode " + std::to_string(original_.xres) + "x" +
+                   " bpp: " + errno_message() + "; current mode " + std::to_string(original_.xres) + "x" +
                    std::to_string(original_.yres) + ", modes listed: " + list_modes(device_)};
     }
     if (var.xres != wanted.xres || var.yres != wanted.yres || var.bits_per_pixel != wanted.bits_per_pixel) {
@@ -329,7 +326,7 @@ class FbdevDisplay final : public DisplayBackend {
       if (ioctl(fd_, FBIOPUT_VSCREENINFO, &wanted) != 0 || ioctl(fd_, FBIOGET_VSCREENINFO, &var) != 0 ||
           var.yres_virtual < rows) {
         info_.notes.push_back("no pan double-buffering: the driver keeps yres_virtual at " +
-                              std::to_string(var.yres_virtual) + " (" + errno_text() + ")");
+                              std::to_string(var.yres_virtual) + " (" + errno_message() + ")");
         ioctl(fd_, FBIOGET_VSCREENINFO, &var);
         return;
       }
@@ -338,7 +335,7 @@ class FbdevDisplay final : public DisplayBackend {
     fb_var_screeninfo pan = var;
     pan.yoffset = var.yres;
     if (ioctl(fd_, FBIOPAN_DISPLAY, &pan) != 0) {
-      info_.notes.push_back("no pan double-buffering: FBIOPAN_DISPLAY failed (" + errno_text() + ")");
+      info_.notes.push_back("no pan double-buffering: FBIOPAN_DISPLAY failed (" + errno_message() + ")");
       return;
     }
     pan.yoffset = 0;
@@ -354,7 +351,7 @@ class FbdevDisplay final : public DisplayBackend {
   void probe_vsync(double refresh_hz) {
     uint32_t screen = 0;
     if (ioctl(fd_, FBIO_WAITFORVSYNC, &screen) != 0) {
-      use_pacer(refresh_hz, "FBIO_WAITFORVSYNC is not supported (" + errno_text() + ")");
+      use_pacer(refresh_hz, "FBIO_WAITFORVSYNC is not supported (" + errno_message() + ")");
       return;
     }
     uint64_t shortest = UINT64_MAX;

@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "display_kms_head.hpp"
+#include "errno_message.hpp"
 #include "gazelight/platform/display_backends.hpp"
 #include "gazelight/platform/display_console.hpp"
 #include "gazelight/platform/display_pacer.hpp"
@@ -25,10 +26,6 @@
 
 namespace gazelight::platform {
 namespace {
-
-std::string errno_text() {
-  return std::strerror(errno);
-}
 
 std::string connector_type_name(uint32_t type) {
   switch (type) {
@@ -167,7 +164,7 @@ class KmsDisplay final : public detail::KmsHead {
     if (role_.same_card == nullptr && drmSetMaster(fd_) != 0 && errno != EINVAL) {
       // EINVAL: already master (first opener). Anything else: a compositor or X holds the display.
       return Error{
-          options.device + ": cannot become DRM master (" + errno_text() +
+          options.device + ": cannot become DRM master (" + errno_message() +
           "): another program (X, a Wayland compositor) drives the display; stop it or use its session"};
     }
     if (drmVersionPtr version = drmGetVersion(fd_); version != nullptr) {
@@ -198,7 +195,7 @@ class KmsDisplay final : public detail::KmsHead {
     }
     if (drmModeSetCrtc(fd_, crtc_id_, buffers_[0].framebuffer, 0, 0, &connector_id_, 1, &mode_) != 0) {
       return Error{options.device + ": setting mode " + mode_text(mode_) + " on " + info_.driver +
-                   " failed (" + errno_text() + "); the connector lists: " + modes_offered_};
+                   " failed (" + errno_message() + "); the connector lists: " + modes_offered_};
     }
     front_ = 0;
     if (role_.owns_console) {
@@ -244,7 +241,7 @@ class KmsDisplay final : public detail::KmsHead {
     flip_pending_ = true;
     if (drmModePageFlip(fd_, crtc_id_, buffers_[back].framebuffer, DRM_MODE_PAGE_FLIP_EVENT, this) != 0) {
       flip_pending_ = false;
-      return Error{info_.device + " " + connector_name_ + ": page flip failed: " + errno_text()};
+      return Error{info_.device + " " + connector_name_ + ": page flip failed: " + errno_message()};
     }
     return {};
   }
@@ -300,7 +297,7 @@ class KmsDisplay final : public detail::KmsHead {
         DRM_VBLANK_RELATIVE | ((crtc_index_ << DRM_VBLANK_HIGH_CRTC_SHIFT) & DRM_VBLANK_HIGH_CRTC_MASK));
     query.request.sequence = 0;
     if (drmWaitVBlank(fd_, &query) == 0) return;
-    use_pacer("no vblank counter on " + info_.driver + " (drmWaitVBlank: " + errno_text() + ")");
+    use_pacer("no vblank counter on " + info_.driver + " (drmWaitVBlank: " + errno_message() + ")");
   }
 
   /// Flip events whose vblank sequence never moves carry no refresh count either.
@@ -320,7 +317,8 @@ class KmsDisplay final : public detail::KmsHead {
 
   Status choose_output(const KmsOptions& options, const DisplayRequest& request) {
     drmModeRes* resources = drmModeGetResources(fd_);
-    if (resources == nullptr) return Error{options.device + ": drmModeGetResources failed: " + errno_text()};
+    if (resources == nullptr)
+      return Error{options.device + ": drmModeGetResources failed: " + errno_message()};
     std::string connectors_seen;
     Status status =
         Error{options.device + (options.connector.empty() ? std::string(": no connected connector")
@@ -424,7 +422,7 @@ class KmsDisplay final : public detail::KmsHead {
     create.bpp = rgb565 ? 16 : 32;
     if (drmIoctl(fd_, DRM_IOCTL_MODE_CREATE_DUMB, &create) != 0) {
       return Error{info_.device + ": cannot create a " + std::to_string(info_.width) + "x" +
-                   std::to_string(info_.height) + " dumb buffer: " + errno_text()};
+                   std::to_string(info_.height) + " dumb buffer: " + errno_message()};
     }
     buffer.handle = create.handle;
     buffer.pitch = create.pitch;
@@ -436,15 +434,17 @@ class KmsDisplay final : public detail::KmsHead {
     if (drmModeAddFB(fd_, create.width, create.height, rgb565 ? 16 : 24, static_cast<uint8_t>(create.bpp),
                      create.pitch, create.handle, &buffer.framebuffer) != 0) {
       return Error{info_.device + ": " + info_.driver + " does not scan out " +
-                   std::string(raster::pixel_format_name(format)) + " (drmModeAddFB: " + errno_text() + ")"};
+                   std::string(raster::pixel_format_name(format)) + " (drmModeAddFB: " + errno_message() +
+                   ")"};
     }
     drm_mode_map_dumb map{};
     map.handle = create.handle;
     if (drmIoctl(fd_, DRM_IOCTL_MODE_MAP_DUMB, &map) != 0)
-      return Error{info_.device + ": MAP_DUMB failed: " + errno_text()};
+      return Error{info_.device + ": MAP_DUMB failed: " + errno_message()};
     void* memory =
         mmap(nullptr, buffer.size, PROT_READ | PROT_WRITE, MAP_SHARED, fd_, static_cast<off_t>(map.offset));
-    if (memory == MAP_FAILED) return Error{info_.device + ": mmap of a dumb buffer failed: " + errno_text()};
+    if (memory == MAP_FAILED)
+      return Error{info_.device + ": mmap of a dumb buffer failed: " + errno_message()};
     buffer.pixels = static_cast<uint8_t*>(memory);
     std::memset(buffer.pixels, 0, buffer.size);
     return {};

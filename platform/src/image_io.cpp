@@ -89,4 +89,8 @@ Status write_png(const std::string& path, int width, int height, std::span<const
   return write_file_atomically(path, encoded);
 }
 
+Status write_text_atomically(const std::string& path, std::string_view text) {
+  return write_file_atomically(path, {reinterpret_cast<const uint8_t*>(text.data()), text.size()});
+}
+
 }  // namespace gazelight::platform

@@ -10,6 +10,8 @@
 #include <cstring>
 #include <utility>
 
+#include "errno_message.hpp"
+
 namespace gazelight::platform {
 namespace {
 
@@ -42,10 +44,6 @@ bool baud_constant(int baud, speed_t& out) {
     default:
       return false;
   }
-}
-
-std::string errno_text() {
-  return std::strerror(errno);
 }
 
 using Clock = std::chrono::steady_clock;
@@ -88,12 +86,12 @@ Result<SerialPort> SerialPort::open(const std::string& path, int baud) {
   }
   // Non-blocking: open must not wait for carrier, and reads/writes are paced by poll().
   const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return Error{path + ": cannot open serial device: " + errno_text()};
+  if (fd < 0) return Error{path + ": cannot open serial device: " + errno_message()};
   SerialPort port(fd, path, baud);
   if (!::isatty(fd)) return Error{path + ": not a serial device (not a terminal)"};
 
   termios tio{};
-  if (::tcgetattr(fd, &tio) != 0) return Error{path + ": cannot read terminal settings: " + errno_text()};
+  if (::tcgetattr(fd, &tio) != 0) return Error{path + ": cannot read terminal settings: " + errno_message()};
   ::cfmakeraw(&tio);
   tio.c_cflag &= ~static_cast<tcflag_t>(CSIZE | PARENB | CSTOPB | CRTSCTS);
   tio.c_cflag |= CS8 | CLOCAL | CREAD;
@@ -101,10 +99,10 @@ Result<SerialPort> SerialPort::open(const std::string& path, int baud) {
   tio.c_cc[VMIN] = 0;
   tio.c_cc[VTIME] = 0;
   if (::cfsetispeed(&tio, speed) != 0 || ::cfsetospeed(&tio, speed) != 0) {
-    return Error{path + ": cannot set baud rate " + std::to_string(baud) + ": " + errno_text()};
+    return Error{path + ": cannot set baud rate " + std::to_string(baud) + ": " + errno_message()};
   }
   if (::tcsetattr(fd, TCSANOW, &tio) != 0)
-    return Error{path + ": cannot apply terminal settings: " + errno_text()};
+    return Error{path + ": cannot apply terminal settings: " + errno_message()};
   ::tcflush(fd, TCIOFLUSH);
   return port;
 }
@@ -127,7 +125,7 @@ Result<std::size_t> SerialPort::read(std::span<std::uint8_t> buffer, std::chrono
     const int ready = ::poll(&pfd, 1, remaining_ms(deadline));
     if (ready < 0) {
       if (errno == EINTR) continue;
-      return Error{path_ + ": poll failed: " + errno_text()};
+      return Error{path_ + ": poll failed: " + errno_message()};
     }
     if (ready == 0) return std::size_t{0};
     if ((pfd.revents & POLLIN) == 0 && (pfd.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0) {
@@ -144,7 +142,7 @@ Result<std::size_t> SerialPort::read(std::span<std::uint8_t> buffer, std::chrono
       continue;
     }
     if (errno == EAGAIN || errno == EINTR) continue;
-    return Error{path_ + ": read failed: " + errno_text()};
+    return Error{path_ + ": read failed: " + errno_message()};
   }
 }
 
@@ -157,20 +155,21 @@ Status SerialPort::write_all(std::span<const std::uint8_t> bytes, std::chrono::m
       done += static_cast<std::size_t>(n);
       continue;
     }
-    if (n < 0 && errno != EAGAIN && errno != EINTR) return Error{path_ + ": write failed: " + errno_text()};
+    if (n < 0 && errno != EAGAIN && errno != EINTR)
+      return Error{path_ + ": write failed: " + errno_message()};
     pollfd pfd{fd_, POLLOUT, 0};
     const int ready = ::poll(&pfd, 1, remaining_ms(deadline));
     if (ready == 0) {
       return Error{path_ + ": write timed out after " + std::to_string(timeout.count()) + " ms (" +
                    std::to_string(done) + " of " + std::to_string(bytes.size()) + " bytes sent)"};
     }
-    if (ready < 0 && errno != EINTR) return Error{path_ + ": poll failed: " + errno_text()};
+    if (ready < 0 && errno != EINTR) return Error{path_ + ": poll failed: " + errno_message()};
   }
   return {};
 }
 
 Status SerialPort::discard_input() {
-  if (::tcflush(fd_, TCIFLUSH) != 0) return Error{path_ + ": cannot flush input: " + errno_text()};
+  if (::tcflush(fd_, TCIFLUSH) != 0) return Error{path_ + ": cannot flush input: " + errno_message()};
   return {};
 }
 

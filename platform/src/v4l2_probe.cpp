@@ -9,8 +9,6 @@
 
 namespace gazelight::platform {
 
-using v4l2::xioctl;
-
 std::string fourcc_name(uint32_t fourcc) {
   std::string name(4, '.');
   for (int i = 0; i < 4; ++i) {
@@ -79,7 +77,7 @@ std::vector<double> frame_rates(int fd, uint32_t fourcc, int width, int height, 
     ival.pixel_format = fourcc;
     ival.width = static_cast<uint32_t>(width);
     ival.height = static_cast<uint32_t>(height);
-    if (xioctl(fd, VIDIOC_ENUM_FRAMEINTERVALS, &ival) < 0) break;
+    if (v4l2::xioctl(fd, VIDIOC_ENUM_FRAMEINTERVALS, &ival) < 0) break;
     if (ival.type == V4L2_FRMIVAL_TYPE_DISCRETE) {
       rates.push_back(rate_of(ival.discrete));
     } else {
@@ -99,7 +97,7 @@ std::vector<V4l2FormatInfo> formats_of(int fd, uint32_t type) {
     v4l2_fmtdesc desc{};
     desc.index = index;
     desc.type = type;
-    if (xioctl(fd, VIDIOC_ENUM_FMT, &desc) < 0) break;
+    if (v4l2::xioctl(fd, VIDIOC_ENUM_FMT, &desc) < 0) break;
     V4l2FormatInfo info;
     info.fourcc = desc.pixelformat;
     info.description = reinterpret_cast<const char*>(desc.description);
@@ -108,7 +106,7 @@ std::vector<V4l2FormatInfo> formats_of(int fd, uint32_t type) {
       v4l2_frmsizeenum size{};
       size.index = size_index;
       size.pixel_format = desc.pixelformat;
-      if (xioctl(fd, VIDIOC_ENUM_FRAMESIZES, &size) < 0) break;
+      if (v4l2::xioctl(fd, VIDIOC_ENUM_FRAMESIZES, &size) < 0) break;
       V4l2FrameSize s;
       if (size.type == V4L2_FRMSIZE_TYPE_DISCRETE) {
         s.width = static_cast<int>(size.discrete.width);
@@ -137,7 +135,7 @@ std::vector<std::string> names_of(int fd, unsigned long request) {
   for (uint32_t index = 0; index < 64; ++index) {
     Query query{};
     query.index = index;
-    if (xioctl(fd, request, &query) < 0) break;
+    if (v4l2::xioctl(fd, request, &query) < 0) break;
     names.emplace_back(reinterpret_cast<const char*>(query.name));
   }
   return names;
@@ -149,7 +147,7 @@ Result<V4l2DeviceInfo> probe_v4l2(const std::string& path) {
   Result<v4l2::DeviceFd> fd = v4l2::open_device(path, V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_VIDEO_OUTPUT);
   if (!fd) return fd.error();
   v4l2_capability cap{};
-  if (xioctl(fd->get(), VIDIOC_QUERYCAP, &cap) < 0) {
+  if (v4l2::xioctl(fd->get(), VIDIOC_QUERYCAP, &cap) < 0) {
     return Error{path + ": VIDIOC_QUERYCAP: " + v4l2::errno_text(errno)};
   }
   V4l2DeviceInfo info;

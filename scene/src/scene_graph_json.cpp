@@ -9,8 +9,8 @@
 namespace gazelight::scene {
 namespace {
 
-using detail::json;
 using detail::ObjectReader;
+using nlohmann::json;
 
 class SceneGraphParser {
  public:

@@ -11,12 +11,12 @@ namespace gazelight::scene {
 namespace {
 
 using detail::child_path;
-using detail::json;
 using detail::JsonReader;
 using detail::kAnyCoordinate;
 using detail::kPositive;
 using detail::NumberRange;
 using detail::ObjectReader;
+using nlohmann::json;
 
 constexpr NumberRange kFieldOfView{0.0, 180.0, true, true};
 constexpr NumberRange kAnyCoefficient{-1e6, 1e6, false, false};

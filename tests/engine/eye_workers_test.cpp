@@ -90,9 +90,11 @@ void expect_threads_match_reference(const std::string& scene) {
     }
   }
   EXPECT_GT(nonblank_frames, 8u) << "the comparison needs rendered content";
-  // Each frame opens at least one flush of 2×2 tiles (96×72 in 64-pixel tiles); all were stolen.
-  EXPECT_GE(workers[4]->tiles_stolen(1), 8u * 4u) << scene;
-  EXPECT_GE(workers[5]->tiles_stolen(1), 8u * 4u) << scene;
+  // Each frame opens at least one flush of the eye's one tile (96×72 in kEyeTileSize = 128-pixel
+  // tiles); all were stolen. (Several tiles shared by threads: TileBinning.*, TileRenderer.*.)
+  static_assert(kWidth <= kEyeTileSize && kHeight <= kEyeTileSize);
+  EXPECT_GE(workers[4]->tiles_stolen(1), 8u) << scene;
+  EXPECT_GE(workers[5]->tiles_stolen(1), 8u) << scene;
   EXPECT_EQ(workers[0]->tiles_stolen(0) + workers[0]->tiles_stolen(1), 0u)
       << "one thread has no one to steal";
 
@@ -104,7 +106,7 @@ void expect_threads_match_reference(const std::string& scene) {
   const uint64_t stolen_before = workers[4]->tiles_stolen(1);
   workers[4]->render_single(1, t, eyes.right);
   EXPECT_TRUE(same_pixels(workers[4]->color(1), expected.color.view())) << scene << ", render_single";
-  EXPECT_GE(workers[4]->tiles_stolen(1) - stolen_before, 4u) << scene;
+  EXPECT_GE(workers[4]->tiles_stolen(1) - stolen_before, 1u) << scene;
 }
 
 TEST(EyeWorkers, HelicopterOneToFourThreadsMatchTheSingleLoop) {

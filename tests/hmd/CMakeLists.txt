@@ -3,6 +3,3 @@ gazelight_add_test(hmd_tests
           display_convert_test.cpp display_png_test.cpp display_pacer_test.cpp modeline_test.cpp
   LIBS gazelight::hmd gazelight::platform gazelight_test_support
   LABELS hmd)
-# Out of the unity batch (GAZELIGHT_UNITY_TESTS): their file-scope kPi and sized() repeat those of
-# profile_test.cpp and display_png_test.cpp.
-set_source_files_properties(stereo_rig_test.cpp modeline_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

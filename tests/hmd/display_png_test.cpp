@@ -6,16 +6,12 @@
 #include "gazelight/platform/display_convert.hpp"
 #include "gazelight/platform/image_io.hpp"
 #include "image_compare.hpp"
+#include "sized_request.hpp"
 
 namespace gazelight::platform {
 namespace {
 
-DisplayRequest sized(int width, int height) {
-  DisplayRequest request;
-  request.width = width;
-  request.height = height;
-  return request;
-}
+using display_test::sized;
 
 TEST(PngSink, WritesEveryNthFrameWithItsContent) {
   const std::string dir = test::artefact_dir() + "/png-sink-every-2";

@@ -1,16 +1,12 @@
 #include <gtest/gtest.h>
 
 #include "gazelight/platform/display.hpp"
+#include "sized_request.hpp"
 
 namespace gazelight::platform {
 namespace {
 
-DisplayRequest sized(int width, int height) {
-  DisplayRequest request;
-  request.width = width;
-  request.height = height;
-  return request;
-}
+using display_test::sized;
 
 TEST(Modeline, ParsesDmtAndPrintsItBack) {
   Result<DisplayTiming> t = parse_modeline("108.000 1280 1328 1440 1688 1024 1025 1028 1066 +hsync +vsync");

@@ -3,15 +3,15 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "gazelight/hmd/profile.hpp"
 
 namespace gazelight::hmd {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 double half_tan(double deg) {
-  return std::tan(deg * kPi / 360.0);
+  return std::tan(deg * std::numbers::pi / 360.0);
 }
 
 TEST(HmdProfile, BuiltinsAreTheDocumentedHmds) {

@@ -3,13 +3,12 @@
 #include <cmath>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
+#include <numbers>
 
 #include "gazelight/hmd/stereo_rig.hpp"
 
 namespace gazelight::hmd {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 HeadPose turned_head() {
   HeadPose head;
@@ -49,8 +48,8 @@ TEST(StereoRig, ProjectionSpansTheProfileFov) {
     const StereoRig rig(profile);
     const Camera eye = rig.eye_camera(Eye::kLeft, HeadPose{});
     const glm::mat4 projection = eye.projection_matrix();
-    const double h = profile.fov.horizontal_deg * kPi / 360.0;
-    const double v = profile.fov.vertical_deg * kPi / 360.0;
+    const double h = profile.fov.horizontal_deg * std::numbers::pi / 360.0;
+    const double v = profile.fov.vertical_deg * std::numbers::pi / 360.0;
     const glm::vec4 edge_x = projection * glm::vec4(static_cast<float>(std::tan(h) * 5.0), 0.0f, -5.0f, 1.0f);
     const glm::vec4 edge_y = projection * glm::vec4(0.0f, static_cast<float>(std::tan(v) * 5.0), -5.0f, 1.0f);
     EXPECT_NEAR(edge_x.x / edge_x.w, 1.0f, 1e-5f) << profile.name;

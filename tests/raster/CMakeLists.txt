@@ -14,11 +14,6 @@ gazelight_add_test(raster_unit_tests
           tile_renderer_test.cpp
   LIBS gazelight_raster_test_helpers gazelight_test_frames
   LABELS raster)
-# Out of the unity batch (GAZELIGHT_UNITY_TESTS): each defines its own file-scope kSize, which would
-# clash, and shadow the local kSize of texture_test.cpp and target_test.cpp; tile_renderer_test.cpp has
-# a random_triangles() overloading fill_path_test.cpp's.
-set_source_files_properties(watertight_test.cpp fill_rule_test.cpp depth_test.cpp cull_test.cpp attribute_test.cpp
-                            tile_renderer_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Regenerate the golden files with tools/update-golden.sh.
 gazelight_add_test(raster_golden_tests

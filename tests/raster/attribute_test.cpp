@@ -11,7 +11,7 @@
 namespace gazelight::raster::testing {
 namespace {
 
-constexpr int kSize = 64;
+constexpr int kAttributeSize = 64;
 
 struct Barycentric {
   double a, b, c;
@@ -31,15 +31,16 @@ bool well_inside(const Barycentric& l) {
 
 TEST(Attributes, GouraudColourIsScreenLinearWithEqualW) {
   const glm::dvec2 p0{3.5, 2.5}, p1{60.5, 10.5}, p2{12.5, 61.5};  // on pixel centres
-  const std::vector<ClipVertex> tri = {window_vertex(p0.x, p0.y, kSize, kSize, {1, 0, 0, 1}),
-                                       window_vertex(p1.x, p1.y, kSize, kSize, {0, 1, 0, 0.5f}),
-                                       window_vertex(p2.x, p2.y, kSize, kSize, {0, 0, 1, 0})};
-  Canvas canvas(kSize, kSize);
-  draw_triangles(plain_state(kSize, kSize), tri, canvas.target());
+  const std::vector<ClipVertex> tri = {
+      window_vertex(p0.x, p0.y, kAttributeSize, kAttributeSize, {1, 0, 0, 1}),
+      window_vertex(p1.x, p1.y, kAttributeSize, kAttributeSize, {0, 1, 0, 0.5f}),
+      window_vertex(p2.x, p2.y, kAttributeSize, kAttributeSize, {0, 0, 1, 0})};
+  Canvas canvas(kAttributeSize, kAttributeSize);
+  draw_triangles(plain_state(kAttributeSize, kAttributeSize), tri, canvas.target());
   int checked = 0;
   int worst = 0;
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x < kSize; ++x) {
+  for (int y = 0; y < kAttributeSize; ++y) {
+    for (int x = 0; x < kAttributeSize; ++x) {
       const Barycentric l = barycentric({x + 0.5, y + 0.5}, p0, p1, p2);
       if (!well_inside(l)) {
         continue;
@@ -58,11 +59,12 @@ TEST(Attributes, GouraudColourIsScreenLinearWithEqualW) {
 // centre is covered where a left edge meets a bottom edge: the right angle of this triangle.
 TEST(Attributes, ExactVertexColourAtAVertexOnAPixelCentre) {
   const glm::vec4 corner_color{0.2f, 0.6f, 1.0f, 0.4f};
-  const std::vector<ClipVertex> tri = {window_vertex(3.5, 60.5, kSize, kSize, corner_color),
-                                       window_vertex(60.5, 60.5, kSize, kSize, {1, 0, 0, 1}),
-                                       window_vertex(3.5, 3.5, kSize, kSize, {0, 1, 0, 0})};
-  Canvas canvas(kSize, kSize);
-  draw_triangles(plain_state(kSize, kSize), tri, canvas.target());
+  const std::vector<ClipVertex> tri = {
+      window_vertex(3.5, 60.5, kAttributeSize, kAttributeSize, corner_color),
+      window_vertex(60.5, 60.5, kAttributeSize, kAttributeSize, {1, 0, 0, 1}),
+      window_vertex(3.5, 3.5, kAttributeSize, kAttributeSize, {0, 1, 0, 0})};
+  Canvas canvas(kAttributeSize, kAttributeSize);
+  draw_triangles(plain_state(kAttributeSize, kAttributeSize), tri, canvas.target());
   EXPECT_EQ(canvas.pixel(3, 60), (Rgba8{51, 153, 255, 102}));
 }
 
@@ -71,16 +73,17 @@ TEST(Attributes, ExactVertexColourAtAVertexOnAPixelCentre) {
 TEST(Attributes, PerspectiveCorrectWithDifferentW) {
   const glm::dvec2 p0{2.0, 2.0}, p1{62.0, 6.0}, p2{8.0, 62.0};
   const double w[3] = {1.0, 4.0, 2.0};
-  const std::vector<ClipVertex> tri = {window_vertex(p0.x, p0.y, kSize, kSize, {1, 0, 0, 1}, 0.0, w[0]),
-                                       window_vertex(p1.x, p1.y, kSize, kSize, {0, 1, 0, 1}, 0.0, w[1]),
-                                       window_vertex(p2.x, p2.y, kSize, kSize, {0, 0, 1, 1}, 0.0, w[2])};
-  Canvas canvas(kSize, kSize);
-  draw_triangles(plain_state(kSize, kSize), tri, canvas.target());
+  const std::vector<ClipVertex> tri = {
+      window_vertex(p0.x, p0.y, kAttributeSize, kAttributeSize, {1, 0, 0, 1}, 0.0, w[0]),
+      window_vertex(p1.x, p1.y, kAttributeSize, kAttributeSize, {0, 1, 0, 1}, 0.0, w[1]),
+      window_vertex(p2.x, p2.y, kAttributeSize, kAttributeSize, {0, 0, 1, 1}, 0.0, w[2])};
+  Canvas canvas(kAttributeSize, kAttributeSize);
+  draw_triangles(plain_state(kAttributeSize, kAttributeSize), tri, canvas.target());
   int checked = 0;
   int worst = 0;
   double largest_linear_difference = 0.0;
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x < kSize; ++x) {
+  for (int y = 0; y < kAttributeSize; ++y) {
+    for (int x = 0; x < kAttributeSize; ++x) {
       const Barycentric l = barycentric({x + 0.5, y + 0.5}, p0, p1, p2);
       if (!well_inside(l)) {
         continue;
@@ -109,21 +112,22 @@ TEST(Attributes, TextureCoordinatesArePerspectiveCorrect) {
   const Texture texture(256, 1, ramp);
   const glm::dvec2 p0{2.0, 2.0}, p1{62.0, 6.0}, p2{8.0, 62.0};
   const double w[3] = {1.0, 4.0, 2.0};
-  std::vector<ClipVertex> tri = {window_vertex(p0.x, p0.y, kSize, kSize, glm::vec4(1), 0.0, w[0]),
-                                 window_vertex(p1.x, p1.y, kSize, kSize, glm::vec4(1), 0.0, w[1]),
-                                 window_vertex(p2.x, p2.y, kSize, kSize, glm::vec4(1), 0.0, w[2])};
+  std::vector<ClipVertex> tri = {
+      window_vertex(p0.x, p0.y, kAttributeSize, kAttributeSize, glm::vec4(1), 0.0, w[0]),
+      window_vertex(p1.x, p1.y, kAttributeSize, kAttributeSize, glm::vec4(1), 0.0, w[1]),
+      window_vertex(p2.x, p2.y, kAttributeSize, kAttributeSize, glm::vec4(1), 0.0, w[2])};
   tri[0].uv = {0.0f, 0.5f};
   tri[1].uv = {1.0f, 0.5f};
   tri[2].uv = {0.0f, 0.5f};
-  RenderState state = plain_state(kSize, kSize);
+  RenderState state = plain_state(kAttributeSize, kAttributeSize);
   state.texture = &texture;
   state.tex_env = TexEnv::kReplace;
   state.sampler.wrap_s = TextureWrap::kClampToEdge;
-  Canvas canvas(kSize, kSize);
+  Canvas canvas(kAttributeSize, kAttributeSize);
   draw_triangles(state, tri, canvas.target());
   int worst = 0;
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x < kSize; ++x) {
+  for (int y = 0; y < kAttributeSize; ++y) {
+    for (int x = 0; x < kAttributeSize; ++x) {
       const Barycentric l = barycentric({x + 0.5, y + 0.5}, p0, p1, p2);
       if (!well_inside(l)) {
         continue;
@@ -137,23 +141,25 @@ TEST(Attributes, TextureCoordinatesArePerspectiveCorrect) {
 }
 
 TEST(Attributes, ColoursOutsideZeroToOneAreClamped) {
-  std::vector<ClipVertex> tri = {window_vertex(0, 0, kSize, kSize, {2.0f, -1.0f, 5.0f, 3.0f}),
-                                 window_vertex(64, 0, kSize, kSize, {2.0f, -1.0f, 5.0f, 3.0f}),
-                                 window_vertex(0, 64, kSize, kSize, {2.0f, -1.0f, 5.0f, 3.0f})};
-  Canvas canvas(kSize, kSize);
-  draw_triangles(plain_state(kSize, kSize), tri, canvas.target());
+  std::vector<ClipVertex> tri = {
+      window_vertex(0, 0, kAttributeSize, kAttributeSize, {2.0f, -1.0f, 5.0f, 3.0f}),
+      window_vertex(64, 0, kAttributeSize, kAttributeSize, {2.0f, -1.0f, 5.0f, 3.0f}),
+      window_vertex(0, 64, kAttributeSize, kAttributeSize, {2.0f, -1.0f, 5.0f, 3.0f})};
+  Canvas canvas(kAttributeSize, kAttributeSize);
+  draw_triangles(plain_state(kAttributeSize, kAttributeSize), tri, canvas.target());
   EXPECT_EQ(canvas.pixel(10, 10), (Rgba8{255, 0, 255, 255}));
 }
 
 TEST(Attributes, SecondaryColourIsAddedWhenEnabled) {
-  std::vector<ClipVertex> tri = {window_vertex(0, 0, kSize, kSize, {0.5f, 0.2f, 0.9f, 0.6f}),
-                                 window_vertex(64, 0, kSize, kSize, {0.5f, 0.2f, 0.9f, 0.6f}),
-                                 window_vertex(0, 64, kSize, kSize, {0.5f, 0.2f, 0.9f, 0.6f})};
+  std::vector<ClipVertex> tri = {
+      window_vertex(0, 0, kAttributeSize, kAttributeSize, {0.5f, 0.2f, 0.9f, 0.6f}),
+      window_vertex(64, 0, kAttributeSize, kAttributeSize, {0.5f, 0.2f, 0.9f, 0.6f}),
+      window_vertex(0, 64, kAttributeSize, kAttributeSize, {0.5f, 0.2f, 0.9f, 0.6f})};
   for (ClipVertex& v : tri) {
     v.secondary = {0.25f, 0.9f, 0.3f};
   }
-  RenderState state = plain_state(kSize, kSize);
-  Canvas canvas(kSize, kSize);
+  RenderState state = plain_state(kAttributeSize, kAttributeSize);
+  Canvas canvas(kAttributeSize, kAttributeSize);
   draw_triangles(state, tri, canvas.target());
   const Rgba8 primary_only = canvas.pixel(10, 10);
   EXPECT_NEAR(primary_only.r, 128, 1);
@@ -174,17 +180,17 @@ TEST(Attributes, SecondaryColourIsAddedWhenEnabled) {
 // black texture with MODULATE leaves exactly the secondary colour.
 TEST(Attributes, SecondaryColourIsAddedAfterTexturing) {
   const Texture black(1, 1, {Rgba8{0, 0, 0, 255}});
-  std::vector<ClipVertex> tri = {window_vertex(0, 0, kSize, kSize, {1, 1, 1, 1}),
-                                 window_vertex(64, 0, kSize, kSize, {1, 1, 1, 1}),
-                                 window_vertex(0, 64, kSize, kSize, {1, 1, 1, 1})};
+  std::vector<ClipVertex> tri = {window_vertex(0, 0, kAttributeSize, kAttributeSize, {1, 1, 1, 1}),
+                                 window_vertex(64, 0, kAttributeSize, kAttributeSize, {1, 1, 1, 1}),
+                                 window_vertex(0, 64, kAttributeSize, kAttributeSize, {1, 1, 1, 1})};
   for (ClipVertex& v : tri) {
     v.secondary = {0.2f, 0.4f, 0.6f};
   }
-  RenderState state = plain_state(kSize, kSize);
+  RenderState state = plain_state(kAttributeSize, kAttributeSize);
   state.texture = &black;
   state.tex_env = TexEnv::kModulate;
   state.secondary_color = true;
-  Canvas canvas(kSize, kSize);
+  Canvas canvas(kAttributeSize, kAttributeSize);
   draw_triangles(state, tri, canvas.target());
   const Rgba8 p = canvas.pixel(5, 5);
   EXPECT_NEAR(p.r, 51, 1);
@@ -204,14 +210,14 @@ TEST(Attributes, NearClippedTriangleInterpolatesLikeTheUnclippedOne) {
     tri[i].clip = glm::vec4(v[i]);
     tri[i].color = c[i];
   }
-  Canvas canvas(kSize, kSize);
-  draw_triangles(plain_state(kSize, kSize), tri, canvas.target());
+  Canvas canvas(kAttributeSize, kAttributeSize);
+  draw_triangles(plain_state(kAttributeSize, kAttributeSize), tri, canvas.target());
   int checked = 0;
   int worst = 0;
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x < kSize; ++x) {
-      const double xn = 2.0 * (x + 0.5) / kSize - 1.0;
-      const double yn = 1.0 - 2.0 * (y + 0.5) / kSize;
+  for (int y = 0; y < kAttributeSize; ++y) {
+    for (int x = 0; x < kAttributeSize; ++x) {
+      const double xn = 2.0 * (x + 0.5) / kAttributeSize - 1.0;
+      const double yn = 1.0 - 2.0 * (y + 0.5) / kAttributeSize;
       // Rows: (Vi.x − xn·Vi.w), (Vi.y − yn·Vi.w), 1; solved by Cramer's rule.
       double m[3][3];
       for (int i = 0; i < 3; ++i) {

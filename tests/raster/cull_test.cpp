@@ -8,7 +8,7 @@
 namespace gazelight::raster::testing {
 namespace {
 
-constexpr int kSize = 16;
+constexpr int kCullSize = 16;
 
 ClipVertex ndc_vertex(float x, float y, float w = 1.0f) {
   ClipVertex v;
@@ -32,8 +32,8 @@ struct Drawn {
 };
 
 Drawn draw_with(CullMode cull, const std::vector<ClipVertex>& tri) {
-  Canvas canvas(kSize, kSize, PixelFormat::kRgba8888, false);
-  RenderState state = plain_state(kSize, kSize);
+  Canvas canvas(kCullSize, kCullSize, PixelFormat::kRgba8888, false);
+  RenderState state = plain_state(kCullSize, kCullSize);
   state.cull = cull;
   Drawn d{};
   draw_triangles(state, tri, canvas.target(), &d.stats);
@@ -85,9 +85,9 @@ TEST(Cull, ClippedTrianglesKeepTheirFacing) {
 
 // A viewport does not change facing (NDC y up maps to target rows top-down).
 TEST(Cull, ViewportOffsetsDoNotChangeFacing) {
-  Canvas canvas(kSize * 2, kSize, PixelFormat::kRgba8888, false);
-  RenderState state = plain_state(kSize, kSize);
-  state.viewport = PixelRect{kSize, 0, kSize, kSize};
+  Canvas canvas(kCullSize * 2, kCullSize, PixelFormat::kRgba8888, false);
+  RenderState state = plain_state(kCullSize, kCullSize);
+  state.viewport = PixelRect{kCullSize, 0, kCullSize, kCullSize};
   state.cull = CullMode::kBack;
   draw_triangles(state, ccw_triangle(), canvas.target());
   EXPECT_GT(canvas.count_pixels_not(Rgba8{0, 0, 0, 0}), 20);
@@ -107,12 +107,12 @@ TEST(Cull, TwoSidedPicksTheBackColourForBackFaces) {
       v.secondary = {0, 0.5f, 0};
       v.back_secondary = {0, 0.25f, 0};
     }
-    Canvas canvas(kSize, kSize, PixelFormat::kRgba8888, false);
-    RenderState state = plain_state(kSize, kSize);
+    Canvas canvas(kCullSize, kCullSize, PixelFormat::kRgba8888, false);
+    RenderState state = plain_state(kCullSize, kCullSize);
     state.two_sided = true;
     state.secondary_color = true;
     draw_triangles(state, tri, canvas.target());
-    const Rgba8 p = canvas.pixel(kSize / 2, kSize / 2);
+    const Rgba8 p = canvas.pixel(kCullSize / 2, kCullSize / 2);
     EXPECT_EQ(p.r, back ? 0 : 255) << (back ? "back" : "front");
     EXPECT_EQ(p.b, back ? 255 : 0) << (back ? "back" : "front");
     EXPECT_NEAR(p.g, back ? 64 : 128, 1) << (back ? "back" : "front");
@@ -120,7 +120,7 @@ TEST(Cull, TwoSidedPicksTheBackColourForBackFaces) {
     state.two_sided = false;
     canvas.clear();
     draw_triangles(state, tri, canvas.target());
-    EXPECT_EQ(canvas.pixel(kSize / 2, kSize / 2).r, 255);
+    EXPECT_EQ(canvas.pixel(kCullSize / 2, kCullSize / 2).r, 255);
   }
 }
 

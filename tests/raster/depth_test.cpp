@@ -10,16 +10,19 @@
 namespace gazelight::raster::testing {
 namespace {
 
-constexpr int kSize = 16;
+constexpr int kDepthSize = 16;
 
 // A quad covering the whole target at constant NDC depth.
 std::vector<ClipVertex> full_quad(double z_ndc, glm::vec4 color, double w = 1.0) {
-  const auto v = [&](double x, double y) { return window_vertex(x, y, kSize, kSize, color, z_ndc, w); };
-  return {v(0, 0), v(kSize, 0), v(kSize, kSize), v(0, 0), v(kSize, kSize), v(0, kSize)};
+  const auto v = [&](double x, double y) {
+    return window_vertex(x, y, kDepthSize, kDepthSize, color, z_ndc, w);
+  };
+  return {v(0, 0), v(kDepthSize, 0),          v(kDepthSize, kDepthSize),
+          v(0, 0), v(kDepthSize, kDepthSize), v(0, kDepthSize)};
 }
 
 RenderState depth_state() {
-  RenderState state = plain_state(kSize, kSize);
+  RenderState state = plain_state(kDepthSize, kDepthSize);
   state.depth_test = true;
   state.depth_write = true;
   return state;
@@ -72,17 +75,17 @@ TEST(Depth, DepthToFixedMatchesTheDocumentedScale) {
 }
 
 TEST(Depth, ClearFillsEveryValueOrOnlyTheRect) {
-  Canvas canvas(kSize, kSize);
+  Canvas canvas(kDepthSize, kDepthSize);
   clear_depth(canvas.target(), 0.25);
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x < kSize; ++x) {
+  for (int y = 0; y < kDepthSize; ++y) {
+    for (int x = 0; x < kDepthSize; ++x) {
       ASSERT_EQ(canvas.depth(x, y), 0x40000000u);
     }
   }
   const PixelRect rect{3, 5, 4, 2};
   clear_depth(canvas.target(), 1.0, &rect);
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x < kSize; ++x) {
+  for (int y = 0; y < kDepthSize; ++y) {
+    for (int x = 0; x < kDepthSize; ++x) {
       const bool inside = x >= 3 && x < 7 && y >= 5 && y < 7;
       EXPECT_EQ(canvas.depth(x, y), inside ? kDepthMax : 0x40000000u) << x << "," << y;
     }
@@ -99,15 +102,15 @@ TEST(Depth, ClearFillsEveryValueOrOnlyTheRect) {
 TEST(Depth, ExactAtVerticesOnPixelCentres) {
   for (double w : {1.0, 2.0, 0.5}) {
     for (double z_ndc : {-1.0, -0.5, 0.0, 0.25, 0.5, 0.75}) {
-      Canvas canvas(kSize, kSize);
+      Canvas canvas(kDepthSize, kDepthSize);
       RenderState state = depth_state();
       state.depth_func = DepthFunc::kAlways;
       // The first vertex sits on centre (2.5, 12.5), where the vertical left edge meets the
       // horizontal bottom edge (both inclusive under the bottom-left rule); the others differ in depth.
       const std::vector<ClipVertex> tri = {
-          window_vertex(2.5, 12.5, kSize, kSize, glm::vec4(1), z_ndc, w),
-          window_vertex(14.5, 12.5, kSize, kSize, glm::vec4(1), 0.9, w * 2.0),
-          window_vertex(2.5, 0.5, kSize, kSize, glm::vec4(1), -0.9, w * 3.0)};
+          window_vertex(2.5, 12.5, kDepthSize, kDepthSize, glm::vec4(1), z_ndc, w),
+          window_vertex(14.5, 12.5, kDepthSize, kDepthSize, glm::vec4(1), 0.9, w * 2.0),
+          window_vertex(2.5, 0.5, kDepthSize, kDepthSize, glm::vec4(1), -0.9, w * 3.0)};
       draw_triangles(state, tri, canvas.target());
       EXPECT_EQ(canvas.depth(2, 12), expected_stored_depth(window_depth(z_ndc)))
           << "z_ndc " << z_ndc << " w " << w;
@@ -116,7 +119,7 @@ TEST(Depth, ExactAtVerticesOnPixelCentres) {
 }
 
 TEST(Depth, FarPlaneStoresTheMaximum) {
-  Canvas canvas(kSize, kSize);
+  Canvas canvas(kDepthSize, kDepthSize);
   clear_depth(canvas.target(), 0.0);
   RenderState state = depth_state();
   state.depth_func = DepthFunc::kAlways;
@@ -134,7 +137,7 @@ TEST(Depth, DepthRangeMapsNdcLikeGlDepthRange) {
   const Case cases[] = {{0.25f, 0.75f, -1.0}, {0.25f, 0.75f, 1.0}, {0.25f, 0.75f, 0.0},
                         {1.0f, 0.0f, -1.0},   {1.0f, 0.0f, 0.5},   {0.5f, 0.5f, 0.75}};
   for (const Case& c : cases) {
-    Canvas canvas(kSize, kSize);
+    Canvas canvas(kDepthSize, kDepthSize);
     RenderState state = depth_state();
     state.depth_func = DepthFunc::kAlways;
     state.depth_near = c.near_value;
@@ -148,18 +151,19 @@ TEST(Depth, DepthRangeMapsNdcLikeGlDepthRange) {
 // Window depth is linear in screen space: check it across a sloped triangle against a double
 // evaluation of the plane, allowing float precision (2^-22 of the range).
 TEST(Depth, InterpolatedLinearlyInScreenSpace) {
-  Canvas canvas(kSize, kSize);
+  Canvas canvas(kDepthSize, kDepthSize);
   RenderState state = depth_state();
   state.depth_func = DepthFunc::kAlways;
   // Plane z_ndc = -0.75 + 0.05 x + 0.04 y through three vertices of a big triangle with varying w.
   const auto z_at = [](double x, double y) { return -0.75 + 0.05 * x + 0.04 * y; };
-  const std::vector<ClipVertex> tri = {window_vertex(0, 0, kSize, kSize, glm::vec4(1), z_at(0, 0), 1.0),
-                                       window_vertex(32, 0, kSize, kSize, glm::vec4(1), z_at(32, 0), 3.0),
-                                       window_vertex(0, 32, kSize, kSize, glm::vec4(1), z_at(0, 32), 0.5)};
+  const std::vector<ClipVertex> tri = {
+      window_vertex(0, 0, kDepthSize, kDepthSize, glm::vec4(1), z_at(0, 0), 1.0),
+      window_vertex(32, 0, kDepthSize, kDepthSize, glm::vec4(1), z_at(32, 0), 3.0),
+      window_vertex(0, 32, kDepthSize, kDepthSize, glm::vec4(1), z_at(0, 32), 0.5)};
   draw_triangles(state, tri, canvas.target());
   int checked = 0;
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x + y < kSize; ++x) {
+  for (int y = 0; y < kDepthSize; ++y) {
+    for (int x = 0; x + y < kDepthSize; ++x) {
       const double expected = window_depth(z_at(x + 0.5, y + 0.5)) * 4294967296.0;
       EXPECT_NEAR(static_cast<double>(canvas.depth(x, y)), expected, 4294967296.0 / (1 << 22))
           << x << "," << y;
@@ -175,7 +179,7 @@ TEST(Depth, EveryFunctionComparesLikeGl) {
   for (int f = 0; f <= static_cast<int>(DepthFunc::kAlways); ++f) {
     const auto func = static_cast<DepthFunc>(f);
     for (double z_ndc : {-0.5, 0.0, 0.5}) {  // window depth 0.25, 0.5, 0.75
-      Canvas canvas(kSize, kSize);
+      Canvas canvas(kDepthSize, kDepthSize);
       clear_color(canvas.target(), Rgba8{0, 0, 0, 255});
       clear_depth(canvas.target(), 0.5);
       RenderState state = depth_state();
@@ -186,15 +190,15 @@ TEST(Depth, EveryFunctionComparesLikeGl) {
       const bool pass = gl_depth_passes(func, fragment, 0x80000000u);
       const std::string what =
           std::string(name(func)) + " with window depth " + std::to_string(window_depth(z_ndc));
-      EXPECT_EQ(canvas.count_pixels_not(Rgba8{0, 255, 0, 255}), pass ? 0 : kSize * kSize) << what;
+      EXPECT_EQ(canvas.count_pixels_not(Rgba8{0, 255, 0, 255}), pass ? 0 : kDepthSize * kDepthSize) << what;
       EXPECT_EQ(canvas.depth(3, 9), pass ? fragment : 0x80000000u) << what;
-      EXPECT_EQ(stats.fragments_written, pass ? static_cast<uint64_t>(kSize * kSize) : 0u) << what;
+      EXPECT_EQ(stats.fragments_written, pass ? static_cast<uint64_t>(kDepthSize * kDepthSize) : 0u) << what;
     }
   }
 }
 
 TEST(Depth, WriteMaskOffKeepsTheBufferButStillTests) {
-  Canvas canvas(kSize, kSize);
+  Canvas canvas(kDepthSize, kDepthSize);
   clear_depth(canvas.target(), 0.5);
   RenderState state = depth_state();
   state.depth_write = false;
@@ -207,7 +211,7 @@ TEST(Depth, WriteMaskOffKeepsTheBufferButStillTests) {
 
 // GL: with the depth test disabled, fragments always pass and the depth buffer is not updated.
 TEST(Depth, DisabledTestPassesAndDoesNotWrite) {
-  Canvas canvas(kSize, kSize);
+  Canvas canvas(kDepthSize, kDepthSize);
   clear_depth(canvas.target(), 0.25);
   RenderState state = depth_state();
   state.depth_test = false;
@@ -218,7 +222,7 @@ TEST(Depth, DisabledTestPassesAndDoesNotWrite) {
 }
 
 TEST(Depth, TargetWithoutDepthMemoryDrawsEverything) {
-  Canvas canvas(kSize, kSize, PixelFormat::kRgba8888, false);
+  Canvas canvas(kDepthSize, kDepthSize, PixelFormat::kRgba8888, false);
   const RenderState state = depth_state();
   draw_triangles(state, full_quad(0.5, glm::vec4(0, 1, 0, 1)), canvas.target());
   draw_triangles(state, full_quad(0.9, glm::vec4(0, 0, 1, 1)), canvas.target());
@@ -228,19 +232,19 @@ TEST(Depth, TargetWithoutDepthMemoryDrawsEverything) {
 
 // Two interpenetrating quads: the nearer one wins pixel by pixel with LESS.
 TEST(Depth, InterpenetratingQuadsResolvePerPixel) {
-  Canvas canvas(kSize, kSize);
+  Canvas canvas(kDepthSize, kDepthSize);
   const RenderState state = depth_state();
   const auto ramp = [](double z_left, double z_right, glm::vec4 c) {
     const auto v = [&](double x, double y) {
-      return window_vertex(x, y, kSize, kSize, c, z_left + (z_right - z_left) * x / kSize);
+      return window_vertex(x, y, kDepthSize, kDepthSize, c, z_left + (z_right - z_left) * x / kDepthSize);
     };
-    return std::vector<ClipVertex>{v(0, 0), v(kSize, 0),     v(kSize, kSize),
-                                   v(0, 0), v(kSize, kSize), v(0, kSize)};
+    return std::vector<ClipVertex>{v(0, 0), v(kDepthSize, 0),          v(kDepthSize, kDepthSize),
+                                   v(0, 0), v(kDepthSize, kDepthSize), v(0, kDepthSize)};
   };
   draw_triangles(state, ramp(-0.8, 0.8, glm::vec4(1, 0, 0, 1)), canvas.target());  // red nearer on the left
   draw_triangles(state, ramp(0.79, -0.81, glm::vec4(0, 0, 1, 1)), canvas.target());
   // The planes cross at x = 7.99..: pixel centres 0..7 red, 8..15 blue.
-  for (int x = 0; x < kSize; ++x) {
+  for (int x = 0; x < kDepthSize; ++x) {
     EXPECT_EQ(canvas.pixel(x, 5).r, x < 8 ? 255 : 0) << x;
     EXPECT_EQ(canvas.pixel(x, 5).b, x < 8 ? 0 : 255) << x;
   }

@@ -10,7 +10,7 @@
 namespace gazelight::raster::testing {
 namespace {
 
-constexpr int kSize = 32;
+constexpr int kFillRuleSize = 32;
 
 // rasterizer.hpp documents a bottom-left rule as displayed (Mesa's, seen through the y flip): a centre
 // on a left edge (interior to its right) or on an exactly horizontal bottom edge (interior above it on
@@ -23,7 +23,7 @@ struct Quad {
 
 // Two triangles per axis-aligned quad, split along the diagonal chosen by `main_diagonal`.
 std::vector<ClipVertex> quad_triangles(const Quad& q, bool main_diagonal, glm::vec4 color) {
-  const auto v = [&](double x, double y) { return window_vertex(x, y, kSize, kSize, color); };
+  const auto v = [&](double x, double y) { return window_vertex(x, y, kFillRuleSize, kFillRuleSize, color); };
   if (main_diagonal) {
     return {v(q.x0, q.y0), v(q.x1, q.y0), v(q.x1, q.y1), v(q.x0, q.y0), v(q.x1, q.y1), v(q.x0, q.y1)};
   }
@@ -40,24 +40,24 @@ bool quad_owns(const Quad& q, int x, int y) {
 }
 
 std::vector<int> draw_coverage(const std::vector<ClipVertex>& vertices) {
-  Canvas canvas(kSize, kSize, PixelFormat::kRgba8888, false);
-  draw_triangles(coverage_state(kSize, kSize), vertices, canvas.target());
+  Canvas canvas(kFillRuleSize, kFillRuleSize, PixelFormat::kRgba8888, false);
+  draw_triangles(coverage_state(kFillRuleSize, kFillRuleSize), vertices, canvas.target());
   return canvas.red_channel();
 }
 
 void expect_coverage(const std::vector<int>& counts, const std::vector<Quad>& quads,
                      const std::string& what) {
   std::vector<int> expected(counts.size(), 0);
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x < kSize; ++x) {
+  for (int y = 0; y < kFillRuleSize; ++y) {
+    for (int x = 0; x < kFillRuleSize; ++x) {
       for (const Quad& q : quads) {
-        expected[static_cast<size_t>(y) * kSize + x] += quad_owns(q, x, y) ? 1 : 0;
+        expected[static_cast<size_t>(y) * kFillRuleSize + x] += quad_owns(q, x, y) ? 1 : 0;
       }
     }
   }
   EXPECT_EQ(counts, expected) << what << "\nactual:\n"
-                              << ascii_map(counts, kSize, kSize) << "expected:\n"
-                              << ascii_map(expected, kSize, kSize);
+                              << ascii_map(counts, kFillRuleSize, kFillRuleSize) << "expected:\n"
+                              << ascii_map(expected, kFillRuleSize, kFillRuleSize);
 }
 
 TEST(FillRule, QuadSplitByEitherDiagonalFillsEachPixelOnce) {
@@ -89,10 +89,10 @@ TEST(FillRule, VerticalSharedEdgeThroughPixelCentres) {
 // Which triangle owns a centre on a shared edge: draw the two halves in different colours.
 TEST(FillRule, OwnerOfCentresOnHorizontalAndVerticalEdges) {
   const Quad q{4.5, 4.5, 12.5, 12.5};
-  Canvas canvas(kSize, kSize, PixelFormat::kRgba8888, false);
+  Canvas canvas(kFillRuleSize, kFillRuleSize, PixelFormat::kRgba8888, false);
   const glm::vec4 red{1, 0, 0, 1};
   const std::vector<ClipVertex> vertices = quad_triangles(q, true, red);
-  draw_triangles(plain_state(kSize, kSize), vertices, canvas.target());
+  draw_triangles(plain_state(kFillRuleSize, kFillRuleSize), vertices, canvas.target());
   // Top edge y = 4.5, left edge x = 4.5, bottom y = 12.5, right x = 12.5 (corners excluded here).
   for (int i = 5; i < 12; ++i) {
     EXPECT_EQ(canvas.pixel(4, i).r, 255) << "left edge centre (4, " << i << ") must be filled";
@@ -105,10 +105,12 @@ TEST(FillRule, OwnerOfCentresOnHorizontalAndVerticalEdges) {
 // A sloped shared edge through centres: x + y = const. Pixels on it go to exactly one triangle, the
 // one lying to the right of the edge (the edge is a left edge of that triangle).
 TEST(FillRule, DiagonalSharedEdgeThroughPixelCentres) {
-  Canvas canvas(kSize, kSize, PixelFormat::kRgba8888, false);
-  RenderState state = plain_state(kSize, kSize);
+  Canvas canvas(kFillRuleSize, kFillRuleSize, PixelFormat::kRgba8888, false);
+  RenderState state = plain_state(kFillRuleSize, kFillRuleSize);
   state.blend = BlendMode::kAdditive;
-  const auto v = [](double x, double y, glm::vec4 c) { return window_vertex(x, y, kSize, kSize, c); };
+  const auto v = [](double x, double y, glm::vec4 c) {
+    return window_vertex(x, y, kFillRuleSize, kFillRuleSize, c);
+  };
   const glm::vec4 upper_left{1.0f / 255.0f, 0, 0, 0};   // adds 1 to red
   const glm::vec4 lower_right{0, 1.0f / 255.0f, 0, 0};  // adds 1 to green
   // Square 2.5..22.5 split by the anti-diagonal from (22.5, 2.5) to (2.5, 22.5).
@@ -137,17 +139,19 @@ TEST(FillRule, FanAroundAPixelCentreFillsItOnce) {
     for (int i = 0; i < 8; ++i) {
       const int* a = offsets[i];
       const int* b = offsets[i + 1];
-      vertices.push_back(window_vertex(cx, cy, kSize, kSize, coverage_color()));
-      vertices.push_back(window_vertex(cx + a[0], cy + a[1] * y_scale, kSize, kSize, coverage_color()));
-      vertices.push_back(window_vertex(cx + b[0], cy + b[1] * y_scale, kSize, kSize, coverage_color()));
+      vertices.push_back(window_vertex(cx, cy, kFillRuleSize, kFillRuleSize, coverage_color()));
+      vertices.push_back(
+          window_vertex(cx + a[0], cy + a[1] * y_scale, kFillRuleSize, kFillRuleSize, coverage_color()));
+      vertices.push_back(
+          window_vertex(cx + b[0], cy + b[1] * y_scale, kFillRuleSize, kFillRuleSize, coverage_color()));
     }
     const std::vector<int> counts = draw_coverage(vertices);
-    EXPECT_EQ(counts[15 * kSize + 15], 1) << ascii_map(counts, kSize, kSize);
+    EXPECT_EQ(counts[15 * kFillRuleSize + 15], 1) << ascii_map(counts, kFillRuleSize, kFillRuleSize);
     int over = 0;
     for (int c : counts) {
       over += c > 1 ? 1 : 0;
     }
-    EXPECT_EQ(over, 0) << ascii_map(counts, kSize, kSize);
+    EXPECT_EQ(over, 0) << ascii_map(counts, kFillRuleSize, kFillRuleSize);
   }
 }
 

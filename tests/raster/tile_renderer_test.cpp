@@ -35,10 +35,6 @@ struct Draw {
   std::vector<uint32_t> indices;  // empty: non-indexed
 };
 
-std::vector<ClipVertex> random_triangles(std::mt19937& rng, int count, float reach) {
-  return gazelight::test::random_clip_triangles(rng, count, reach);
-}
-
 void expect_identical(const Frame& reference, const Frame& candidate, const std::string& what) {
   gazelight::test::expect_identical_frames(reference.color, reference.depth, candidate.color, candidate.depth,
                                            what, "immediate", "binned");
@@ -113,7 +109,7 @@ TEST(TileRenderer, RandomTrianglesUnderEveryStateMatchImmediate) {
         state = gazelight::test::combination_state(func, variant, kWidth, kHeight);
         state.texture = variant >= 3 ? &texture : nullptr;
         state.fill_path = func == 7 ? FillPath::kScalar : FillPath::kVector;
-        draw.vertices = random_triangles(rng, 40, variant == 2 ? 6.0f : 1.3f);
+        draw.vertices = gazelight::test::random_clip_triangles(rng, 40, variant == 2 ? 6.0f : 1.3f);
         const std::vector<Draw> draws{draw};
         DrawStats reference_stats;
         const Frame reference = render_immediate(draws, format, kWidth, kHeight, reference_stats);
@@ -138,8 +134,8 @@ TEST(TileRenderer, RandomTrianglesUnderEveryStateMatchImmediate) {
 // reverse order), on 1..4 threads and two tile sizes.
 TEST(TileRenderer, TenThousandTrianglesOnOneToFourThreadsMatchImmediate) {
   std::mt19937 rng(7);
-  std::vector<ClipVertex> vertices = random_triangles(rng, 9900, 1.1f);
-  const std::vector<ClipVertex> large = random_triangles(rng, 100, 40.0f);
+  std::vector<ClipVertex> vertices = gazelight::test::random_clip_triangles(rng, 9900, 1.1f);
+  const std::vector<ClipVertex> large = gazelight::test::random_clip_triangles(rng, 100, 40.0f);
   vertices.insert(vertices.end(), large.begin(), large.end());
   for (size_t i = 0; i < 3000; ++i) {
     ClipVertex again = vertices[i];
@@ -216,7 +212,7 @@ TEST(TileRenderer, EarlyFlushesAndClearsKeepTheOrder) {
     d.state.viewport = {0, 0, 100, 80};
     d.state.blend = static_cast<BlendMode>(i % 3);
     d.state.depth_func = i % 2 == 0 ? DepthFunc::kLequal : DepthFunc::kLess;
-    d.vertices = random_triangles(rng, 50, 1.2f);
+    d.vertices = gazelight::test::random_clip_triangles(rng, 50, 1.2f);
     draws.push_back(d);
   }
   auto immediate = [&]() {
@@ -294,8 +290,8 @@ std::unique_ptr<TileRenderer> make_helped_renderer(int threads, int tile_size, s
 // counters, on one and two owner threads, 16- and 64-pixel tiles, with early flushes and a clear.
 TEST(TileRenderer, TilesFilledByAHelperThreadMatchImmediate) {
   std::mt19937 rng(11);
-  std::vector<ClipVertex> vertices = random_triangles(rng, 3000, 1.1f);
-  const std::vector<ClipVertex> large = random_triangles(rng, 30, 40.0f);
+  std::vector<ClipVertex> vertices = gazelight::test::random_clip_triangles(rng, 3000, 1.1f);
+  const std::vector<ClipVertex> large = gazelight::test::random_clip_triangles(rng, 30, 40.0f);
   vertices.insert(vertices.end(), large.begin(), large.end());
   RenderState state;
   state.viewport = {0, 0, 320, 240};
@@ -371,7 +367,7 @@ TEST(TileRenderer, InvalidOptionsAndTargetsAreReportedNotDrawn) {
   std::mt19937 rng(5);
   Draw d;
   d.state.viewport = {0, 0, 40, 30};
-  d.vertices = random_triangles(rng, 20, 1.0f);
+  d.vertices = gazelight::test::random_clip_triangles(rng, 20, 1.0f);
   tiles->begin(RenderTarget{});
   DrawStats nothing;
   tiles->submit(d.state, d.vertices, &nothing);

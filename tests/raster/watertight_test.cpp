@@ -19,7 +19,7 @@
 namespace gazelight::raster::testing {
 namespace {
 
-constexpr int kSize = 128;
+constexpr int kWatertightSize = 128;
 
 struct Mesh {
   std::vector<glm::dvec2> points;  // window coordinates, pixels, top-down
@@ -80,8 +80,8 @@ enum class Expect : uint8_t { kZero, kOne, kZeroOrOne };
 // to the outline may go either way (snapping moves vertices by up to 1/512 pixel).
 std::vector<Expect> classify(const Mesh& mesh, double margin) {
   const auto edges = boundary_edges(mesh);
-  std::vector<Expect> expect(static_cast<size_t>(kSize) * kSize, Expect::kZero);
-  for (int y = 0; y < kSize; ++y) {
+  std::vector<Expect> expect(static_cast<size_t>(kWatertightSize) * kWatertightSize, Expect::kZero);
+  for (int y = 0; y < kWatertightSize; ++y) {
     const double cy = y + 0.5;
     std::vector<double> crossings;
     for (const auto& [a, b] : edges) {
@@ -92,20 +92,22 @@ std::vector<Expect> classify(const Mesh& mesh, double margin) {
     std::sort(crossings.begin(), crossings.end());
     for (size_t i = 0; i + 1 < crossings.size(); i += 2) {
       for (int x = std::max(0, static_cast<int>(std::ceil(crossings[i] - 0.5)));
-           x < kSize && x + 0.5 < crossings[i + 1]; ++x) {
-        expect[static_cast<size_t>(y) * kSize + x] = Expect::kOne;
+           x < kWatertightSize && x + 0.5 < crossings[i + 1]; ++x) {
+        expect[static_cast<size_t>(y) * kWatertightSize + x] = Expect::kOne;
       }
     }
   }
   for (const auto& [a, b] : edges) {
     const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a.x, b.x) - margin - 1)));
-    const int x1 = std::min(kSize - 1, static_cast<int>(std::ceil(std::max(a.x, b.x) + margin + 1)));
+    const int x1 =
+        std::min(kWatertightSize - 1, static_cast<int>(std::ceil(std::max(a.x, b.x) + margin + 1)));
     const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a.y, b.y) - margin - 1)));
-    const int y1 = std::min(kSize - 1, static_cast<int>(std::ceil(std::max(a.y, b.y) + margin + 1)));
+    const int y1 =
+        std::min(kWatertightSize - 1, static_cast<int>(std::ceil(std::max(a.y, b.y) + margin + 1)));
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         if (distance_to_segment({x + 0.5, y + 0.5}, a, b) < margin) {
-          expect[static_cast<size_t>(y) * kSize + x] = Expect::kZeroOrOne;
+          expect[static_cast<size_t>(y) * kWatertightSize + x] = Expect::kZeroOrOne;
         }
       }
     }
@@ -243,7 +245,8 @@ Mesh convex_polygon_fan(std::mt19937& rng, double radius) {
 void place(Mesh& mesh, std::mt19937& rng, double spread) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double angle = unit(rng) * 2.0 * std::numbers::pi;
-  const glm::dvec2 centre{kSize / 2.0 + (unit(rng) - 0.5) * spread, kSize / 2.0 + (unit(rng) - 0.5) * spread};
+  const glm::dvec2 centre{kWatertightSize / 2.0 + (unit(rng) - 0.5) * spread,
+                          kWatertightSize / 2.0 + (unit(rng) - 0.5) * spread};
   for (glm::dvec2& p : mesh.points) {
     p = centre + glm::dvec2{std::cos(angle) * p.x - std::sin(angle) * p.y,
                             std::sin(angle) * p.x + std::cos(angle) * p.y};
@@ -258,9 +261,9 @@ std::string triangles_filling(const Mesh& mesh, const std::vector<uint32_t>& ind
   std::string out;
   const glm::dvec2 centre{static_cast<double>(x) + 0.5, static_cast<double>(y) + 0.5};
   for (size_t t = 0; t < indices.size(); t += 3) {
-    Canvas canvas(kSize, kSize, PixelFormat::kRgba8888, false);
+    Canvas canvas(kWatertightSize, kWatertightSize, PixelFormat::kRgba8888, false);
     const ClipVertex tri[3] = {vertices[indices[t]], vertices[indices[t + 1]], vertices[indices[t + 2]]};
-    draw_triangles(coverage_state(kSize, kSize), tri, canvas.target());
+    draw_triangles(coverage_state(kWatertightSize, kWatertightSize), tri, canvas.target());
     if (canvas.pixel(static_cast<int>(x), static_cast<int>(y)).r == 0) {
       continue;
     }
@@ -295,11 +298,11 @@ void check_mesh(const Mesh& mesh, std::mt19937& rng, const std::string& label, b
                 Outcome& outcome) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<ClipVertex> vertices;
-  const double z_origin = kSize / 2.0;
+  const double z_origin = kWatertightSize / 2.0;
   for (const glm::dvec2& p : mesh.points) {
     const double w = std::exp2(unit(rng) * 5.0 - 2.0);  // 0.25 .. 8
     const double z_ndc = z_slope != 0.0 ? (p.x - z_origin) * z_slope : (unit(rng) - 0.5) * 1.8;
-    vertices.push_back(window_vertex(p.x, p.y, kSize, kSize, coverage_color(), z_ndc, w));
+    vertices.push_back(window_vertex(p.x, p.y, kWatertightSize, kWatertightSize, coverage_color(), z_ndc, w));
   }
   std::vector<uint32_t> indices = mesh.indices;
   for (size_t t = 0; t < indices.size(); t += 3) {
@@ -307,9 +310,9 @@ void check_mesh(const Mesh& mesh, std::mt19937& rng, const std::string& label, b
       std::swap(indices[t + 1], indices[t + 2]);
     }
   }
-  Canvas canvas(kSize, kSize, PixelFormat::kRgba8888, false);
-  Canvas vector_canvas(kSize, kSize, PixelFormat::kRgba8888, false);
-  RenderState state = coverage_state(kSize, kSize);
+  Canvas canvas(kWatertightSize, kWatertightSize, PixelFormat::kRgba8888, false);
+  Canvas vector_canvas(kWatertightSize, kWatertightSize, PixelFormat::kRgba8888, false);
+  RenderState state = coverage_state(kWatertightSize, kWatertightSize);
   RenderState vector_state = state;
   vector_state.fill_path = FillPath::kVector;
   if (indexed) {
@@ -326,16 +329,16 @@ void check_mesh(const Mesh& mesh, std::mt19937& rng, const std::string& label, b
   if (vector_canvas.red_channel() != canvas.red_channel()) {
     if (outcome.failures++ == 0) {
       outcome.first_failure = label + ": the vector fill path covers different pixels than the scalar one\n" +
-                              ascii_map(vector_canvas.red_channel(), kSize, kSize);
+                              ascii_map(vector_canvas.red_channel(), kWatertightSize, kWatertightSize);
     }
   }
   const double margin = 0.02;
   std::vector<Expect> expect = classify(mesh, margin);
   if (z_slope != 0.0) {
-    for (int y = 0; y < kSize; ++y) {
-      for (int x = 0; x < kSize; ++x) {
+    for (int y = 0; y < kWatertightSize; ++y) {
+      for (int x = 0; x < kWatertightSize; ++x) {
         const double z = (x + 0.5 - z_origin) * z_slope;
-        Expect& e = expect[static_cast<size_t>(y) * kSize + x];
+        Expect& e = expect[static_cast<size_t>(y) * kWatertightSize + x];
         if (std::abs(std::abs(z) - 1.0) < margin * std::abs(z_slope)) {
           e = Expect::kZeroOrOne;
         } else if (std::abs(z) > 1.0) {
@@ -352,13 +355,14 @@ void check_mesh(const Mesh& mesh, std::mt19937& rng, const std::string& label, b
                                                  : counts[i] <= 1;
     if (!ok) {
       if (outcome.failures++ == 0) {
-        outcome.first_failure = label + ": pixel (" + std::to_string(i % kSize) + ", " +
-                                std::to_string(i / kSize) + ") filled " + std::to_string(counts[i]) +
-                                " times, expected " +
-                                (expect[i] == Expect::kOne    ? "1"
-                                 : expect[i] == Expect::kZero ? "0"
-                                                              : "0 or 1") +
-                                "\n" + triangles_filling(mesh, indices, vertices, i % kSize, i / kSize);
+        outcome.first_failure =
+            label + ": pixel (" + std::to_string(i % kWatertightSize) + ", " +
+            std::to_string(i / kWatertightSize) + ") filled " + std::to_string(counts[i]) +
+            " times, expected " +
+            (expect[i] == Expect::kOne    ? "1"
+             : expect[i] == Expect::kZero ? "0"
+                                          : "0 or 1") +
+            "\n" + triangles_filling(mesh, indices, vertices, i % kWatertightSize, i / kWatertightSize);
       }
     }
   }

@@ -4,8 +4,6 @@ gazelight_add_test(scene_loader_test SOURCES scene_loader_test.cpp
                    LIBS gazelight::scene gazelight::platform GTest::gmock LABELS scene)
 gazelight_add_test(scene_geometry_test SOURCES primitives_test.cpp obj_loader_test.cpp transform_test.cpp
                    LIBS gazelight::scene GTest::gmock LABELS scene)
-# Out of the unity batch (GAZELIGHT_UNITY_TESTS): its file-scope face_normal() repeats primitives_test.cpp's.
-set_source_files_properties(obj_loader_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 gazelight_add_test(scene_renderer_test SOURCES scene_renderer_test.cpp
                    LIBS gazelight::scene gazelight::platform LABELS scene)
 # Counts allocations by replacing the global operator new (tests/alloc), so not in sanitizer builds.

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "gazelight/scene/obj_loader.hpp"
+#include "mesh_test_util.hpp"
 #include "scene_test_util.hpp"
 
 namespace gazelight::scene {
@@ -19,10 +20,7 @@ std::string obj_error(const std::string& text) {
   return mesh.ok() ? std::string() : mesh.error().message;
 }
 
-glm::vec3 face_normal(const Mesh& mesh, size_t t) {
-  const glm::vec3& a = mesh.positions[mesh.indices[t * 3]];
-  return glm::cross(mesh.positions[mesh.indices[t * 3 + 1]] - a, mesh.positions[mesh.indices[t * 3 + 2]] - a);
-}
+using test::face_normal;
 
 TEST(SceneObj, TriangleWithNormalsAndTextureCoordinates) {
   Result<Mesh> mesh = parse_obj(

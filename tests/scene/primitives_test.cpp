@@ -7,17 +7,12 @@
 #include <string>
 
 #include "gazelight/scene/primitives.hpp"
+#include "mesh_test_util.hpp"
 
 namespace gazelight::scene {
 namespace {
 
-/// Geometric normal of triangle t from its winding (not normalised; length = twice the area).
-glm::vec3 face_normal(const Mesh& mesh, size_t t) {
-  const glm::vec3& a = mesh.positions[mesh.indices[t * 3]];
-  const glm::vec3& b = mesh.positions[mesh.indices[t * 3 + 1]];
-  const glm::vec3& c = mesh.positions[mesh.indices[t * 3 + 2]];
-  return glm::cross(b - a, c - a);
-}
+using test::face_normal;
 
 glm::vec3 centroid(const Mesh& mesh, size_t t) {
   return (mesh.positions[mesh.indices[t * 3]] + mesh.positions[mesh.indices[t * 3 + 1]] +

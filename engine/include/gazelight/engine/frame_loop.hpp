@@ -38,6 +38,11 @@ struct FrameTimings {
 /// Where a scene light is attached.
 enum class LightParent : unsigned char { kWorld, kNode, kHead };
 
+/// Tile edge of the binned eye renderers. The fill re-enters once per tile a triangle touches:
+/// against 64-pixel tiles, 128 cut the helicopter V8 stereo frame on two threads from 6.21 / 5.87 to
+/// 5.74 / 5.56 ms on an idle x86 (docs/performance.md), with 20 tiles per 640×480 eye left to share.
+inline constexpr int kEyeTileSize = 128;
+
 class FrameLoop {
  public:
   /// Loads the scene file with its "scene_graph" section and head path.
@@ -52,7 +57,8 @@ class FrameLoop {
   /// for the frame loop itself: it allocates. Fails, leaving the previous setting, when `threads`
   /// is outside 1 .. raster::kMaxRenderThreads or a thread cannot be started. `helpers` threads
   /// from outside may join its flushes through tile_renderer().help_fill() (EyeWorkers' other eye).
-  Status set_render_threads(int threads, int helpers = 0);
+  /// `tile_size`: the tiles' edge in pixels (raster::TileRendererOptions::tile_size).
+  Status set_render_threads(int threads, int helpers = 0, int tile_size = kEyeTileSize);
   int render_threads() const;
   /// The renderer the binned path draws through (replaced by set_render_threads()).
   raster::TileRenderer& tile_renderer() { return *tiles_; }

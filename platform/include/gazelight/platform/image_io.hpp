@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gazelight/core/result.hpp"
@@ -29,5 +30,8 @@ Status write_png(const std::string& path, int width, int height, std::span<const
 
 /// Writes `contents` to `path` atomically (temporary file + rename), for text outputs.
 Status write_file_atomically(const std::string& path, std::span<const uint8_t> contents);
+
+/// write_file_atomically() for text: a report, a latency table, a JSON document.
+Status write_text_atomically(const std::string& path, std::string_view text);
 
 }  // namespace gazelight::platform
