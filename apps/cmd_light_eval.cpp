@@ -2,10 +2,7 @@
 // Everything is in eye coordinates (the modelview is the identity). See docs/lighting.md.
 #include <charconv>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <iterator>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,6 +11,7 @@
 #include "cmd_light_eval.hpp"
 #include "gazelight/lighting/batch.hpp"
 #include "gazelight/scene/lighting_json.hpp"
+#include "text_input.hpp"
 
 namespace gazelight::apps {
 namespace {
@@ -161,22 +159,15 @@ std::string format_output(const std::vector<float>* primary, const std::vector<f
 }  // namespace
 
 int run_light_eval(const LightEvalOptions& options) {
-  const std::string& input_file = options.input_file;
-  std::string text;
-  const std::string source = input_file.empty() ? "<stdin>" : input_file;
-  if (input_file.empty()) {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-  } else {
-    std::ifstream file(input_file, std::ios::binary);
-    if (!file) {
-      std::cerr << "light-eval: " << source << ": cannot open the file\n";
-      return kExitBadInput;
-    }
-    text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+  const std::string source = input_name(options.input_file);
+  const Result<std::string> text = read_text_input(options.input_file);
+  if (!text) {
+    std::cerr << "light-eval: " << text.error().message << "\n";
+    return kExitBadInput;
   }
   json document;
   try {
-    document = json::parse(text);
+    document = json::parse(*text);
   } catch (const json::parse_error& e) {
     std::cerr << "light-eval: " << source << ": invalid JSON: " << e.what() << "\n";
     return kExitBadInput;

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "fill.hpp"
+#include "flush_denormals.hpp"
 #include "tile_cut.hpp"
 #include "tile_worker_pool.hpp"
 #include "triangle_stream.hpp"
@@ -360,6 +361,7 @@ void TileRendererImpl::fill_tiles(int thread_index) {
 int TileRendererImpl::fill_unclaimed_tiles(DrawStats& stats) {
   const int tile_count = tiles_x_ * tiles_y_;
   int filled = 0;
+  const detail::FlushDenormals flush_denormals;
   for (int tile = next_tile_.fetch_add(1, std::memory_order_relaxed); tile < tile_count;
        tile = next_tile_.fetch_add(1, std::memory_order_relaxed)) {
     fill_tile(tile, stats);

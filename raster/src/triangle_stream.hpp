@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <span>
 
+#include "flush_denormals.hpp"
 #include "gazelight/raster/clipper.hpp"
 #include "gazelight/raster/rasterizer.hpp"
 #include "triangle_setup.hpp"
@@ -137,6 +138,7 @@ class TriangleStream {
     }
   }
 
+  FlushDenormals flush_denormals_;  // first: set before the viewport transform is computed
   const RenderState& state_;
   ClipRect rect_;
   ViewportTransform viewport_;

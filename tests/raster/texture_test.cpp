@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <vector>
 
+#include "gazelight/raster/tile_renderer.hpp"
 #include "raster_test_helpers.hpp"
 
 namespace gazelight::raster::testing {
@@ -183,6 +185,53 @@ TEST(Texture, MappedOntoAQuadWithRowZeroAtTEqualsZero) {
       }
     }
   }
+}
+
+// The rasterizer computes with denormals flushed to zero (raster/src/flush_denormals.hpp), as ARMv7's
+// NEON lanes do, on every path: texture coordinates of −1000 × the smallest denormal are −0, so they
+// sample texel (0, 0); kept, they would fall just below 0 and wrap to the last texel (3, 1).
+TEST(Texture, DenormalCoordinatesAreZeroOnEveryPath) {
+  constexpr int kSide = 16;
+  const Texture t = labelled_texture();
+  const Sampler nearest_repeat = sampler(TextureFilter::kNearest, TextureWrap::kRepeat);
+  const float tiny = -1000.0f * std::numeric_limits<float>::denorm_min();
+  ASSERT_EQ(std::fpclassify(tiny), FP_SUBNORMAL);
+  ASSERT_EQ(sample(t, nearest_repeat, tiny, tiny), t.texel(3, 1))
+      << "outside a draw the caller's floating-point mode applies (IEEE denormals here)";
+  const auto v = [&](double x, double y) {
+    ClipVertex vertex = window_vertex(x, y, kSide, kSide);
+    vertex.uv = {tiny, tiny};
+    return vertex;
+  };
+  const std::vector<ClipVertex> quad = {v(0, 0), v(kSide, 0),     v(kSide, kSide),
+                                        v(0, 0), v(kSide, kSide), v(0, kSide)};
+  RenderState state = plain_state(kSide, kSide);
+  state.texture = &t;
+  state.sampler = nearest_repeat;
+  state.tex_env = TexEnv::kReplace;
+  Result<std::unique_ptr<TileRenderer>> tiles = TileRenderer::create(TileRendererOptions{});
+  ASSERT_TRUE(tiles.ok()) << tiles.error().message;
+  for (FillPath path : {FillPath::kScalar, FillPath::kVector}) {
+    state.fill_path = path;
+    for (bool binned : {false, true}) {
+      Canvas canvas(kSide, kSide);
+      if (binned) {
+        tiles.value()->begin(canvas.target());
+        tiles.value()->submit(state, quad);
+        tiles.value()->flush();
+      } else {
+        draw_triangles(state, quad, canvas.target());
+      }
+      for (int y = 0; y < kSide; ++y) {
+        for (int x = 0; x < kSide; ++x) {
+          ASSERT_EQ(canvas.pixel(x, y), t.texel(0, 0))
+              << (path == FillPath::kScalar ? "scalar" : "vector") << (binned ? " binned" : " immediate")
+              << " pixel " << x << "," << y;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(sample(t, nearest_repeat, tiny, tiny), t.texel(3, 1)) << "the draw restored the caller's mode";
 }
 
 // GL 1.5 table 3.22 for an RGBA texture, with Cf the fragment colour and Ct the texel.
