@@ -30,11 +30,6 @@ tools::EmulatedPose emulated_head(int /*address*/, std::uint64_t index) {
   return pose;
 }
 
-TrackerLatencyRow tracker_row_failed(TrackerLatencyRow row, std::string why) {
-  row.failure = std::move(why);
-  return row;
-}
-
 }  // namespace
 
 TrackerLatencyRow measure_tracker_latency(const TrackerLatencyRequest& request, engine::EyeWorkers& workers,
@@ -51,12 +46,12 @@ TrackerLatencyRow measure_tracker_latency(const TrackerLatencyRequest& request, 
     options.pose_source = emulated_head;
     std::string error;
     emulator = tools::BirdEmulator::start(options, &error);
-    if (!emulator) return tracker_row_failed(row, "bird emulator: " + error);
+    if (!emulator) return failed_row(row, "bird emulator: " + error);
     spec = "fob:" + emulator->device_path();
     row.source = spec + " (bird emulator, 10 ms records)";
   }
   OpenedTracker opened = open_tracker_source(spec);
-  if (!opened.tracker) return tracker_row_failed(row, opened.error);
+  if (!opened.tracker) return failed_row(row, opened.error);
   hmd::tracking::Tracker& tracker = *opened.tracker;
 
   // The measurement starts with the first sample, so that every frame has one to be late for.
@@ -67,9 +62,8 @@ TrackerLatencyRow measure_tracker_latency(const TrackerLatencyRequest& request, 
     if (got == hmd::tracking::NextResult::sample) break;
     if (got == hmd::tracking::NextResult::ended || hmd::tracking::monotonic_seconds() > give_up_s) {
       const std::string why = tracker.last_problem();
-      return tracker_row_failed(row, spec + ": no sample within " +
-                                         std::to_string(request.first_sample_timeout_s) + " s" +
-                                         (why.empty() ? std::string() : " (" + why + ")"));
+      return failed_row(row, spec + ": no sample within " + std::to_string(request.first_sample_timeout_s) +
+                                 " s" + (why.empty() ? std::string() : " (" + why + ")"));
     }
   }
 
@@ -93,8 +87,8 @@ TrackerLatencyRow measure_tracker_latency(const TrackerLatencyRequest& request, 
       // A replay that ends early (or a tracker that failed) ends the measurement; the frames so far
       // count, and none at all is a failure.
       if (frame > 0) break;
-      return tracker_row_failed(
-          row, poses.problem().empty() ? spec + ": ended before the first frame" : poses.problem());
+      return failed_row(row,
+                        poses.problem().empty() ? spec + ": ended before the first frame" : poses.problem());
     }
 
     const double scene_time_s = static_cast<double>(frame) * period_s;

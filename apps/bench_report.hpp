@@ -88,6 +88,13 @@ struct VideoTextureRow {
   uint64_t faults = 0;
 };
 
+/// `row` marked as not measured, with why (RendererRow, TrackerLatencyRow, VideoTextureRow).
+template <typename Row>
+Row failed_row(Row row, const std::string& why) {
+  row.failure = why;
+  return row;
+}
+
 struct BenchReport {
   std::string scene;
   std::string hmd;

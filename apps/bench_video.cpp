@@ -22,11 +22,6 @@ double ms_between_ns(uint64_t from_ns, uint64_t to_ns) {
   return static_cast<double>(static_cast<int64_t>(to_ns - from_ns)) / 1e6;
 }
 
-VideoTextureRow video_row_failed(VideoTextureRow row, std::string why) {
-  row.failure = std::move(why);
-  return row;
-}
-
 /// Sleeps until the next refresh after the previous one; a frame that ran long starts at the
 /// refresh after it, as on a display.
 void wait_for_refresh(double& next_refresh_s, double period_s) {
@@ -108,7 +103,7 @@ VideoTextureRow VideoTextureBench::measure(const VideoBenchRequest& request) {
       std::snprintf(why, sizeof why, "%llu of the %llu video frames warm-up needs within %.1f s",
                     static_cast<unsigned long long>(texture.frames_shown()),
                     static_cast<unsigned long long>(kVideoWarmupFrames), request.first_frame_timeout_s);
-      return video_row_failed(
+      return failed_row(
           row, request.device + ": " + (texture.frames_shown() == 0 ? "no video frame: " : "") + why);
     }
     VideoFrameTimes t;

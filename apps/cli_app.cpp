@@ -23,13 +23,7 @@
 namespace gazelight::apps {
 namespace {
 
-/// Set by a subcommand's callback; run_cli() returns it.
-int& exit_code() {
-  static int code = kExitOk;
-  return code;
-}
-
-void register_render_command(CLI::App& app) {
+void register_render_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* render = app.add_subcommand("render", "Render one frame of a scene file to a PNG image");
   render->footer(
@@ -55,30 +49,36 @@ void register_render_command(CLI::App& app) {
   render->add_option("--format", options->format, "Framebuffer pixel format: rgba8888, xrgb8888 or rgb565")
       ->check(CLI::IsMember({"rgba8888", "xrgb8888", "rgb565"}))
       ->capture_default_str();
-  render->callback([options] { exit_code() = run_render(*options); });
+  render->callback([options, &exit_code] { exit_code = run_render(*options); });
 }
 
-void register_light_eval_command(CLI::App& app) {
-  CLI::App* command = app.add_subcommand(
-      "light-eval",
+/// A command that reads one JSON document (--in FILE, else stdin) and prints its results as JSON.
+template <typename Options>
+void register_json_command(CLI::App& app, const char* name, const char* description,
+                           int (*run)(const Options&), int& exit_code) {
+  CLI::App* command = app.add_subcommand(name, description);
+  auto options = std::make_shared<Options>();
+  command->add_option("--in", options->input_file, "Read the JSON document from FILE instead of stdin");
+  command->callback([options, run, &exit_code] { exit_code = run(*options); });
+}
+
+void register_light_eval_command(CLI::App& app, int& exit_code) {
+  register_json_command<LightEvalOptions>(
+      app, "light-eval",
       "Light vertices with the GL 1.x lighting model: one JSON document in (eye coordinates), "
-      "per-vertex colours out");
-  auto options = std::make_shared<LightEvalOptions>();
-  command->add_option("--in", options->input_file, "Read the JSON document from FILE instead of stdin");
-  command->callback([options] { exit_code() = run_light_eval(*options); });
+      "per-vertex colours out",
+      run_light_eval, exit_code);
 }
 
-void register_vdl_eval_command(CLI::App& app) {
-  CLI::App* command = app.add_subcommand(
-      "vdl-eval",
+void register_vdl_eval_command(CLI::App& app, int& exit_code) {
+  register_json_command<VdlEvalOptions>(
+      app, "vdl-eval",
       "Evaluate the view-dependent light controllers (gaze factor, beam lamp, luminous objects) for "
-      "one camera: one JSON document in, intensities out");
-  auto options = std::make_shared<VdlEvalOptions>();
-  command->add_option("--in", options->input_file, "Read the JSON document from FILE instead of stdin");
-  command->callback([options] { exit_code() = run_vdl_eval(*options); });
+      "one camera: one JSON document in, intensities out",
+      run_vdl_eval, exit_code);
 }
 
-void register_track_command(CLI::App& app) {
+void register_track_command(CLI::App& app, int& exit_code) {
   CLI::App* track = app.add_subcommand("track", "Head trackers: show live poses, record traces for replay");
   track->require_subcommand(1);
   const char* source_help =
@@ -95,7 +95,7 @@ void register_track_command(CLI::App& app) {
   show->add_option("--count", show_options->count, "Print N samples and exit")->check(CLI::PositiveNumber);
   show->add_option("--timeout", show_options->timeout_s, "Fail after S seconds without a sample")
       ->check(CLI::PositiveNumber);
-  show->callback([show_options] { exit_code() = run_track_show(*show_options); });
+  show->callback([show_options, &exit_code] { exit_code = run_track_show(*show_options); });
 
   auto record_options = std::make_shared<TrackRecordOptions>();
   CLI::App* record = track->add_subcommand("record", "Record a trace file (.csv or .jsonl) for replay:FILE");
@@ -105,19 +105,19 @@ void register_track_command(CLI::App& app) {
   record->add_option("--seconds", record_options->seconds, "Record S seconds")->check(CLI::PositiveNumber);
   record->add_option("--timeout", record_options->timeout_s, "Fail after S seconds without a sample")
       ->check(CLI::PositiveNumber);
-  record->callback([record_options] { exit_code() = run_track_record(*record_options); });
+  record->callback([record_options, &exit_code] { exit_code = run_track_record(*record_options); });
 }
 
-void register_hmd_command(CLI::App& app) {
+void register_hmd_command(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand("hmd", "HMD profiles and a display wiring check");
   command->require_subcommand(1);
   CLI::App* list = command->add_subcommand("list", "List the built-in HMD profiles");
-  list->callback([] { exit_code() = run_hmd_list(); });
+  list->callback([&exit_code] { exit_code = run_hmd_list(); });
 
   CLI::App* show = command->add_subcommand("show", "Describe a profile (built-in NAME or a FILE.json)");
   auto show_options = std::make_shared<HmdShowOptions>();
   show->add_option("NAME", show_options->name, "Built-in profile name or user profile JSON file")->required();
-  show->callback([show_options] { exit_code() = run_hmd_show(*show_options); });
+  show->callback([show_options, &exit_code] { exit_code = run_hmd_show(*show_options); });
 
   CLI::App* pattern = command->add_subcommand(
       "test-pattern", "Show a card per eye (left: red, one bar; right: blue, two bars) to check the wiring");
@@ -130,10 +130,10 @@ void register_hmd_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   pattern->add_flag("--sync-code", pattern_options->sync_code,
                     "Frame-sequential: draw the white-line sync code");
-  pattern->callback([pattern_options] { exit_code() = run_hmd_test_pattern(*pattern_options); });
+  pattern->callback([pattern_options, &exit_code] { exit_code = run_hmd_test_pattern(*pattern_options); });
 }
 
-void register_run_command(CLI::App& app) {
+void register_run_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand("run", "Play a view-dependent scene in stereo on an HMD display");
   run->footer(
@@ -175,10 +175,10 @@ void register_run_command(CLI::App& app) {
       ->capture_default_str();
   run->add_flag("--standard-lighting", options->standard_lighting,
                 "Turn the view-dependent controllers off (plain GL lighting)");
-  run->callback([options] { exit_code() = run_scene(*options); });
+  run->callback([options, &exit_code] { exit_code = run_scene(*options); });
 }
 
-void register_figure_command(CLI::App& app) {
+void register_figure_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<FigureOptions>();
   CLI::App* figure = app.add_subcommand("figure", "Render the paper's Figure 3, 5 or 6 as PNG panels");
   figure->footer(
@@ -190,19 +190,19 @@ void register_figure_command(CLI::App& app) {
   figure->add_option("--out,-o", options->out_dir, "Output directory")->capture_default_str();
   figure->add_option("--scenes", options->scenes_dir, "Directory holding helicopter.json and tv-room.json")
       ->capture_default_str();
-  figure->callback([options] { exit_code() = run_figure(*options); });
+  figure->callback([options, &exit_code] { exit_code = run_figure(*options); });
 }
 
-void register_video_command(CLI::App& app) {
+void register_video_command(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand("video", "V4L2 video devices (capture textures, v4l2out displays)");
   command->require_subcommand(1);
   CLI::App* probe = command->add_subcommand("probe", "List what a V4L2 device offers: formats, sizes, rates");
   auto options = std::make_shared<VideoProbeOptions>();
   probe->add_option("DEVICE", options->device, "The device node, e.g. /dev/video0")->required();
-  probe->callback([options] { exit_code() = run_video_probe(*options); });
+  probe->callback([options, &exit_code] { exit_code = run_video_probe(*options); });
 }
 
-void register_bench_command(CLI::App& app) {
+void register_bench_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* bench =
       app.add_subcommand("bench", "Frame-latency harness: gazelight against Mesa on the same frames");
@@ -264,7 +264,7 @@ void register_bench_command(CLI::App& app) {
   bench->add_option("--mesa-child", options->mesa_child)->group("");  // internal: a Mesa row's process
   bench->add_option("--mesa-first-frame", options->mesa_first_frame)->group("");
   bench->add_option("--image", options->image_path)->group("");  // a Mesa child's last frame as PNG
-  bench->callback([options] { exit_code() = run_bench(*options); });
+  bench->callback([options, &exit_code] { exit_code = run_bench(*options); });
 }
 
 }  // namespace
@@ -274,22 +274,23 @@ int run_cli(int argc, char** argv) {
       "gazelight: a fixed-point software rasterizer for head-mounted displays, with "
       "view-dependent lighting"};
   app.require_subcommand(1);
-  register_render_command(app);
-  register_light_eval_command(app);
-  register_vdl_eval_command(app);
-  register_track_command(app);
-  register_hmd_command(app);
-  register_run_command(app);
-  register_figure_command(app);
-  register_video_command(app);
-  register_bench_command(app);
+  int exit_code = kExitOk;  // set by the chosen subcommand's callback, which runs inside parse()
+  register_render_command(app, exit_code);
+  register_light_eval_command(app, exit_code);
+  register_vdl_eval_command(app, exit_code);
+  register_track_command(app, exit_code);
+  register_hmd_command(app, exit_code);
+  register_run_command(app, exit_code);
+  register_figure_command(app, exit_code);
+  register_video_command(app, exit_code);
+  register_bench_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
-  return exit_code();
+  return exit_code;
 }
 
 }  // namespace gazelight::apps
