@@ -43,8 +43,10 @@ void register_render_command(CLI::App& app, int& exit_code) {
   render->add_option("--height", options->height, "Image height in pixels")
       ->check(CLI::Range(1, raster::kMaxTargetSize))
       ->capture_default_str();
-  render->add_option("--lighting", options->lighting, "Lighting implementation: float (reference) or fixed")
-      ->check(CLI::IsMember({"float", "fixed"}))
+  render
+      ->add_option("--lighting", options->lighting,
+                   "Lighting implementation: float (vector lanes), float-scalar (the reference) or fixed")
+      ->check(CLI::IsMember({"float", "float-scalar", "fixed"}))
       ->capture_default_str();
   render->add_option("--format", options->format, "Framebuffer pixel format: rgba8888, xrgb8888 or rgb565")
       ->check(CLI::IsMember({"rgba8888", "xrgb8888", "rgb565"}))

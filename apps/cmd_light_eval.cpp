@@ -84,10 +84,12 @@ Result<Request> parse_request(const json& document) {
     if (key == "path") {
       if (value == "float") {
         request.path = lighting::Path::kFloat;
+      } else if (value == "float-scalar") {
+        request.path = lighting::Path::kFloatScalar;
       } else if (value == "fixed") {
         request.path = lighting::Path::kFixed;
       } else {
-        return Error{"/path: expected \"float\" or \"fixed\", got " + value.dump()};
+        return Error{"/path: expected \"float\", \"float-scalar\" or \"fixed\", got " + value.dump()};
       }
     } else if (key == "light_model") {
       Result<lighting::LightModel> model = scene::parse_light_model(value, path);

@@ -54,7 +54,9 @@ int run_render(const RenderOptions& options) {
   raster::DepthBuffer depth(options.width, options.height);
   const raster::RenderTarget target{color.view(), depth.view()};
   scene::SceneRenderer renderer(*scene);
-  renderer.set_lighting_path(options.lighting == "fixed" ? lighting::Path::kFixed : lighting::Path::kFloat);
+  renderer.set_lighting_path(options.lighting == "fixed"          ? lighting::Path::kFixed
+                             : options.lighting == "float-scalar" ? lighting::Path::kFloatScalar
+                                                                  : lighting::Path::kFloat);
   raster::DrawStats stats;
   const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
   renderer.render(scene->camera.camera(aspect), target, &stats);

@@ -1,4 +1,5 @@
-// Vertices lit per second by the batch API, float and fixed point, for 1, 8 and 64 lights.
+// Vertices lit per second by the batch API, float (lanes and the scalar reference) and fixed point,
+// for 1, 8 and 64 lights.
 // The lights cycle through directional, attenuated positional and spot lights; the material is
 // specular (shininess 32), the viewer infinite, normals already unit length. Run pinned to one CPU:
 //   taskset -c 1 build/release/bench/lighting_bench
@@ -79,11 +80,15 @@ void light_vertices_bench(benchmark::State& state, Path path) {
 void BM_LightFloat(benchmark::State& state) {
   light_vertices_bench(state, Path::kFloat);
 }
+void BM_LightFloatScalar(benchmark::State& state) {
+  light_vertices_bench(state, Path::kFloatScalar);
+}
 void BM_LightFixed(benchmark::State& state) {
   light_vertices_bench(state, Path::kFixed);
 }
 
 BENCHMARK(BM_LightFloat)->Arg(1)->Arg(8)->Arg(64);
+BENCHMARK(BM_LightFloatScalar)->Arg(1)->Arg(8)->Arg(64);
 BENCHMARK(BM_LightFixed)->Arg(1)->Arg(8)->Arg(64);
 
 }  // namespace

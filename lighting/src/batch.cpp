@@ -1,4 +1,4 @@
-// light_vertices(): argument checks and dispatch to the float or fixed kernel.
+// light_vertices(): argument checks and dispatch to the float (lanes or scalar) or fixed kernel.
 #include <cstring>
 
 #include "gazelight/lighting/batch.hpp"
@@ -20,6 +20,10 @@ bool light_vertices(const PreparedLighting& prepared, Path path, const NormalTra
                    (sized(out.sr) && sized(out.sg) && sized(out.sb)));
   if (!ok) return false;
   if (path == Path::kFloat) {
+    detail::light_float_lanes(prepared, normals, in, out, n);
+    return true;
+  }
+  if (path == Path::kFloatScalar) {
     detail::light_float(prepared, normals, in, out, n);
     return true;
   }

@@ -1,4 +1,4 @@
-// The two lighting kernels behind light_vertices(). Arrays are already checked to be n long.
+// The lighting kernels behind light_vertices(). Arrays are already checked to be n long.
 #pragma once
 
 #include <cstddef>
@@ -8,8 +8,12 @@
 
 namespace gazelight::lighting::detail {
 
+/// The float reference, one vertex at a time (float_kernel.cpp).
 void light_float(const PreparedLighting& prepared, const NormalTransform& normals, const VertexBatch& in,
                  const LitBatch& out, size_t n);
+/// The same bits, kLanes vertices at a time (float_lanes_kernel.cpp).
+void light_float_lanes(const PreparedLighting& prepared, const NormalTransform& normals,
+                       const VertexBatch& in, const LitBatch& out, size_t n);
 
 /// Everything the fixed kernel reads, with no float-typed value in it (the kernel's translation unit
 /// is compiled without FPU registers).

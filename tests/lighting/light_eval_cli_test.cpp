@@ -99,7 +99,7 @@ TEST(LightEvalCli, InvalidInputExitsWithTwoAndSaysWhy) {
       {R"({"material": {"shininess": -1}})", "/material: shininess is -1, must be in [0, 128]"},
       {R"({"back_material": {"shininess": 129}})", "/back_material: shininess is 129"},
       {R"({"lights": [{"spot_exponent": 130}]})", "/lights/0: spot_exponent is 130"},
-      {R"({"path": "double"})", "/path: expected \"float\" or \"fixed\""},
+      {R"({"path": "double"})", "/path: expected \"float\", \"float-scalar\" or \"fixed\""},
       {R"({"vertices": [{"normal": [0, 1]}]})", "/vertices/0/normal: expected an array of 3 numbers"},
       {R"({"vertices": [{"position": [0, 0, 1e39]}]})", "/vertices/0/position/2: not a finite float"},
       {R"({"light": []})", "unknown key \"light\""},

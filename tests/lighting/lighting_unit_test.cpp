@@ -52,14 +52,14 @@ Lit light_one(const SurfaceState& surface, const std::vector<Light>& lights, Pat
   return {{out[0], out[1], out[2], out[3]}, {out[4], out[5], out[6]}};
 }
 
-// Checks both paths against the expected primary (and secondary) colour.
+// Checks every path against the expected primary (and secondary) colour.
 void expect_lit(const SurfaceState& surface, const std::vector<Light>& lights, const VertexInput& v,
                 const glm::vec4& primary, const glm::vec3& secondary = glm::vec3(0.0f),
                 const NormalTransform& normals = {}) {
-  for (const Path path : {Path::kFloat, Path::kFixed}) {
-    const float tolerance = path == Path::kFloat ? kFloatTolerance : kFixedTolerance;
+  for (const Path path : {Path::kFloat, Path::kFloatScalar, Path::kFixed}) {
+    const float tolerance = path == Path::kFixed ? kFixedTolerance : kFloatTolerance;
     const Lit lit = light_one(surface, lights, path, v, normals);
-    const char* name = path == Path::kFloat ? "float" : "fixed";
+    const char* name = path == Path::kFloat ? "float" : path == Path::kFloatScalar ? "float scalar" : "fixed";
     for (int c = 0; c < 4; ++c)
       EXPECT_NEAR(lit.primary[c], primary[c], tolerance) << name << " primary channel " << c;
     for (int c = 0; c < 3; ++c) {
@@ -369,7 +369,7 @@ TEST(Lighting, BatchLightsEveryVertexAndChecksArrayLengths) {
   ASSERT_TRUE(prepared.prepare(s, std::vector<Light>{Light::gl_default(true)}).ok());
   const std::vector<float> x{0, 1, 2}, y{0, 0, 0}, z{-1, -1, -1}, nx{0, 1, 0}, ny{0, 0, 0}, nz{1, 0, -1};
   std::vector<float> r(3), g(3), b(3), a(3), sr(3), sg(3), sb(3);
-  for (const Path path : {Path::kFloat, Path::kFixed}) {
+  for (const Path path : {Path::kFloat, Path::kFloatScalar, Path::kFixed}) {
     ASSERT_TRUE(light_vertices(prepared, path, {}, {x, y, z, nx, ny, nz}, {r, g, b, a, sr, sg, sb}));
     // Vertex 0 faces the light, 1 is edge-on (n·L = 0), 2 faces away.
     EXPECT_NEAR(r[0], 0.84f, 1e-4f);

@@ -2,8 +2,9 @@
 //
 // Usage, once per frame:   PreparedLighting prepared;  prepared.prepare(surface, eye_lights);
 // then per object:         light_vertices(prepared, path, normal_transform, in, out).
-// Both paths (float reference, integer-only fixed point) take the same input and write the same
-// output. Nothing is allocated per call; prepare() reuses its buffers after the first frame.
+// Every path (float in lanes, its scalar reference, integer-only fixed point) takes the same input
+// and writes the same output arrays. Nothing is allocated per call; prepare() reuses its buffers after the
+// first frame.
 #pragma once
 
 #include <cstdint>
@@ -18,10 +19,13 @@
 namespace gazelight::lighting {
 
 enum class Path : uint8_t {
-  /// Single-precision float: the reference.
+  /// Single-precision float, kLanes vertices at a time in vector lanes (4, or 8 with AVX2): bit for
+  /// bit the same output as kFloatScalar.
   kFloat,
   /// Integer only (fixed_format.hpp): for boards without a fast FPU.
   kFixed,
+  /// Single-precision float, one vertex at a time: the reference (the specification of kFloat).
+  kFloatScalar,
 };
 
 /// The vertices to light, one array per component, all of the same length n.
