@@ -15,16 +15,12 @@ struct FaceTerms {
   float shininess;
 };
 
-bool tracks(Faces faces, bool back) {
-  return faces == Faces::kFrontAndBack || (back ? faces == Faces::kBack : faces == Faces::kFront);
-}
-
 FaceTerms face_terms(const SurfaceState& surface, bool back, const glm::vec4& color) {
   const MaterialFace& face = back ? surface.material.back : surface.material.front;
   FaceTerms t{glm::vec3(face.ambient),  glm::vec3(face.diffuse), glm::vec3(face.specular),
               glm::vec3(face.emission), face.diffuse.a,          face.shininess};
   const ColorMaterial& cm = surface.color_material;
-  if (cm.enabled && tracks(cm.faces, back)) {
+  if (cm.enabled && color_material_tracks(cm.faces, back)) {
     switch (cm.mode) {
       case ColorMaterialMode::kAmbient:
         t.ambient = glm::vec3(color);

@@ -97,10 +97,6 @@ struct FaceLanes {
   F32 alpha, shininess;
 };
 
-bool tracks(Faces faces, bool back) {
-  return faces == Faces::kFrontAndBack || (back ? faces == Faces::kBack : faces == Faces::kFront);
-}
-
 /// face_terms() of float_kernel.cpp for one face, with the lanes' current colours.
 FaceLanes face_lanes(const SurfaceState& surface, bool back, const Vec3Lanes& color, F32 color_alpha) {
   const MaterialFace& face = back ? surface.material.back : surface.material.front;
@@ -108,7 +104,7 @@ FaceLanes face_lanes(const SurfaceState& surface, bool back, const Vec3Lanes& co
               broadcast(glm::vec3(face.specular)), broadcast(glm::vec3(face.emission)),
               broadcast(face.diffuse.a),           broadcast(face.shininess)};
   const ColorMaterial& cm = surface.color_material;
-  if (cm.enabled && tracks(cm.faces, back)) {
+  if (cm.enabled && color_material_tracks(cm.faces, back)) {
     switch (cm.mode) {
       case ColorMaterialMode::kAmbient:
         t.ambient = color;

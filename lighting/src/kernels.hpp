@@ -8,6 +8,11 @@
 
 namespace gazelight::lighting::detail {
 
+/// Whether colour material set to `faces` replaces terms of the back (or front) material.
+inline bool color_material_tracks(Faces faces, bool back) {
+  return faces == Faces::kFrontAndBack || (back ? faces == Faces::kBack : faces == Faces::kFront);
+}
+
 /// The float reference, one vertex at a time (float_kernel.cpp).
 void light_float(const PreparedLighting& prepared, const NormalTransform& normals, const VertexBatch& in,
                  const LitBatch& out, size_t n);
