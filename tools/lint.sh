@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Style checks: clang-format (every C++ file) and clang-tidy (every module and app source, with the
 # compile commands of BUILD_DIR). Usage: tools/lint.sh format|tidy [BUILD_DIR [SHARD/SHARDS]]
-# SHARD/SHARDS (e.g. 2/4) analyses only every SHARDS-th source from the SHARD-th on, one at a time,
+# SHARD/SHARDS (e.g. 2/4) analyses only every SHARDS-th unity batch of sources from the SHARD-th on,
+# one at a time,
 # so that ctest can run the shards next to the other tests instead of one long test on every core.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,12 +33,15 @@ case "$mode" in
     # lighting kernel's no-FPU guard, which GCC honours): analyse that file without the flag.
     database=$(mktemp -d)
     sed 's/ -mgeneral-regs-only//g' "$build_dir/compile_commands.json" >"$database/compile_commands.json"
-    # Round robin over the sorted list spreads neighbouring sources of similar cost over the shards.
-    git ls-files -co --exclude-standard '*.cpp' | grep -E '^(raster|lighting|platform|hmd|scene|engine|apps)/' |
-      while read -r f; do [ -f "$f" ] && echo "$f"; done |
-      awk -v k="$shard_index" -v n="$shard_count" '(NR - k) % n == 0' |
-      xargs -r -P "$jobs" -n 4 clang-tidy --quiet -p "$database" >"$out" 2>/dev/null || true
-    rm -rf "$database"
+    # Sources that compile with the same flags are linted in unity batches of 8, dealt round robin
+    # over the shards (tools/tidy-batches.py: the shared headers are parsed once per batch, not
+    # once per source). The batches live in a temporary directory, so the configuration is named.
+    batches=$(mktemp -d)
+    mapfile -t sources < <(git ls-files -co --exclude-standard '*.cpp' |
+      grep -E '^(raster|lighting|platform|hmd|scene|engine|apps)/' | while read -r f; do [ -f "$f" ] && echo "$f"; done)
+    python3 tools/tidy-batches.py "$database" "$batches" "$shard_index" "$shard_count" "${sources[@]}" |
+      xargs -r -P "$jobs" -n 1 clang-tidy --quiet --config-file=.clang-tidy -p "$batches" >"$out" 2>/dev/null || true
+    rm -rf "$database" "$batches"
     if grep -E "(warning|error):" "$out"; then
       echo "clang-tidy: findings above" >&2
       rm -f "$out"
