@@ -19,29 +19,7 @@ FaceTerms face_terms(const SurfaceState& surface, bool back, const glm::vec4& co
   const MaterialFace& face = back ? surface.material.back : surface.material.front;
   FaceTerms t{glm::vec3(face.ambient),  glm::vec3(face.diffuse), glm::vec3(face.specular),
               glm::vec3(face.emission), face.diffuse.a,          face.shininess};
-  const ColorMaterial& cm = surface.color_material;
-  if (cm.enabled && color_material_tracks(cm.faces, back)) {
-    switch (cm.mode) {
-      case ColorMaterialMode::kAmbient:
-        t.ambient = glm::vec3(color);
-        break;
-      case ColorMaterialMode::kDiffuse:
-        t.diffuse = glm::vec3(color);
-        t.alpha = color.a;
-        break;
-      case ColorMaterialMode::kSpecular:
-        t.specular = glm::vec3(color);
-        break;
-      case ColorMaterialMode::kEmission:
-        t.emission = glm::vec3(color);
-        break;
-      case ColorMaterialMode::kAmbientAndDiffuse:
-        t.ambient = glm::vec3(color);
-        t.diffuse = glm::vec3(color);
-        t.alpha = color.a;
-        break;
-    }
-  }
+  apply_color_material(surface.color_material, back, glm::vec3(color), color.a, t);
   return t;
 }
 

@@ -103,29 +103,7 @@ FaceLanes face_lanes(const SurfaceState& surface, bool back, const Vec3Lanes& co
   FaceLanes t{broadcast(glm::vec3(face.ambient)),  broadcast(glm::vec3(face.diffuse)),
               broadcast(glm::vec3(face.specular)), broadcast(glm::vec3(face.emission)),
               broadcast(face.diffuse.a),           broadcast(face.shininess)};
-  const ColorMaterial& cm = surface.color_material;
-  if (cm.enabled && color_material_tracks(cm.faces, back)) {
-    switch (cm.mode) {
-      case ColorMaterialMode::kAmbient:
-        t.ambient = color;
-        break;
-      case ColorMaterialMode::kDiffuse:
-        t.diffuse = color;
-        t.alpha = color_alpha;
-        break;
-      case ColorMaterialMode::kSpecular:
-        t.specular = color;
-        break;
-      case ColorMaterialMode::kEmission:
-        t.emission = color;
-        break;
-      case ColorMaterialMode::kAmbientAndDiffuse:
-        t.ambient = color;
-        t.diffuse = color;
-        t.alpha = color_alpha;
-        break;
-    }
-  }
+  apply_color_material(surface.color_material, back, color, color_alpha, t);
   return t;
 }
 

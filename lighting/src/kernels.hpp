@@ -13,6 +13,25 @@ inline bool color_material_tracks(Faces faces, bool back) {
   return faces == Faces::kFrontAndBack || (back ? faces == Faces::kBack : faces == Faces::kFront);
 }
 
+/// Puts the vertex colour into the material terms that colour material tracks for this face, for
+/// the scalar kernel's glm::vec3 terms and the lanes' alike (`Terms` has ambient, diffuse, specular,
+/// emission and alpha).
+template <typename Terms, typename Color, typename Alpha>
+void apply_color_material(const ColorMaterial& cm, bool back, const Color& color, Alpha alpha, Terms& terms) {
+  if (!cm.enabled || !color_material_tracks(cm.faces, back)) return;
+  const bool ambient =
+      cm.mode == ColorMaterialMode::kAmbient || cm.mode == ColorMaterialMode::kAmbientAndDiffuse;
+  const bool diffuse =
+      cm.mode == ColorMaterialMode::kDiffuse || cm.mode == ColorMaterialMode::kAmbientAndDiffuse;
+  if (ambient) terms.ambient = color;
+  if (diffuse) {
+    terms.diffuse = color;
+    terms.alpha = alpha;
+  }
+  if (cm.mode == ColorMaterialMode::kSpecular) terms.specular = color;
+  if (cm.mode == ColorMaterialMode::kEmission) terms.emission = color;
+}
+
 /// The float reference, one vertex at a time (float_kernel.cpp).
 void light_float(const PreparedLighting& prepared, const NormalTransform& normals, const VertexBatch& in,
                  const LitBatch& out, size_t n);
