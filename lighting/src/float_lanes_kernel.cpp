@@ -72,14 +72,14 @@ Vec3Lanes clamp_unit(const Vec3Lanes& v) {
 }
 
 /// unit_or_zero() of float_kernel.cpp: v / length(v), or zero where the length is not positive.
-Vec3Lanes unit_or_zero(const Vec3Lanes& v) {
+Vec3Lanes unit_or_zero_lanes(const Vec3Lanes& v) {
   const F32 length = lanes::sqrt_of(dot(v, v));
   const Vec3Lanes unit{v.x / length, v.y / length, v.z / length};
   return select(length > 0.0f, unit, Vec3Lanes{});
 }
 
 /// power() of float_kernel.cpp (max(x, 0)^e, 0^0 = 1) in the lanes set in `needed` (others 0).
-F32 power(F32 x, F32 exponent, Mask needed) {
+F32 power_lanes(F32 x, F32 exponent, Mask needed) {
   F32 result{};
   for (size_t k = 0; k < kLanes; ++k) {
     if (needed[k] == 0) continue;
@@ -191,7 +191,7 @@ void light_group(const PreparedLighting& prepared, const Constants& c, const Gro
   Vec3Lanes normal{c.column0.x * nx + c.column1.x * ny + c.column2.x * nz,
                    c.column0.y * nx + c.column1.y * ny + c.column2.y * nz,
                    c.column0.z * nx + c.column1.z * ny + c.column2.z * nz};
-  if (c.normalize) normal = unit_or_zero(normal);
+  if (c.normalize) normal = unit_or_zero_lanes(normal);
   Mask back{};
   if (c.two_sided) {
     for (size_t k = 0; k < kLanes; ++k) back[k] = in.back_facing[k] != 0 ? -1 : 0;
@@ -211,7 +211,7 @@ void light_group(const PreparedLighting& prepared, const Constants& c, const Gro
     face_terms = &per_vertex;
   }
   const FaceLanes& face = *face_terms;
-  const Vec3Lanes to_eye = c.local_viewer ? unit_or_zero(-vertex) : c.viewer_axis;
+  const Vec3Lanes to_eye = c.local_viewer ? unit_or_zero_lanes(-vertex) : c.viewer_axis;
   const bool shininess_zero = !any(face.shininess != 0.0f);
 
   Vec3Lanes ambient_sum{}, diffuse_sum{}, specular_sum{};
@@ -233,7 +233,7 @@ void light_group(const PreparedLighting& prepared, const Constants& c, const Gro
       const Mask inside = cos_angle > broadcast(light.cos_cutoff);
       const F32 factor = light.spot_exponent == 0.0f
                              ? (inside ? broadcast(1.0f) : F32{})
-                             : power(cos_angle, broadcast(light.spot_exponent), inside);
+                             : power_lanes(cos_angle, broadcast(light.spot_exponent), inside);
       scale *= factor;
     }
     ambient_sum = ambient_sum + scale * broadcast(light.ambient);
@@ -241,10 +241,11 @@ void light_group(const PreparedLighting& prepared, const Constants& c, const Gro
     const Mask lit = n_dot_l > 0.0f;
     if (!any(lit)) continue;
     diffuse_sum = select(lit, diffuse_sum + (scale * n_dot_l) * broadcast(light.diffuse), diffuse_sum);
-    const Vec3Lanes half = c.local_viewer     ? unit_or_zero(to_light + to_eye)
-                           : light.positional ? unit_or_zero(to_light + c.viewer_axis)
+    const Vec3Lanes half = c.local_viewer     ? unit_or_zero_lanes(to_light + to_eye)
+                           : light.positional ? unit_or_zero_lanes(to_light + c.viewer_axis)
                                               : broadcast(light.infinite_half);
-    const F32 highlight = shininess_zero ? broadcast(1.0f) : power(dot(normal, half), face.shininess, lit);
+    const F32 highlight =
+        shininess_zero ? broadcast(1.0f) : power_lanes(dot(normal, half), face.shininess, lit);
     specular_sum = select(lit, specular_sum + (scale * highlight) * broadcast(light.specular), specular_sum);
   }
   Vec3Lanes primary =
