@@ -164,25 +164,14 @@ Constants make_constants(const PreparedLighting& prepared, const NormalTransform
 
 void light_group(const PreparedLighting& prepared, const Constants& c, const Group& arrays, size_t first) {
   const SurfaceState& surface = prepared.surface();
-  const auto at = [first](auto* array) { return array + first; };
-  const Group in{at(arrays.x),
-                 at(arrays.y),
-                 at(arrays.z),
-                 at(arrays.nx),
-                 at(arrays.ny),
-                 at(arrays.nz),
-                 at(arrays.r),
-                 at(arrays.g),
-                 at(arrays.b),
-                 at(arrays.a),
-                 arrays.back_facing == nullptr ? nullptr : at(arrays.back_facing),
-                 at(arrays.out_r),
-                 at(arrays.out_g),
-                 at(arrays.out_b),
-                 at(arrays.out_a),
-                 arrays.out_sr == nullptr ? nullptr : at(arrays.out_sr),
-                 arrays.out_sr == nullptr ? nullptr : at(arrays.out_sg),
-                 arrays.out_sr == nullptr ? nullptr : at(arrays.out_sb)};
+  // Absent arrays (colours without colour material, back-facing flags, secondary) stay null: an
+  // offset from a null pointer is undefined behaviour even if never read.
+  const auto at = [first](auto* array) { return array == nullptr ? array : array + first; };
+  const Group in{at(arrays.x),      at(arrays.y),     at(arrays.z),           at(arrays.nx),
+                 at(arrays.ny),     at(arrays.nz),    at(arrays.r),           at(arrays.g),
+                 at(arrays.b),      at(arrays.a),     at(arrays.back_facing), at(arrays.out_r),
+                 at(arrays.out_g),  at(arrays.out_b), at(arrays.out_a),       at(arrays.out_sr),
+                 at(arrays.out_sg), at(arrays.out_sb)};
   const Vec3Lanes vertex{lanes::load(in.x), lanes::load(in.y), lanes::load(in.z)};
   const F32 nx = lanes::load(in.nx);
   const F32 ny = lanes::load(in.ny);
@@ -270,17 +259,19 @@ void light_float_lanes(const PreparedLighting& prepared, const NormalTransform& 
                        const VertexBatch& in, const LitBatch& out, size_t n) {
   const Constants constants = make_constants(prepared, normals, in);
   const bool with_secondary = !out.sr.empty();
-  // Colour arrays are only read with colour material, which requires them.
+  // Colour arrays are read only with colour material, which requires them to be n long; without
+  // it they may have any length, so they are not passed on.
+  const bool colors = constants.color_material;
   const Group arrays{in.x.data(),
                      in.y.data(),
                      in.z.data(),
                      in.nx.data(),
                      in.ny.data(),
                      in.nz.data(),
-                     in.r.data(),
-                     in.g.data(),
-                     in.b.data(),
-                     in.a.data(),
+                     colors ? in.r.data() : nullptr,
+                     colors ? in.g.data() : nullptr,
+                     colors ? in.b.data() : nullptr,
+                     colors ? in.a.data() : nullptr,
                      in.back_facing.empty() ? nullptr : in.back_facing.data(),
                      out.r.data(),
                      out.g.data(),
@@ -298,8 +289,8 @@ void light_float_lanes(const PreparedLighting& prepared, const NormalTransform& 
   uint8_t back_facing[kLanes] = {};
   float output[7][kLanes] = {};
   const std::span<const float> inputs[10] = {in.x, in.y, in.z, in.nx, in.ny, in.nz, in.r, in.g, in.b, in.a};
-  for (size_t i = 0; i < 10; ++i) {
-    if (!inputs[i].empty()) std::memcpy(input[i], inputs[i].data() + first, count * sizeof(float));
+  for (size_t i = 0; i < (colors ? 10 : 6); ++i) {
+    std::memcpy(input[i], inputs[i].data() + first, count * sizeof(float));
   }
   if (!in.back_facing.empty()) std::memcpy(back_facing, in.back_facing.data() + first, count);
   light_group(prepared, constants,
