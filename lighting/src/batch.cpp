@@ -20,7 +20,13 @@ bool light_vertices(const PreparedLighting& prepared, Path path, const NormalTra
                    (sized(out.sr) && sized(out.sg) && sized(out.sb)));
   if (!ok) return false;
   if (path == Path::kFloat) {
+#if defined(__arm__) && !defined(__aarch64__)
+    // ARMv7 NEON flushes denormals (not IEEE), so GCC runs float lanes there on scalar VFP, where
+    // the lanes' selects cost more than the reference's branches: the same bits, the faster code.
+    detail::light_float(prepared, normals, in, out, n);
+#else
     detail::light_float_lanes(prepared, normals, in, out, n);
+#endif
     return true;
   }
   if (path == Path::kFloatScalar) {

@@ -20,7 +20,8 @@ namespace gazelight::lighting {
 
 enum class Path : uint8_t {
   /// Single-precision float, kLanes vertices at a time in vector lanes (4, or 8 with AVX2): bit for
-  /// bit the same output as kFloatScalar.
+  /// bit the same output as kFloatScalar. On 32-bit ARM it is kFloatScalar (ARMv7 NEON is not IEEE,
+  /// so the lanes would run on scalar VFP, slower than the reference).
   kFloat,
   /// Integer only (fixed_format.hpp): for boards without a fast FPU.
   kFixed,
