@@ -1,7 +1,7 @@
 # Per-vertex GL 1.x lighting: float (reference) and fixed-point (integer-only) paths.
 gazelight_add_module(lighting
-  SOURCES src/validation.cpp src/transform.cpp src/prepare.cpp src/batch.cpp src/float_kernel.cpp src/float_lanes_kernel.cpp
-          src/fixed_kernel.cpp src/fixed_tables.cpp
+  SOURCES src/validation.cpp src/transform.cpp src/prepare.cpp src/batch.cpp src/float_kernel.cpp
+          src/float_lanes_kernel.cpp src/fixed_kernel.cpp src/fixed_tables.cpp
           src/view_dependent.cpp  # the view-dependent controllers (lead; docs/view-dependent-lighting.md)
   PUBLIC_DEPS glm::glm gazelight::core)
 

@@ -21,8 +21,24 @@ using F32 = float __attribute__((vector_size(kLanes * sizeof(float))));
 /// Comparison results: all bits set in a lane where true.
 using Mask = int32_t __attribute__((vector_size(kLanes * sizeof(int32_t))));
 
+/// v in every lane, as one shuffle. (F32{} + v would add +0.0, turning a −0.0 into +0.0, which the
+/// scalar code keeps.)
 inline F32 splat(float v) {
-  return F32{} + v;
+  const F32 first{v};
+#if defined(__AVX2__)
+  return __builtin_shufflevector(first, first, 0, 0, 0, 0, 0, 0, 0, 0);
+#else
+  return __builtin_shufflevector(first, first, 0, 0, 0, 0);
+#endif
+}
+
+/// Whether any lane of a mask is set: the OR of its 64-bit words (no per-lane branches).
+inline bool any(Mask mask) {
+  uint64_t words[sizeof(Mask) / sizeof(uint64_t)];
+  std::memcpy(words, &mask, sizeof(Mask));
+  uint64_t bits = 0;
+  for (uint64_t word : words) bits |= word;
+  return bits != 0;
 }
 
 /// Lane-wise `mask ? if_true : if_false`.

@@ -18,15 +18,11 @@ using lanes::F32;
 using lanes::kLanes;
 using lanes::Mask;
 
-/// v in every lane, as one shuffle. Not lanes::splat(): that adds +0.0, which turns a −0.0 constant
-/// into +0.0 (and a lane-by-lane fill compiles into a dozen inserts).
+using lanes::any;
+
+/// v in every lane (lanes::splat() keeps −0.0, as the reference does).
 F32 broadcast(float v) {
-  const F32 first{v};
-#if defined(__AVX2__)
-  return __builtin_shufflevector(first, first, 0, 0, 0, 0, 0, 0, 0, 0);
-#else
-  return __builtin_shufflevector(first, first, 0, 0, 0, 0);
-#endif
+  return lanes::splat(v);
 }
 
 struct Vec3Lanes {
@@ -116,15 +112,6 @@ FaceLanes select(Mask mask, const FaceLanes& a, const FaceLanes& b) {
           mask ? a.shininess : b.shininess};
 }
 
-/// Whether any lane of a mask is set: the OR of its 64-bit words (no per-lane branches).
-bool any(Mask mask) {
-  uint64_t words[sizeof(Mask) / sizeof(uint64_t)];
-  std::memcpy(words, &mask, sizeof(Mask));
-  uint64_t bits = 0;
-  for (uint64_t word : words) bits |= word;
-  return bits != 0;
-}
-
 /// The arrays of a batch: light_group() reads and writes kLanes elements from an offset (a short tail
 /// is copied into padded buffers first, so every load and store there has a constant size).
 struct Group {
@@ -136,7 +123,7 @@ struct Group {
 /// What every group reads that does not change per vertex, broadcast once per call.
 struct Constants {
   bool separate, local_viewer, two_sided, color_material;
-  Vec3Lanes model_ambient, column0, column1, column2, viewer_axis, white;
+  Vec3Lanes model_ambient, column0, column1, column2, viewer_axis;
   // Without colour material the face terms are the same for every vertex.
   FaceLanes uniform_front, uniform_back;
   bool normalize;
@@ -155,9 +142,9 @@ Constants make_constants(const PreparedLighting& prepared, const NormalTransform
   c.column1 = broadcast(normals.matrix[1]);
   c.column2 = broadcast(normals.matrix[2]);
   c.viewer_axis = {F32{}, F32{}, broadcast(1.0f)};  // glm::vec3(0, 0, 1)
-  c.white = broadcast(glm::vec3(1.0f));
-  c.uniform_front = face_lanes(surface, false, c.white, broadcast(1.0f));
-  c.uniform_back = face_lanes(surface, true, c.white, broadcast(1.0f));
+  const Vec3Lanes white = broadcast(glm::vec3(1.0f));
+  c.uniform_front = face_lanes(surface, false, white, broadcast(1.0f));
+  c.uniform_back = face_lanes(surface, true, white, broadcast(1.0f));
   c.normalize = normals.normalize;
   return c;
 }
