@@ -3,6 +3,7 @@
 // (fill_blocks*.cpp) computes the same bits several pixels at a time.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include "gazelight/raster/fixed_point.hpp"
@@ -11,31 +12,52 @@
 
 namespace gazelight::raster::detail {
 
-/// Window depth to the stored integer: floor(z · 2^32) (exact: scaling by 2^32 is exact in float),
-/// clamped to [0, kDepthMax]. Plane evaluation may land a rounding step outside [0, 1].
-inline uint32_t depth_to_stored(float depth) {
-  if (!(depth > 0.0f)) return 0;
-  if (depth >= 1.0f) return kDepthMax;
-  return static_cast<uint32_t>(depth * 4294967296.0f);
+// The pixel arithmetic, one pixel at a time: the specification every fill path computes. Planes are
+// evaluated by modular integer sums (IntPlane); the perspective divide is one IEEE single-precision
+// reciprocal of the q plane, whose products with the attribute planes are truncated to integers.
+// Every float operation has exact operands (integers below 2^31 converted to the nearest float) and
+// a correctly rounded result, so x86-64, aarch64 and armhf give the same bits; every other step is
+// integer. docs/architecture.md ("Pixel arithmetic") states the error bounds.
+
+/// The value of `plane` at the centre of pixel (x, y), as int32_t (modulo 2^32).
+inline int32_t plane_at(const IntPlane& plane, const TriangleSetup& t, int x, int y) {
+  const uint32_t dx = static_cast<uint32_t>(x - t.origin_x);
+  const uint32_t dy = static_cast<uint32_t>(y - t.origin_y);
+  return static_cast<int32_t>(plane.v0 + plane.dx * dx + plane.dy * dy);
 }
 
-/// Offset of pixel index `pixel`'s centre from a subpixel anchor, in pixels. Exact: the subpixel
-/// difference is below 2^24 and the scale is a power of two.
-inline float centre_offset(int pixel, int32_t anchor) {
-  constexpr float kToPixels = 1.0f / static_cast<float>(kSubpixelOne);
-  return static_cast<float>(static_cast<int32_t>(pixel * kSubpixelOne + kPixelCentre - anchor)) * kToPixels;
+/// A depth plane's value clamped to the stored range [0, kDepthMax] (a rounding step may leave it).
+inline uint32_t stored_depth(int32_t depth) {
+  return depth < 0 ? 0u : std::min(static_cast<uint32_t>(depth), kDepthMax);
 }
 
-/// Each interpolant's plane at the start of a row, (f0 + dfdy·oy), for the interpolants `state`
-/// uses (depth, q and colour always; secondary colour and texture coordinates when enabled).
-inline void compute_row_base(const RenderState& state, const TriangleSetup& t, float oy,
-                             float (&row_base)[kInterpolantCount]) {
-  auto span = [&](int first, int last) {
-    for (int i = first; i < last; ++i) row_base[i] = t.planes[i].f0 + t.planes[i].dfdy * oy;
-  };
-  span(kDepth, kColorA + 1);
-  if (state.secondary_color) span(kSecondaryR, kSecondaryB + 1);
-  if (state.texture != nullptr) span(kTexS, kTexT + 1);
+/// The q plane's smallest value used: q' · 2^30 is at least w_min / w_max · 2^30 at covered pixels,
+/// and this floor keeps the reciprocal's products inside int32_t where rounding reached 0.
+inline constexpr int32_t kMinQ = 512;
+
+/// The perspective reciprocal 1 / max(q, kMinQ).
+inline float perspective_reciprocal(int32_t q) {
+  return 1.0f / static_cast<float>(std::max(q, kMinQ));
+}
+
+/// The reciprocal's factor for colour planes: (c · 255 + ½) = colour plane / q plane · 2^8.
+inline constexpr float kColorReciprocalScale = 256.0f;
+
+/// A colour plane's perspective-correct 8-bit value: truncate(plane · reciprocal · 256), clamped to
+/// [0, 255]. |plane| < 2^31 and reciprocal · 256 <= ½, so the product converts without overflow.
+inline uint8_t color_channel(int32_t plane, float color_reciprocal) {
+  const auto v = static_cast<int32_t>(static_cast<float>(plane) * color_reciprocal);
+  return static_cast<uint8_t>(std::clamp(v, 0, 255));
+}
+
+/// Texel coordinates are clamped to ±2^30 (in 1/256 texel) before converting: beyond the vertices'
+/// range only where the reciprocal was floored.
+inline constexpr float kTexelCoordinateLimit = 1073741824.0f;
+
+/// A texture plane's perspective-correct texel coordinate in 1/256 texel, truncated toward zero.
+inline int32_t texel_coordinate(int32_t plane, float texel_reciprocal) {
+  const float v = static_cast<float>(plane) * texel_reciprocal;
+  return static_cast<int32_t>(std::min(std::max(v, -kTexelCoordinateLimit), kTexelCoordinateLimit));
 }
 
 /// The reference fill: one pixel at a time.

@@ -1,7 +1,8 @@
 // The block fill's kernel (private to raster/): one triangle, every stage in the lanes (coverage,
 // depth test, perspective-correct Gouraud, texture sampling and environment, secondary colour,
-// blending, format conversion), with the same operations in the same order as fill_scalar.cpp, so
-// every bit matches. fill_blocks.cpp instantiates it for untextured triangles,
+// blending, format conversion), with the arithmetic of fill.hpp, so every bit matches
+// fill_scalar.cpp. Planes are modular integer sums, so a block's values are the band's start values
+// stepped by whole blocks, exactly. fill_blocks.cpp instantiates it for untextured triangles,
 // fill_blocks_textured.cpp for textured ones (two files, so the two halves compile in parallel).
 //
 // A block is 4 pixels of a row (4 lanes) or 4 × 2 pixels (8 lanes, AVX2), so both lane widths walk
@@ -63,8 +64,6 @@ void fill_textured(const BlockJob& job, DepthTest depth);
 
 namespace kernel {
 
-constexpr float kToPixels = 1.0f / static_cast<float>(kSubpixelOne);
-
 // Column and row of each lane inside its block.
 #if defined(__AVX2__)
 constexpr I32 kLaneColumn = {0, 1, 2, 3, 0, 1, 2, 3};
@@ -73,11 +72,6 @@ constexpr I32 kLaneRow = {0, 0, 0, 0, 1, 1, 1, 1};
 constexpr I32 kLaneColumn = {0, 1, 2, 3};
 constexpr I32 kLaneRow = {0, 0, 0, 0};
 #endif
-
-// The plane bases (f0 + dfdy·oy) of one band of kBlockHeight rows, per lane.
-struct BandBase {
-  F32 depth, q, r, g, b, a, sr, sg, sb, s, t;
-};
 
 // Memory of one band: the rows of colour and depth its blocks touch, as bytes (a colour stride need
 // not be a multiple of the pixel size, so every access is a memcpy).
@@ -160,37 +154,35 @@ void fill_with(const BlockJob& job) {
   constexpr bool kNeedsAlpha = kFormat == PixelFormat::kRgba8888 || kBlend == BlendMode::kAlpha;
   const TriangleSetup& t = job.t;
   // Everything the loops read is copied into locals first: the colour and depth stores are byte
-  // copies that could alias any memory reachable from outside, which would force reloads. The planes
-  // the variant reads are splatted once per triangle rather than per band or block.
-  struct PlaneLanes {
-    F32 f0, dfdx, dfdy;
+  // copies that could alias any memory reachable from outside, which would force reloads.
+  constexpr bool kUsesDepth = kDepthTest != DepthTest::kOff;
+  constexpr auto used = [](int i) {
+    if (i == kDepth) return kUsesDepth;
+    if (i == kColorA) return kNeedsAlpha;
+    if (i >= kSecondaryR && i <= kSecondaryB) return kSecondary;
+    if (i == kTexS || i == kTexT) return kTextured;
+    return true;  // q and the colour
   };
-  PlaneLanes planes[kInterpolantCount];
-  auto splat_plane = [&](Interpolant i) {
-    planes[i] = {simd::splat(t.planes[i].f0), simd::splat(t.planes[i].dfdx), simd::splat(t.planes[i].dfdy)};
-  };
-  for (Interpolant i : {kQ, kColorR, kColorG, kColorB}) splat_plane(i);
-  if constexpr (kDepthTest != DepthTest::kOff) splat_plane(kDepth);
-  if constexpr (kNeedsAlpha) splat_plane(kColorA);
-  if constexpr (kSecondary) {
-    for (Interpolant i : {kSecondaryR, kSecondaryG, kSecondaryB}) splat_plane(i);
-  }
-  if constexpr (kTextured) {
-    splat_plane(kTexS);
-    splat_plane(kTexT);
+  // Per used plane: the lanes' offsets inside a block, and the step from one block to the next.
+  U32 plane_lane_offset[kInterpolantCount] = {};
+  U32 block_step[kInterpolantCount] = {};
+  for (int i = 0; i < kInterpolantCount; ++i) {
+    if (!used(i)) continue;
+    const IntPlane& p = t.planes[i];
+    plane_lane_offset[i] = reinterpret_cast<U32>(kLaneColumn) * p.dx + reinterpret_cast<U32>(kLaneRow) * p.dy;
+    block_step[i] = simd::splat(p.dx * uint32_t{kBlockWidth});
   }
   const DepthFunc depth_func = job.state.depth_func;
   const bool depth_write = job.state.depth_write;
   const TexEnv tex_env = job.state.tex_env;
   const LaneTexture texture = job.texture;
+  const float tex_scale = t.tex_scale;
   const int box_x = t.x;
   const int box_y = t.y;
   const int width = t.width;
   const int height = t.height;
   const int rect_x1 = job.rect.x1;
   const int rect_y1 = job.rect.y1;
-  const int32_t anchor_x = t.anchor_x;
-  const int32_t anchor_y = t.anchor_y;
   const FoldedEdge e0 = job.edges[0];
   const FoldedEdge e1 = job.edges[1];
   const FoldedEdge e2 = job.edges[2];
@@ -208,8 +200,19 @@ void fill_with(const BlockJob& job) {
     return start + lane_offset;
   };
 
+  // The planes' values at the lanes of the block at box column `column` of band `row`.
+  using Values = U32[kInterpolantCount];
+  auto values_at = [&](int row, int column, Values& out) __attribute__((always_inline)) {
+    const auto dx = static_cast<uint32_t>(box_x + column - t.origin_x);
+    const auto dy = static_cast<uint32_t>(box_y + row - t.origin_y);
+    for (int i = 0; i < kInterpolantCount; ++i) {
+      if (!used(i)) continue;
+      const IntPlane& p = t.planes[i];
+      out[i] = simd::splat(p.v0 + p.dx * dx + p.dy * dy) + plane_lane_offset[i];
+    }
+  };
+
   struct Band {
-    BandBase base;
     BandMemory memory;
     I32 rows_inside;
     // The band's rows all lie inside the writable rectangle; rows past it are never touched.
@@ -218,25 +221,6 @@ void fill_with(const BlockJob& job) {
   auto begin_band = [&](int row) __attribute__((always_inline)) {
     Band band;
     const int y = box_y + row;
-    const I32 y_subpixels = (y + kLaneRow) * kSubpixelOne + (kPixelCentre - anchor_y);
-    const F32 oy = simd::to_float(y_subpixels) * kToPixels;
-    auto base = [&](Interpolant i) { return planes[i].f0 + planes[i].dfdy * oy; };
-    band.base = BandBase{};
-    band.base.q = base(kQ);
-    band.base.r = base(kColorR);
-    band.base.g = base(kColorG);
-    band.base.b = base(kColorB);
-    if constexpr (kDepthTest != DepthTest::kOff) band.base.depth = base(kDepth);
-    if constexpr (kNeedsAlpha) band.base.a = base(kColorA);
-    if constexpr (kSecondary) {
-      band.base.sr = base(kSecondaryR);
-      band.base.sg = base(kSecondaryG);
-      band.base.sb = base(kSecondaryB);
-    }
-    if constexpr (kTextured) {
-      band.base.s = base(kTexS);
-      band.base.t = base(kTexT);
-    }
     band.rows_inside = (row + kLaneRow) < height;
     band.rows_writable = y + kBlockHeight <= rect_y1;
     for (int r = 0; r < kBlockHeight; ++r) {
@@ -249,18 +233,18 @@ void fill_with(const BlockJob& job) {
   };
 
   // Shades the block at box column `column` of the band: `mask` marks the lanes whose centres pass
-  // the edge test, `ox` the lanes' pixel-centre offsets from the anchor. Lanes outside the bounding
-  // box fail the edge test unless the box was cut by the writable rectangle; only blocks reaching
-  // past that rectangle need the box test.
-  auto shade = [&](const Band& band, int column, F32 ox, I32 mask) __attribute__((always_inline)) {
+  // the edge test, `values` holds the planes at its lanes. Lanes outside the bounding box fail the
+  // edge test unless the box was cut by the writable rectangle; only blocks reaching past that
+  // rectangle need the box test.
+  auto shade = [&](const Band& band, int column, const Values& values, I32 mask)
+      __attribute__((always_inline)) {
     const int x = box_x + column;
     const bool whole = band.rows_writable && x + kBlockWidth <= rect_x1;
     if (!whole) mask &= band.rows_inside & ((column + kLaneColumn) < width);
-    const BandBase& base = band.base;
     const BandMemory& memory = band.memory;
-    auto evaluate = [&](F32 row_base, Interpolant i) { return row_base + planes[i].dfdx * ox; };
-    if constexpr (kDepthTest != DepthTest::kOff) {
-      const U32 fragment_depth = lanes::depth_to_stored(evaluate(base.depth, kDepth));
+    auto plane = [&](Interpolant i) { return reinterpret_cast<I32>(values[i]); };
+    if constexpr (kUsesDepth) {
+      const U32 fragment_depth = lanes::stored_depth(plane(kDepth));
       const U32 stored = whole ? load_block<4>(memory.depth, x) : load_lanes<4>(memory.depth, x, mask);
       if constexpr (kDepthTest == DepthTest::kLess) {
         mask &= fragment_depth < stored;
@@ -285,19 +269,21 @@ void fill_with(const BlockJob& job) {
     if constexpr (kTextured) {
       if (!simd::any(mask)) return;
     }
-    const F32 w = 1.0f / evaluate(base.q, kQ);
-    auto primary = [&](F32 row_base, Interpolant i) { return lanes::to_unorm8(evaluate(row_base, i) * w); };
+    const F32 reciprocal = lanes::perspective_reciprocal(plane(kQ));
+    const F32 color_reciprocal = reciprocal * kColorReciprocalScale;
+    auto primary = [&](Interpolant i) { return lanes::color_channel(plane(i), color_reciprocal); };
     I32 r{}, g{}, b{}, a{};
     if constexpr (kTextured) {
-      const F32 s = evaluate(base.s, kTexS) * w;
-      const F32 tc = evaluate(base.t, kTexT) * w;
+      const F32 texel_reciprocal = reciprocal * tex_scale;
+      const I32 u = lanes::texel_coordinate(plane(kTexS), texel_reciprocal);
+      const I32 v = lanes::texel_coordinate(plane(kTexT), texel_reciprocal);
       lanes::Channels texel;
       if constexpr (kTexturing == Texturing::kNearest) {
-        texel = lanes::sample_nearest(texture, s, tc);
+        texel = lanes::sample_nearest(texture, u, v);
       } else {
         // The texel's alpha matters when it reaches memory or blending, and to DECAL's colour.
         texel = lanes::sample_bilinear<kTexturing == Texturing::kBilinearRepeat>(
-            texture, s, tc, kNeedsAlpha || tex_env == TexEnv::kDecal);
+            texture, u, v, kNeedsAlpha || tex_env == TexEnv::kDecal);
       }
       // apply_tex_env(); the primary colour's channels a mode ignores are not computed.
       switch (tex_env) {
@@ -308,33 +294,30 @@ void fill_with(const BlockJob& job) {
           a = texel.a;
           break;
         case TexEnv::kModulate:
-          r = lanes::multiply_unorm8(primary(base.r, kColorR), texel.r);
-          g = lanes::multiply_unorm8(primary(base.g, kColorG), texel.g);
-          b = lanes::multiply_unorm8(primary(base.b, kColorB), texel.b);
-          if constexpr (kNeedsAlpha) a = lanes::multiply_unorm8(primary(base.a, kColorA), texel.a);
+          r = lanes::multiply_unorm8(primary(kColorR), texel.r);
+          g = lanes::multiply_unorm8(primary(kColorG), texel.g);
+          b = lanes::multiply_unorm8(primary(kColorB), texel.b);
+          if constexpr (kNeedsAlpha) a = lanes::multiply_unorm8(primary(kColorA), texel.a);
           break;
         case TexEnv::kDecal: {
           const I32 keep = 255 - texel.a;
-          r = lanes::divide_by_255(
-              simd::multiply_add_small(primary(base.r, kColorR), keep, texel.r, texel.a));
-          g = lanes::divide_by_255(
-              simd::multiply_add_small(primary(base.g, kColorG), keep, texel.g, texel.a));
-          b = lanes::divide_by_255(
-              simd::multiply_add_small(primary(base.b, kColorB), keep, texel.b, texel.a));
-          if constexpr (kNeedsAlpha) a = primary(base.a, kColorA);
+          r = lanes::divide_by_255(simd::multiply_add_small(primary(kColorR), keep, texel.r, texel.a));
+          g = lanes::divide_by_255(simd::multiply_add_small(primary(kColorG), keep, texel.g, texel.a));
+          b = lanes::divide_by_255(simd::multiply_add_small(primary(kColorB), keep, texel.b, texel.a));
+          if constexpr (kNeedsAlpha) a = primary(kColorA);
           break;
         }
       }
     } else {
-      r = primary(base.r, kColorR);
-      g = primary(base.g, kColorG);
-      b = primary(base.b, kColorB);
-      if constexpr (kNeedsAlpha) a = primary(base.a, kColorA);
+      r = primary(kColorR);
+      g = primary(kColorG);
+      b = primary(kColorB);
+      if constexpr (kNeedsAlpha) a = primary(kColorA);
     }
     if constexpr (kSecondary) {
-      r = lanes::add_saturate(r, primary(base.sr, kSecondaryR));
-      g = lanes::add_saturate(g, primary(base.sg, kSecondaryG));
-      b = lanes::add_saturate(b, primary(base.sb, kSecondaryB));
+      r = lanes::add_saturate(r, primary(kSecondaryR));
+      g = lanes::add_saturate(g, primary(kSecondaryG));
+      b = lanes::add_saturate(b, primary(kSecondaryB));
     }
     const U32 old = whole ? load_block<kBytes>(memory.color, x) : load_lanes<kBytes>(memory.color, x, mask);
     if constexpr (kBlend == BlendMode::kAlpha) {
@@ -359,12 +342,6 @@ void fill_with(const BlockJob& job) {
     }
     written -= mask;  // a set lane is −1
   };
-
-  // Pixel-centre offsets of a block's lanes from the anchor; stepping them by whole pixels is
-  // exact (they are multiples of 2^-8 below 2^15).
-  const F32 first_ox =
-      simd::to_float((box_x + kLaneColumn) * kSubpixelOne + (kPixelCentre - anchor_x)) * kToPixels;
-  constexpr auto kBlockStep = static_cast<float>(kBlockWidth);
 
   // Along a row an edge's folded value is K + step_x·column, so the columns where it is >= 0 form
   // one interval, bounded where K + step_x·column crosses 0. A band's bounds (the union over its
@@ -408,13 +385,16 @@ void fill_with(const BlockJob& job) {
     I32 k0 = edge_at(e0, lane_offset0, row, first);
     I32 k1 = edge_at(e1, lane_offset1, row, first);
     I32 k2 = edge_at(e2, lane_offset2, row, first);
-    F32 ox = first_ox + static_cast<float>(first);
+    Values values;
+    values_at(row, first, values);
     for (int column = first; column <= last; column += kBlockWidth) {
-      shade(band, column, ox, (k0 | k1 | k2) >= 0);
+      shade(band, column, values, (k0 | k1 | k2) >= 0);
       k0 += e0.step_x * kBlockWidth;
       k1 += e1.step_x * kBlockWidth;
       k2 += e2.step_x * kBlockWidth;
-      ox += kBlockStep;
+      for (int i = 0; i < kInterpolantCount; ++i) {
+        if (used(i)) values[i] += block_step[i];
+      }
     }
   }
   job.stats.fragments_written += lanes::sum(written);

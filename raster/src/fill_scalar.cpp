@@ -5,10 +5,10 @@
 
 namespace gazelight::raster::detail {
 
-// Fills one set-up triangle. At each covered pixel centre every interpolant is its plane evaluated
-// as (f0 + dfdy·oy) + dfdx·ox (Plane); depth is used as is, every other attribute is
-// perspective-corrected by one division: value = plane(a·q) · (1 / plane(q)). The operation order
-// is fixed: faster paths reproduce it exactly.
+// Fills one set-up triangle, one pixel at a time: the specification of every output bit (fill.hpp
+// has the arithmetic). At each covered pixel centre: depth from its plane, clamped, tested and
+// written; then the perspective reciprocal of the q plane, the colour and texel coordinates as
+// integers, the texture sample and environment, the secondary colour, blending and the store.
 void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, const RenderTarget& target,
                           DrawStats& stats) {
   const ColorView& color = target.color;
@@ -18,13 +18,8 @@ void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, cons
   int64_t row_e0 = t.edges[0].value;
   int64_t row_e1 = t.edges[1].value;
   int64_t row_e2 = t.edges[2].value;
-  float row_base[kInterpolantCount] = {};  // entries the state does not use stay 0
   for (int row = 0; row < t.height; ++row) {
     const int y = t.y + row;
-    const float oy = centre_offset(y, t.anchor_y);
-    compute_row_base(state, t, oy, row_base);
-    auto evaluate = [&](Interpolant i, float ox) { return row_base[i] + t.planes[i].dfdx * ox; };
-
     int64_t e0 = row_e0;
     int64_t e1 = row_e1;
     int64_t e2 = row_e2;
@@ -33,27 +28,28 @@ void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, cons
     for (int column = 0; column < t.width; ++column) {
       if ((e0 | e1 | e2) >= 0) {  // all three biased edge values non-negative
         const int x = t.x + column;
-        const float ox = centre_offset(x, t.anchor_x);
+        auto at = [&](Interpolant i) { return plane_at(t.planes[i], t, x, y); };
         bool passes = true;
         if (use_depth) {
-          const float z = evaluate(kDepth, ox);
-          const uint32_t fragment_depth = depth_to_stored(z);
+          const uint32_t fragment_depth = stored_depth(at(kDepth));
           passes = depth_passes(state.depth_func, fragment_depth, depth_row[x]);
           if (passes && state.depth_write) depth_row[x] = fragment_depth;
         }
         if (passes) {
-          const float w = 1.0f / evaluate(kQ, ox);
-          Rgba8 fragment{to_unorm8(evaluate(kColorR, ox) * w), to_unorm8(evaluate(kColorG, ox) * w),
-                         to_unorm8(evaluate(kColorB, ox) * w), to_unorm8(evaluate(kColorA, ox) * w)};
+          const float reciprocal = perspective_reciprocal(at(kQ));
+          const float color_reciprocal = reciprocal * kColorReciprocalScale;
+          auto channel = [&](Interpolant i) { return color_channel(at(i), color_reciprocal); };
+          Rgba8 fragment{channel(kColorR), channel(kColorG), channel(kColorB), channel(kColorA)};
           if (state.texture != nullptr) {
-            const float s = evaluate(kTexS, ox) * w;
-            const float tc = evaluate(kTexT, ox) * w;
-            fragment = apply_tex_env(state.tex_env, fragment, sample(*state.texture, state.sampler, s, tc));
+            const float texel_reciprocal = reciprocal * t.tex_scale;
+            const int32_t u = texel_coordinate(at(kTexS), texel_reciprocal);
+            const int32_t v = texel_coordinate(at(kTexT), texel_reciprocal);
+            fragment =
+                apply_tex_env(state.tex_env, fragment, sample_fixed(*state.texture, state.sampler, u, v));
           }
           if (state.secondary_color) {
-            fragment = add_secondary(
-                fragment, {to_unorm8(evaluate(kSecondaryR, ox) * w), to_unorm8(evaluate(kSecondaryG, ox) * w),
-                           to_unorm8(evaluate(kSecondaryB, ox) * w), 0});
+            fragment = add_secondary(fragment,
+                                     {channel(kSecondaryR), channel(kSecondaryG), channel(kSecondaryB), 0});
           }
           uint8_t* pixel = color_row + static_cast<ptrdiff_t>(x) * bytes_per_px;
           if (state.blend != BlendMode::kOff) {

@@ -41,10 +41,11 @@ void DepthBuffer::clear(double depth) {
 }
 
 uint32_t depth_to_fixed(double depth) {
-  // Same mapping as a fragment's depth: floor(z · 2^32), with 1.0 (and above) at kDepthMax.
+  // Same mapping as a fragment's depth: z · 2^30 rounded to nearest (halves up), which is what a
+  // triangle of constant depth z stores; NaN and values at or below 0 give 0, at or above 1 kDepthMax.
   if (!(depth > 0.0)) return 0;
   if (depth >= 1.0) return kDepthMax;
-  return static_cast<uint32_t>(std::floor(depth * 4294967296.0));
+  return static_cast<uint32_t>(depth * static_cast<double>(kDepthMax) + 0.5);
 }
 
 }  // namespace gazelight::raster

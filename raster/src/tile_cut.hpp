@@ -1,6 +1,6 @@
 // Cutting a set-up triangle to a tile (private to raster/): the same triangle restricted to the
 // pixels of a rectangle. Only the bounding box moves and the edge values are stepped to its new
-// first pixel (exact integer arithmetic); the planes stay anchored at the first vertex, so every
+// first pixel (exact integer arithmetic); the planes keep their origin pixel, so every
 // covered pixel computes the same bits as in the uncut triangle.
 #pragma once
 
@@ -38,8 +38,9 @@ inline bool cut_to_rect(const TriangleSetup& t, const ClipRect& rect, TriangleSe
     out.edges[i] = {first, e.step_x, e.step_y};
   }
   for (int i = 0; i < kInterpolantCount; ++i) out.planes[i] = t.planes[i];
-  out.anchor_x = t.anchor_x;
-  out.anchor_y = t.anchor_y;
+  out.origin_x = t.origin_x;
+  out.origin_y = t.origin_y;
+  out.tex_scale = t.tex_scale;
   out.x = x0;
   out.y = y0;
   out.width = x1 - x0;

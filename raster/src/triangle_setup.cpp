@@ -1,6 +1,7 @@
 #include "triangle_setup.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "gazelight/raster/fixed_point.hpp"
 
@@ -33,28 +34,92 @@ Edge make_edge(const ProjectedVertex& a, const ProjectedVertex& b, int64_t px, i
   return e;
 }
 
-// A vertex's interpolated quantities: depth and q from its projection, colours and texture
-// coordinates multiplied by q. Only the entries the state reads are filled.
-void vertex_values(const RenderState& state, const ClipVertex& v, const ProjectedVertex& p, bool back_colors,
-                   float (&values)[kInterpolantCount]) {
-  const float q = p.q;
-  values[kDepth] = p.depth;
-  values[kQ] = q;
-  const glm::vec4& color = back_colors ? v.back_color : v.color;
-  values[kColorR] = color.r * q;
-  values[kColorG] = color.g * q;
-  values[kColorB] = color.b * q;
-  values[kColorA] = color.a * q;
-  if (state.secondary_color) {
-    const glm::vec3& secondary = back_colors ? v.back_secondary : v.secondary;
-    values[kSecondaryR] = secondary.r * q;
-    values[kSecondaryG] = secondary.g * q;
-    values[kSecondaryB] = secondary.b * q;
+// A value of a plane coefficient in fixed-point units to the modular integer IntPlane holds:
+// rounded to nearest (halves away from zero), then reduced modulo 2^32. Non-finite values read 0.
+uint32_t to_plane_units(double value) {
+  if (!std::isfinite(value)) return 0;
+  constexpr double kDirectLimit = 4.0e18;  // below 2^62: the rounded value converts to int64_t
+  if (std::fabs(value) < kDirectLimit) {
+    const auto rounded = static_cast<int64_t>(value + (value >= 0.0 ? 0.5 : -0.5));
+    return static_cast<uint32_t>(rounded);
+  }
+  constexpr double kTwoTo32 = 4294967296.0;
+  double reduced = std::fmod(value, kTwoTo32);  // exact; a value this large is an integer already
+  if (reduced < 0.0) reduced += kTwoTo32;
+  return static_cast<uint32_t>(static_cast<uint64_t>(reduced));
+}
+
+// A colour channel in [0, 1] (NaN reads 0), scaled to 8-bit steps plus the ½ that makes the fill's
+// truncation round to nearest.
+double color_steps(float channel) {
+  const float clamped = channel > 0.0f ? (channel < 1.0f ? channel : 1.0f) : 0.0f;
+  return static_cast<double>(clamped) * 255.0 + 0.5;
+}
+
+// Texel coordinates of one axis at the three vertices, with 8 fraction bits: whole periods of a
+// repeating texture are removed (the triangle's first vertex lands in [0, size)), non-finite
+// coordinates read 0, and what is left is held inside ±kMaxTexelCoordinate texels.
+void texel_coordinates(float c0, float c1, float c2, int size, TextureWrap wrap, double (&out)[3]) {
+  const double scale = static_cast<double>(size);
+  const float in[3] = {c0, c1, c2};
+  double texels[3];
+  for (int i = 0; i < 3; ++i) texels[i] = std::isfinite(in[i]) ? static_cast<double>(in[i]) * scale : 0.0;
+  if (wrap == TextureWrap::kRepeat) {
+    const double periods = std::floor(texels[0] / scale) * scale;
+    for (double& t : texels) t -= periods;
+  }
+  for (int i = 0; i < 3; ++i) {
+    out[i] = std::clamp(texels[i], -kMaxTexelCoordinate, kMaxTexelCoordinate) * kTexelFractionOne;
+  }
+}
+
+// The interpolants' values at the three vertices, in the units of triangle_setup.hpp (before each
+// plane's power-of-two scale). Only the entries the state reads are filled.
+struct VertexValues {
+  double v[kInterpolantCount][3];
+};
+
+void vertex_values(const RenderState& state, const ClipVertex* const (&v)[3],
+                   const ProjectedVertex* const (&p)[3], bool back_colors, VertexValues& out) {
+  const float q_max = std::max({p[0]->q, p[1]->q, p[2]->q});
+  double q[3];
+  for (int i = 0; i < 3; ++i) {
+    q[i] = static_cast<double>(p[i]->q) / static_cast<double>(q_max);
+    out.v[kDepth][i] = p[i]->depth;
+    out.v[kQ][i] = q[i];
+    const glm::vec4& color = back_colors ? v[i]->back_color : v[i]->color;
+    for (int c = 0; c < 4; ++c) out.v[kColorR + c][i] = color_steps(color[c]) * q[i];
+    if (state.secondary_color) {
+      const glm::vec3& secondary = back_colors ? v[i]->back_secondary : v[i]->secondary;
+      for (int c = 0; c < 3; ++c) out.v[kSecondaryR + c][i] = color_steps(secondary[c]) * q[i];
+    }
   }
   if (state.texture != nullptr) {
-    values[kTexS] = v.uv.x * q;
-    values[kTexT] = v.uv.y * q;
+    const Texture& texture = *state.texture;
+    const int width = texture.empty() ? 1 : texture.width();
+    const int height = texture.empty() ? 1 : texture.height();
+    double s[3];
+    double t[3];
+    texel_coordinates(v[0]->uv.x, v[1]->uv.x, v[2]->uv.x, width, state.sampler.wrap_s, s);
+    texel_coordinates(v[0]->uv.y, v[1]->uv.y, v[2]->uv.y, height, state.sampler.wrap_t, t);
+    for (int i = 0; i < 3; ++i) {
+      out.v[kTexS][i] = s[i] * q[i];
+      out.v[kTexT][i] = t[i] * q[i];
+    }
   }
+}
+
+// The exponent e of the texture planes' scale 2^e: the largest that keeps every vertex value
+// inside ±2^30 (at most 30, where a plane over q' · 2^30 is the coordinate itself).
+int texture_exponent(const VertexValues& values) {
+  double largest = 0.0;
+  for (int i : {kTexS, kTexT}) {
+    for (double v : values.v[i]) largest = std::max(largest, std::fabs(v));
+  }
+  if (!(largest > 0.0)) return 30;
+  int exponent = 0;
+  std::frexp(largest, &exponent);  // largest < 2^exponent
+  return std::clamp(30 - exponent, 0, 30);
 }
 
 }  // namespace
@@ -92,37 +157,47 @@ SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const
 
   // Two-sided lighting: back faces take the back material's colours (chosen by the snapped facing).
   const bool back_colors = state.two_sided && !front_facing;
-  float values0[kInterpolantCount];
-  float values1[kInterpolantCount];
-  float values2[kInterpolantCount];
-  vertex_values(state, a, pa, back_colors, values0);
-  vertex_values(state, area < 0 ? c : b, p1, back_colors, values1);
-  vertex_values(state, area < 0 ? b : c, p2, back_colors, values2);
+  const ClipVertex* const vertices[3] = {&a, area < 0 ? &c : &b, area < 0 ? &b : &c};
+  const ProjectedVertex* const projected[3] = {&p0, &p1, &p2};
+  VertexValues values;
+  vertex_values(state, vertices, projected, back_colors, values);
 
-  // Planes through the three vertices, in pixel units relative to vertex 0. Subpixel differences
-  // are below 2^24, so the conversions and the 2^-8 scaling are exact.
-  constexpr float kToPixels = 1.0f / static_cast<float>(kSubpixelOne);
-  const float x1 = static_cast<float>(p1.x - p0.x) * kToPixels;
-  const float y1 = static_cast<float>(p1.y - p0.y) * kToPixels;
-  const float x2 = static_cast<float>(p2.x - p0.x) * kToPixels;
-  const float y2 = static_cast<float>(p2.y - p0.y) * kToPixels;
-  const float inverse_determinant =
-      1.0f / (static_cast<float>(area < 0 ? -area : area) * (kToPixels * kToPixels));
-  auto set_up_planes = [&](int first, int last) {
+  // Planes through the three vertices, in pixel units relative to vertex 0, in double: subpixel
+  // differences are below 2^24 and their products below 2^48, so positions and the determinant are
+  // exact. The origin pixel is the box's centre, which bounds the distance to any covered pixel.
+  const double x1 = static_cast<double>(p1.x - p0.x) / kSubpixelOne;
+  const double y1 = static_cast<double>(p1.y - p0.y) / kSubpixelOne;
+  const double x2 = static_cast<double>(p2.x - p0.x) / kSubpixelOne;
+  const double y2 = static_cast<double>(p2.y - p0.y) / kSubpixelOne;
+  const double inverse_determinant = 1.0 / (x1 * y2 - x2 * y1);
+  out.origin_x = first_x + (last_x - first_x) / 2;
+  out.origin_y = first_y + (last_y - first_y) / 2;
+  const double origin_dx =
+      static_cast<double>(out.origin_x * kSubpixelOne + kPixelCentre - p0.x) / kSubpixelOne;
+  const double origin_dy =
+      static_cast<double>(out.origin_y * kSubpixelOne + kPixelCentre - p0.y) / kSubpixelOne;
+  auto set_up_planes = [&](int first, int last, double scale) {
     for (int i = first; i < last; ++i) {
-      const float d1 = values1[i] - values0[i];
-      const float d2 = values2[i] - values0[i];
-      out.planes[i].f0 = values0[i];
-      out.planes[i].dfdx = (d1 * y2 - d2 * y1) * inverse_determinant;
-      out.planes[i].dfdy = (d2 * x1 - d1 * x2) * inverse_determinant;
+      const double f0 = values.v[i][0];
+      const double d1 = values.v[i][1] - f0;
+      const double d2 = values.v[i][2] - f0;
+      const double dfdx = (d1 * y2 - d2 * y1) * inverse_determinant;
+      const double dfdy = (d2 * x1 - d1 * x2) * inverse_determinant;
+      out.planes[i].v0 = to_plane_units((f0 + dfdx * origin_dx + dfdy * origin_dy) * scale);
+      out.planes[i].dx = to_plane_units(dfdx * scale);
+      out.planes[i].dy = to_plane_units(dfdy * scale);
     }
   };
-  // Only the interpolants the state reads (the fill stage's compute_row_base() uses the same sets).
-  set_up_planes(kDepth, kColorA + 1);
-  if (state.secondary_color) set_up_planes(kSecondaryR, kSecondaryB + 1);
-  if (state.texture != nullptr) set_up_planes(kTexS, kTexT + 1);
-  out.anchor_x = p0.x;
-  out.anchor_y = p0.y;
+  // Only the interpolants the state reads (the fill stage reads the same sets).
+  set_up_planes(kDepth, kDepth + 1, kDepthScale);
+  set_up_planes(kQ, kQ + 1, kQScale);
+  set_up_planes(kColorR, kColorA + 1, kColorScale);
+  if (state.secondary_color) set_up_planes(kSecondaryR, kSecondaryB + 1, kColorScale);
+  if (state.texture != nullptr) {
+    const int exponent = texture_exponent(values);
+    set_up_planes(kTexS, kTexT + 1, std::ldexp(1.0, exponent));
+    out.tex_scale = std::ldexp(1.0f, 30 - exponent);
+  }
   out.x = first_x;
   out.y = first_y;
   out.width = last_x - first_x + 1;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "gazelight/raster/fixed_point.hpp"
 #include "gazelight/raster/render_state.hpp"
 #include "gazelight/raster/vertex.hpp"
 #include "vertex_stage.hpp"
@@ -28,18 +29,27 @@ struct Edge {
   int64_t step_y = 0;
 };
 
-/// An attribute's plane over the window: f(ox, oy) = (f0 + dfdy·oy) + dfdx·ox, where (ox, oy) is
-/// the pixel centre's offset from the triangle's first vertex, in pixels. The offsets are exact in
-/// float (they are integers of subpixels scaled by 2^−8), and the evaluation order is fixed, so
-/// every path that evaluates a plane gets the same bits.
-struct Plane {
-  float f0 = 0.0f;
-  float dfdx = 0.0f;
-  float dfdy = 0.0f;
+/// An interpolant's plane over the window in 32-bit fixed point: its value at the centre of pixel
+/// (x, y) is v0 + dx·(x − origin_x) + dy·(y − origin_y), computed modulo 2^32 (uint32_t
+/// arithmetic) and read as int32_t. Modular sums do not depend on their order, so stepping across a
+/// row, jumping to a block, or evaluating directly all give the same bits on every path. The three
+/// coefficients are the exact plane rounded to integers once, at setup; the value is exact at the
+/// covered pixels to within ½·(1 + |x − origin_x| + |y − origin_y|) units, and the true value there
+/// lies inside int32_t range (each interpolant's scale sees to it), so the wrap never shows.
+struct IntPlane {
+  uint32_t v0 = 0;
+  uint32_t dx = 0;
+  uint32_t dy = 0;
 };
 
-/// The interpolated quantities: window depth (linear in the window); q = 1/w and every attribute
-/// multiplied by q (the perspective-correct value is the attribute plane over the q plane).
+/// The interpolated quantities and their fixed-point scales (docs/architecture.md, "Pixel
+/// arithmetic"):
+///   kDepth        window depth z · 2^30, screen-linear (GL's window z), clamped to [0, kDepthMax]
+///   kQ            q' · 2^30, where q' = (1/w) / max over the vertices of 1/w, so q' is in (0, 1]
+///   kColor*       (c · 255 + ½) · q' · 2^22 for a channel c clamped to [0, 1] at the vertex
+///   kSecondary*   the same for the secondary colour
+///   kTex*         u · q' · 2^tex_exponent, u the coordinate in texels with 8 fraction bits
+/// Perspective-correct values are attribute planes over the q plane (fill.hpp).
 enum Interpolant : int {
   kDepth,
   kQ,
@@ -55,12 +65,22 @@ enum Interpolant : int {
   kInterpolantCount
 };
 
+/// Scales of the depth and q planes (2^30: the largest power of two whose values and their rounding
+/// error stay inside int32_t) and of the colour planes (2^22 per 8-bit step: 255.5 · 2^22 < 2^30).
+inline constexpr double kDepthScale = 1073741824.0;
+inline constexpr double kQScale = 1073741824.0;
+inline constexpr double kColorScale = 4194304.0;
+static_assert(kDepthScale == static_cast<double>(kDepthMax));
+
 struct TriangleSetup {
   Edge edges[3];
-  Plane planes[kInterpolantCount];
-  /// The first vertex, in subpixels: the planes' origin.
-  int32_t anchor_x = 0;
-  int32_t anchor_y = 0;
+  IntPlane planes[kInterpolantCount];
+  /// The pixel the planes are anchored at (the centre of the box the setup computed, so no covered
+  /// pixel is far from it). Tile cuts keep it.
+  int origin_x = 0;
+  int origin_y = 0;
+  /// Texel coordinate = (texture plane / q plane) · tex_scale; a power of two (fill.hpp).
+  float tex_scale = 1.0f;
   /// First pixel (top-left) and size of the bounding box clipped to the ClipRect.
   int x = 0;
   int y = 0;

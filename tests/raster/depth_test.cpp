@@ -59,12 +59,16 @@ const char* name(DepthFunc func) {
 TEST(Depth, DepthToFixedMatchesTheDocumentedScale) {
   EXPECT_EQ(depth_to_fixed(0.0), 0u);
   EXPECT_EQ(depth_to_fixed(1.0), kDepthMax);
-  EXPECT_EQ(depth_to_fixed(0.5), 0x80000000u);
-  EXPECT_EQ(depth_to_fixed(0.25), 0x40000000u);
-  EXPECT_EQ(depth_to_fixed(0.75), 0xC0000000u);
+  EXPECT_EQ(kDepthMax, 0x40000000u) << "30 bits";
+  EXPECT_EQ(depth_to_fixed(0.5), 0x20000000u);
+  EXPECT_EQ(depth_to_fixed(0.25), 0x10000000u);
+  EXPECT_EQ(depth_to_fixed(0.75), 0x30000000u);
+  EXPECT_EQ(depth_to_fixed(0.1), 107374182u) << "0.1 · 2^30 = 107374182.4, rounded to nearest";
+  EXPECT_EQ(depth_to_fixed(0.3), 322122547u) << "0.3 · 2^30 = 322122547.2";
+  EXPECT_EQ(depth_to_fixed(0.7), 751619277u) << "0.7 · 2^30 = 751619276.8";
   EXPECT_EQ(depth_to_fixed(-3.0), 0u) << "clamped";
   EXPECT_EQ(depth_to_fixed(7.0), kDepthMax) << "clamped";
-  EXPECT_EQ(depth_to_fixed(std::nan("")), depth_to_fixed(std::nan(""))) << "NaN gives some fixed value";
+  EXPECT_EQ(depth_to_fixed(std::nan("")), 0u) << "NaN reads as the near plane";
   // Monotonic over a sweep.
   uint32_t previous = 0;
   for (int i = 0; i <= 1000; ++i) {
@@ -79,7 +83,7 @@ TEST(Depth, ClearFillsEveryValueOrOnlyTheRect) {
   clear_depth(canvas.target(), 0.25);
   for (int y = 0; y < kDepthSize; ++y) {
     for (int x = 0; x < kDepthSize; ++x) {
-      ASSERT_EQ(canvas.depth(x, y), 0x40000000u);
+      ASSERT_EQ(canvas.depth(x, y), 0x10000000u);
     }
   }
   const PixelRect rect{3, 5, 4, 2};
@@ -87,18 +91,20 @@ TEST(Depth, ClearFillsEveryValueOrOnlyTheRect) {
   for (int y = 0; y < kDepthSize; ++y) {
     for (int x = 0; x < kDepthSize; ++x) {
       const bool inside = x >= 3 && x < 7 && y >= 5 && y < 7;
-      EXPECT_EQ(canvas.depth(x, y), inside ? kDepthMax : 0x40000000u) << x << "," << y;
+      EXPECT_EQ(canvas.depth(x, y), inside ? kDepthMax : 0x10000000u) << x << "," << y;
     }
   }
   EXPECT_TRUE(canvas.guards_intact());
   DepthBuffer buffer(4, 3);
   buffer.clear(0.5);
-  EXPECT_EQ(buffer.value(3, 2), 0x80000000u);
+  EXPECT_EQ(buffer.value(3, 2), 0x20000000u);
   buffer.clear();
   EXPECT_EQ(buffer.value(0, 0), kDepthMax);
 }
 
-// Vertices at pixel centres with dyadic depths: the stored value is exact, for w = 1 and w ≠ 1.
+// Vertices at pixel centres with dyadic depths: the stored value is the vertex's depth to within the
+// depth plane's rounding bound, ½ · (1 + |dx| + |dy|) units for a pixel (dx, dy) from the plane's
+// origin, the centre of the box (here at most 6 + 6 pixels away), for w = 1 and w ≠ 1.
 TEST(Depth, ExactAtVerticesOnPixelCentres) {
   for (double w : {1.0, 2.0, 0.5}) {
     for (double z_ndc : {-1.0, -0.5, 0.0, 0.25, 0.5, 0.75}) {
@@ -112,7 +118,9 @@ TEST(Depth, ExactAtVerticesOnPixelCentres) {
           window_vertex(14.5, 12.5, kDepthSize, kDepthSize, glm::vec4(1), 0.9, w * 2.0),
           window_vertex(2.5, 0.5, kDepthSize, kDepthSize, glm::vec4(1), -0.9, w * 3.0)};
       draw_triangles(state, tri, canvas.target());
-      EXPECT_EQ(canvas.depth(2, 12), expected_stored_depth(window_depth(z_ndc)))
+      constexpr double kBound = 0.5 * (1 + 6 + 6);
+      EXPECT_NEAR(static_cast<double>(canvas.depth(2, 12)),
+                  static_cast<double>(expected_stored_depth(window_depth(z_ndc))), kBound)
           << "z_ndc " << z_ndc << " w " << w;
     }
   }
@@ -149,7 +157,8 @@ TEST(Depth, DepthRangeMapsNdcLikeGlDepthRange) {
 }
 
 // Window depth is linear in screen space: check it across a sloped triangle against a double
-// evaluation of the plane, allowing float precision (2^-22 of the range).
+// evaluation of the plane, allowing 2^-23 of the range (the fixed-point plane's rounding, at most
+// ½ · (1 + 64) units here, plus the vertices' float depths).
 TEST(Depth, InterpolatedLinearlyInScreenSpace) {
   Canvas canvas(kDepthSize, kDepthSize);
   RenderState state = depth_state();
@@ -164,8 +173,8 @@ TEST(Depth, InterpolatedLinearlyInScreenSpace) {
   int checked = 0;
   for (int y = 0; y < kDepthSize; ++y) {
     for (int x = 0; x + y < kDepthSize; ++x) {
-      const double expected = window_depth(z_at(x + 0.5, y + 0.5)) * 4294967296.0;
-      EXPECT_NEAR(static_cast<double>(canvas.depth(x, y)), expected, 4294967296.0 / (1 << 22))
+      const double expected = window_depth(z_at(x + 0.5, y + 0.5)) * kDepthMax;
+      EXPECT_NEAR(static_cast<double>(canvas.depth(x, y)), expected, kDepthMax / double{1 << 23})
           << x << "," << y;
       ++checked;
     }
@@ -187,11 +196,11 @@ TEST(Depth, EveryFunctionComparesLikeGl) {
       DrawStats stats;
       draw_triangles(state, full_quad(z_ndc, green), canvas.target(), &stats);
       const uint32_t fragment = expected_stored_depth(window_depth(z_ndc));
-      const bool pass = gl_depth_passes(func, fragment, 0x80000000u);
+      const bool pass = gl_depth_passes(func, fragment, depth_to_fixed(0.5));
       const std::string what =
           std::string(name(func)) + " with window depth " + std::to_string(window_depth(z_ndc));
       EXPECT_EQ(canvas.count_pixels_not(Rgba8{0, 255, 0, 255}), pass ? 0 : kDepthSize * kDepthSize) << what;
-      EXPECT_EQ(canvas.depth(3, 9), pass ? fragment : 0x80000000u) << what;
+      EXPECT_EQ(canvas.depth(3, 9), pass ? fragment : depth_to_fixed(0.5)) << what;
       EXPECT_EQ(stats.fragments_written, pass ? static_cast<uint64_t>(kDepthSize * kDepthSize) : 0u) << what;
     }
   }
@@ -204,7 +213,7 @@ TEST(Depth, WriteMaskOffKeepsTheBufferButStillTests) {
   state.depth_write = false;
   draw_triangles(state, full_quad(-0.5, glm::vec4(1, 0, 0, 1)), canvas.target());
   EXPECT_EQ(canvas.count_pixels_not(Rgba8{255, 0, 0, 255}), 0) << "fragments in front pass";
-  EXPECT_EQ(canvas.depth(4, 4), 0x80000000u) << "but the depth buffer is not written";
+  EXPECT_EQ(canvas.depth(4, 4), depth_to_fixed(0.5)) << "but the depth buffer is not written";
   draw_triangles(state, full_quad(0.5, glm::vec4(0, 0, 1, 1)), canvas.target());
   EXPECT_EQ(canvas.count_pixels_not(Rgba8{255, 0, 0, 255}), 0) << "fragments behind still fail";
 }
@@ -218,7 +227,7 @@ TEST(Depth, DisabledTestPassesAndDoesNotWrite) {
   state.depth_write = true;
   draw_triangles(state, full_quad(0.5, glm::vec4(0, 1, 0, 1)), canvas.target());
   EXPECT_EQ(canvas.count_pixels_not(Rgba8{0, 255, 0, 255}), 0);
-  EXPECT_EQ(canvas.depth(2, 2), 0x40000000u);
+  EXPECT_EQ(canvas.depth(2, 2), depth_to_fixed(0.25));
 }
 
 TEST(Depth, TargetWithoutDepthMemoryDrawsEverything) {

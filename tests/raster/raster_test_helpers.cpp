@@ -184,8 +184,7 @@ double window_depth(double z_ndc, double depth_near, double depth_far) {
 }
 
 uint32_t expected_stored_depth(double z) {
-  const double scaled = std::floor(std::clamp(z, 0.0, 1.0) * 4294967296.0);
-  return scaled >= 4294967295.0 ? 0xFFFFFFFFu : static_cast<uint32_t>(scaled);
+  return static_cast<uint32_t>(std::floor(std::clamp(z, 0.0, 1.0) * 1073741824.0 + 0.5));
 }
 
 double signed_area_y_up(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {

@@ -83,7 +83,8 @@ ClipVertex window_vertex(double x, double y, int width, int height, glm::vec4 co
 
 /// Window depth for NDC depth `z_ndc` with glDepthRange(near, far) (GL 1.5 section 2.11.1), in double.
 double window_depth(double z_ndc, double depth_near = 0.0, double depth_far = 1.0);
-/// The stored value of window depth `z` as the tests expect it: min(floor(z · 2^32), 2^32 − 1).
+/// The stored value of window depth `z` as the tests expect it: z clamped to [0, 1], times 2^30,
+/// rounded to nearest.
 uint32_t expected_stored_depth(double z);
 
 /// Twice the signed area of the triangle in a y-up frame (positive = counter-clockwise in NDC).

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "../fill.hpp"
 #include "../triangle_setup.hpp"
 #include "gazelight/raster/fixed_point.hpp"
 #include "gazelight/raster/pixel_format.hpp"
@@ -42,28 +43,36 @@ inline bool fold_edge(const Edge& e, int columns, int rows, FoldedEdge& out) {
   return true;
 }
 
-/// to_unorm8() of every lane: clamp to [0, 1] (NaN reads 0), scale, round.
-inline I32 to_unorm8(F32 channel) {
-  // Two selects in the scalar code's order, as one max and one min instruction (their NaN rule
-  // picks the second operand, 0, as the scalar code does).
-  const F32 positive = simd::max_else_second(channel, simd::splat(0.0f));
-  const F32 clamped = simd::min_else_second(positive, simd::splat(1.0f));
-  return simd::to_int_truncate(clamped * 255.0f + 0.5f);
+/// stored_depth() of every lane: the depth plane clamped to [0, kDepthMax].
+inline U32 stored_depth(I32 depth) {
+  const I32 low = depth < 0 ? simd::splat(0) : depth;
+  const I32 max = simd::splat(static_cast<int32_t>(kDepthMax));
+  return reinterpret_cast<U32>(low > max ? max : low);
 }
 
-/// depth_to_stored() of every lane: floor(depth · 2^32) inside (0, 1), 0 at or below 0 and for NaN,
-/// kDepthMax at or above 1. The lanes only convert to signed integers, so the product is formed at
-/// half scale: h = depth · 2^31 < 2^31 converts exactly to floor(h), its fraction h − floor(h) is
-/// exact, and floor(2h) = 2·floor(h) + (fraction >= ½). Checked against the scalar function for all
-/// 2^32 float bit patterns.
-inline U32 depth_to_stored(F32 depth) {
-  const F32 half = depth * 2147483648.0f;
-  const I32 whole = simd::to_int_truncate(half);
-  const F32 fraction = half - simd::to_float(whole);
-  const I32 odd = fraction >= 0.5f;  // a true lane is −1
-  const U32 doubled = (reinterpret_cast<U32>(whole) << 1) - reinterpret_cast<U32>(odd);
-  const U32 stored = doubled & reinterpret_cast<U32>(depth > 0.0f);
-  return stored | reinterpret_cast<U32>(depth >= 1.0f);
+/// perspective_reciprocal() of every lane: 1 / max(q, kMinQ), an IEEE division per lane.
+inline F32 perspective_reciprocal(I32 q) {
+  const I32 min_q = simd::splat(kMinQ);
+  return 1.0f / simd::to_float(q < min_q ? min_q : q);
+}
+
+/// color_channel() of every lane. The clamp runs on the float product before truncating (one max
+/// and one min instruction); truncate(clamp(x, 0, 255)) equals clamp(truncate(x), 0, 255) for every
+/// finite x, and the product is finite.
+inline I32 color_channel(I32 plane, F32 color_reciprocal) {
+  const F32 product = simd::to_float(plane) * color_reciprocal;
+  const F32 clamped =
+      simd::min_else_second(simd::max_else_second(product, simd::splat(0.0f)), simd::splat(255.0f));
+  return simd::to_int_truncate(clamped);
+}
+
+/// texel_coordinate() of every lane.
+inline I32 texel_coordinate(I32 plane, F32 texel_reciprocal) {
+  const F32 product = simd::to_float(plane) * texel_reciprocal;
+  const F32 clamped =
+      simd::min_else_second(simd::max_else_second(product, simd::splat(-kTexelCoordinateLimit)),
+                            simd::splat(kTexelCoordinateLimit));
+  return simd::to_int_truncate(clamped);
 }
 
 /// round(v · max / 255) of every lane for v in [0, 255] and max 31 or 63 (store_pixel()'s

@@ -1,5 +1,5 @@
-// Texture sampling in the lanes (private to raster/): sample() of texture.cpp for kLanes coordinates
-// at once, with the same operations in the same order, so every bit matches. Texel reads are a lane
+// Texture sampling in the lanes (private to raster/): sample_fixed() of texture.cpp for kLanes
+// texel coordinates at once, with the same integer arithmetic, so every bit matches. Texel reads are a lane
 // loop (SSE2 and NEON have no gather); everything around them is vector arithmetic.
 #pragma once
 
@@ -18,9 +18,8 @@ struct TextureAxis {
   enum class Wrap : uint8_t { kClamp, kRepeatPowerOfTwo, kRepeat };
   Wrap wrap = Wrap::kClamp;
   int32_t size = 1;
-  // Splatted once per triangle rather than per block: the size as a float (the factor from texture
-  // coordinates to texels) and size − 1 (the last texel, and the power-of-two wrap mask).
-  F32 scale_lanes = simd::splat(1.0f);
+  // Splatted once per triangle rather than per block: size − 1 (the last texel, and the
+  // power-of-two wrap mask).
   I32 last_lanes = simd::splat(0);
 };
 
@@ -38,7 +37,6 @@ struct LaneTexture {
 inline TextureAxis make_texture_axis(int size, TextureWrap wrap) {
   TextureAxis axis;
   axis.size = size;
-  axis.scale_lanes = simd::splat(static_cast<float>(size));
   axis.last_lanes = simd::splat(size - 1);
   if (wrap == TextureWrap::kClampToEdge) {
     axis.wrap = TextureAxis::Wrap::kClamp;
@@ -91,30 +89,6 @@ inline I32 wrap_index(const TextureAxis& axis, I32 index) {
 inline I32 next_is_adjacent(const TextureAxis& axis, I32 index, I32 wrapped) {
   const I32 not_last = wrapped != axis.last_lanes;
   return axis.wrap == TextureAxis::Wrap::kClamp ? not_last & (index == wrapped) : not_last;
-}
-
-/// A lane mask: both values are neither infinite nor NaN. x − x is +0 for a finite x and NaN for an
-/// infinite or NaN one (IEEE 754; no fast-math here), so the sum is 0 exactly when both are finite.
-inline I32 are_finite(F32 a, F32 b) {
-  return (a - a) + (b - b) == 0.0f;
-}
-
-/// to_texel_space() of every lane, with sample()'s rule that a non-finite s or t reads texel (0, 0):
-/// lanes outside `finite` read 0 on both axes, which wraps to texel 0 and gives bilinear weights 0.
-/// |x| < limit is −limit < x < limit, false for NaN, in one compare; the select is a bitwise AND
-/// (0.0f is all zero bits).
-inline F32 to_texel_space(F32 coordinate, F32 scale, float offset, I32 finite) {
-  constexpr float kCoordinateLimit = 16777216.0f;
-  const F32 scaled = coordinate * scale - offset;
-  const F32 magnitude = reinterpret_cast<F32>(reinterpret_cast<I32>(scaled) & 0x7FFFFFFF);
-  const I32 usable = (magnitude < kCoordinateLimit) & finite;
-  return reinterpret_cast<F32>(reinterpret_cast<I32>(scaled) & usable);
-}
-
-/// floor() of lanes inside ±2^24, as integers (exact there).
-inline I32 floor_to_int(F32 v) {
-  const I32 truncated = simd::to_int_truncate(v);
-  return truncated + (simd::to_float(truncated) > v);  // a true lane is −1
 }
 
 /// The texels at row-major indices `index`, one per lane.
@@ -175,11 +149,10 @@ inline I32 row_start(const LaneTexture& texture, I32 y) {
   return texture.small ? simd::multiply_small(y, texture.row_texels_lanes) : y * texture.row_texels_lanes;
 }
 
-/// sample() with the nearest filter, for every lane.
-[[gnu::always_inline]] inline Channels sample_nearest(const LaneTexture& texture, F32 s, F32 t) {
-  const I32 finite = are_finite(s, t);
-  const I32 x = wrap_index(texture.s, floor_to_int(to_texel_space(s, texture.s.scale_lanes, 0.0f, finite)));
-  const I32 y = wrap_index(texture.t, floor_to_int(to_texel_space(t, texture.t.scale_lanes, 0.0f, finite)));
+/// sample_fixed() with the nearest filter, for every lane.
+[[gnu::always_inline]] inline Channels sample_nearest(const LaneTexture& texture, I32 u, I32 v) {
+  const I32 x = wrap_index(texture.s, u >> kTexelFractionBits);
+  const I32 y = wrap_index(texture.t, v >> kTexelFractionBits);
   return unpack(PixelFormat::kRgba8888, read_texels(texture, row_start(texture, y) + x));
 }
 
@@ -190,26 +163,24 @@ inline bool repeats_power_of_two(const LaneTexture& texture) {
          texture.t.wrap == TextureAxis::Wrap::kRepeatPowerOfTwo;
 }
 
-/// sample() with the bilinear filter, for every lane; alpha only `with_alpha` (else 0). Each row's
-/// horizontal blend (c0 · (256 − wx) + c1 · wx, at most 255 · 256 < 2^16) runs on two channels at
-/// once, red and blue (or green and alpha) in the 16-bit halves of a lane: exact, since no product or
-/// sum leaves its half. The vertical blend runs in float, where every product and sum is an integer
-/// below 2^24 and so exact: the same values as texture.cpp's integer arithmetic, in instructions SSE2
-/// has. Inlined into the fill, so that `with_alpha` folds and the channels stay in registers.
-/// `kRepeatPowerOfTwo`: the caller has checked repeats_power_of_two(texture), so the wrap and the
-/// row multiply need no per-block branch.
+/// sample_fixed() with the bilinear filter, for every lane; alpha only `with_alpha` (else 0). Each
+/// row's horizontal blend (c0 · (256 − wx) + c1 · wx, at most 255 · 256 < 2^16) runs on two channels
+/// at once, red and blue (or green and alpha) in the 16-bit halves of a lane: exact, since no product
+/// or sum leaves its half. The vertical blend runs in float, where every product and sum is an
+/// integer below 2^24 and so exact: the same values as texture.cpp's integer arithmetic, in
+/// instructions SSE2 has. Inlined into the fill, so that `with_alpha` folds and the channels stay in
+/// registers. `kRepeatPowerOfTwo`: the caller has checked repeats_power_of_two(texture), so the wrap
+/// and the row multiply need no per-block branch.
 template <bool kRepeatPowerOfTwo>
-[[gnu::always_inline]] inline Channels sample_bilinear(const LaneTexture& texture, F32 s, F32 t,
+[[gnu::always_inline]] inline Channels sample_bilinear(const LaneTexture& texture, I32 u, I32 v,
                                                        bool with_alpha) {
   using Halves = uint16_t __attribute__((vector_size(sizeof(U32))));  // two 16-bit halves per lane
-  const I32 finite = are_finite(s, t);
-  const F32 fs = to_texel_space(s, texture.s.scale_lanes, 0.5f, finite);
-  const F32 ft = to_texel_space(t, texture.t.scale_lanes, 0.5f, finite);
-  const I32 floor_s = floor_to_int(fs);
-  const I32 floor_t = floor_to_int(ft);
-  // 8-bit weights: the fraction truncated to 1/256 (0..256: a fraction just below 1 rounds up).
-  const I32 wx = simd::to_int_truncate((fs - simd::to_float(floor_s)) * 256.0f);
-  const F32 wy = simd::to_float(simd::to_int_truncate((ft - simd::to_float(floor_t)) * 256.0f));
+  const I32 us = u - kTexelFractionOne / 2;
+  const I32 vs = v - kTexelFractionOne / 2;
+  const I32 floor_s = us >> kTexelFractionBits;
+  const I32 floor_t = vs >> kTexelFractionBits;
+  const I32 wx = us & (kTexelFractionOne - 1);
+  const F32 wy = simd::to_float(vs & (kTexelFractionOne - 1));
   const F32 keep_y = 256.0f - wy;
   I32 x0, y0, row0, adjacent;
   if constexpr (kRepeatPowerOfTwo) {

@@ -7,6 +7,8 @@
 //   edge coefficients    < 2^24   (difference of two coordinates)
 //   edge function values < 2^49   (two products of 2^24 × 2^24 terms plus a constant)
 // so every edge function is evaluated exactly in int64_t, with 14 bits to spare.
+// The pixel stage's formats (depth, perspective, colour and texel planes) are in
+// src/triangle_setup.hpp and docs/architecture.md.
 #pragma once
 
 #include <cstdint>
@@ -26,7 +28,18 @@ inline constexpr int kMaxViewportSize = 4096;
 /// Largest render target dimension in pixels (a viewport may start anywhere inside it).
 inline constexpr int kMaxTargetSize = 4096;
 
-/// Maximum depth value stored in the 32-bit depth buffer (window depth 1.0).
-inline constexpr uint32_t kDepthMax = 0xFFFFFFFFu;
+/// Depth is stored in kDepthBits bits of a uint32_t: window depth z in [0, 1] is z · 2^kDepthBits,
+/// so 1.0 is kDepthMax. The two spare bits are the headroom of the fill's 32-bit depth planes.
+inline constexpr int kDepthBits = 30;
+/// Stored depth of window depth 1.0 (the far plane, and the cleared buffer).
+inline constexpr uint32_t kDepthMax = uint32_t{1} << kDepthBits;
+
+/// Fraction bits of a texel coordinate in the pixel stage: u = s · width in 1/256 texel, whose low
+/// 8 bits are the bilinear weight (the sub-texel precision GL hardware uses).
+inline constexpr int kTexelFractionBits = 8;
+inline constexpr int32_t kTexelFractionOne = 1 << kTexelFractionBits;
+/// Texel coordinates are held inside ±2^22 texels (after whole periods of a repeating texture are
+/// removed), so that with their fraction bits they fit an int32_t with a bit to spare.
+inline constexpr double kMaxTexelCoordinate = 4194304.0;
 
 }  // namespace gazelight::raster

@@ -84,7 +84,8 @@ class DepthBuffer {
   std::vector<uint32_t> storage_;
 };
 
-/// Converts window depth in [0, 1] to the stored integer (rounded to nearest, clamped).
+/// Converts window depth in [0, 1] to the stored integer z · kDepthMax (rounded to nearest, clamped;
+/// NaN gives 0).
 uint32_t depth_to_fixed(double depth);
 
 }  // namespace gazelight::raster

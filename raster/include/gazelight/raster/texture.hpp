@@ -41,9 +41,16 @@ struct Sampler {
   TextureWrap wrap_t = TextureWrap::kRepeat;
 };
 
-/// Samples `texture` at (s, t). Nearest takes texel floor(s·W), floor(t·H); bilinear blends the four
-/// texels around (s·W − ½, t·H − ½) with 8-bit weights, rounding to nearest. A non-finite s or t
-/// reads texel (0, 0); a finite coordinate beyond ±2^24 texels is treated as 0 along its axis.
+/// Samples `texture` at texel coordinates (u, v) in 1/256 texel (u = s · width · 256): the pixel
+/// stage's sampler. Nearest takes texel (u >> 8, v >> 8); bilinear blends the four texels around
+/// (u − 128, v − 128) with the low 8 bits as weights, (c00·(256 − wx) + c10·wx)·(256 − wy) + (...)·wy
+/// rounded to nearest in 8.16 fixed point. Wrap modes apply to the texel indices. An empty texture
+/// samples as white.
+Rgba8 sample_fixed(const Texture& texture, const Sampler& sampler, int32_t u, int32_t v);
+
+/// Samples `texture` at (s, t) in texture space: sample_fixed() at floor(s · width · 256),
+/// floor(t · height · 256). A non-finite s or t reads texel (0, 0); a finite coordinate beyond
+/// ±2^22 texels is treated as 0 along its axis.
 Rgba8 sample(const Texture& texture, const Sampler& sampler, float s, float t);
 
 }  // namespace gazelight::raster
