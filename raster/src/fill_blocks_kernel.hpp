@@ -273,6 +273,15 @@ void fill_with(const BlockJob& job) {
     const F32 color_reciprocal = reciprocal * kColorReciprocalScale;
     auto primary = [&](Interpolant i) { return lanes::color_channel(plane(i), color_reciprocal); };
     I32 r{}, g{}, b{}, a{};
+    // Stores the block's packed pixels: whole blocks as a vector under the mask, others lane by lane.
+    auto store = [&](U32 pixels, U32 old) __attribute__((always_inline)) {
+      if (whole) {
+        store_block<kBytes>(memory.color, x, reinterpret_cast<U32>(mask) ? pixels : old);
+      } else {
+        store_lanes<kBytes>(memory.color, x, mask, pixels);
+      }
+      written -= mask;  // a set lane is −1
+    };
     if constexpr (kTextured) {
       const F32 texel_reciprocal = reciprocal * tex_scale;
       const I32 u = lanes::texel_coordinate(plane(kTexS), texel_reciprocal);
@@ -281,9 +290,30 @@ void fill_with(const BlockJob& job) {
       if constexpr (kTexturing == Texturing::kNearest) {
         texel = lanes::sample_nearest(texture, u, v);
       } else {
-        // The texel's alpha matters when it reaches memory or blending, and to DECAL's colour.
-        texel = lanes::sample_bilinear<kTexturing == Texturing::kBilinearRepeat>(
-            texture, u, v, kNeedsAlpha || tex_env == TexEnv::kDecal);
+        const lanes::Pixels16 filtered =
+            lanes::sample_bilinear<kTexturing == Texturing::kBilinearRepeat>(texture, u, v);
+        // 32-bit pixels without blending or a secondary colour stay interleaved to the store, for
+        // REPLACE and MODULATE (the modes textured scenes use).
+        constexpr bool kPackedStore = kBytes == 4 && kBlend == BlendMode::kOff && !kSecondary;
+        if constexpr (kPackedStore) {
+          if (tex_env != TexEnv::kDecal) {
+            lanes::Pixels16 result = filtered;
+            if (tex_env == TexEnv::kModulate) {
+              const I32 alpha = kNeedsAlpha ? primary(kColorA) : I32{};
+              result = lanes::multiply_unorm8(
+                  lanes::interleave(primary(kColorR), primary(kColorG), primary(kColorB), alpha), filtered);
+            }
+            U32 pixels;
+            if constexpr (kFormat == PixelFormat::kXrgb8888) {
+              pixels = lanes::rgba_to_xrgb(lanes::narrow(result));
+            } else {
+              pixels = lanes::narrow(result);
+            }
+            store(pixels, whole ? load_block<kBytes>(memory.color, x) : U32{});
+            return;
+          }
+        }
+        texel = lanes::deinterleave(filtered);
       }
       // apply_tex_env(); the primary colour's channels a mode ignores are not computed.
       switch (tex_env) {
@@ -334,13 +364,7 @@ void fill_with(const BlockJob& job) {
       b = lanes::add_saturate(b, d.b);
       if constexpr (kNeedsAlpha) a = lanes::add_saturate(a, d.a);
     }
-    const U32 pixels = lanes::pack(kFormat, r, g, b, a);
-    if (whole) {
-      store_block<kBytes>(memory.color, x, reinterpret_cast<U32>(mask) ? pixels : old);
-    } else {
-      store_lanes<kBytes>(memory.color, x, mask, pixels);
-    }
-    written -= mask;  // a set lane is −1
+    store(lanes::pack(kFormat, r, g, b, a), old);
   };
 
   // Along a row an edge's folded value is K + step_x·column, so the columns where it is >= 0 form

@@ -53,10 +53,12 @@ Rgba8 sample_fixed(const Texture& texture, const Sampler& sampler, int32_t u, in
   const Rgba8& t10 = texture.texel(x1, y0);
   const Rgba8& t01 = texture.texel(x0, y1);
   const Rgba8& t11 = texture.texel(x1, y1);
+  // Two 8-bit lerps, each rounded to 8 bits: every product and sum fits a 16-bit lane.
+  auto lerp = [](uint32_t c0, uint32_t c1, uint32_t weight) {
+    return (c0 * (256 - weight) + c1 * weight + 128) >> 8;
+  };
   auto blend = [&](uint8_t c00, uint8_t c10, uint8_t c01, uint8_t c11) {
-    const uint32_t top = c00 * (256 - wx) + c10 * wx;
-    const uint32_t bottom = c01 * (256 - wx) + c11 * wx;
-    return static_cast<uint8_t>((top * (256 - wy) + bottom * wy + 32768u) >> 16);
+    return static_cast<uint8_t>(lerp(lerp(c00, c10, wx), lerp(c01, c11, wx), wy));
   };
   return {blend(t00.r, t10.r, t01.r, t11.r), blend(t00.g, t10.g, t01.g, t11.g),
           blend(t00.b, t10.b, t01.b, t11.b), blend(t00.a, t10.a, t01.a, t11.a)};

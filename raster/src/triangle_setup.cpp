@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "gazelight/raster/fixed_point.hpp"
 
@@ -49,6 +50,13 @@ uint32_t to_plane_units(double value) {
   return static_cast<uint32_t>(static_cast<uint64_t>(reduced));
 }
 
+// floor(x) for |x| < 2^62 (larger values are whole numbers already), without a libm call.
+double floor_of_moderate(double x) {
+  if (!(std::fabs(x) < 4.0e18)) return x;
+  const auto truncated = static_cast<double>(static_cast<int64_t>(x));
+  return truncated > x ? truncated - 1.0 : truncated;
+}
+
 // A colour channel in [0, 1] (NaN reads 0), scaled to 8-bit steps plus the ½ that makes the fill's
 // truncation round to nearest.
 double color_steps(float channel) {
@@ -65,7 +73,9 @@ void texel_coordinates(float c0, float c1, float c2, int size, TextureWrap wrap,
   double texels[3];
   for (int i = 0; i < 3; ++i) texels[i] = std::isfinite(in[i]) ? static_cast<double>(in[i]) * scale : 0.0;
   if (wrap == TextureWrap::kRepeat) {
-    const double periods = std::floor(texels[0] / scale) * scale;
+    // Any whole number of periods will do: the floor of the first vertex's, by a cheap truncation.
+    const double whole = floor_of_moderate(texels[0] * (1.0 / scale));
+    const double periods = whole * scale;
     for (double& t : texels) t -= periods;
   }
   for (int i = 0; i < 3; ++i) {
@@ -81,10 +91,10 @@ struct VertexValues {
 
 void vertex_values(const RenderState& state, const ClipVertex* const (&v)[3],
                    const ProjectedVertex* const (&p)[3], bool back_colors, VertexValues& out) {
-  const float q_max = std::max({p[0]->q, p[1]->q, p[2]->q});
+  const double inverse_q_max = 1.0 / static_cast<double>(std::max({p[0]->q, p[1]->q, p[2]->q}));
   double q[3];
   for (int i = 0; i < 3; ++i) {
-    q[i] = static_cast<double>(p[i]->q) / static_cast<double>(q_max);
+    q[i] = std::min(static_cast<double>(p[i]->q) * inverse_q_max, 1.0);
     out.v[kDepth][i] = p[i]->depth;
     out.v[kQ][i] = q[i];
     const glm::vec4& color = back_colors ? v[i]->back_color : v[i]->color;
@@ -117,8 +127,10 @@ int texture_exponent(const VertexValues& values) {
     for (double v : values.v[i]) largest = std::max(largest, std::fabs(v));
   }
   if (!(largest > 0.0)) return 30;
-  int exponent = 0;
-  std::frexp(largest, &exponent);  // largest < 2^exponent
+  // frexp()'s exponent (largest < 2^exponent) from the bits: largest is a normal double here.
+  uint64_t bits = 0;
+  std::memcpy(&bits, &largest, sizeof(bits));
+  const int exponent = static_cast<int>((bits >> 52) & 0x7FF) - 1022;
   return std::clamp(30 - exponent, 0, 30);
 }
 
@@ -195,8 +207,8 @@ SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const
   if (state.secondary_color) set_up_planes(kSecondaryR, kSecondaryB + 1, kColorScale);
   if (state.texture != nullptr) {
     const int exponent = texture_exponent(values);
-    set_up_planes(kTexS, kTexT + 1, std::ldexp(1.0, exponent));
-    out.tex_scale = std::ldexp(1.0f, 30 - exponent);
+    set_up_planes(kTexS, kTexT + 1, static_cast<double>(uint64_t{1} << exponent));
+    out.tex_scale = static_cast<float>(uint32_t{1} << (30 - exponent));
   }
   out.x = first_x;
   out.y = first_y;

@@ -9,6 +9,7 @@
 
 #include "gazelight/raster/texture.hpp"
 #include "lane_fragment.hpp"
+#include "lane_pixels.hpp"
 #include "lanes.hpp"
 
 namespace gazelight::raster::detail::lanes {
@@ -163,25 +164,19 @@ inline bool repeats_power_of_two(const LaneTexture& texture) {
          texture.t.wrap == TextureAxis::Wrap::kRepeatPowerOfTwo;
 }
 
-/// sample_fixed() with the bilinear filter, for every lane; alpha only `with_alpha` (else 0). Each
-/// row's horizontal blend (c0 · (256 − wx) + c1 · wx, at most 255 · 256 < 2^16) runs on two channels
-/// at once, red and blue (or green and alpha) in the 16-bit halves of a lane: exact, since no product
-/// or sum leaves its half. The vertical blend runs in float, where every product and sum is an
-/// integer below 2^24 and so exact: the same values as texture.cpp's integer arithmetic, in
-/// instructions SSE2 has. Inlined into the fill, so that `with_alpha` folds and the channels stay in
-/// registers. `kRepeatPowerOfTwo`: the caller has checked repeats_power_of_two(texture), so the wrap
-/// and the row multiply need no per-block branch.
+/// sample_fixed() with the bilinear filter, for every lane, as interleaved pixels: the four taps
+/// widened to 16-bit channels, two 8-bit lerps across and one down (lane_pixels.hpp), the same
+/// integer arithmetic as texture.cpp. Inlined into the fill, so the channels stay in registers.
+/// `kRepeatPowerOfTwo`: the caller has checked repeats_power_of_two(texture), so the wrap and the
+/// row multiply need no per-block branch.
 template <bool kRepeatPowerOfTwo>
-[[gnu::always_inline]] inline Channels sample_bilinear(const LaneTexture& texture, I32 u, I32 v,
-                                                       bool with_alpha) {
-  using Halves = uint16_t __attribute__((vector_size(sizeof(U32))));  // two 16-bit halves per lane
+[[gnu::always_inline]] inline Pixels16 sample_bilinear(const LaneTexture& texture, I32 u, I32 v) {
   const I32 us = u - kTexelFractionOne / 2;
   const I32 vs = v - kTexelFractionOne / 2;
   const I32 floor_s = us >> kTexelFractionBits;
   const I32 floor_t = vs >> kTexelFractionBits;
   const I32 wx = us & (kTexelFractionOne - 1);
-  const F32 wy = simd::to_float(vs & (kTexelFractionOne - 1));
-  const F32 keep_y = 256.0f - wy;
+  const I32 wy = vs & (kTexelFractionOne - 1);
   I32 x0, y0, row0, adjacent;
   if constexpr (kRepeatPowerOfTwo) {
     x0 = floor_s & texture.s.last_lanes;
@@ -210,29 +205,13 @@ template <bool kRepeatPowerOfTwo>
     t01 = read_texels(texture, row1 + x0);
     t11 = read_texels(texture, row1 + x1);
   }
-  // The x weights in both halves of each lane.
-  const auto weight_pair = [](I32 w) { return reinterpret_cast<Halves>(w | (w << 16)); };
-  const Halves wx_pair = weight_pair(wx);
-  const Halves keep_x_pair = weight_pair(256 - wx);
-  constexpr uint32_t kEvenBytes = 0x00FF00FFu;
-  // One row's blend of red and blue (shift 0) or green and alpha (shift 8), channel c0 of the lane's
-  // left tap in the low half and c1 in the high half.
-  auto row_pair = [&](U32 left, U32 right, int shift) {
-    return reinterpret_cast<U32>(reinterpret_cast<Halves>((left >> shift) & kEvenBytes) * keep_x_pair +
-                                 reinterpret_cast<Halves>((right >> shift) & kEvenBytes) * wx_pair);
-  };
-  const U32 top_rb = row_pair(t00, t10, 0);
-  const U32 bottom_rb = row_pair(t01, t11, 0);
-  const U32 top_ga = row_pair(t00, t10, 8);
-  const U32 bottom_ga = row_pair(t01, t11, 8);
-  auto finish = [&](U32 top, U32 bottom, bool high) {
-    auto half = [high](U32 pair) {
-      return simd::to_float(reinterpret_cast<I32>(high ? pair >> 16 : pair & 0xFFFFu));
-    };
-    return simd::to_int_truncate(half(top) * keep_y + half(bottom) * wy + 32768.0f) >> 16;
-  };
-  return {finish(top_rb, bottom_rb, false), finish(top_ga, bottom_ga, false), finish(top_rb, bottom_rb, true),
-          with_alpha ? finish(top_ga, bottom_ga, true) : I32{}};
+  const Pixels16 weight_x = per_pixel(wx);
+  const Pixels16 keep_x = complement256(weight_x);
+  const Pixels16 weight_y = per_pixel(wy);
+  const Pixels16 keep_y = complement256(weight_y);
+  const Pixels16 top = lerp8(widen(t00), widen(t10), keep_x, weight_x);
+  const Pixels16 bottom = lerp8(widen(t01), widen(t11), keep_x, weight_x);
+  return lerp8(top, bottom, keep_y, weight_y);
 }
 
 }  // namespace gazelight::raster::detail::lanes

@@ -43,9 +43,10 @@ struct Sampler {
 
 /// Samples `texture` at texel coordinates (u, v) in 1/256 texel (u = s · width · 256): the pixel
 /// stage's sampler. Nearest takes texel (u >> 8, v >> 8); bilinear blends the four texels around
-/// (u − 128, v − 128) with the low 8 bits as weights, (c00·(256 − wx) + c10·wx)·(256 − wy) + (...)·wy
-/// rounded to nearest in 8.16 fixed point. Wrap modes apply to the texel indices. An empty texture
-/// samples as white.
+/// (u − 128, v − 128) with the low 8 bits as weights: lerp(lerp(c00, c10, wx), lerp(c01, c11, wx), wy)
+/// with lerp(a, b, w) = (a·(256 − w) + b·w + 128) >> 8, so each step rounds to 8 bits and fits
+/// 16-bit lanes (GL hardware's 8-bit sub-texel precision). Wrap modes apply to the texel indices. An empty
+/// texture samples as white.
 Rgba8 sample_fixed(const Texture& texture, const Sampler& sampler, int32_t u, int32_t v);
 
 /// Samples `texture` at (s, t) in texture space: sample_fixed() at floor(s · width · 256),
