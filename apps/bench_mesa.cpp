@@ -124,6 +124,10 @@ class MesaScene {
           .push_back(static_cast<uint32_t>(&object - s.objects.data()));
     }
     draw_order_.resize(s.objects.size());
+    size_t most_colors = 0;
+    for (const scene::SceneObject& object : s.objects)
+      most_colors = std::max(most_colors, object.vertex_colors.size());
+    beam_colors_.resize(most_colors);
   }
 
   size_t gl_light_count() const { return loop_.scene().lighting.lights.size() + (has_head_lamp_ ? 1 : 0); }
@@ -230,9 +234,18 @@ class MesaScene {
       glDisable(GL_LIGHTING);
       glDisableClientState(GL_NORMAL_ARRAY);
       const float beam = e.beam_intensity[index];
-      if (!object.vertex_colors.empty() && beam_light_[index] < 0) {
+      if (!object.vertex_colors.empty()) {
         glEnableClientState(GL_COLOR_ARRAY);
-        glColorPointer(4, GL_FLOAT, 0, object.vertex_colors.data());
+        if (beam_light_[index] < 0) {
+          glColorPointer(4, GL_FLOAT, 0, object.vertex_colors.data());
+        } else {
+          // A beam's vertex colours scale by its lamp's intensity, as the frame loop draws them.
+          for (size_t i = 0; i < object.vertex_colors.size(); ++i) {
+            const glm::vec4& c = object.vertex_colors[i];
+            beam_colors_[i] = glm::vec4(glm::vec3(c) * beam, std::min(1.0f, c.a * beam));
+          }
+          glColorPointer(4, GL_FLOAT, 0, beam_colors_.data());
+        }
       } else {
         glDisableClientState(GL_COLOR_ARRAY);
         const glm::vec4 c = beam_light_[index] >= 0 ? glm::vec4(glm::vec3(object.color) * beam,
@@ -308,6 +321,7 @@ class MesaScene {
   std::vector<uint32_t> opaque_, blended_;
   std::vector<scene::DrawItem> draw_order_;
   std::vector<GLuint> textures_;
+  std::vector<glm::vec4> beam_colors_;  // a beam's vertex colours scaled by its intensity
 };
 
 }  // namespace

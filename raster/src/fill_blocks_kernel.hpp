@@ -176,7 +176,8 @@ void fill_with(const BlockJob& job) {
   const bool depth_write = job.state.depth_write;
   const TexEnv tex_env = job.state.tex_env;
   const LaneTexture texture = job.texture;
-  const float tex_scale = t.tex_scale;
+  const F32 tex_scale = simd::splat(t.tex_scale);
+  const bool depth_inside = t.depth_inside;
   const int box_x = t.x;
   const int box_y = t.y;
   const int width = t.width;
@@ -244,7 +245,8 @@ void fill_with(const BlockJob& job) {
     const BandMemory& memory = band.memory;
     auto plane = [&](Interpolant i) { return reinterpret_cast<I32>(values[i]); };
     if constexpr (kUsesDepth) {
-      const U32 fragment_depth = lanes::stored_depth(plane(kDepth));
+      const U32 fragment_depth =
+          depth_inside ? reinterpret_cast<U32>(plane(kDepth)) : lanes::stored_depth(plane(kDepth));
       const U32 stored = whole ? load_block<4>(memory.depth, x) : load_lanes<4>(memory.depth, x, mask);
       if constexpr (kDepthTest == DepthTest::kLess) {
         mask &= fragment_depth < stored;
@@ -270,7 +272,7 @@ void fill_with(const BlockJob& job) {
       if (!simd::any(mask)) return;
     }
     const F32 reciprocal = lanes::perspective_reciprocal(plane(kQ));
-    const F32 color_reciprocal = reciprocal * kColorReciprocalScale;
+    const F32 color_reciprocal = reciprocal * simd::constant(kColorReciprocalScale);
     auto primary = [&](Interpolant i) { return lanes::color_channel(plane(i), color_reciprocal); };
     I32 r{}, g{}, b{}, a{};
     // Stores the block's packed pixels: whole blocks as a vector under the mask, others lane by lane.

@@ -41,6 +41,7 @@ inline bool cut_to_rect(const TriangleSetup& t, const ClipRect& rect, TriangleSe
   out.origin_x = t.origin_x;
   out.origin_y = t.origin_y;
   out.tex_scale = t.tex_scale;
+  out.depth_inside = t.depth_inside;
   out.x = x0;
   out.y = y0;
   out.width = x1 - x0;

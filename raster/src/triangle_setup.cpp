@@ -39,21 +39,29 @@ Edge make_edge(const ProjectedVertex& a, const ProjectedVertex& b, int64_t px, i
 // rounded to nearest (halves away from zero), then reduced modulo 2^32. Non-finite values read 0.
 uint32_t to_plane_units(double value) {
   if (!std::isfinite(value)) return 0;
-  constexpr double kDirectLimit = 4.0e18;  // below 2^62: the rounded value converts to int64_t
-  if (std::fabs(value) < kDirectLimit) {
-    const auto rounded = static_cast<int64_t>(value + (value >= 0.0 ? 0.5 : -0.5));
-    return static_cast<uint32_t>(rounded);
+  const double rounded = value + (value >= 0.0 ? 0.5 : -0.5);  // truncated below: halves away from 0
+  // One conversion instruction where it fits: int64_t on 64-bit CPUs, int32_t on 32-bit ARM (where
+  // a 64-bit conversion is a library call). Either way the value modulo 2^32.
+  if constexpr (sizeof(void*) == 8) {
+    constexpr double kTwoTo62 = 4611686018427387904.0;
+    if (rounded > -kTwoTo62 && rounded < kTwoTo62)
+      return static_cast<uint32_t>(static_cast<int64_t>(rounded));
+  } else {
+    constexpr double kTwoTo31 = 2147483648.0;
+    if (rounded > -kTwoTo31 && rounded < kTwoTo31)
+      return static_cast<uint32_t>(static_cast<int32_t>(rounded));
   }
   constexpr double kTwoTo32 = 4294967296.0;
-  double reduced = std::fmod(value, kTwoTo32);  // exact; a value this large is an integer already
+  double reduced = std::fmod(std::trunc(rounded), kTwoTo32);  // both exact
   if (reduced < 0.0) reduced += kTwoTo32;
-  return static_cast<uint32_t>(static_cast<uint64_t>(reduced));
+  return static_cast<uint32_t>(reduced);
 }
 
-// floor(x) for |x| < 2^62 (larger values are whole numbers already), without a libm call.
+// floor(x) for |x| < 2^31 (larger values are returned as they are: any whole number of periods
+// will do), without a libm call or a 64-bit conversion.
 double floor_of_moderate(double x) {
-  if (!(std::fabs(x) < 4.0e18)) return x;
-  const auto truncated = static_cast<double>(static_cast<int64_t>(x));
+  if (!(std::fabs(x) < 2147483648.0)) return std::trunc(x);
+  const auto truncated = static_cast<double>(static_cast<int32_t>(x));
   return truncated > x ? truncated - 1.0 : truncated;
 }
 
@@ -200,6 +208,15 @@ SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const
       out.planes[i].dy = to_plane_units(dfdy * scale);
     }
   };
+  // Covered pixels lie inside the triangle, where depth is between the vertices' values; the plane
+  // adds at most ½ · (1 + |dx| + |dy|) for a pixel (dx, dy) from the origin, and a unit of slack
+  // covers the double-precision evaluation.
+  const double depth_margin = 2.0 + 0.5 * ((last_x - first_x) / 2 + 1 + (last_y - first_y) / 2 + 1);
+  const double depth_low =
+      std::min({values.v[kDepth][0], values.v[kDepth][1], values.v[kDepth][2]}) * kDepthScale;
+  const double depth_high =
+      std::max({values.v[kDepth][0], values.v[kDepth][1], values.v[kDepth][2]}) * kDepthScale;
+  out.depth_inside = depth_low >= depth_margin && depth_high <= kDepthScale - depth_margin;
   // Only the interpolants the state reads (the fill stage reads the same sets).
   set_up_planes(kDepth, kDepth + 1, kDepthScale);
   set_up_planes(kQ, kQ + 1, kQScale);

@@ -79,6 +79,9 @@ struct TriangleSetup {
   /// pixel is far from it). Tile cuts keep it.
   int origin_x = 0;
   int origin_y = 0;
+  /// The depth plane cannot leave [0, kDepthMax] at a covered pixel (every vertex lies further
+  /// inside than the plane's rounding bound), so its clamp may be skipped: the same bits either way.
+  bool depth_inside = false;
   /// Texel coordinate = (texture plane / q plane) · tex_scale; a power of two (fill.hpp).
   float tex_scale = 1.0f;
   /// First pixel (top-left) and size of the bounding box clipped to the ClipRect.

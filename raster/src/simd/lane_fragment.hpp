@@ -53,7 +53,7 @@ inline U32 stored_depth(I32 depth) {
 /// perspective_reciprocal() of every lane: 1 / max(q, kMinQ), an IEEE division per lane.
 inline F32 perspective_reciprocal(I32 q) {
   const I32 min_q = simd::splat(kMinQ);
-  return 1.0f / simd::to_float(q < min_q ? min_q : q);
+  return simd::constant(1.0f) / simd::to_float(q < min_q ? min_q : q);
 }
 
 /// color_channel() of every lane. The clamp runs on the float product before truncating (one max
@@ -62,7 +62,7 @@ inline F32 perspective_reciprocal(I32 q) {
 inline I32 color_channel(I32 plane, F32 color_reciprocal) {
   const F32 product = simd::to_float(plane) * color_reciprocal;
   const F32 clamped =
-      simd::min_else_second(simd::max_else_second(product, simd::splat(0.0f)), simd::splat(255.0f));
+      simd::min_else_second(simd::max_else_second(product, simd::constant(0.0f)), simd::constant(255.0f));
   return simd::to_int_truncate(clamped);
 }
 
@@ -70,8 +70,8 @@ inline I32 color_channel(I32 plane, F32 color_reciprocal) {
 inline I32 texel_coordinate(I32 plane, F32 texel_reciprocal) {
   const F32 product = simd::to_float(plane) * texel_reciprocal;
   const F32 clamped =
-      simd::min_else_second(simd::max_else_second(product, simd::splat(-kTexelCoordinateLimit)),
-                            simd::splat(kTexelCoordinateLimit));
+      simd::min_else_second(simd::max_else_second(product, simd::constant(-kTexelCoordinateLimit)),
+                            simd::constant(kTexelCoordinateLimit));
   return simd::to_int_truncate(clamped);
 }
 

@@ -177,21 +177,21 @@ template <bool kRepeatPowerOfTwo>
   const I32 floor_t = vs >> kTexelFractionBits;
   const I32 wx = us & (kTexelFractionOne - 1);
   const I32 wy = vs & (kTexelFractionOne - 1);
-  I32 x0, y0, row0, adjacent;
+  I32 x0, y0, row0, apart;  // apart: a lane whose taps are not a 2 × 2 square in memory
   if constexpr (kRepeatPowerOfTwo) {
     x0 = floor_s & texture.s.last_lanes;
     y0 = floor_t & texture.t.last_lanes;
     row0 = simd::multiply_small(y0, texture.row_texels_lanes);
-    adjacent = (x0 != texture.s.last_lanes) & (y0 != texture.t.last_lanes);
+    apart = (x0 == texture.s.last_lanes) | (y0 == texture.t.last_lanes);
   } else {
     x0 = wrap_index(texture.s, floor_s);
     y0 = wrap_index(texture.t, floor_t);
     row0 = row_start(texture, y0);
-    adjacent = next_is_adjacent(texture.s, floor_s, x0) & next_is_adjacent(texture.t, floor_t, y0);
+    apart = ~(next_is_adjacent(texture.s, floor_s, x0) & next_is_adjacent(texture.t, floor_t, y0));
   }
   U32 t00, t10, t01, t11;
   // Mostly no wrap or clamp falls between the taps: they are a 2 × 2 square of texels.
-  if (!simd::any(~adjacent)) {
+  if (!simd::any(apart)) {
     const TexelSquare square = read_texel_squares(texture, row0 + x0);
     t00 = square.t00;
     t10 = square.t10;

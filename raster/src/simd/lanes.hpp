@@ -35,6 +35,12 @@ inline F32 splat(float v) {
   return F32{} + v;
 #endif
 }
+/// A compile-time constant in every lane: folded into one vector literal that instructions read
+/// from memory, where splat() of a run-time value broadcasts it afresh (not for −0.0: see splat()).
+constexpr F32 constant(float v) {
+  return F32{} + v;
+}
+
 inline I32 splat(int32_t v) {
   return I32{} + v;
 }
