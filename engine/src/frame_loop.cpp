@@ -151,6 +151,8 @@ Status FrameLoop::configure(const scene::SceneGraphDesc& desc) {
     const scene::SceneObject& object = scene_.objects[i];
     largest_mesh = std::max(largest_mesh, scene_.meshes[object.mesh].vertex_count());
     (object.render.blend == raster::BlendMode::kOff ? opaque_objects_ : blended_objects_).push_back(i);
+    if (object.render.blend == raster::BlendMode::kOff && !scene::order_independent(object.render))
+      opaque_reorderable_ = false;
   }
   draw_order_.resize(object_count);
   scratch_.resize(largest_mesh);
@@ -312,13 +314,17 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
     if (target.depth.values != nullptr) raster::clear_depth(target, 1.0, &viewport);
   }
   size_t count = 0;
-  for (const uint32_t index : opaque_objects_) draw_order_[count++] = scene::DrawItem{index, 0.0f};
-  const size_t first_blended = count;
-  for (const uint32_t index : blended_objects_) {
+  // Opaque objects front to back (when their order cannot matter), so hidden pixels fail the depth
+  // test before they are shaded; blended ones back to front.
+  auto draw_item = [&](uint32_t index) {
     const glm::vec3 offset =
         glm::vec3(graph_.world(index) * glm::vec4(local_centres_[index], 1.0f)) - camera.position;
-    draw_order_[count++] = scene::DrawItem{index, glm::dot(offset, offset)};
-  }
+    return scene::DrawItem{index, glm::dot(offset, offset)};
+  };
+  for (const uint32_t index : opaque_objects_) draw_order_[count++] = draw_item(index);
+  if (opaque_reorderable_) scene::sort_front_to_back(std::span<scene::DrawItem>(draw_order_).first(count));
+  const size_t first_blended = count;
+  for (const uint32_t index : blended_objects_) draw_order_[count++] = draw_item(index);
   scene::sort_back_to_front(std::span<scene::DrawItem>(draw_order_).subspan(first_blended));
   t.raster_ms += elapsed_ms(start);
   for (const scene::DrawItem& item : draw_order_)

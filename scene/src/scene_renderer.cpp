@@ -71,6 +71,20 @@ void sort_back_to_front(std::span<DrawItem> items) {
   });
 }
 
+void sort_front_to_back(std::span<DrawItem> items) {
+  std::sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
+    if (a.distance_squared != b.distance_squared) {
+      return a.distance_squared < b.distance_squared;
+    }
+    return a.object < b.object;
+  });
+}
+
+bool order_independent(const ObjectRenderState& state) {
+  return state.blend == raster::BlendMode::kOff && state.depth_test && state.depth_write &&
+         (state.depth_func == raster::DepthFunc::kLess || state.depth_func == raster::DepthFunc::kLequal);
+}
+
 SceneRenderer::SceneRenderer(const Scene& scene) : scene_(scene) {
   size_t largest_mesh = 0;
   for (uint32_t i = 0; i < scene.objects.size(); ++i) {
@@ -81,6 +95,8 @@ SceneRenderer::SceneRenderer(const Scene& scene) : scene_(scene) {
     world_centres_.emplace_back(model * glm::vec4(compute_bounds(mesh).centre(), 1.0f));
     largest_mesh = std::max(largest_mesh, mesh.vertex_count());
     (object.render.blend == raster::BlendMode::kOff ? opaque_objects_ : blended_objects_).push_back(i);
+    if (object.render.blend == raster::BlendMode::kOff && !order_independent(object.render))
+      opaque_reorderable_ = false;
   }
   draw_order_.resize(scene.objects.size());
   scratch_.resize(largest_mesh);
@@ -106,8 +122,10 @@ void SceneRenderer::render(const hmd::Camera& camera, const raster::RenderTarget
 
   size_t count = 0;
   for (const uint32_t index : opaque_objects_) {
-    draw_order_[count++] = DrawItem{index, 0.0f};
+    const glm::vec3 offset = world_centres_[index] - camera.position;
+    draw_order_[count++] = DrawItem{index, glm::dot(offset, offset)};
   }
+  if (opaque_reorderable_) sort_front_to_back(std::span<DrawItem>(draw_order_).first(count));
   const size_t first_blended = count;
   for (const uint32_t index : blended_objects_) {
     const glm::vec3 offset = world_centres_[index] - camera.position;

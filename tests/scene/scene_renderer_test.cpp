@@ -2,6 +2,7 @@
 // viewports) and the draw order (opaque first, blended back to front).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -129,6 +130,38 @@ TEST(SceneRenderer, BlendedObjectsAreDrawnAfterOpaqueOnesBackToFront) {
   };
   EXPECT_EQ(order_from("[0, 0, 10]"), (std::vector<uint32_t>{0, 2, 3, 1, 4}));
   EXPECT_EQ(order_from("[0, 0, -10]"), (std::vector<uint32_t>{0, 2, 4, 1, 3}));
+}
+
+TEST(SceneRenderer, OpaqueObjectsAreDrawnFrontToBackWhenTheirOrderCannotMatter) {
+  // Three opaque boxes at z = -4, +2 and 0, depth tested with LESS and written: nearest first.
+  const std::string boxes = R"(
+      {"primitive": {"type": "box"}, "transform": {"translate": [0, 0, -4]}},
+      {"primitive": {"type": "box"}, "transform": {"translate": [0, 0, 2]}},
+      {"primitive": {"type": "box"}, "transform": {"translate": [0, 0, 0]}%s})";
+  auto order_from = [&](const std::string& camera, const std::string& last_render) {
+    char text[1024];
+    std::snprintf(text, sizeof text, boxes.c_str(), last_render.c_str());
+    const Scene scene = parse(scene_text(text, camera));
+    SceneRenderer renderer(scene);
+    Frame frame;
+    frame.render(scene, renderer);
+    std::vector<uint32_t> order;
+    for (const DrawItem& item : renderer.last_draw_order()) order.push_back(item.object);
+    return order;
+  };
+  EXPECT_EQ(order_from("[0, 0, 10]", ""), (std::vector<uint32_t>{1, 2, 0}));
+  EXPECT_EQ(order_from("[0, 0, -10]", ""), (std::vector<uint32_t>{0, 2, 1}));
+  // One object whose pixels depend on the order (depth func ALWAYS): file order for all of them.
+  EXPECT_EQ(order_from("[0, 0, 10]", R"(, "render": {"depth_func": "always"})"), (std::vector<uint32_t>{0, 1, 2}));
+  EXPECT_EQ(order_from("[0, 0, 10]", R"(, "render": {"depth_write": false})"), (std::vector<uint32_t>{0, 1, 2}));
+}
+
+TEST(SceneRenderer, SortFrontToBackBreaksTiesByObjectIndex) {
+  std::vector<DrawItem> items = {{5, 1.0f}, {2, 4.0f}, {3, 1.0f}, {1, 4.0f}, {0, 9.0f}};
+  sort_front_to_back(items);
+  std::vector<uint32_t> order;
+  for (const DrawItem& item : items) order.push_back(item.object);
+  EXPECT_EQ(order, (std::vector<uint32_t>{3, 5, 1, 2, 0}));
 }
 
 TEST(SceneRenderer, SortBackToFrontBreaksTiesByObjectIndex) {

@@ -165,6 +165,8 @@ class FrameLoop {
   std::vector<lighting::Light> eye_lights_;
   std::vector<scene::DrawItem> draw_order_;
   std::vector<uint32_t> opaque_objects_, blended_objects_;
+  /// Every opaque object is scene::order_independent(): they are drawn front to back.
+  bool opaque_reorderable_ = true;
   std::vector<glm::vec3> local_centres_;
   std::vector<raster::ClipVertex> scratch_;
   lighting::PreparedLighting prepared_;

@@ -1,6 +1,8 @@
 // Draws a Scene into a RenderTarget with the rasterizer.
 //
-// Draw order: every opaque object (blend off) first, in file order; then every blended object
+// Draw order: every opaque object (blend off) first, front to back by the distance from the camera
+// to the centre of its world-space bounding box when every opaque object is order_independent()
+// (hidden pixels are then rejected before shading), else in file order; then every blended object
 // (alpha or additive), sorted back to front by the distance from the camera to the centre of its
 // world-space bounding box (ties keep file order). Blended objects should usually set
 // depth_write false so they do not hide each other.
@@ -32,6 +34,15 @@ struct DrawItem {
 
 /// Sorts blended draws back to front (largest distance first; ties by object index). Allocation-free.
 void sort_back_to_front(std::span<DrawItem> items);
+
+/// Sorts opaque draws front to back (smallest distance first; ties by object index), so that the
+/// depth test rejects hidden pixels before they are shaded. Allocation-free.
+void sort_front_to_back(std::span<DrawItem> items);
+
+/// True when an opaque object's pixels do not depend on its place in the draw order: depth tested
+/// with LESS or LEQUAL and written (up to fragments at exactly equal depth). When every opaque object
+/// of a scene is, the renderers draw them front to back.
+bool order_independent(const ObjectRenderState& state);
 
 /// Per-vertex GL lighting of a frame's lit objects, structure-of-arrays scratch sized at load time.
 struct LightingScratch {
@@ -89,6 +100,8 @@ class SceneRenderer {
   /// World-space centre of each object's bounding box.
   std::vector<glm::vec3> world_centres_;
   std::vector<uint32_t> opaque_objects_;
+  /// Every opaque object is order_independent(): they are drawn front to back.
+  bool opaque_reorderable_ = true;
   std::vector<uint32_t> blended_objects_;
   std::vector<DrawItem> draw_order_;
   /// Sized for the largest mesh: one frame's transformed vertices of one object.
