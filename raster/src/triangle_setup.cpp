@@ -38,7 +38,6 @@ Edge make_edge(const ProjectedVertex& a, const ProjectedVertex& b, int64_t px, i
 // A value of a plane coefficient in fixed-point units to the modular integer IntPlane holds:
 // rounded to nearest (halves away from zero), then reduced modulo 2^32. Non-finite values read 0.
 uint32_t to_plane_units(double value) {
-  if (!std::isfinite(value)) return 0;
   const double rounded = value + (value >= 0.0 ? 0.5 : -0.5);  // truncated below: halves away from 0
   // One conversion instruction where it fits: int64_t on 64-bit CPUs, int32_t on 32-bit ARM (where
   // a 64-bit conversion is a library call). Either way the value modulo 2^32.
@@ -51,6 +50,7 @@ uint32_t to_plane_units(double value) {
     if (rounded > -kTwoTo31 && rounded < kTwoTo31)
       return static_cast<uint32_t>(static_cast<int32_t>(rounded));
   }
+  if (!std::isfinite(rounded)) return 0;
   constexpr double kTwoTo32 = 4294967296.0;
   double reduced = std::fmod(std::trunc(rounded), kTwoTo32);  // both exact
   if (reduced < 0.0) reduced += kTwoTo32;
@@ -196,16 +196,23 @@ SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const
       static_cast<double>(out.origin_x * kSubpixelOne + kPixelCentre - p0.x) / kSubpixelOne;
   const double origin_dy =
       static_cast<double>(out.origin_y * kSubpixelOne + kPixelCentre - p0.y) / kSubpixelOne;
+  // The gradient is (d1, d2) times the inverse of the position matrix; its factors, times each
+  // group's scale, are computed once per group rather than once per plane.
   auto set_up_planes = [&](int first, int last, double scale) {
+    const double k = inverse_determinant * scale;
+    const double x_from_d1 = y2 * k;
+    const double x_from_d2 = -y1 * k;
+    const double y_from_d1 = -x2 * k;
+    const double y_from_d2 = x1 * k;
     for (int i = first; i < last; ++i) {
       const double f0 = values.v[i][0];
       const double d1 = values.v[i][1] - f0;
       const double d2 = values.v[i][2] - f0;
-      const double dfdx = (d1 * y2 - d2 * y1) * inverse_determinant;
-      const double dfdy = (d2 * x1 - d1 * x2) * inverse_determinant;
-      out.planes[i].v0 = to_plane_units((f0 + dfdx * origin_dx + dfdy * origin_dy) * scale);
-      out.planes[i].dx = to_plane_units(dfdx * scale);
-      out.planes[i].dy = to_plane_units(dfdy * scale);
+      const double dfdx = d1 * x_from_d1 + d2 * x_from_d2;
+      const double dfdy = d1 * y_from_d1 + d2 * y_from_d2;
+      out.planes[i].v0 = to_plane_units(f0 * scale + dfdx * origin_dx + dfdy * origin_dy);
+      out.planes[i].dx = to_plane_units(dfdx);
+      out.planes[i].dy = to_plane_units(dfdy);
     }
   };
   // Covered pixels lie inside the triangle, where depth is between the vertices' values; the plane

@@ -152,8 +152,10 @@ TEST(SceneRenderer, OpaqueObjectsAreDrawnFrontToBackWhenTheirOrderCannotMatter) 
   EXPECT_EQ(order_from("[0, 0, 10]", ""), (std::vector<uint32_t>{1, 2, 0}));
   EXPECT_EQ(order_from("[0, 0, -10]", ""), (std::vector<uint32_t>{0, 2, 1}));
   // One object whose pixels depend on the order (depth func ALWAYS): file order for all of them.
-  EXPECT_EQ(order_from("[0, 0, 10]", R"(, "render": {"depth_func": "always"})"), (std::vector<uint32_t>{0, 1, 2}));
-  EXPECT_EQ(order_from("[0, 0, 10]", R"(, "render": {"depth_write": false})"), (std::vector<uint32_t>{0, 1, 2}));
+  EXPECT_EQ(order_from("[0, 0, 10]", R"(, "render": {"depth_func": "always"})"),
+            (std::vector<uint32_t>{0, 1, 2}));
+  EXPECT_EQ(order_from("[0, 0, 10]", R"(, "render": {"depth_write": false})"),
+            (std::vector<uint32_t>{0, 1, 2}));
 }
 
 TEST(SceneRenderer, SortFrontToBackBreaksTiesByObjectIndex) {
