@@ -17,11 +17,13 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstring>
 
 #include "fill.hpp"
 #include "fragment.hpp"
+#include "gazelight/raster/fill_kernels.hpp"
 #include "simd/lane_fragment.hpp"
 #include "simd/lane_texture.hpp"
 #include "simd/lanes.hpp"
@@ -40,12 +42,11 @@ inline constexpr int kBlockWidth = 4;
 inline constexpr int kBlockHeight = kLanes / kBlockWidth;
 static_assert(kBlockWidth * kBlockHeight == kLanes);
 
-/// The depth test, with the two common functions compiled in.
-enum class DepthTest : uint8_t { kOff, kLess, kLequal, kOther };
-
+/// The depth test, with the two common functions compiled in (gazelight/raster/fill_kernels.hpp).
+using DepthTest = KernelDepth;
 /// Whether and how the kernel samples the state's texture. kBilinearRepeat: bilinear from a texture
 /// for which lanes::repeats_power_of_two() holds.
-enum class Texturing : uint8_t { kNone, kNearest, kBilinear, kBilinearRepeat };
+using Texturing = KernelTexturing;
 
 /// What every kernel instantiation takes: the triangle, its folded edges and where it draws.
 struct BlockJob {
@@ -59,8 +60,30 @@ struct BlockJob {
   DrawStats& stats;
 };
 
-/// Fills the textured triangle of `job` (fill_blocks_textured.cpp).
-void fill_textured(const BlockJob& job, DepthTest depth);
+/// A kernel: fill_with() for one key.
+using KernelFunction = void (*)(const BlockJob&);
+
+/// The slot of a key in a table indexed by every choice (some slots hold no kernel).
+constexpr int kernel_slot(const FillKernelKey& k) {
+  return (((static_cast<int>(k.texturing) * 4 + static_cast<int>(k.depth)) * 3 + static_cast<int>(k.format)) *
+              3 +
+          static_cast<int>(k.blend)) *
+             2 +
+         (k.secondary_color ? 1 : 0);
+}
+inline constexpr int kKernelSlots = 4 * 4 * 3 * 3 * 2;
+
+/// A kernel and its key.
+struct KernelEntry {
+  FillKernelKey key;
+  KernelFunction fill;
+};
+
+/// The kernels compiled in fill_blocks.cpp (untextured) and fill_blocks_textured.cpp (textured).
+std::span<const KernelEntry> untextured_kernels();
+std::span<const KernelEntry> textured_kernels();
+/// The textured kernel of `key` (fill_blocks_textured.cpp), or nullptr.
+KernelFunction find_textured_kernel(const FillKernelKey& key);
 
 namespace kernel {
 
@@ -426,44 +449,40 @@ void fill_with(const BlockJob& job) {
   job.stats.fragments_written += lanes::sum(written);
 }
 
-/// fill_with() for the state's blend mode and secondary colour (the format, depth test and
-/// texturing chosen by the caller).
-template <PixelFormat kFormat, DepthTest kDepthTest, Texturing kTexturing>
-void fill_with_blend(const BlockJob& job) {
-  auto with_blend = [&]<BlendMode kBlend>() {
-    if (job.state.secondary_color) {
-      fill_with<kFormat, kBlend, true, kDepthTest, kTexturing>(job);
-    } else {
-      fill_with<kFormat, kBlend, false, kDepthTest, kTexturing>(job);
-    }
-  };
-  switch (job.state.blend) {
-    case BlendMode::kOff:
-      with_blend.template operator()<BlendMode::kOff>();
-      return;
-    case BlendMode::kAlpha:
-      with_blend.template operator()<BlendMode::kAlpha>();
-      return;
-    case BlendMode::kAdditive:
-      with_blend.template operator()<BlendMode::kAdditive>();
-      return;
+/// The kernels of one texturing mode for the given depth tests and formats: every blend mode with
+/// and without the secondary colour, as table entries.
+template <Texturing kTexturing, DepthTest... kDepthTests>
+struct KernelSet {
+  template <PixelFormat... kFormats>
+  static constexpr auto entries() {
+    constexpr size_t kCount = sizeof...(kDepthTests) * sizeof...(kFormats) * 6;
+    std::array<KernelEntry, kCount> out{};
+    size_t n = 0;
+    auto add_format = [&]<DepthTest kDepth, PixelFormat kFormat>() {
+      auto add = [&]<BlendMode kBlend, bool kSecondary>() {
+        out[n++] = {{kFormat, kBlend, kSecondary, kDepth, kTexturing},
+                    &fill_with<kFormat, kBlend, kSecondary, kDepth, kTexturing>};
+      };
+      add.template operator()<BlendMode::kOff, false>();
+      add.template operator()<BlendMode::kOff, true>();
+      add.template operator()<BlendMode::kAlpha, false>();
+      add.template operator()<BlendMode::kAlpha, true>();
+      add.template operator()<BlendMode::kAdditive, false>();
+      add.template operator()<BlendMode::kAdditive, true>();
+    };
+    auto add_depth = [&]<DepthTest kDepth>() { (add_format.template operator()<kDepth, kFormats>(), ...); };
+    (add_depth.template operator()<kDepthTests>(), ...);
+    return out;
   }
-}
+};
 
-/// fill_with_blend() for the target's pixel format.
-template <DepthTest kDepthTest, Texturing kTexturing>
-void fill_with_format(const BlockJob& job) {
-  switch (job.target.color.format) {
-    case PixelFormat::kRgba8888:
-      fill_with_blend<PixelFormat::kRgba8888, kDepthTest, kTexturing>(job);
-      return;
-    case PixelFormat::kXrgb8888:
-      fill_with_blend<PixelFormat::kXrgb8888, kDepthTest, kTexturing>(job);
-      return;
-    case PixelFormat::kRgb565:
-      fill_with_blend<PixelFormat::kRgb565, kDepthTest, kTexturing>(job);
-      return;
-  }
+/// A table indexed by kernel_slot() over `entries` (nullptr where no kernel is compiled).
+template <size_t kCount>
+constexpr std::array<KernelFunction, kKernelSlots> slot_table(
+    const std::array<KernelEntry, kCount>& entries) {
+  std::array<KernelFunction, kKernelSlots> table{};
+  for (const KernelEntry& e : entries) table[static_cast<size_t>(kernel_slot(e.key))] = e.fill;
+  return table;
 }
 
 }  // namespace gazelight::raster::detail::blocks

@@ -1,41 +1,41 @@
-// The block fill for textured triangles (fill_blocks_kernel.hpp): nearest or bilinear, every
-// format, blend and secondary colour compiled in; the depth test compiles in only on or off (the
-// comparison is one switch per block, next to a texture sample), which halves this file's code.
-// Bilinear sampling of power-of-two repeat textures into XRGB8888 (the engine's eyes) has its own
-// kernels without the per-block wrap branches (and with the depth function kLess compiled in).
+// The block fill's textured kernels (fill_blocks_kernel.hpp): nearest and bilinear into every
+// format with the depth test off or any function (one switch per block, next to a texture sample),
+// and bilinear from power-of-two repeating textures into XRGB8888 (the engine's eyes) without the
+// per-block wrap branches, with LESS compiled in too. A file of its own so that the untextured and
+// textured halves compile in parallel.
 #include "fill_blocks_kernel.hpp"
 
 namespace gazelight::raster::detail::blocks {
 namespace {
 
-template <Texturing kTexturing>
-void fill_filtered(const BlockJob& job, DepthTest depth) {
-  if (depth == DepthTest::kOff) {
-    fill_with_format<DepthTest::kOff, kTexturing>(job);
-  } else {
-    fill_with_format<DepthTest::kOther, kTexturing>(job);
+constexpr auto kNearest = KernelSet<Texturing::kNearest, DepthTest::kOff, DepthTest::kOther>::entries<
+    PixelFormat::kRgba8888, PixelFormat::kXrgb8888, PixelFormat::kRgb565>();
+constexpr auto kBilinear = KernelSet<Texturing::kBilinear, DepthTest::kOff, DepthTest::kOther>::entries<
+    PixelFormat::kRgba8888, PixelFormat::kXrgb8888, PixelFormat::kRgb565>();
+constexpr auto kBilinearRepeat = KernelSet<Texturing::kBilinearRepeat, DepthTest::kOff, DepthTest::kLess,
+                                           DepthTest::kOther>::entries<PixelFormat::kXrgb8888>();
+
+constexpr auto kAll = [] {
+  std::array<KernelEntry, kNearest.size() + kBilinear.size() + kBilinearRepeat.size()> all{};
+  size_t n = 0;
+  for (const auto* set : {kNearest.data(), kBilinear.data()}) {
+    for (size_t i = 0; i < kNearest.size(); ++i) all[n++] = set[i];
   }
-}
+  for (const KernelEntry& e : kBilinearRepeat) all[n++] = e;
+  return all;
+}();
+static_assert(kNearest.size() == kBilinear.size());
+
+constexpr auto kSlots = slot_table(kAll);
 
 }  // namespace
 
-void fill_textured(const BlockJob& job, DepthTest depth) {
-  if (job.state.sampler.filter == TextureFilter::kNearest) {
-    fill_filtered<Texturing::kNearest>(job, depth);
-  } else if (job.target.color.format == PixelFormat::kXrgb8888 && lanes::repeats_power_of_two(job.texture)) {
-    // The engine's eyes are XRGB8888 and repeat is GL's default wrap: this pair gets kernels without
-    // the per-block wrap branches (only for that format, to keep the variants few).
-    // GL's default depth function compiles in too.
-    if (depth == DepthTest::kOff) {
-      fill_with_blend<PixelFormat::kXrgb8888, DepthTest::kOff, Texturing::kBilinearRepeat>(job);
-    } else if (depth == DepthTest::kLess) {
-      fill_with_blend<PixelFormat::kXrgb8888, DepthTest::kLess, Texturing::kBilinearRepeat>(job);
-    } else {
-      fill_with_blend<PixelFormat::kXrgb8888, DepthTest::kOther, Texturing::kBilinearRepeat>(job);
-    }
-  } else {
-    fill_filtered<Texturing::kBilinear>(job, depth);
-  }
+std::span<const KernelEntry> textured_kernels() {
+  return kAll;
+}
+
+KernelFunction find_textured_kernel(const FillKernelKey& key) {
+  return kSlots[static_cast<size_t>(kernel_slot(key))];
 }
 
 }  // namespace gazelight::raster::detail::blocks

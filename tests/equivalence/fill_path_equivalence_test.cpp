@@ -1,5 +1,6 @@
 // Every fill path produces the scalar reference's bits: random triangles under every render state
-// combination and pixel format, 10,000 random triangles (loose and as an indexed mesh) under the
+// combination and pixel format, every kernel of the block fill's table (each reached by a state that
+// selects it), 10,000 random triangles (loose and as an indexed mesh) under the
 // states that reach each compiled-in variant of the block fill (textured and untextured, every
 // format; texture coordinates beyond range, infinite and NaN included), and every scene in scenes/,
 // compared byte for byte (colour and depth). A failure prints both frames' hashes and the first
@@ -9,11 +10,13 @@
 #include <cstring>
 #include <filesystem>
 #include <random>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "frame_compare.hpp"
+#include "gazelight/raster/fill_kernels.hpp"
 #include "gazelight/raster/rasterizer.hpp"
 #include "gazelight/scene/scene_loader.hpp"
 #include "gazelight/scene/scene_renderer.hpp"
@@ -97,6 +100,90 @@ TEST(FillPathEquivalence, RandomTrianglesUnderEveryState) {
     }
   }
   EXPECT_EQ(combinations, 3 * 8 * 6);
+}
+
+// A state (and target format) that selects the block-fill kernel `key`; `n` varies what the kernel
+// decides at run time (depth function inside kOther, texture environment, wraps, two-sided colours).
+std::pair<RenderState, PixelFormat> state_for_kernel(const FillKernelKey& key, size_t n,
+                                                     const Texture& checker, const Texture& odd) {
+  RenderState state;
+  state.viewport = {0, 0, 96, 64};
+  state.blend = key.blend;
+  state.secondary_color = key.secondary_color;
+  state.two_sided = n % 2 == 0;
+  state.depth_write = n % 5 != 0;
+  state.tex_env = static_cast<TexEnv>(n % 3);
+  switch (key.depth) {
+    case KernelDepth::kOff:
+      state.depth_test = false;
+      break;
+    case KernelDepth::kLess:
+      state.depth_func = DepthFunc::kLess;
+      break;
+    case KernelDepth::kLequal:
+      state.depth_func = DepthFunc::kLequal;
+      break;
+    case KernelDepth::kOther: {
+      // Textured kernels without LESS or LEQUAL compiled in run those through kOther too.
+      const bool textured_general =
+          key.texturing == KernelTexturing::kNearest || key.texturing == KernelTexturing::kBilinear;
+      constexpr DepthFunc kGeneral[] = {DepthFunc::kGreater, DepthFunc::kAlways, DepthFunc::kNotequal,
+                                        DepthFunc::kGequal,  DepthFunc::kLess,   DepthFunc::kLequal};
+      state.depth_func = kGeneral[n % (textured_general ? 6 : 4)];
+      break;
+    }
+  }
+  switch (key.texturing) {
+    case KernelTexturing::kNone:
+      break;
+    case KernelTexturing::kNearest:
+      state.texture = n % 2 == 0 ? &checker : &odd;
+      state.sampler.wrap_t = n % 3 == 0 ? TextureWrap::kClampToEdge : TextureWrap::kRepeat;
+      break;
+    case KernelTexturing::kBilinear:
+      // Not a power-of-two repeat into XRGB8888: the odd texture, or clamping.
+      state.texture = key.format == PixelFormat::kXrgb8888 || n % 2 == 0 ? &odd : &checker;
+      state.sampler.filter = TextureFilter::kBilinear;
+      state.sampler.wrap_s = n % 3 == 0 ? TextureWrap::kClampToEdge : TextureWrap::kRepeat;
+      break;
+    case KernelTexturing::kBilinearRepeat:
+      state.texture = &checker;
+      state.sampler.filter = TextureFilter::kBilinear;
+      break;
+  }
+  return {state, key.format};
+}
+
+// Every kernel of the block fill's table (fill_kernel_keys()), each reached by a state that selects
+// it (checked with fill_kernel_key()), draws what the scalar specification draws.
+TEST(FillPathEquivalence, EveryKernelOfTheTable) {
+  const Texture checker = gazelight::test::checker_texture();
+  const Texture odd = odd_texture();
+  std::mt19937 rng(20261223);
+  const std::span<const FillKernelKey> keys = fill_kernel_keys();
+  ASSERT_EQ(keys.size(), 162u) << "72 untextured, 36 nearest, 36 bilinear, 18 power-of-two repeat kernels";
+  for (size_t n = 0; n < keys.size(); ++n) {
+    const FillKernelKey& key = keys[n];
+    const std::string name = fill_kernel_name(key);
+    for (size_t m = 0; m < n; ++m) ASSERT_FALSE(keys[m] == key) << name << " is listed twice";
+    const auto [state, format] = state_for_kernel(key, n, checker, odd);
+    Frame probe{ColorBuffer(96, 64, format), DepthBuffer(96, 64)};
+    ASSERT_EQ(fill_kernel_key(state, RenderTarget{probe.color.view(), probe.depth.view()}), key)
+        << name << ": the state must select its kernel";
+    std::vector<ClipVertex> vertices = random_triangles(rng, 60, 1.2f);
+    RenderState scalar = state;
+    scalar.fill_path = FillPath::kScalar;
+    RenderState vector = state;
+    vector.fill_path = FillPath::kVector;
+    const Frame reference = render(scalar, format, vertices, 96, 64);
+    DrawStats stats;
+    Frame candidate{ColorBuffer(96, 64, format), DepthBuffer(96, 64)};
+    candidate.color.clear({30, 60, 90, 200});
+    candidate.depth.clear(0.75);
+    draw_triangles(vector, vertices, RenderTarget{candidate.color.view(), candidate.depth.view()}, &stats);
+    EXPECT_GT(stats.fragments_written, 100u) << name << " must draw";
+    expect_identical(reference, candidate, "kernel " + std::to_string(n) + ": " + name);
+  }
 }
 
 // States that route the fill through each compiled-in variant of the block kernel: untextured in
