@@ -55,14 +55,14 @@ FillKernelKey key_for(const RenderState& state, PixelFormat format, bool has_dep
 }  // namespace
 
 std::span<const FillKernelKey> fill_kernel_keys() {
-  static const auto keys = [] {
+  static const auto kKeys = [] {
     std::vector<FillKernelKey> all;
     for (auto set : {detail::blocks::untextured_kernels(), detail::blocks::textured_kernels()}) {
       for (const detail::blocks::KernelEntry& e : set) all.push_back(e.key);
     }
     return all;
   }();
-  return keys;
+  return kKeys;
 }
 
 FillKernelKey fill_kernel_key(const RenderState& state, const RenderTarget& target) {

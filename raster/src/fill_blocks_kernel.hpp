@@ -179,7 +179,7 @@ void fill_with(const BlockJob& job) {
   // Everything the loops read is copied into locals first: the colour and depth stores are byte
   // copies that could alias any memory reachable from outside, which would force reloads.
   constexpr bool kUsesDepth = kDepthTest != DepthTest::kOff;
-  constexpr auto used = [](int i) {
+  constexpr auto kUsed = [](int i) {
     if (i == kDepth) return kUsesDepth;
     if (i == kColorA) return kNeedsAlpha;
     if (i >= kSecondaryR && i <= kSecondaryB) return kSecondary;
@@ -190,7 +190,7 @@ void fill_with(const BlockJob& job) {
   U32 plane_lane_offset[kInterpolantCount] = {};
   U32 block_step[kInterpolantCount] = {};
   for (int i = 0; i < kInterpolantCount; ++i) {
-    if (!used(i)) continue;
+    if (!kUsed(i)) continue;
     const IntPlane& p = t.planes[i];
     plane_lane_offset[i] = reinterpret_cast<U32>(kLaneColumn) * p.dx + reinterpret_cast<U32>(kLaneRow) * p.dy;
     block_step[i] = simd::splat(p.dx * uint32_t{kBlockWidth});
@@ -230,7 +230,7 @@ void fill_with(const BlockJob& job) {
     const auto dx = static_cast<uint32_t>(box_x + column - t.origin_x);
     const auto dy = static_cast<uint32_t>(box_y + row - t.origin_y);
     for (int i = 0; i < kInterpolantCount; ++i) {
-      if (!used(i)) continue;
+      if (!kUsed(i)) continue;
       const IntPlane& p = t.planes[i];
       out[i] = simd::splat(p.v0 + p.dx * dx + p.dy * dy) + plane_lane_offset[i];
     }
@@ -442,7 +442,7 @@ void fill_with(const BlockJob& job) {
       k1 += e1.step_x * kBlockWidth;
       k2 += e2.step_x * kBlockWidth;
       for (int i = 0; i < kInterpolantCount; ++i) {
-        if (used(i)) values[i] += block_step[i];
+        if (kUsed(i)) values[i] += block_step[i];
       }
     }
   }

@@ -45,6 +45,7 @@ uint32_t depth_to_fixed(double depth) {
   // triangle of constant depth z stores; NaN and values at or below 0 give 0, at or above 1 kDepthMax.
   if (!(depth > 0.0)) return 0;
   if (depth >= 1.0) return kDepthMax;
+  // NOLINTNEXTLINE(bugprone-incorrect-roundings): the value is positive here
   return static_cast<uint32_t>(depth * static_cast<double>(kDepthMax) + 0.5);
 }
 

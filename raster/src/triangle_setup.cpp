@@ -218,7 +218,8 @@ SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const
   // Covered pixels lie inside the triangle, where depth is between the vertices' values; the plane
   // adds at most ½ · (1 + |dx| + |dy|) for a pixel (dx, dy) from the origin, and a unit of slack
   // covers the double-precision evaluation.
-  const double depth_margin = 2.0 + 0.5 * ((last_x - first_x) / 2 + 1 + (last_y - first_y) / 2 + 1);
+  const int farthest = (last_x - first_x) / 2 + 1 + (last_y - first_y) / 2 + 1;  // |dx| + |dy| bound
+  const double depth_margin = 2.0 + 0.5 * farthest;
   const double depth_low =
       std::min({values.v[kDepth][0], values.v[kDepth][1], values.v[kDepth][2]}) * kDepthScale;
   const double depth_high =

@@ -64,8 +64,8 @@ TEST_P(SceneAccuracy, MatchesLlvmpipe) {
 
 INSTANTIATE_TEST_SUITE_P(ShippedScenes, SceneAccuracy,
                          ::testing::Values(SceneFrame{"demo", 0}, SceneFrame{"lit-demo", 0},
-                                           SceneFrame{"helicopter", 60}, SceneFrame{"helicopter", 300},
-                                           SceneFrame{"tv-room", 60}, SceneFrame{"tv-room", 300}),
+                                           SceneFrame{"helicopter", 60}, SceneFrame{"helicopter", 180},
+                                           SceneFrame{"tv-room", 60}, SceneFrame{"tv-room", 180}),
                          [](const ::testing::TestParamInfo<SceneFrame>& param_info) {
                            std::string n = std::string(param_info.param.scene) + "_frame" +
                                            std::to_string(param_info.param.frame);

@@ -5,6 +5,7 @@
 // each 8-bit value. Conversions to and from that layout sit beside it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "lane_fragment.hpp"
@@ -16,17 +17,19 @@ namespace gazelight::raster::detail::lanes {
 using Quad = uint32_t __attribute__((vector_size(16)));
 using Channels8 = uint16_t __attribute__((vector_size(16)));
 using Bytes16 = uint8_t __attribute__((vector_size(16)));
-inline constexpr int kQuads = kLanes / 4;
+inline constexpr size_t kQuads = kLanes / 4;
+/// 128-bit parts of a Pixels16: two pixels each.
+inline constexpr size_t kParts = kLanes / 2;
 
 /// The channels of kLanes pixels, R, G, B, A per pixel, each below 2^16, two pixels per 128-bit
 /// part. Parts rather than one wide vector: GCC then emits each interleave as the ISA's unpack
 /// instruction instead of moving lanes through memory.
 struct Pixels16 {
-  Channels8 part[kLanes / 2];
+  Channels8 part[kParts];
 };
 
 /// The 128-bit quads of a lane vector, and back.
-[[gnu::always_inline]] inline Quad quad(U32 v, int index) {
+[[gnu::always_inline]] inline Quad quad(U32 v, size_t index) {
 #if defined(__AVX2__)
   return index == 0 ? __builtin_shufflevector(v, v, 0, 1, 2, 3) : __builtin_shufflevector(v, v, 4, 5, 6, 7);
 #else
@@ -46,7 +49,7 @@ struct Pixels16 {
 [[gnu::always_inline]] inline Pixels16 widen(U32 pixels) {
   Pixels16 out;
   const Bytes16 zero{};
-  for (int q = 0; q < kQuads; ++q) {
+  for (size_t q = 0; q < kQuads; ++q) {
     const auto bytes = reinterpret_cast<Bytes16>(quad(pixels, q));
     out.part[2 * q] = reinterpret_cast<Channels8>(
         __builtin_shufflevector(bytes, zero, 0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
@@ -59,7 +62,7 @@ struct Pixels16 {
 /// The low bytes of the channels as 32-bit pixels (every channel must be below 256).
 [[gnu::always_inline]] inline U32 narrow(const Pixels16& channels) {
   Quad quads[kQuads];
-  for (int q = 0; q < kQuads; ++q) {
+  for (size_t q = 0; q < kQuads; ++q) {
 #if defined(__SSE2__)
     quads[q] = reinterpret_cast<Quad>(_mm_packus_epi16(reinterpret_cast<__m128i>(channels.part[2 * q]),
                                                        reinterpret_cast<__m128i>(channels.part[2 * q + 1])));
@@ -76,7 +79,7 @@ struct Pixels16 {
 /// Lanes of `low` and `high` side by side in pixel parts: low0, high0, low1, high1, ...
 [[gnu::always_inline]] inline Pixels16 interleave_pairs(U32 low, U32 high) {
   Pixels16 out;
-  for (int q = 0; q < kQuads; ++q) {
+  for (size_t q = 0; q < kQuads; ++q) {
     const Quad l = quad(low, q);
     const Quad h = quad(high, q);
     out.part[2 * q] = reinterpret_cast<Channels8>(__builtin_shufflevector(l, h, 0, 4, 1, 5));
@@ -100,7 +103,7 @@ struct Pixels16 {
 [[gnu::always_inline]] inline Channels deinterleave(const Pixels16& pixels) {
   Quad rg[kQuads];
   Quad ba[kQuads];
-  for (int q = 0; q < kQuads; ++q) {
+  for (size_t q = 0; q < kQuads; ++q) {
     const auto a = reinterpret_cast<Quad>(pixels.part[2 * q]);
     const auto b = reinterpret_cast<Quad>(pixels.part[2 * q + 1]);
     rg[q] = __builtin_shufflevector(a, b, 0, 2, 4, 6);
@@ -123,7 +126,7 @@ struct Pixels16 {
 [[gnu::always_inline]] inline Pixels16 lerp8(const Pixels16& a, const Pixels16& b, const Pixels16& keep,
                                              const Pixels16& weight) {
   Pixels16 out;
-  for (int i = 0; i < kLanes / 2; ++i)
+  for (size_t i = 0; i < kParts; ++i)
     out.part[i] = (a.part[i] * keep.part[i] + b.part[i] * weight.part[i] + 128) >> 8;
   return out;
 }
@@ -131,7 +134,7 @@ struct Pixels16 {
 /// 256 − weight in every channel.
 [[gnu::always_inline]] inline Pixels16 complement256(const Pixels16& weight) {
   Pixels16 out;
-  for (int i = 0; i < kLanes / 2; ++i) out.part[i] = 256 - weight.part[i];
+  for (size_t i = 0; i < kParts; ++i) out.part[i] = 256 - weight.part[i];
   return out;
 }
 
@@ -139,7 +142,7 @@ struct Pixels16 {
 /// p + (p >> 8) is at most 65,407, so it fits.
 [[gnu::always_inline]] inline Pixels16 multiply_unorm8(const Pixels16& a, const Pixels16& b) {
   Pixels16 out;
-  for (int i = 0; i < kLanes / 2; ++i) {
+  for (size_t i = 0; i < kParts; ++i) {
     const Channels8 product = a.part[i] * b.part[i] + 128;
     out.part[i] = (product + (product >> 8)) >> 8;
   }
