@@ -224,7 +224,16 @@ SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const
       std::min({values.v[kDepth][0], values.v[kDepth][1], values.v[kDepth][2]}) * kDepthScale;
   const double depth_high =
       std::max({values.v[kDepth][0], values.v[kDepth][1], values.v[kDepth][2]}) * kDepthScale;
-  out.depth_inside = depth_low >= depth_margin && depth_high <= kDepthScale - depth_margin;
+  // Steep planes (slivers) are left to the clamp: there the double-precision coefficients and the
+  // origin's value, far outside the range, may round by more than the slack.
+  const double depth_d1 = values.v[kDepth][1] - values.v[kDepth][0];
+  const double depth_d2 = values.v[kDepth][2] - values.v[kDepth][0];
+  const double depth_slope = (std::fabs(depth_d1) * (std::fabs(x2) + std::fabs(y2)) +
+                              std::fabs(depth_d2) * (std::fabs(x1) + std::fabs(y1))) *
+                             std::fabs(inverse_determinant) * kDepthScale;
+  constexpr double kMaxUnclampedSlope = 68719476736.0;  // 2^36 units per pixel
+  out.depth_inside = depth_low >= depth_margin && depth_high <= kDepthScale - depth_margin &&
+                     depth_slope < kMaxUnclampedSlope;
   // Only the interpolants the state reads (the fill stage reads the same sets).
   set_up_planes(kDepth, kDepth + 1, kDepthScale);
   set_up_planes(kQ, kQ + 1, kQScale);
