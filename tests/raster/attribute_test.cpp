@@ -150,6 +150,36 @@ TEST(Attributes, ColoursOutsideZeroToOneAreClamped) {
   EXPECT_EQ(canvas.pixel(10, 10), (Rgba8{255, 0, 255, 255}));
 }
 
+// A colour that is the same at every vertex reaches every covered pixel rounded to the nearest
+// 8-bit step, whatever the vertices' w: the plane carries c · 255 + ½, truncated per pixel.
+TEST(Attributes, ConstantColourRoundsToTheNearestEightBitStep) {
+  for (double w : {1.0, 0.25, 7.0}) {
+    for (int step = 0; step <= 255; step += 15) {
+      for (double fraction : {0.3, 0.7}) {
+        const float c = std::min(1.0f, static_cast<float>((step + fraction) / 255.0));
+        const int expected = std::min(255, fraction < 0.5 ? step : step + 1);
+        const glm::vec4 colour{c, c, c, 1.0f};
+        std::vector<ClipVertex> tri = {
+            window_vertex(0, 0, kAttributeSize, kAttributeSize, colour, 0.0, w),
+            window_vertex(64, 0, kAttributeSize, kAttributeSize, colour, 0.0, w * 3.0),
+            window_vertex(0, 64, kAttributeSize, kAttributeSize, colour, 0.0, w * 0.5)};
+        for (FillPath path : {FillPath::kScalar, FillPath::kVector}) {
+          Canvas canvas(kAttributeSize, kAttributeSize);
+          RenderState state = plain_state(kAttributeSize, kAttributeSize);
+          state.fill_path = path;
+          draw_triangles(state, tri, canvas.target());
+          for (int y = 0; y < 60; y += 7) {
+            for (int x = 0; x + y < 60; x += 5) {
+              ASSERT_EQ(canvas.pixel(x, y).r, expected)
+                  << "step " << step << " + " << fraction << ", w " << w << " at " << x << "," << y;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(Attributes, SecondaryColourIsAddedWhenEnabled) {
   std::vector<ClipVertex> tri = {
       window_vertex(0, 0, kAttributeSize, kAttributeSize, {0.5f, 0.2f, 0.9f, 0.6f}),

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <limits>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "gazelight/raster/tile_renderer.hpp"
@@ -108,6 +109,57 @@ TEST(Texture, BilinearIsExactAtTexelCentresAndBlendsBetween) {
   EXPECT_NEAR(centre.r, 128, 1);
   EXPECT_NEAR(centre.g, 139, 1);  // (0 + 100 + 200 + 255) / 4 = 138.75
   EXPECT_NEAR(centre.b, 79, 1);   // (0 + 20 + 40 + 255) / 4 = 78.75
+}
+
+// sample_fixed()'s bilinear filter against its definition written out here: the 2 × 2 texels
+// around (u − 128, v − 128) in 1/256 texel, two 8-bit lerps across, each rounded, one down.
+TEST(Texture, SampleFixedBilinearIsThreeRoundedLerps) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::vector<Rgba8> texels;
+  for (int i = 0; i < 16; ++i) {
+    texels.push_back({static_cast<uint8_t>(byte(rng)), static_cast<uint8_t>(byte(rng)),
+                      static_cast<uint8_t>(byte(rng)), static_cast<uint8_t>(byte(rng))});
+  }
+  const Texture t(4, 4, texels);
+  Sampler s;
+  s.filter = TextureFilter::kBilinear;
+  auto lerp = [](int a, int b, int w) { return (a * (256 - w) + b * w + 128) >> 8; };
+  std::uniform_int_distribution<int32_t> coordinate(-4096, 4096 + 1023);
+  for (int i = 0; i < 2000; ++i) {
+    const int32_t u = coordinate(rng);
+    const int32_t v = coordinate(rng);
+    const int32_t us = u - 128;
+    const int32_t vs = v - 128;
+    const int x0 = ((us >> 8) % 4 + 4) % 4;
+    const int y0 = ((vs >> 8) % 4 + 4) % 4;
+    const int x1 = (x0 + 1) % 4;
+    const int y1 = (y0 + 1) % 4;
+    const int wx = us & 255;
+    const int wy = vs & 255;
+    const Rgba8 got = sample_fixed(t, s, u, v);
+    for (int ch = 0; ch < 4; ++ch) {
+      auto c = [&](int x, int y) {
+        const Rgba8& texel = t.texel(x, y);
+        const uint8_t channels[4] = {texel.r, texel.g, texel.b, texel.a};
+        return static_cast<int>(channels[ch]);
+      };
+      const int expected = lerp(lerp(c(x0, y0), c(x1, y0), wx), lerp(c(x0, y1), c(x1, y1), wx), wy);
+      const uint8_t got_channels[4] = {got.r, got.g, got.b, got.a};
+      ASSERT_EQ(got_channels[ch], expected) << "u " << u << " v " << v << " channel " << ch;
+    }
+  }
+}
+
+// sample_fixed()'s nearest filter takes the texel holding (u, v), its lower edges included.
+TEST(Texture, SampleFixedNearestTakesTheTexelHoldingTheCoordinate) {
+  const Texture t = labelled_texture();
+  const Sampler s;  // nearest, repeat
+  EXPECT_EQ(sample_fixed(t, s, 0, 0), t.texel(0, 0));
+  EXPECT_EQ(sample_fixed(t, s, 255, 255), t.texel(0, 0));
+  EXPECT_EQ(sample_fixed(t, s, 256, 256), t.texel(1, 1));
+  EXPECT_EQ(sample_fixed(t, s, -1, 0), t.texel(3, 0)) << "just below 0 wraps to the last texel";
+  EXPECT_EQ(sample_fixed(t, s, 4 * 256 + 3 * 256, 2 * 256 + 1), t.texel(3, 0)) << "whole periods vanish";
 }
 
 TEST(Texture, BilinearClampReadsOnlyTheEdgeTexelAtTheBorder) {
