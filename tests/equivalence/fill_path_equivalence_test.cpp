@@ -61,11 +61,13 @@ void expect_identical(const Frame& reference, const Frame& candidate, const std:
 }
 
 Frame render(const RenderState& state, PixelFormat format, const std::vector<ClipVertex>& vertices, int width,
-             int height) {
+             int height, uint64_t* fragments = nullptr) {
   Frame frame{ColorBuffer(width, height, format), DepthBuffer(width, height)};
   frame.color.clear({30, 60, 90, 200});
   frame.depth.clear(0.75);
-  draw_triangles(state, vertices, RenderTarget{frame.color.view(), frame.depth.view()});
+  DrawStats stats;
+  draw_triangles(state, vertices, RenderTarget{frame.color.view(), frame.depth.view()}, &stats);
+  if (fragments != nullptr) *fragments = stats.fragments_written;
   return frame;
 }
 
@@ -93,8 +95,19 @@ TEST(FillPathEquivalence, RandomTrianglesUnderEveryState) {
         scalar.fill_path = FillPath::kScalar;
         RenderState vector = state;
         vector.fill_path = FillPath::kVector;
-        expect_identical(render(scalar, format, vertices, kWidth, kHeight),
-                         render(vector, format, vertices, kWidth, kHeight), describe(state, format));
+        uint64_t scalar_fragments = 0;
+        uint64_t vector_fragments = 0;
+        expect_identical(render(scalar, format, vertices, kWidth, kHeight, &scalar_fragments),
+                         render(vector, format, vertices, kWidth, kHeight, &vector_fragments),
+                         describe(state, format));
+        EXPECT_EQ(scalar_fragments, vector_fragments) << describe(state, format);
+        // The random triangles reach in front of the cleared depth (0.75): the functions that pass
+        // nearer fragments, or no depth test, must draw.
+        const auto f = static_cast<DepthFunc>(func);
+        if (!state.depth_test || f == DepthFunc::kLess || f == DepthFunc::kLequal ||
+            f == DepthFunc::kNotequal || f == DepthFunc::kAlways) {
+          EXPECT_GT(vector_fragments, 0u) << describe(state, format) << " must draw";
+        }
         ++combinations;
       }
     }
@@ -300,8 +313,13 @@ TEST_P(FillPathEquivalenceTenThousand, SmallAndLargeTriangles) {
   scalar.fill_path = FillPath::kScalar;
   RenderState vector = state;
   vector.fill_path = FillPath::kVector;
-  expect_identical(render(scalar, format, vertices, 320, 240), render(vector, format, vertices, 320, 240),
+  uint64_t scalar_fragments = 0;
+  uint64_t vector_fragments = 0;
+  expect_identical(render(scalar, format, vertices, 320, 240, &scalar_fragments),
+                   render(vector, format, vertices, 320, 240, &vector_fragments),
                    "10,000 triangles, state " + std::to_string(index) + " " + describe(state, format));
+  EXPECT_EQ(scalar_fragments, vector_fragments);
+  EXPECT_GT(vector_fragments, 10000u) << "the triangles must actually draw";
 }
 
 // The first six states only (one textured, two RGB565): the scalar reference's large textured

@@ -190,16 +190,12 @@ TEST(Texture, NonFiniteAndHugeCoordinatesAreSafe) {
       EXPECT_EQ(sample(t, s, nan, 0.5f), t.texel(0, 0));
       EXPECT_EQ(sample(t, s, 0.5f, inf), t.texel(0, 0));
       EXPECT_EQ(sample(t, s, -inf, -inf), t.texel(0, 0));
-      // Large but finite: must read some texel of the texture without overflow (UBSan checks).
+      // Large but finite, beyond ±2^22 texels: read as coordinate 0 on that axis, without overflow
+      // (UBSan checks).
       for (float big : {1e30f, -1e30f, 3e9f, -3e9f, 16777216.0f}) {
-        const Rgba8 p = sample(t, s, big, big);
-        bool found = false;
-        for (int y = 0; y < 2; ++y) {
-          for (int x = 0; x < 4; ++x) {
-            found = found || (filter == TextureFilter::kNearest ? p == t.texel(x, y) : true);
-          }
-        }
-        EXPECT_TRUE(found);
+        EXPECT_EQ(sample(t, s, big, big), sample_fixed(t, s, 0, 0)) << big;
+        EXPECT_EQ(sample(t, s, big, 0.625f), sample_fixed(t, s, 0, 320))
+            << big << ": t = 0.625 is 320/256 texels";
       }
     }
   }
