@@ -1,5 +1,5 @@
-// Per-fragment operations (private to raster/): colour conversion, texture environment,
-// secondary colour, depth test and blending, all in exact 8-bit integer arithmetic.
+// Per-fragment operations (private to raster/): texture environment, secondary colour, depth test
+// and blending, all in exact 8-bit integer arithmetic.
 #pragma once
 
 #include <cstdint>
@@ -19,13 +19,6 @@ constexpr uint8_t multiply_unorm8(uint32_t a, uint32_t b) {
 constexpr uint8_t divide_by_255(uint32_t x) {
   const uint32_t biased = x + 128u;
   return static_cast<uint8_t>((biased + (biased >> 8)) >> 8);
-}
-
-/// A colour channel in [0, 1] (clamped; NaN reads 0) to an 8-bit value, rounded to nearest.
-inline uint8_t to_unorm8(float channel) {
-  const float clamped = channel > 0.0f ? (channel < 1.0f ? channel : 1.0f) : 0.0f;
-  // NOLINTNEXTLINE(bugprone-incorrect-roundings): the value is never negative
-  return static_cast<uint8_t>(clamped * 255.0f + 0.5f);
 }
 
 /// GL's texture environment for an RGBA texture; `fragment` is the interpolated primary colour.

@@ -151,7 +151,8 @@ Output light(const PreparedLighting& prepared, Path path, const NormalTransform&
 
 // The same bits, or both NaN: which NaN an operation on two NaN operands returns depends on their
 // order, which IEEE 754 leaves open and the compiler may swap in a commutative operation, so only
-// NaN-ness is part of the result (and every consumer treats all NaNs alike: to_unorm8() reads 0).
+// NaN-ness is part of the result (and every consumer treats all NaNs alike: the rasterizer's
+// triangle setup reads a NaN colour channel as 0).
 bool same_bits(float got, float want) {
   if (std::isnan(got) || std::isnan(want)) return std::isnan(got) && std::isnan(want);
   return std::bit_cast<uint32_t>(got) == std::bit_cast<uint32_t>(want);
