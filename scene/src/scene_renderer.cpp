@@ -13,6 +13,18 @@ uint8_t to_byte(float channel) {
   return static_cast<uint8_t>(std::lround(std::clamp(channel, 0.0f, 1.0f) * 255.0f));
 }
 
+// Sorts by distance, `farther_first` or nearer first; the object index breaks ties. std::sort
+// (introsort) allocates nothing, unlike std::stable_sort.
+void sort_by_distance(std::span<DrawItem> items, bool farther_first) {
+  std::sort(items.begin(), items.end(), [farther_first](const DrawItem& a, const DrawItem& b) {
+    if (a.distance_squared != b.distance_squared) {
+      return farther_first ? a.distance_squared > b.distance_squared
+                           : a.distance_squared < b.distance_squared;
+    }
+    return a.object < b.object;
+  });
+}
+
 }  // namespace
 
 void LightingScratch::resize(size_t n) {
@@ -62,22 +74,11 @@ bool light_mesh(const lighting::PreparedLighting& prepared, lighting::Path path,
 }
 
 void sort_back_to_front(std::span<DrawItem> items) {
-  // std::sort (introsort) allocates nothing, unlike std::stable_sort; the index breaks ties.
-  std::sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
-    if (a.distance_squared != b.distance_squared) {
-      return a.distance_squared > b.distance_squared;
-    }
-    return a.object < b.object;
-  });
+  sort_by_distance(items, true);
 }
 
 void sort_front_to_back(std::span<DrawItem> items) {
-  std::sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
-    if (a.distance_squared != b.distance_squared) {
-      return a.distance_squared < b.distance_squared;
-    }
-    return a.object < b.object;
-  });
+  sort_by_distance(items, false);
 }
 
 bool order_independent(const ObjectRenderState& state) {
