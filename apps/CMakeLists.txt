@@ -2,23 +2,23 @@
 add_library(gazelight_run_loop STATIC run_loop.cpp run_pose_source.cpp run_tracker_source.cpp run_latency_chart.cpp)
 target_include_directories(gazelight_run_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gazelight_run_loop PUBLIC gazelight::engine gazelight::hmd gazelight::platform)
-# Live V4L2 video textures of `gazelight run --video` (issue 8).
+# Live V4L2 video textures of `gazelight run --video`.
 target_sources(gazelight_run_loop PRIVATE run_video_source.cpp)
 gazelight_configure_target(gazelight_run_loop)
-# cli_app.cpp is the only TU that includes CLI11 (each one that does pays 9-18 s of compile CPU): the
-# cmd_*.cpp subcommands take the plain option structs of their cmd_*.hpp.
+# cli_app.cpp is the only TU that includes CLI11 (its headers are costly to compile, in every TU that
+# includes them): the cmd_*.cpp subcommands take the plain option structs of their cmd_*.hpp.
 add_executable(gazelight main.cpp cli_app.cpp text_input.cpp cmd_vdl_eval.cpp cmd_render.cpp cmd_light_eval.cpp cmd_track.cpp cmd_hmd.cpp cmd_run.cpp cmd_figure.cpp cmd_video.cpp)
 target_link_libraries(gazelight PRIVATE gazelight_run_loop gazelight_display_window gazelight::engine gazelight::scene gazelight::lighting gazelight::raster
                                         gazelight::platform gazelight::hmd CLI11::CLI11
                                         nlohmann_json::nlohmann_json)
 gazelight_configure_target(gazelight)
-# `gazelight bench` (issue 5): the frame-latency harness. The Mesa rows need OSMesa (built without them
+# `gazelight bench`: the frame-latency harness. The Mesa rows need OSMesa (built without them
 # only where it is absent); allocations are counted by the replacement operator new of
 # core/allocation_counter (compiled out in sanitizer builds).
 target_sources(gazelight PRIVATE cmd_bench.cpp bench_frames.cpp bench_report.cpp bench_mesa.cpp)
 # --latency measures a Flock of Birds on a pty too: the project's bird emulator runs in-process.
 target_sources(gazelight PRIVATE bench_latency.cpp)
-# --video DEVICE: the live video texture section (issue 8), through gazelight_run_loop's RunVideoSources.
+# --video DEVICE: the live video texture section, through gazelight_run_loop's RunVideoSources.
 target_sources(gazelight PRIVATE bench_video.cpp)
 target_link_libraries(gazelight PRIVATE gazelight_bird_emulator)
 target_link_libraries(gazelight PRIVATE gazelight_allocation_counter)

@@ -1,4 +1,4 @@
-// Tracker latency for `gazelight bench --latency | --tracker SOURCE` (issue 7): stereo frames paced at
+// Tracker latency for `gazelight bench --latency | --tracker SOURCE`: stereo frames paced at
 // the HMD's refresh rate, each latching one head pose from a live or replayed tracker as `gazelight
 // run` does (apps/run_pose_source.hpp), then rendering and presenting both eyes. Two intervals per
 // frame: tracker read → pose latched (the age of the newest sample when the frame takes it; the

@@ -1,4 +1,4 @@
-// Live video textures for `gazelight bench --video DEVICE` (issue 8): DEVICE is bound to the scene's
+// Live video textures for `gazelight bench --video DEVICE`: DEVICE is bound to the scene's
 // screen texture exactly as `gazelight run --video` binds it (apps/run_video_source.hpp), then
 // stereo frames are paced at the HMD's refresh rate, each taking the newest camera frame into the
 // texture before the eyes render, as `gazelight run` does. Per frame: the time of

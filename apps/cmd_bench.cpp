@@ -159,7 +159,8 @@ Result<std::vector<double>> run_mesa_child(const MesaRow& row, const BenchOption
   }
   env.push_back("GALLIUM_DRIVER=" + row.driver);
   if (row.lp_threads >= 0) env.push_back("LP_NUM_THREADS=" + std::to_string(row.lp_threads));
-  // Mesa's best setting: no glibc heap trimming after each draw (../shared/design/gl-lighting.md).
+  // Mesa's best setting: no glibc heap trimming after each of llvmpipe's draws, which would otherwise
+  // dominate its frame time (docs/performance.md, "How to measure").
   env.push_back("MALLOC_TRIM_THRESHOLD_=268435456");
   std::vector<char*> argv, envp;
   for (std::string& a : args) argv.push_back(a.data());

@@ -15,8 +15,8 @@ endif()
 
 # Libraries and programs compile per source by default: clang-tidy reads the release build's
 # compile_commands.json one source at a time. The sanitizer and ARM presets, which nobody lints and
-# CI builds from scratch, batch them as the tests are batched (below): 40-55% less compile CPU for
-# hmd, scene and apps, measured with the asan flags.
+# CI builds from scratch, batch them as the tests are batched (below), which saves much of their
+# compile CPU (docs/performance.md, "What the ARM builds cost in CI").
 option(GAZELIGHT_UNITY_LIBRARIES "Compile the libraries' and programs' sources in unity batches" OFF)
 
 function(gazelight_configure_target target)

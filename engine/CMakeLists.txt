@@ -3,6 +3,6 @@
 gazelight_add_module(engine
   SOURCES src/scene_graph.cpp src/frame_loop.cpp src/head_path.cpp src/frame_stats.cpp src/lamp_flare.cpp
           src/effective_lights.cpp  # the head lamp and scaled lights, shared with the Mesa bench
-          src/eye_workers.cpp  # one persistent worker per eye (bench; issue 5)
-          src/video_texture.cpp  # live V4L2 frames into a scene texture (issue 8)
+          src/eye_workers.cpp  # one persistent worker per eye (gazelight run and bench)
+          src/video_texture.cpp  # live V4L2 frames into a scene texture
   PUBLIC_DEPS gazelight::scene gazelight::lighting gazelight::raster gazelight::hmd Threads::Threads)

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # Compile options for the test programs and their helpers only, after the build type's: the release and ARM
-# presets build them at -O1 (20-40% less compile CPU per test file) while the libraries under test keep -O3.
+# presets build them at -O1 (less compile CPU per test file) while the libraries under test keep -O3.
 set(GAZELIGHT_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options for everything under tests/")
 add_compile_options(${GAZELIGHT_TEST_COMPILE_OPTIONS})
 include(${PROJECT_SOURCE_DIR}/cmake/GazelightEmulator.cmake)

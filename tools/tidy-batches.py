@@ -3,8 +3,7 @@
 
 clang-tidy spends most of its time parsing and walking the standard, GLM and JSON headers that every
 source includes; a batch of up to BATCH sources that compile with the same flags is parsed once, as
-the unity builds compile them (measured on scene/: 8 sources 86.6 CPU-s one by one, 19.0 as a
-batch). The members are #included by absolute path, so their diagnostics count as diagnostics in
+the unity builds compile them (docs/performance.md, "CI time"). The members are #included by absolute path, so their diagnostics count as diagnostics in
 headers: .clang-tidy's HeaderFilterRegex must match every linted directory.
 
 Usage: tidy-batches.py DATABASE_DIR OUT_DIR SHARD SHARDS FILE...

@@ -78,8 +78,8 @@ Result<std::unique_ptr<EyeWorkers>> EyeWorkers::create(std::array<std::unique_pt
     if (!status.ok()) return Error{"eye workers: eye " + std::to_string(i) + ": " + status.error().message};
     loop.tile_renderer().set_publish_signal(&workers->signals_[i].wake);
     // With one thread nobody shares an eye's tiles, and binning only costs: the fill re-enters once
-    // per tile a triangle touches (helicopter V8: 7.6% more instructions, 7-12% more raster time on
-    // an idle x86, docs/performance.md). Draw immediately; the frames are the same bits.
+    // per tile a triangle touches (docs/performance.md, "What matters for speed"). Draw
+    // immediately; the frames are the same bits.
     loop.set_tile_binning(threads >= 2);
   }
   workers->threads_ = threads;

@@ -191,7 +191,7 @@ TEST_F(RunCli, BadStereoModeIsBadInput) {
   EXPECT_THAT(r.err, HasSubstr("--stereo 'anaglyph'"));
 }
 
-// Live video (issue 8): a device that is not there is bad input naming it, before anything is written.
+// Live video: a device that is not there is bad input naming it, before anything is written.
 TEST_F(RunCli, MissingVideoDeviceIsBadInputNamingItAndWritesNothing) {
   const ProcessResult r =
       run("scenes/tv-room.json --video /dev/video-gazelight-missing --frames 1 --out '" + path("out") + "'");

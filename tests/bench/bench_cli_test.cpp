@@ -177,7 +177,7 @@ TEST(BenchCli, MoreThreadsThanTheEyeWorkersTakeIsRejected) {
   EXPECT_NE(run.err.find("threads"), std::string::npos) << run.err;
 }
 
-// Tracker latency (issue 7): the scene's head path replayed and the bird emulator on a pty, each
+// Tracker latency: the scene's head path replayed and the bird emulator on a pty, each
 // through the frame loop's late latch; JSON rows, the text table and the chart.
 TEST(BenchCli, TrackerLatencyOfTheReplayedHeadPathAndTheEmulatedBird) {
   const std::string dir = test_dir();
@@ -225,7 +225,7 @@ TEST(BenchCli, TrackerThatCannotOpenFailsNamingIt) {
   EXPECT_NE(run.out.find("not measured"), std::string::npos) << run.out;
 }
 
-// Live video (issue 8): the host has no capture device, so here --video must name the device that
+// Live video: the host has no capture device, so here --video must name the device that
 // does not open (or the scene that has no screen for it) and exit 2 before anything is measured or
 // written. The measurement itself runs against vivid in the HIL guest (hil_video_guest, VividBench).
 TEST(BenchCli, VideoDeviceThatDoesNotOpenIsBadInputNamingIt) {

@@ -1,7 +1,7 @@
 // Eye-parallel rendering: both eyes of a stereo frame, each with its own FrameLoop (FrameLoop keeps
 // per-frame scratch, so one instance per thread) and its own colour and depth memory in pages no
-// other eye touches (two threads writing one side-by-side buffer were measured to gain nothing:
-// ../shared/design/performance-notes.md). The caller composes the eyes into its scan-out afterwards.
+// other eye touches (two threads writing one shared side-by-side buffer gain nothing). The caller
+// composes the eyes into its scan-out afterwards.
 //
 // `threads` is the total number of render threads. With one, both eyes render on the calling
 // thread, left then right. With two or more, the right eye has a persistent worker thread and the
@@ -13,7 +13,7 @@
 // idle but takes the other eye's unclaimed tiles (raster::TileRenderer::help_fill(), the same atomic
 // tile counter the owner's threads use) until that eye is done too, blocking on an atomic wait
 // (futex) whenever the other eye has no tiles open. So two cores of unequal speed (big.LITTLE, or
-// this machine's two CPUs) finish a frame together as long as the slower eye is still filling
+// virtual CPUs on busier hosts) finish a frame together as long as the slower eye is still filling
 // tiles; its serial part (update, controllers, lighting, vertex stage, binning) is not shared.
 // render_single() lets the worker fill tiles of the one eye the same way. Which thread fills a tile
 // does not change its bits. After create() nothing allocates and nothing throws; render() returns

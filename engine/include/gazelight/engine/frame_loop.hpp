@@ -38,9 +38,9 @@ struct FrameTimings {
 /// Where a scene light is attached.
 enum class LightParent : unsigned char { kWorld, kNode, kHead };
 
-/// Tile edge of the binned eye renderers. The fill re-enters once per tile a triangle touches:
-/// against 64-pixel tiles, 128 cut the helicopter V8 stereo frame on two threads from 6.21 / 5.87 to
-/// 5.74 / 5.56 ms on an idle x86 (docs/performance.md), with 20 tiles per 640×480 eye left to share.
+/// Tile edge of the binned eye renderers. The fill re-enters once per tile a triangle touches, so
+/// larger tiles cost less; 128 still leaves 20 tiles per 640×480 eye for the other eye's thread to
+/// take (measured against 64 and 256: docs/performance.md, "What matters for speed").
 inline constexpr int kEyeTileSize = 128;
 
 class FrameLoop {
