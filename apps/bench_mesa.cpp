@@ -16,9 +16,10 @@
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/lighting/gl_state.hpp"
 #include "gazelight/platform/image_io.hpp"
+#include "gazelight/scene/draw_order.hpp"
 #include "gazelight/scene/mesh.hpp"
+#include "gazelight/scene/object_draw.hpp"
 #include "gazelight/scene/scene_graph_desc.hpp"
-#include "gazelight/scene/scene_renderer.hpp"
 #endif
 
 namespace gazelight::apps {
@@ -61,7 +62,8 @@ struct EyeState {
   glm::vec3 position{0.0f};
   std::vector<GlLight> lights;
   std::vector<glm::mat4> object_world;
-  std::vector<float> beam_intensity;  // per object, 1 when it is not a visible beam
+  std::vector<glm::vec3> world_centres;  // per object, its bounding box's centre
+  std::vector<float> brightness;         // per object (FrameLoop::object_brightness())
 };
 
 GLenum depth_func(raster::DepthFunc f) {
@@ -101,33 +103,18 @@ GLint tex_env(raster::TexEnv env) {
 class MesaScene {
  public:
   MesaScene(engine::FrameLoop& loop, const scene::SceneGraphDesc& desc, int eye_width, int eye_height)
-      : loop_(loop), eye_width_(eye_width), eye_height_(eye_height) {
+      : loop_(loop), eye_width_(eye_width), eye_height_(eye_height), draw_order_(loop.scene()) {
     const scene::Scene& s = loop.scene();
-    luminous_.assign(s.objects.size(), 0);
-    for (const scene::LuminousDesc& l : desc.luminous) {
-      const int node = loop.graph().find(l.object);
-      if (node >= 0 && static_cast<size_t>(node) < s.objects.size()) luminous_[static_cast<size_t>(node)] = 1;
-    }
-    beam_light_.assign(s.objects.size(), -1);
-    for (const scene::BeamVisualDesc& b : desc.beams) {
-      const int node = loop.graph().find(b.object);
-      if (node >= 0 && static_cast<size_t>(node) < s.objects.size())
-        beam_light_[static_cast<size_t>(node)] = b.light;
-    }
     if (desc.head_lamp) {
       has_head_lamp_ = true;
       head_lamp_ = engine::head_lamp_light(*desc.head_lamp);
     }
-    for (const scene::SceneObject& object : s.objects) {
+    for (const scene::SceneObject& object : s.objects)
       local_centres_.push_back(scene::compute_bounds(s.meshes[object.mesh]).centre());
-      (object.render.blend == raster::BlendMode::kOff ? opaque_ : blended_)
-          .push_back(static_cast<uint32_t>(&object - s.objects.data()));
-    }
-    draw_order_.resize(s.objects.size());
     size_t most_colors = 0;
     for (const scene::SceneObject& object : s.objects)
       most_colors = std::max(most_colors, object.vertex_colors.size());
-    beam_colors_.resize(most_colors);
+    scaled_colors_.resize(most_colors);
   }
 
   size_t gl_light_count() const { return loop_.scene().lighting.lights.size() + (has_head_lamp_ ? 1 : 0); }
@@ -152,11 +139,12 @@ class MesaScene {
     if (has_head_lamp_)
       out.lights.push_back({engine::scaled_light(head_lamp_, -loop_.head_lamp_intensity()), true});
     out.object_world.clear();
-    out.beam_intensity.clear();
-    for (size_t i = 0; i < s.objects.size(); ++i) {
+    out.world_centres.clear();
+    out.brightness.clear();
+    for (uint32_t i = 0; i < s.objects.size(); ++i) {
       out.object_world.push_back(loop_.graph().world(i));
-      const int beam = beam_light_[i];
-      out.beam_intensity.push_back(beam >= 0 ? loop_.light_intensity(static_cast<size_t>(beam)) : 1.0f);
+      out.world_centres.emplace_back(loop_.graph().world(i) * glm::vec4(local_centres_[i], 1.0f));
+      out.brightness.push_back(loop_.object_brightness(i));
     }
   }
 
@@ -204,16 +192,9 @@ class MesaScene {
       glLoadMatrixf(glm::value_ptr(e.lights[i].eye_space ? glm::mat4(1.0f) : e.view));
       lighting::load_gl_light(GL_LIGHT0 + static_cast<GLenum>(i), e.lights[i].light);
     }
-    size_t count = 0;
-    for (const uint32_t index : opaque_) draw_order_[count++] = scene::DrawItem{index, 0.0f};
-    const size_t first_blended = count;
-    for (const uint32_t index : blended_) {
-      const glm::vec3 offset =
-          glm::vec3(e.object_world[index] * glm::vec4(local_centres_[index], 1.0f)) - e.position;
-      draw_order_[count++] = scene::DrawItem{index, glm::dot(offset, offset)};
-    }
-    scene::sort_back_to_front(std::span<scene::DrawItem>(draw_order_).subspan(first_blended));
-    for (const scene::DrawItem& item : draw_order_) draw_object(e, item.object);
+    // The frame loop's order, so both sides reject the same hidden pixels early.
+    for (const scene::DrawItem& item : draw_order_.sort(e.position, e.world_centres))
+      draw_object(e, item.object);
   }
 
   void draw_object(const EyeState& e, uint32_t index) {
@@ -221,7 +202,7 @@ class MesaScene {
     const scene::SceneObject& object = s.objects[index];
     const scene::Mesh& mesh = s.meshes[object.mesh];
     glLoadMatrixf(glm::value_ptr(e.view * e.object_world[index]));
-    const bool lit = object.material.has_value() && luminous_[index] == 0;
+    const bool lit = object.material.has_value() && !loop_.is_luminous(index);
     glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
     if (lit) {
       glEnable(GL_LIGHTING);
@@ -233,24 +214,20 @@ class MesaScene {
     } else {
       glDisable(GL_LIGHTING);
       glDisableClientState(GL_NORMAL_ARRAY);
-      const float beam = e.beam_intensity[index];
+      // The frame loop's unlit colours: a beam's scale by its lamp's intensity.
+      const float brightness = e.brightness[index];
       if (!object.vertex_colors.empty()) {
         glEnableClientState(GL_COLOR_ARRAY);
-        if (beam_light_[index] < 0) {
+        if (brightness == 1.0f) {
           glColorPointer(4, GL_FLOAT, 0, object.vertex_colors.data());
         } else {
-          // A beam's vertex colours scale by its lamp's intensity, as the frame loop draws them.
-          for (size_t i = 0; i < object.vertex_colors.size(); ++i) {
-            const glm::vec4& c = object.vertex_colors[i];
-            beam_colors_[i] = glm::vec4(glm::vec3(c) * beam, std::min(1.0f, c.a * beam));
-          }
-          glColorPointer(4, GL_FLOAT, 0, beam_colors_.data());
+          for (size_t i = 0; i < object.vertex_colors.size(); ++i)
+            scaled_colors_[i] = scene::scaled_color(object.vertex_colors[i], brightness);
+          glColorPointer(4, GL_FLOAT, 0, scaled_colors_.data());
         }
       } else {
         glDisableClientState(GL_COLOR_ARRAY);
-        const glm::vec4 c = beam_light_[index] >= 0 ? glm::vec4(glm::vec3(object.color) * beam,
-                                                                std::min(1.0f, object.color.a * beam))
-                                                    : object.color;
+        const glm::vec4 c = scene::scaled_color(object.color, brightness);
         glColor4f(c.r, c.g, c.b, c.a);
       }
     }
@@ -313,15 +290,12 @@ class MesaScene {
     raster::ColorBuffer color;
     raster::DepthBuffer depth;
   } probe_;
-  std::vector<uint8_t> luminous_;
-  std::vector<int> beam_light_;
   bool has_head_lamp_ = false;
   lighting::Light head_lamp_;
   std::vector<glm::vec3> local_centres_;
-  std::vector<uint32_t> opaque_, blended_;
-  std::vector<scene::DrawItem> draw_order_;
+  scene::DrawOrder draw_order_;
   std::vector<GLuint> textures_;
-  std::vector<glm::vec4> beam_colors_;  // a beam's vertex colours scaled by its intensity
+  std::vector<glm::vec4> scaled_colors_;  // vertex colours at an object's brightness
 };
 
 }  // namespace

@@ -27,7 +27,11 @@ uint8_t to_byte(float channel) {
 }  // namespace
 
 FrameLoop::FrameLoop(scene::Scene scene, SceneGraph graph, HeadPath head_path)
-    : scene_(std::move(scene)), graph_(std::move(graph)), head_path_(std::move(head_path)) {}
+    : scene_(std::move(scene)),
+      graph_(std::move(graph)),
+      head_path_(std::move(head_path)),
+      draw_order_(scene_),
+      drawer_(scene_, 1) {}  // room for a head lamp
 
 Result<std::unique_ptr<FrameLoop>> FrameLoop::load(const std::string& path) {
   Result<scene::Scene> scene = scene::load_scene(path);
@@ -146,24 +150,15 @@ Status FrameLoop::configure(const scene::SceneGraphDesc& desc) {
   flare_strength_.assign(flares_.size(), 0.0f);
   if (Status status = set_render_threads(1); !status.ok()) return Error{file + ": " + status.error().message};
 
-  size_t largest_mesh = 0;
-  for (uint32_t i = 0; i < object_count; ++i) {
-    const scene::SceneObject& object = scene_.objects[i];
-    largest_mesh = std::max(largest_mesh, scene_.meshes[object.mesh].vertex_count());
-    (object.render.blend == raster::BlendMode::kOff ? opaque_objects_ : blended_objects_).push_back(i);
-    if (object.render.blend == raster::BlendMode::kOff && !scene::order_independent(object.render))
-      opaque_reorderable_ = false;
-  }
-  draw_order_.resize(object_count);
-  scratch_.resize(largest_mesh);
-  lit_.resize(largest_mesh);
+  world_centres_.resize(object_count);
   eye_lights_.resize(light_count + (has_head_lamp_ ? 1 : 0));
   // Validate the lights once (prepare() reuses its buffers afterwards, so frames allocate nothing).
   lighting::SurfaceState surface;
   surface.model = scene_.lighting.light_model.value_or(lighting::LightModel{});
   for (size_t i = 0; i < light_count; ++i) eye_lights_[i] = scene_.lighting.lights[i];
   if (has_head_lamp_) eye_lights_[light_count] = head_lamp_base_;
-  if (Status status = prepared_.prepare(surface, eye_lights_); !status.ok()) {
+  lighting::PreparedLighting validation;
+  if (Status status = validation.prepare(surface, eye_lights_); !status.ok()) {
     return Error{file + ": lights: " + status.error().message};
   }
   update(0.0);
@@ -313,21 +308,11 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
     raster::clear_color(target, background, &viewport);
     if (target.depth.values != nullptr) raster::clear_depth(target, 1.0, &viewport);
   }
-  size_t count = 0;
-  // Opaque objects front to back (when their order cannot matter), so hidden pixels fail the depth
-  // test before they are shaded; blended ones back to front.
-  auto draw_item = [&](uint32_t index) {
-    const glm::vec3 offset =
-        glm::vec3(graph_.world(index) * glm::vec4(local_centres_[index], 1.0f)) - camera.position;
-    return scene::DrawItem{index, glm::dot(offset, offset)};
-  };
-  for (const uint32_t index : opaque_objects_) draw_order_[count++] = draw_item(index);
-  if (opaque_reorderable_) scene::sort_front_to_back(std::span<scene::DrawItem>(draw_order_).first(count));
-  const size_t first_blended = count;
-  for (const uint32_t index : blended_objects_) draw_order_[count++] = draw_item(index);
-  scene::sort_back_to_front(std::span<scene::DrawItem>(draw_order_).subspan(first_blended));
+  for (size_t i = 0; i < world_centres_.size(); ++i)
+    world_centres_[i] = glm::vec3(graph_.world(i) * glm::vec4(local_centres_[i], 1.0f));
+  const std::span<const scene::DrawItem> order = draw_order_.sort(camera.position, world_centres_);
   t.raster_ms += elapsed_ms(start);
-  for (const scene::DrawItem& item : draw_order_)
+  for (const scene::DrawItem& item : order)
     draw_object(item.object, view, projection, target, viewport, t, stats);
   // Glare is in the eye, over everything: last, once the depth buffer can tell whether the lamp
   // is hidden (so the binned triangles are filled first).
@@ -371,71 +356,23 @@ void FrameLoop::draw_flares(const hmd::Camera& camera, const glm::mat4& view, co
   }
 }
 
-bool FrameLoop::light_object(uint32_t index, const glm::mat4& modelview) {
-  const scene::SceneObject& object = scene_.objects[index];
-  const scene::Mesh& mesh = scene_.meshes[object.mesh];
-  lighting::SurfaceState surface;
-  surface.model = scene_.lighting.light_model.value_or(lighting::LightModel{});
-  surface.material = *object.material;
-  if (!prepared_.prepare(surface, eye_lights_).ok()) return false;
-  return scene::light_mesh(prepared_, lighting::Path::kFloat, mesh, modelview, false, lit_);
-}
-
 void FrameLoop::draw_object(uint32_t index, const glm::mat4& view, const glm::mat4& projection,
                             const raster::RenderTarget& target, const raster::PixelRect& viewport,
                             FrameTimings& timings, raster::DrawStats* stats) {
-  const scene::SceneObject& object = scene_.objects[index];
-  const scene::Mesh& mesh = scene_.meshes[object.mesh];
-  const size_t n = mesh.vertex_count();
+  scene::ObjectDrawOptions options;
+  // Luminous objects are exempt from lighting (they are light sources, drawn as decals).
+  options.lighting = luminous_[index] == 0;
+  options.brightness = object_brightness(index);  // a visible beam follows its lamp
   const glm::mat4 modelview = view * graph_.world(index);
-  const glm::mat4 model_view_projection = projection * modelview;
 
   Clock::time_point start = Clock::now();
-  // Luminous objects are exempt from lighting (they are light sources, drawn as decals).
-  const bool lit = object.material.has_value() && luminous_[index] == 0 && light_object(index, modelview);
+  const bool lit = drawer_.light(index, modelview, eye_lights_, options);
   timings.lighting_ms += elapsed_ms(start);
 
   start = Clock::now();
-  const int beam = beam_of_object_[index];
-  // A visible beam's brightness follows its lamp's intensity.
-  const glm::vec4 color =
-      beam >= 0 ? glm::vec4(glm::vec3(object.color) * intensity_[static_cast<size_t>(beam)],
-                            std::min(1.0f, object.color.a * intensity_[static_cast<size_t>(beam)]))
-                : object.color;
-  const bool per_vertex_color = !object.vertex_colors.empty();
-  // A beam's vertex colours (e.g. fading from the lamp) scale by its intensity like its colour.
-  const float beam_scale = beam >= 0 ? intensity_[static_cast<size_t>(beam)] : 1.0f;
-  const glm::vec2 uv_scale = object.texture.uv_scale;
-  for (size_t i = 0; i < n; ++i) {
-    raster::ClipVertex& v = scratch_[i];
-    v.clip = model_view_projection * glm::vec4(mesh.positions[i], 1.0f);
-    if (lit) {
-      v.color = {lit_.r[i], lit_.g[i], lit_.b[i], lit_.a[i]};
-      v.secondary = {lit_.sr[i], lit_.sg[i], lit_.sb[i]};
-    } else {
-      v.color = per_vertex_color ? glm::vec4(glm::vec3(object.vertex_colors[i]) * beam_scale,
-                                             std::min(1.0f, object.vertex_colors[i].a * beam_scale))
-                                 : color;
-      v.secondary = glm::vec3(0.0f);
-    }
-    v.uv = mesh.uvs[i] * uv_scale;
-  }
-  raster::RenderState state;
-  state.viewport = viewport;
-  state.scissor_enabled = true;
-  state.scissor = viewport;
-  state.cull = object.render.cull;
-  state.blend = object.render.blend;
-  state.depth_test = object.render.depth_test;
-  state.depth_func = object.render.depth_func;
-  state.depth_write = object.render.depth_write;
-  if (object.texture.texture >= 0) {
-    state.texture = &scene_.textures[static_cast<size_t>(object.texture.texture)];
-    state.sampler = object.texture.sampler;
-    state.tex_env = object.texture.env;
-  }
-  // Binned, the triangles are set up now, so scratch_ is free for the next object at once.
-  rasterize(state, std::span<const raster::ClipVertex>(scratch_.data(), n), mesh.indices, target, stats);
+  const scene::ObjectDraw draw = drawer_.draw(index, modelview, projection, viewport, lit, options);
+  // Binned, the triangles are set up now, so the drawer's vertices are free for the next object.
+  rasterize(draw.state, draw.vertices, draw.indices, target, stats);
   timings.raster_ms += elapsed_ms(start);
 }
 

@@ -103,6 +103,11 @@ detail::FixedLight prepare_fixed_light(const detail::FloatLight& light, const Li
 
 }  // namespace
 
+void PreparedLighting::reserve(size_t lights) {
+  float_lights_.reserve(lights);
+  fixed_lights_.reserve(lights);
+}
+
 Status PreparedLighting::prepare(const SurfaceState& surface, std::span<const Light> eye_lights) {
   if (Status s = validate_light_model(surface.model, "light model"); !s) return s;
   if (Status s = validate_material_face(surface.material.front, "material front"); !s) return s;

@@ -21,9 +21,10 @@
 #include "gazelight/raster/rasterizer.hpp"
 #include "gazelight/raster/render_target.hpp"
 #include "gazelight/raster/tile_renderer.hpp"
+#include "gazelight/scene/draw_order.hpp"
+#include "gazelight/scene/object_draw.hpp"
 #include "gazelight/scene/scene.hpp"
 #include "gazelight/scene/scene_graph_desc.hpp"
-#include "gazelight/scene/scene_renderer.hpp"
 
 namespace gazelight::engine {
 
@@ -90,6 +91,12 @@ class FrameLoop {
   /// a controller), and the head lamp's intensity (Σ c1·A·D).
   float light_intensity(size_t light) const { return intensity_[light]; }
   float head_lamp_intensity() const { return head_lamp_intensity_; }
+  /// The factor an unlit object's colours were drawn at in the last render_eye(): a visible beam's
+  /// lamp intensity, 1 for every other object.
+  float object_brightness(uint32_t object) const {
+    const int beam = beam_of_object_[object];
+    return beam >= 0 ? intensity_[static_cast<size_t>(beam)] : 1.0f;
+  }
 
   /// Live textures (engine/video_texture.hpp): scene texture `index`, to rewrite its texels between
   /// frames (never while an eye renders); replacing it with another size is for setup only.
@@ -114,7 +121,6 @@ class FrameLoop {
   void draw_object(uint32_t object, const glm::mat4& view, const glm::mat4& projection,
                    const raster::RenderTarget& target, const raster::PixelRect& viewport,
                    FrameTimings& timings, raster::DrawStats* stats);
-  bool light_object(uint32_t object, const glm::mat4& modelview);
   // Draws through the tile renderer when binning, else at once.
   void rasterize(const raster::RenderState& state, std::span<const raster::ClipVertex> vertices,
                  std::span<const uint32_t> indices, const raster::RenderTarget& target,
@@ -163,14 +169,10 @@ class FrameLoop {
   // Per-frame scratch, sized by create().
   glm::mat4 camera_world_{1.0f};
   std::vector<lighting::Light> eye_lights_;
-  std::vector<scene::DrawItem> draw_order_;
-  std::vector<uint32_t> opaque_objects_, blended_objects_;
-  /// Every opaque object is scene::order_independent(): they are drawn front to back.
-  bool opaque_reorderable_ = true;
   std::vector<glm::vec3> local_centres_;
-  std::vector<raster::ClipVertex> scratch_;
-  lighting::PreparedLighting prepared_;
-  scene::LightingScratch lit_;
+  std::vector<glm::vec3> world_centres_;
+  scene::DrawOrder draw_order_;
+  scene::ObjectDrawer drawer_;
 };
 
 }  // namespace gazelight::engine

@@ -58,6 +58,8 @@ class PreparedLighting {
   /// Validates (validation.hpp; labels "material front", "light 3", ...) and precomputes.
   /// `eye_lights` are in eye space (see light_to_eye). On error the previous state is kept.
   Status prepare(const SurfaceState& surface, std::span<const Light> eye_lights);
+  /// Makes room for `lights` lights, so that prepare() with up to that many allocates nothing.
+  void reserve(size_t lights);
 
   const SurfaceState& surface() const { return surface_; }
   size_t light_count() const { return float_lights_.size(); }

@@ -1,0 +1,92 @@
+// One scene object turned into what the rasterizer draws for a frame: its vertices in clip space
+// with their lit (or given) colours and texture coordinates, and its render state. Every renderer
+// of scenes (the scene renderer, the engine's frame loop) draws objects through this one path.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include "gazelight/lighting/batch.hpp"
+#include "gazelight/raster/rasterizer.hpp"
+#include "gazelight/scene/scene.hpp"
+
+namespace gazelight::scene {
+
+/// Per-vertex GL lighting of one object, structure-of-arrays scratch sized at load time.
+struct LightingScratch {
+  std::vector<float> x, y, z, nx, ny, nz;
+  std::vector<float> r, g, b, a, sr, sg, sb;
+  std::vector<float> back_r, back_g, back_b, back_a, back_sr, back_sg, back_sb;
+  std::vector<uint8_t> all_back_facing;
+
+  void resize(size_t n);
+};
+
+/// Lights `mesh` as seen through `modelview` into `scratch` (front colours; with `back_faces` also
+/// the back colours, for two-sided lighting). Normals are renormalised after the transform
+/// (GL_NORMALIZE), since scene objects may be scaled. `prepared` must be prepared for this object's
+/// material. Returns false when light_vertices() refused the arrays. Allocates nothing.
+bool light_mesh(const lighting::PreparedLighting& prepared, lighting::Path path, const Mesh& mesh,
+                const glm::mat4& modelview, bool back_faces, LightingScratch& scratch);
+
+/// An unlit colour at `brightness` (a visible beam follows its lamp's intensity): RGB scaled, alpha
+/// scaled and held at 1. Brightness 1 returns the colour as it is.
+glm::vec4 scaled_color(const glm::vec4& color, float brightness);
+
+/// How one object is drawn this frame.
+struct ObjectDrawOptions {
+  lighting::Path lighting_path = lighting::Path::kFloat;
+  raster::FillPath fill_path = raster::FillPath::kVector;
+  /// False draws an object with a material unlit (luminous objects are light sources).
+  bool lighting = true;
+  /// Scales the colours of an unlit object (scaled_color()).
+  float brightness = 1.0f;
+};
+
+/// What to hand the rasterizer for one object: valid until the next prepare().
+struct ObjectDraw {
+  raster::RenderState state;
+  std::span<const raster::ClipVertex> vertices;
+  std::span<const uint32_t> indices;
+};
+
+/// Turns a scene's objects into draws, one at a time, in buffers sized for its largest mesh.
+class ObjectDrawer {
+ public:
+  /// Keeps a reference to `scene`, which must outlive the drawer and keep its meshes, textures and
+  /// object list (texels may change between frames). Lighting allocates nothing for up to the
+  /// scene's lights plus `extra_lights` (e.g. a head lamp).
+  explicit ObjectDrawer(const Scene& scene, size_t extra_lights = 0);
+  ObjectDrawer(Scene&&, size_t = 0) = delete;
+
+  /// Object `index` with world matrix `model`, seen through `view` and `projection`, drawn into
+  /// `viewport` (also the scissor): light() then draw(). Allocates nothing.
+  ObjectDraw prepare(uint32_t index, const glm::mat4& model, const glm::mat4& view,
+                     const glm::mat4& projection, const raster::PixelRect& viewport,
+                     std::span<const lighting::Light> eye_lights, const ObjectDrawOptions& options = {});
+
+  /// Lights object `index` seen through `modelview` with `eye_lights` (the lights in eye space) and
+  /// the scene's light model, when it has a material and `options.lighting` is set; with two-sided
+  /// lighting also its back colours. Returns whether it is lit (false too when the lighting is
+  /// refused, which cannot happen for a scene that loaded: it is then drawn unlit).
+  bool light(uint32_t index, const glm::mat4& modelview, std::span<const lighting::Light> eye_lights,
+             const ObjectDrawOptions& options = {});
+
+  /// The draw of object `index`: its vertices in clip space, coloured by the last light() of it when
+  /// `lit` (two-sided lighting gives back faces the back material's colours; separate specular adds
+  /// the secondary colour after texturing), else by its colours at `options.brightness`.
+  ObjectDraw draw(uint32_t index, const glm::mat4& modelview, const glm::mat4& projection,
+                  const raster::PixelRect& viewport, bool lit, const ObjectDrawOptions& options = {});
+
+ private:
+  const Scene& scene_;
+  std::vector<raster::ClipVertex> vertices_;
+  lighting::PreparedLighting prepared_;
+  LightingScratch lit_;
+};
+
+}  // namespace gazelight::scene
