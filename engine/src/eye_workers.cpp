@@ -3,9 +3,12 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <system_error>
 
 #include <unistd.h>
+
+#include "gazelight/scene/scene_file.hpp"
 
 namespace gazelight::engine {
 namespace {
@@ -96,11 +99,15 @@ Result<std::unique_ptr<EyeWorkers>> EyeWorkers::create(std::array<std::unique_pt
 Result<std::unique_ptr<EyeWorkers>> EyeWorkers::load(const std::string& scene_path, int eye_width,
                                                      int eye_height, int threads,
                                                      raster::PixelFormat format) {
+  // The file is read once and its scene shared: each eye's loop keeps only its per-frame state.
+  Result<scene::SceneFile> file = scene::load_scene_file(scene_path);
+  if (!file.ok()) return file.error();
+  const auto scene = std::make_shared<scene::Scene>(std::move(file.value().scene));
   std::array<std::unique_ptr<FrameLoop>, 2> loops;
   for (std::unique_ptr<FrameLoop>& loop : loops) {
-    Result<std::unique_ptr<FrameLoop>> loaded = FrameLoop::load(scene_path);
-    if (!loaded.ok()) return loaded.error();
-    loop = std::move(loaded.value());
+    Result<std::unique_ptr<FrameLoop>> created = FrameLoop::create(scene, file.value().graph);
+    if (!created.ok()) return created.error();
+    loop = std::move(created.value());
   }
   return create(std::move(loops), eye_width, eye_height, threads, format);
 }

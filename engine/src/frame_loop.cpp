@@ -9,7 +9,7 @@
 #include "gazelight/engine/effective_lights.hpp"
 #include "gazelight/lighting/transform.hpp"
 #include "gazelight/scene/mesh.hpp"
-#include "gazelight/scene/scene_loader.hpp"
+#include "gazelight/scene/scene_file.hpp"
 
 namespace gazelight::engine {
 namespace {
@@ -26,26 +26,30 @@ uint8_t to_byte(float channel) {
 
 }  // namespace
 
-FrameLoop::FrameLoop(scene::Scene scene, SceneGraph graph, HeadPath head_path)
-    : scene_(std::move(scene)),
+FrameLoop::FrameLoop(std::shared_ptr<scene::Scene> scene, SceneGraph graph, HeadPath head_path)
+    : shared_scene_(std::move(scene)),
+      scene_(*shared_scene_),
       graph_(std::move(graph)),
       head_path_(std::move(head_path)),
       draw_order_(scene_),
       drawer_(scene_, 1) {}  // room for a head lamp
 
 Result<std::unique_ptr<FrameLoop>> FrameLoop::load(const std::string& path) {
-  Result<scene::Scene> scene = scene::load_scene(path);
-  if (!scene.ok()) return scene.error();
-  Result<scene::SceneGraphDesc> desc = scene::load_scene_graph(path);
-  if (!desc.ok()) return desc.error();
-  return create(std::move(scene.value()), desc.value());
+  Result<scene::SceneFile> file = scene::load_scene_file(path);
+  if (!file.ok()) return file.error();
+  return create(std::make_shared<scene::Scene>(std::move(file.value().scene)), file.value().graph);
 }
 
 Result<std::unique_ptr<FrameLoop>> FrameLoop::create(scene::Scene scene, const scene::SceneGraphDesc& desc) {
-  Result<SceneGraph> graph = SceneGraph::build(scene, desc);
+  return create(std::make_shared<scene::Scene>(std::move(scene)), desc);
+}
+
+Result<std::unique_ptr<FrameLoop>> FrameLoop::create(std::shared_ptr<scene::Scene> scene,
+                                                     const scene::SceneGraphDesc& desc) {
+  Result<SceneGraph> graph = SceneGraph::build(*scene, desc);
   if (!graph.ok()) return graph.error();
-  Result<HeadPath> head = HeadPath::load(desc.head_path, scene.camera);
-  if (!head.ok()) return Error{scene.source_path + ": /scene_graph/head_path: " + head.error().message};
+  Result<HeadPath> head = HeadPath::load(desc.head_path, scene->camera);
+  if (!head.ok()) return Error{scene->source_path + ": /scene_graph/head_path: " + head.error().message};
   std::unique_ptr<FrameLoop> loop(
       new FrameLoop(std::move(scene), std::move(graph.value()), std::move(head.value())));
   if (Status status = loop->configure(desc); !status.ok()) return status.error();

@@ -1,10 +1,7 @@
 // Parsing the scene file's "scene_graph" section (scene_graph_desc.hpp).
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 #include "gazelight/scene/scene_graph_desc.hpp"
 #include "json_reader.hpp"
+#include "scene_parsers.hpp"
 
 namespace gazelight::scene {
 namespace {
@@ -182,9 +179,13 @@ class SceneGraphParser {
 
 }  // namespace
 
+SceneGraphDesc detail::parse_scene_graph_root(const json& root, const std::string& path) {
+  return SceneGraphParser(path).parse(root);
+}
+
 Result<SceneGraphDesc> parse_scene_graph(const std::string& text, const std::string& path) {
   try {
-    return SceneGraphParser(path).parse(detail::parse_json_text(text, path));
+    return detail::parse_scene_graph_root(detail::parse_json_text(text, path), path);
   } catch (const detail::LoadError& e) {
     return Error{e.what()};
   } catch (const std::exception& e) {
@@ -193,11 +194,9 @@ Result<SceneGraphDesc> parse_scene_graph(const std::string& text, const std::str
 }
 
 Result<SceneGraphDesc> load_scene_graph(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return Error{path + ": cannot open scene file"};
-  std::ostringstream contents;
-  contents << file.rdbuf();
-  return parse_scene_graph(contents.str(), path);
+  Result<std::string> text = detail::read_scene_text(path);
+  if (!text.ok()) return text.error();
+  return parse_scene_graph(text.value(), path);
 }
 
 }  // namespace gazelight::scene

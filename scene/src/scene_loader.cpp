@@ -14,6 +14,7 @@
 #include "gazelight/scene/obj_loader.hpp"
 #include "gazelight/scene/primitives.hpp"
 #include "json_reader.hpp"
+#include "scene_parsers.hpp"
 
 namespace gazelight::scene {
 namespace {
@@ -485,19 +486,13 @@ class SceneParser {
 
 }  // namespace
 
-Result<Scene> parse_scene(const std::string& text, const std::string& path) {
-  try {
-    const json root = detail::parse_json_text(text, path);
-    return SceneParser(path).parse(root);
-  } catch (const detail::LoadError& e) {
-    return Error{e.what()};
-  } catch (const std::exception& e) {
-    // Not expected (every check above names its problem), but never let it escape.
-    return Error{path + ": cannot load scene: " + e.what()};
-  }
+namespace detail {
+
+Scene parse_scene_root(const json& root, const std::string& path) {
+  return SceneParser(path).parse(root);
 }
 
-Result<Scene> load_scene(const std::string& path) {
+Result<std::string> read_scene_text(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) {
@@ -518,7 +513,26 @@ Result<Scene> load_scene(const std::string& path) {
   if (file.bad()) {
     return Error{path + ": cannot read scene file"};
   }
-  return parse_scene(contents.str(), path);
+  return contents.str();
+}
+
+}  // namespace detail
+
+Result<Scene> parse_scene(const std::string& text, const std::string& path) {
+  try {
+    return detail::parse_scene_root(detail::parse_json_text(text, path), path);
+  } catch (const detail::LoadError& e) {
+    return Error{e.what()};
+  } catch (const std::exception& e) {
+    // Not expected (every check above names its problem), but never let it escape.
+    return Error{path + ": cannot load scene: " + e.what()};
+  }
+}
+
+Result<Scene> load_scene(const std::string& path) {
+  Result<std::string> text = detail::read_scene_text(path);
+  if (!text.ok()) return text.error();
+  return parse_scene(text.value(), path);
 }
 
 }  // namespace gazelight::scene

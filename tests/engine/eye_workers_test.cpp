@@ -211,6 +211,20 @@ TEST(EyeWorkers, EyeBuffersShareNoPage) {
   EXPECT_TRUE(left_last < page_of(right.pixels) || right_last < page_of(left.pixels));
 }
 
+TEST(EyeWorkers, BothEyesShareOneParsedScene) {
+  Result<std::unique_ptr<EyeWorkers>> workers =
+      EyeWorkers::load(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/tv-room.json", kWidth, kHeight, 2);
+  ASSERT_TRUE(workers.ok()) << workers.error().message;
+  FrameLoop& left = workers.value()->loop(0);
+  FrameLoop& right = workers.value()->loop(1);
+  EXPECT_EQ(&left.scene(), &right.scene());
+  ASSERT_FALSE(left.scene().textures.empty());
+  // A live texture written through one eye's loop is the texture the other eye draws.
+  raster::Texture& texture = left.texture_for_update(0);
+  EXPECT_EQ(&texture, &right.texture_for_update(0));
+  EXPECT_EQ(&texture, &right.scene().textures[0]);
+}
+
 TEST(EyeWorkers, RejectsThreadCountsOutOfRange) {
   for (int threads : {0, 2 * raster::kMaxRenderThreads + 1}) {
     Result<std::unique_ptr<EyeWorkers>> workers = EyeWorkers::load(

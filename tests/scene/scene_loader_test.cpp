@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "gazelight/platform/image_io.hpp"
+#include "gazelight/scene/scene_file.hpp"
+#include "gazelight/scene/scene_graph_desc.hpp"
 #include "gazelight/scene/scene_loader.hpp"
 #include "scene_test_util.hpp"
 
@@ -440,6 +442,48 @@ TEST(SceneLoaderVideo, BadVideoTexturesNameThePlace) {
       object_error(std::string(kBox) + R"(, "texture": "v4l2:/dev/video0"}, )" + std::string(kBox) +
                    R"(, "texture": {"video": "/dev/video0", "size": [320, 240]}})"),
       HasSubstr(": /objects/1/texture: /dev/video0 is already used at 640x480 by /objects/0/texture"));
+}
+
+}  // namespace
+}  // namespace gazelight::scene
+
+namespace gazelight::scene {
+namespace {
+
+TEST(SceneFile, ReadsTheSceneAndItsGraphInOnePass) {
+  const std::string path = std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/helicopter.json";
+  Result<SceneFile> file = load_scene_file(path);
+  ASSERT_TRUE(file.ok()) << file.error().message;
+  Result<Scene> scene = load_scene(path);
+  Result<SceneGraphDesc> graph = load_scene_graph(path);
+  ASSERT_TRUE(scene.ok() && graph.ok());
+  EXPECT_EQ(file->scene.source_path, scene->source_path);
+  EXPECT_EQ(file->scene.objects.size(), scene->objects.size());
+  EXPECT_EQ(file->scene.meshes.size(), scene->meshes.size());
+  EXPECT_EQ(file->scene.textures.size(), scene->textures.size());
+  EXPECT_EQ(file->scene.lighting.lights.size(), scene->lighting.lights.size());
+  EXPECT_FALSE(file->graph.head_path.empty());
+  EXPECT_EQ(file->graph.head_path, graph->head_path);
+  EXPECT_EQ(file->graph.nodes.size(), graph->nodes.size());
+  EXPECT_EQ(file->graph.lights.size(), graph->lights.size());
+  EXPECT_EQ(file->graph.beams.size(), graph->beams.size());
+}
+
+TEST(SceneFile, ErrorsNameTheFileAndThePartThatIsWrong) {
+  const TempDir dir;
+  Result<SceneFile> missing = load_scene_file(dir.file("nope.json"));
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().message, dir.file("nope.json") + ": cannot open scene file: no such file");
+  std::string graph_text = scene_with_objects(R"({"primitive": {"type": "box"}})");
+  graph_text.insert(graph_text.rfind('}'), R"(, "scene_graph": {"lights": 3})");
+  const std::string bad_graph = dir.write("graph.json", graph_text);
+  Result<SceneFile> graph = load_scene_file(bad_graph);
+  ASSERT_FALSE(graph.ok());
+  EXPECT_THAT(graph.error().message, HasSubstr(bad_graph + ": /scene_graph/lights"));
+  const std::string bad_scene = dir.write("scene.json", scene_with_objects(R"({"primitive": 3})"));
+  Result<SceneFile> scene = load_scene_file(bad_scene);
+  ASSERT_FALSE(scene.ok());
+  EXPECT_THAT(scene.error().message, HasSubstr(bad_scene + ": /objects/0/primitive"));
 }
 
 }  // namespace

@@ -46,10 +46,14 @@ inline constexpr int kEyeTileSize = 128;
 
 class FrameLoop {
  public:
-  /// Loads the scene file with its "scene_graph" section and head path.
+  /// Loads the scene file (read and parsed once) with its "scene_graph" section and head path.
   static Result<std::unique_ptr<FrameLoop>> load(const std::string& path);
   /// Validates the graph (unknown names, cycles, light indices, luminous objects that are not grids)
-  /// and allocates everything a frame needs.
+  /// and allocates everything a frame needs. Loops created from one shared scene (one per eye) read
+  /// it at once from their threads; only texture_for_update() writes to it, between frames.
+  static Result<std::unique_ptr<FrameLoop>> create(std::shared_ptr<scene::Scene> scene,
+                                                   const scene::SceneGraphDesc& desc);
+  /// The same for a scene of its own.
   static Result<std::unique_ptr<FrameLoop>> create(scene::Scene scene, const scene::SceneGraphDesc& desc);
 
   /// Rasterizes through tile binning (raster/tile_renderer.hpp) on `threads` threads in total: the
@@ -99,7 +103,8 @@ class FrameLoop {
   }
 
   /// Live textures (engine/video_texture.hpp): scene texture `index`, to rewrite its texels between
-  /// frames (never while an eye renders); replacing it with another size is for setup only.
+  /// frames (never while an eye renders); replacing it with another size is for setup only. Shared
+  /// by every loop of the same scene: one write updates every eye.
   raster::Texture& texture_for_update(size_t index) { return scene_.textures[index]; }
   /// True when scene object `object` is one of the scene graph's luminous objects.
   bool is_luminous(uint32_t object) const { return luminous_[object] != 0; }
@@ -115,7 +120,7 @@ class FrameLoop {
   glm::vec3 light_world_direction(size_t light, const glm::mat4& camera_world) const;
 
  private:
-  FrameLoop(scene::Scene scene, SceneGraph graph, HeadPath head_path);
+  FrameLoop(std::shared_ptr<scene::Scene> scene, SceneGraph graph, HeadPath head_path);
   Status configure(const scene::SceneGraphDesc& desc);
   void run_controllers(const hmd::Camera& camera, const glm::mat4& view);
   void draw_object(uint32_t object, const glm::mat4& view, const glm::mat4& projection,
@@ -130,7 +135,8 @@ class FrameLoop {
                    raster::DrawStats* stats);
   const glm::mat4& parent_world(size_t light, const glm::mat4& camera_world) const;
 
-  scene::Scene scene_;
+  std::shared_ptr<scene::Scene> shared_scene_;
+  scene::Scene& scene_;  // *shared_scene_
   SceneGraph graph_;
   HeadPath head_path_;
   double duration_s_ = 10.0;
