@@ -210,8 +210,17 @@ class MesaScene {
       lighting::load_gl_material(GL_BACK, object.material->back);
       glEnableClientState(GL_NORMAL_ARRAY);
       glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
-      glDisableClientState(GL_COLOR_ARRAY);
+      // With colour material the vertex colours (or the object colour) are the current colour.
+      lighting::load_gl_color_material(object.color_material);
+      if (object.color_material.enabled && !object.vertex_colors.empty()) {
+        glEnableClientState(GL_COLOR_ARRAY);
+        glColorPointer(4, GL_FLOAT, 0, object.vertex_colors.data());
+      } else {
+        glDisableClientState(GL_COLOR_ARRAY);
+        glColor4f(object.color.r, object.color.g, object.color.b, object.color.a);
+      }
     } else {
+      glDisable(GL_COLOR_MATERIAL);
       glDisable(GL_LIGHTING);
       glDisableClientState(GL_NORMAL_ARRAY);
       // The frame loop's unlit colours: a beam's scale by its lamp's intensity.

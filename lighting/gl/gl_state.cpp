@@ -35,4 +35,33 @@ void load_gl_light_model(const LightModel& model) {
                                                   : GL_SINGLE_COLOR);
 }
 
+void load_gl_color_material(const ColorMaterial& color_material) {
+  const GLenum face = color_material.faces == Faces::kFront  ? GL_FRONT
+                      : color_material.faces == Faces::kBack ? GL_BACK
+                                                             : GL_FRONT_AND_BACK;
+  GLenum mode = GL_AMBIENT_AND_DIFFUSE;
+  switch (color_material.mode) {
+    case ColorMaterialMode::kAmbient:
+      mode = GL_AMBIENT;
+      break;
+    case ColorMaterialMode::kDiffuse:
+      mode = GL_DIFFUSE;
+      break;
+    case ColorMaterialMode::kSpecular:
+      mode = GL_SPECULAR;
+      break;
+    case ColorMaterialMode::kEmission:
+      mode = GL_EMISSION;
+      break;
+    case ColorMaterialMode::kAmbientAndDiffuse:
+      break;
+  }
+  glColorMaterial(face, mode);
+  if (color_material.enabled) {
+    glEnable(GL_COLOR_MATERIAL);
+  } else {
+    glDisable(GL_COLOR_MATERIAL);
+  }
+}
+
 }  // namespace gazelight::lighting

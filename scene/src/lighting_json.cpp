@@ -83,13 +83,13 @@ std::string describe_object(const nlohmann::json& node, const std::string& path)
 }
 
 Result<lighting::MaterialFace> parse_material_face(const nlohmann::json& node, const std::string& path,
-                                                   ExtraKeys extra_keys) {
+                                                   ExtraKeys extra_keys, const lighting::MaterialFace& base) {
   if (Status s = check_object(node, path, {"name", "ambient", "diffuse", "specular", "emission", "shininess"},
                               extra_keys);
       !s) {
     return s.error();
   }
-  lighting::MaterialFace face;
+  lighting::MaterialFace face = base;
   for (const Status& s : {read_vector<4>(node, "ambient", path, &face.ambient.x),
                           read_vector<4>(node, "diffuse", path, &face.diffuse.x),
                           read_vector<4>(node, "specular", path, &face.specular.x),

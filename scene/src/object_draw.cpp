@@ -8,15 +8,17 @@ namespace gazelight::scene {
 
 void LightingScratch::resize(size_t n) {
   for (std::vector<float>* v :
-       {&x,  &y,  &z,  &nx,     &ny,     &nz,     &r,      &g,       &b,       &a,
-        &sr, &sg, &sb, &back_r, &back_g, &back_b, &back_a, &back_sr, &back_sg, &back_sb}) {
+       {&x,      &y,       &z,       &nx,      &ny,      &nz,      &r,       &g,
+        &b,      &a,       &sr,      &sg,      &sb,      &back_r,  &back_g,  &back_b,
+        &back_a, &back_sr, &back_sg, &back_sb, &color_r, &color_g, &color_b, &color_a}) {
     v->assign(n, 0.0f);
   }
   all_back_facing.assign(n, 1);
 }
 
 bool light_mesh(const lighting::PreparedLighting& prepared, lighting::Path path, const Mesh& mesh,
-                const glm::mat4& modelview, bool back_faces, LightingScratch& scratch) {
+                const glm::mat4& modelview, bool back_faces, LightingScratch& scratch,
+                std::span<const glm::vec4> vertex_colors, const glm::vec4& color) {
   const size_t n = mesh.vertex_count();
   for (size_t i = 0; i < n; ++i) {
     const glm::vec4 eye = modelview * glm::vec4(mesh.positions[i], 1.0f);
@@ -27,17 +29,18 @@ bool light_mesh(const lighting::PreparedLighting& prepared, lighting::Path path,
       lighting::NormalTransform::from_modelview(modelview, lighting::NormalMode::kNormalize);
   auto first = [n](std::vector<float>& v) { return std::span<float>(v.data(), n); };
   auto first_const = [n](const std::vector<float>& v) { return std::span<const float>(v.data(), n); };
-  const lighting::VertexBatch front{first_const(scratch.x),
-                                    first_const(scratch.y),
-                                    first_const(scratch.z),
-                                    first_const(scratch.nx),
-                                    first_const(scratch.ny),
-                                    first_const(scratch.nz),
-                                    {},
-                                    {},
-                                    {},
-                                    {},
-                                    {}};
+  lighting::VertexBatch front{first_const(scratch.x),  first_const(scratch.y),  first_const(scratch.z),
+                              first_const(scratch.nx), first_const(scratch.ny), first_const(scratch.nz)};
+  if (prepared.surface().color_material.enabled) {
+    for (size_t i = 0; i < n; ++i) {
+      const glm::vec4& c = vertex_colors.empty() ? color : vertex_colors[i];
+      scratch.color_r[i] = c.r, scratch.color_g[i] = c.g, scratch.color_b[i] = c.b, scratch.color_a[i] = c.a;
+    }
+    front.r = first_const(scratch.color_r);
+    front.g = first_const(scratch.color_g);
+    front.b = first_const(scratch.color_b);
+    front.a = first_const(scratch.color_a);
+  }
   const lighting::LitBatch front_out{first(scratch.r),  first(scratch.g),  first(scratch.b), first(scratch.a),
                                      first(scratch.sr), first(scratch.sg), first(scratch.sb)};
   if (!lighting::light_vertices(prepared, path, normals, front, front_out)) return false;
@@ -82,9 +85,10 @@ bool ObjectDrawer::light(uint32_t index, const glm::mat4& modelview,
   lighting::SurfaceState surface;
   surface.model = scene_.lighting.light_model.value_or(lighting::LightModel{});
   surface.material = *object.material;
+  surface.color_material = object.color_material;
   return prepared_.prepare(surface, eye_lights).ok() &&
          light_mesh(prepared_, options.lighting_path, scene_.meshes[object.mesh], modelview,
-                    surface.model.two_side, lit_);
+                    surface.model.two_side, lit_, object.vertex_colors, object.color);
 }
 
 ObjectDraw ObjectDrawer::draw(uint32_t index, const glm::mat4& modelview, const glm::mat4& projection,

@@ -111,7 +111,7 @@ class SceneParser {
   void parse_object(const json& value, const std::string& path) {
     const ObjectReader object(reader_, value, path,
                               {"name", "mesh", "primitive", "transform", "color", "vertex_colors", "texture",
-                               "render", "material"});
+                               "render", "material", "color_material"});
     SceneObject result;
     result.json_path = path;
     if (const json* name = object.find("name")) {
@@ -151,6 +151,13 @@ class SceneParser {
     if (const json* material = object.find("material")) {
       result.material = parse_material(*material, object.path_of("material"));
     }
+    if (const json* color_material = object.find("color_material")) {
+      const std::string cm_path = object.path_of("color_material");
+      result.color_material = checked(parse_color_material(*color_material, cm_path));
+      if (!result.material.has_value()) {
+        reader_.fail(cm_path, "needs a \"material\" (colour material changes a lit object's material)");
+      }
+    }
     scene_.objects.push_back(std::move(result));
   }
 
@@ -170,7 +177,9 @@ class SceneParser {
     material.front = checked(parse_material_face(value, path, {"back"}));
     material.back = material.front;
     if (const auto back = value.find("back"); back != value.end()) {
-      material.back = checked(parse_material_face(*back, detail::child_path(path, "back")));
+      // A partial back face takes the front's values for the keys it leaves out.
+      material.back =
+          checked(parse_material_face(*back, detail::child_path(path, "back"), {}, material.front));
     }
     return material;
   }
@@ -307,6 +316,22 @@ class SceneParser {
 
   std::vector<glm::vec4> parse_vertex_colors(const json& value, const std::string& path, const Mesh& mesh,
                                              const glm::vec4& object_color) {
+    // One colour per vertex of the mesh, in its order.
+    if (value.is_array()) {
+      if (value.size() != mesh.vertex_count()) {
+        reader_.fail(path, "expected " + std::to_string(mesh.vertex_count()) +
+                               " colours (one per vertex of the mesh), got " + std::to_string(value.size()));
+      }
+      std::vector<glm::vec4> colors;
+      colors.reserve(value.size());
+      for (size_t i = 0; i < value.size(); ++i)
+        colors.push_back(object_color * reader_.color(value[i], detail::child_path(path, i)));
+      return colors;
+    }
+    if (!value.is_object()) {
+      reader_.fail(path, "expected an array of colours (one per vertex) or a gradient object, got " +
+                             detail::describe(value));
+    }
     const ObjectReader gradient(reader_, value, path, {"axis", "from", "to"});
     int axis = 1;
     if (const json* axis_value = gradient.find("axis")) {

@@ -22,8 +22,20 @@ constexpr int kHeight = 240;
 
 const std::string kTexture = std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/textures/checker.png";
 
+// One colour per vertex of a box (24 vertices), as an inline "vertex_colors" array.
+std::string box_vertex_colors() {
+  std::string colors = "[";
+  for (int i = 0; i < 24; ++i) {
+    if (i > 0) colors += ", ";
+    colors += "[" + std::to_string((i % 4) / 3.0) + ", " + std::to_string((i / 4) / 5.0) + ", " +
+              std::to_string((i % 3) / 2.0) + ", 1]";
+  }
+  return colors + "]";
+}
+
 // Two-sided lighting with a back material (the right grid faces away from the camera), local
-// viewer, separate specular on a textured box, an alpha-blended and an additive object.
+// viewer, separate specular on a textured box, colour material from inline vertex colours, an
+// alpha-blended and an additive object.
 const std::string kTwoSidedScene = R"({
   "version": 1,
   "camera": {"position": [0, 2.2, 5], "target": [0, 0.4, 0], "fov_y_deg": 50, "near": 0.3, "far": 30},
@@ -51,6 +63,10 @@ const std::string kTwoSidedScene = R"({
     {"primitive": {"type": "sphere", "radius": 0.5}, "transform": {"translate": [0.8, 0.5, -0.6]},
      "render": {"blend": "alpha", "depth_write": false},
      "material": {"diffuse": [0.3, 0.8, 0.9, 0.5], "specular": [1, 1, 1, 1], "shininess": 60}},
+    {"primitive": {"type": "box", "size": 0.5}, "transform": {"translate": [-1.6, 0.9, 0.9], "rotate_deg": [20, 40, 0]},
+     "vertex_colors": )" + box_vertex_colors() +
+                                   R"(, "color_material": {"enabled": true, "mode": "diffuse"},
+     "material": {"ambient": [0.3, 0.3, 0.3, 1], "specular": [0.5, 0.5, 0.5, 1], "shininess": 10}},
     {"primitive": {"type": "cone", "radius": 0.4, "height": 1}, "transform": {"translate": [-0.3, 0.5, -1.2]},
      "color": [0.6, 0.45, 0.15, 1], "render": {"blend": "additive", "depth_write": false}}
   ]

@@ -1,6 +1,6 @@
 // The lit demo scene (scenes/lit-demo.json) rendered by gazelight and by Mesa's fixed-function GL
-// (OSMesa) at 640×480, with the same geometry, camera, lights and materials. Requires at least 99%
-// of pixels within 2/255 and PSNR >= 35 dB; prints the measured numbers and writes a diff image.
+// (OSMesa) at 640×480, with the same geometry, camera, lights, materials and colour material. Requires at
+// least 99% of pixels within 2/255 and PSNR >= 35 dB; prints the measured numbers and writes a diff image.
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 
@@ -63,6 +63,15 @@ std::vector<uint8_t> render_with_mesa(const scene::Scene& scene) {
     }
     glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
     glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
+    // Colour material: the vertex colours (or the object colour) are the current colour.
+    lighting::load_gl_color_material(object.color_material);
+    if (object.color_material.enabled && !object.vertex_colors.empty()) {
+      glEnableClientState(GL_COLOR_ARRAY);
+      glColorPointer(4, GL_FLOAT, 0, object.vertex_colors.data());
+    } else {
+      glDisableClientState(GL_COLOR_ARRAY);
+      glColor4f(object.color.r, object.color.g, object.color.b, object.color.a);
+    }
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT,
                    mesh.indices.data());
   }

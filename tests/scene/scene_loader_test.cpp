@@ -151,6 +151,70 @@ TEST(SceneLoader, VertexColorGradientRunsAlongTheAxis) {
   }
 }
 
+TEST(SceneLoader, InlineVertexColorsGiveOneColourPerVertex) {
+  const TempDir dir;
+  std::string colors;
+  for (int i = 0; i < 24; ++i) colors += (i > 0 ? ", [" : "[") + std::to_string(i / 24.0) + ", 0.5, 1]";
+  const std::string path =
+      dir.write("s.json", scene_with_objects(R"({"primitive": {"type": "box"}, "color": [1, 1, 1, 0.5],
+                                      "vertex_colors": [)" +
+                                             colors + "]}"));
+  Result<Scene> scene = load_scene(path);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const SceneObject& box = scene->objects[0];
+  ASSERT_EQ(box.vertex_colors.size(), 24u);
+  for (size_t i = 0; i < 24; ++i) {
+    EXPECT_NEAR(box.vertex_colors[i].r, static_cast<float>(i) / 24.0f, 1e-6f);
+    EXPECT_EQ(box.vertex_colors[i].g, 0.5f);
+    EXPECT_EQ(box.vertex_colors[i].a, 0.5f) << "the object colour multiplies each vertex colour";
+  }
+}
+
+TEST(SceneLoader, InlineVertexColorsMustMatchTheMesh) {
+  EXPECT_THAT(
+      object_error(R"({"primitive": {"type": "box"}, "vertex_colors": [[1, 0, 0], [0, 1, 0]]})"),
+      HasSubstr(": /objects/0/vertex_colors: expected 24 colours (one per vertex of the mesh), got 2"));
+  std::string colors;
+  for (int i = 0; i < 24; ++i) colors += i == 5 ? ", [1, 2, 0]" : (i > 0 ? ", [0, 0, 0]" : "[0, 0, 0]");
+  EXPECT_THAT(object_error(R"({"primitive": {"type": "box"}, "vertex_colors": [)" + colors + "]}"),
+              HasSubstr(": /objects/0/vertex_colors/5"));
+  EXPECT_THAT(
+      object_error(R"({"primitive": {"type": "box"}, "vertex_colors": "red"})"),
+      HasSubstr(": /objects/0/vertex_colors: expected an array of colours (one per vertex) or a gradient"));
+}
+
+TEST(SceneLoader, APartialBackMaterialTakesTheFrontsOtherValues) {
+  const TempDir dir;
+  const std::string path = dir.write("s.json", scene_with_objects(R"({"primitive": {"type": "box"},
+          "material": {"diffuse": [0.8, 0.1, 0.1, 1], "specular": [1, 1, 1, 1], "shininess": 40,
+                       "back": {"diffuse": [0.1, 0.1, 0.8, 1]}}})"));
+  Result<Scene> scene = load_scene(path);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const lighting::Material& m = *scene->objects[0].material;
+  EXPECT_EQ(m.back.diffuse, glm::vec4(0.1f, 0.1f, 0.8f, 1.0f));
+  EXPECT_EQ(m.back.specular, m.front.specular);
+  EXPECT_EQ(m.back.shininess, 40.0f);
+  EXPECT_EQ(m.back.ambient, m.front.ambient);
+}
+
+TEST(SceneLoader, ColorMaterialOfALitObject) {
+  const TempDir dir;
+  const std::string path =
+      dir.write("s.json", scene_with_objects(R"({"primitive": {"type": "box"}, "material": {},
+                                      "color_material": {"enabled": true, "face": "front", "mode": "diffuse"}})"));
+  Result<Scene> scene = load_scene(path);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const lighting::ColorMaterial& cm = scene->objects[0].color_material;
+  EXPECT_TRUE(cm.enabled);
+  EXPECT_EQ(cm.faces, lighting::Faces::kFront);
+  EXPECT_EQ(cm.mode, lighting::ColorMaterialMode::kDiffuse);
+  EXPECT_THAT(object_error(R"({"primitive": {"type": "box"}, "color_material": {"enabled": true}})"),
+              HasSubstr(": /objects/0/color_material: needs a \"material\""));
+  EXPECT_THAT(
+      object_error(R"({"primitive": {"type": "box"}, "material": {}, "color_material": {"mode": "shiny"}})"),
+      HasSubstr("/objects/0/color_material/mode"));
+}
+
 TEST(SceneLoader, ParsesLightingWithTheLightingModule) {
   const TempDir dir;
   const std::string path = dir.write("s.json", std::string(R"({ )") + test::kTestCamera + R"(,

@@ -31,9 +31,11 @@ namespace gazelight::scene {
 
 using ExtraKeys = std::initializer_list<std::string_view>;
 
-/// `path` is the node's JSON pointer (e.g. "/material"), used in error messages.
+/// `path` is the node's JSON pointer (e.g. "/material"), used in error messages. Keys the node
+/// leaves out keep their value in `base` (GL's defaults unless given).
 Result<lighting::MaterialFace> parse_material_face(const nlohmann::json& node, const std::string& path,
-                                                   ExtraKeys extra_keys = {});
+                                                   ExtraKeys extra_keys = {},
+                                                   const lighting::MaterialFace& base = {});
 Result<lighting::LightModel> parse_light_model(const nlohmann::json& node, const std::string& path,
                                                ExtraKeys extra_keys = {});
 Result<lighting::Light> parse_light(const nlohmann::json& node, const std::string& path, bool is_light0,

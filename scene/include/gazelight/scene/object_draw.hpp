@@ -21,6 +21,8 @@ struct LightingScratch {
   std::vector<float> x, y, z, nx, ny, nz;
   std::vector<float> r, g, b, a, sr, sg, sb;
   std::vector<float> back_r, back_g, back_b, back_a, back_sr, back_sg, back_sb;
+  /// The current colour per vertex, for colour material.
+  std::vector<float> color_r, color_g, color_b, color_a;
   std::vector<uint8_t> all_back_facing;
 
   void resize(size_t n);
@@ -29,9 +31,12 @@ struct LightingScratch {
 /// Lights `mesh` as seen through `modelview` into `scratch` (front colours; with `back_faces` also
 /// the back colours, for two-sided lighting). Normals are renormalised after the transform
 /// (GL_NORMALIZE), since scene objects may be scaled. `prepared` must be prepared for this object's
-/// material. Returns false when light_vertices() refused the arrays. Allocates nothing.
+/// material. With colour material the current colour of each vertex is `vertex_colors[i]`, or
+/// `color` when `vertex_colors` is empty. Returns false when light_vertices() refused the arrays.
+/// Allocates nothing.
 bool light_mesh(const lighting::PreparedLighting& prepared, lighting::Path path, const Mesh& mesh,
-                const glm::mat4& modelview, bool back_faces, LightingScratch& scratch);
+                const glm::mat4& modelview, bool back_faces, LightingScratch& scratch,
+                std::span<const glm::vec4> vertex_colors = {}, const glm::vec4& color = glm::vec4(1.0f));
 
 /// An unlit colour at `brightness` (a visible beam follows its lamp's intensity): RGB scaled, alpha
 /// scaled and held at 1. Brightness 1 returns the colour as it is.

@@ -89,11 +89,13 @@ struct SceneObject {
   ObjectRenderState render;
   /// The object's GL material ("material"); absent for unlit objects. Parsed by lighting_json.hpp.
   std::optional<lighting::Material> material;
+  /// GL_COLOR_MATERIAL ("color_material", lit objects only): when enabled, the vertex colours (or
+  /// the object colour) replace the tracked material terms.
+  lighting::ColorMaterial color_material;
 };
 
 /// The scene's lights ("lights", positions and directions in world coordinates) and GL light model
-/// ("light_model"), parsed by lighting_json.hpp. The renderer does not apply them yet: lighting is
-/// wired in by the lighting issue.
+/// ("light_model"), parsed by lighting_json.hpp.
 struct SceneLighting {
   std::vector<lighting::Light> lights;
   std::optional<lighting::LightModel> light_model;

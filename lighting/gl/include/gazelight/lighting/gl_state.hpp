@@ -1,6 +1,6 @@
 // gazelight's lighting description as OpenGL 1.x fixed-function state (glLight, glMaterial,
-// glLightModel) in the current GL context: the Mesa side of the lighting conformance tests and of
-// `gazelight bench`. Built only with OSMesa (GAZELIGHT_WITH_OSMESA); not installed.
+// glLightModel, glColorMaterial) in the current GL context: the Mesa side of the lighting conformance tests
+// and of `gazelight bench`. Built only with OSMesa (GAZELIGHT_WITH_OSMESA); not installed.
 #pragma once
 
 #include <GL/gl.h>
@@ -18,5 +18,8 @@ void load_gl_material(GLenum face, const MaterialFace& material);
 
 /// Sets the light model: global ambient, local viewer, two-sided lighting, colour control.
 void load_gl_light_model(const LightModel& model);
+
+/// Enables or disables GL_COLOR_MATERIAL and sets glColorMaterial's face and mode.
+void load_gl_color_material(const ColorMaterial& color_material);
 
 }  // namespace gazelight::lighting
