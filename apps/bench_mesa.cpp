@@ -206,6 +206,8 @@ class MesaScene {
     glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
     if (lit) {
       glEnable(GL_LIGHTING);
+      // Colour material off while the material is set: GL ignores glMaterial for tracked terms.
+      glDisable(GL_COLOR_MATERIAL);
       lighting::load_gl_material(GL_FRONT, object.material->front);
       lighting::load_gl_material(GL_BACK, object.material->back);
       glEnableClientState(GL_NORMAL_ARRAY);

@@ -53,6 +53,8 @@ std::vector<uint8_t> render_with_mesa(const scene::Scene& scene) {
     const scene::Mesh& mesh = scene.meshes[object.mesh];
     glLoadMatrixf(glm::value_ptr(view * object.transform.matrix()));
     glEnable(GL_LIGHTING);
+    // Colour material off while the material is set: GL ignores glMaterial for tracked terms.
+    glDisable(GL_COLOR_MATERIAL);
     lighting::load_gl_material(GL_FRONT, object.material->front);
     lighting::load_gl_material(GL_BACK, object.material->back);
     if (object.render.cull == raster::CullMode::kNone) {

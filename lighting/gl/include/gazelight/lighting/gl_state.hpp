@@ -19,7 +19,8 @@ void load_gl_material(GLenum face, const MaterialFace& material);
 /// Sets the light model: global ambient, local viewer, two-sided lighting, colour control.
 void load_gl_light_model(const LightModel& model);
 
-/// Enables or disables GL_COLOR_MATERIAL and sets glColorMaterial's face and mode.
+/// Sets glColorMaterial's face and mode and enables or disables GL_COLOR_MATERIAL. Enabling copies
+/// the current colour into the tracked terms, so set the material (with it disabled) first.
 void load_gl_color_material(const ColorMaterial& color_material);
 
 }  // namespace gazelight::lighting
