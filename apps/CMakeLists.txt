@@ -5,6 +5,18 @@ target_link_libraries(gazelight_run_loop PUBLIC gazelight::engine gazelight::hmd
 # Live V4L2 video textures of `gazelight run --video`.
 target_sources(gazelight_run_loop PRIVATE run_video_source.cpp)
 gazelight_configure_target(gazelight_run_loop)
+# Scene names and files: the resolver of every subcommand's scene argument (scene_lookup.hpp), a
+# library so that tests check its rules in-process.
+add_library(gazelight_scene_lookup STATIC scene_lookup.cpp)
+target_include_directories(gazelight_scene_lookup PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gazelight_scene_lookup PUBLIC gazelight::core)
+gazelight_configure_target(gazelight_scene_lookup)
+# Where the installed scenes are relative to the installed binary (../share/gazelight/scenes): a
+# relative path, so an installed tree finds its scenes wherever its prefix is.
+file(RELATIVE_PATH installed_scenes_from_bindir ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/gazelight/scenes)
+target_compile_definitions(gazelight_scene_lookup
+                           PRIVATE GAZELIGHT_INSTALLED_SCENES_FROM_BINDIR="${installed_scenes_from_bindir}")
 # cli_app.cpp is the only TU that includes CLI11 (its headers are costly to compile, in every TU that
 # includes them): the cmd_*.cpp subcommands take the plain option structs of their cmd_*.hpp.
 add_executable(gazelight main.cpp cli_app.cpp text_input.cpp cmd_vdl_eval.cpp cmd_render.cpp cmd_light_eval.cpp cmd_track.cpp cmd_hmd.cpp cmd_run.cpp cmd_figure.cpp cmd_video.cpp)
@@ -22,7 +34,13 @@ target_sources(gazelight PRIVATE bench_latency.cpp)
 target_sources(gazelight PRIVATE bench_video.cpp)
 target_link_libraries(gazelight PRIVATE gazelight_bird_emulator)
 target_link_libraries(gazelight PRIVATE gazelight_allocation_counter)
-target_compile_definitions(gazelight PRIVATE GAZELIGHT_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_link_libraries(gazelight PRIVATE gazelight_scene_lookup)
+# Run from the build tree, the CLI finds the shipped scenes by name through a link next to it,
+# <binary dir>/scenes -> the source tree's scenes/ (scene_lookup.hpp): no path is compiled in.
+add_custom_command(TARGET gazelight POST_BUILD
+                   COMMAND ${CMAKE_COMMAND} -E create_symlink ${PROJECT_SOURCE_DIR}/scenes
+                           $<TARGET_FILE_DIR:gazelight>/scenes
+                   VERBATIM)
 if(GAZELIGHT_WITH_OSMESA)
   pkg_check_modules(OSMESA_BENCH_APP QUIET IMPORTED_TARGET osmesa)
 endif()

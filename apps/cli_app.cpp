@@ -23,16 +23,25 @@
 namespace gazelight::apps {
 namespace {
 
+/// How every subcommand that takes a scene finds it (scene_lookup.hpp), for their --help footers.
+constexpr const char* kSceneNameHelp =
+    "A scene is a name or a file. An argument that names an existing file, contains a '/' or ends in\n"
+    ".json is a scene file; otherwise it is a scene name (helicopter, tv-room, demo, lit-demo, ...),\n"
+    "looked up as NAME.json in each folder of GAZELIGHT_SCENE_PATH (colon-separated), then in the\n"
+    "installed scenes, <prefix>/share/gazelight/scenes beside <prefix>/bin/gazelight (for a binary in its\n"
+    "build tree, the scenes/ link next to it). Asset paths inside a scene are relative to its file.\n";
+
 void register_render_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RenderOptions>();
-  CLI::App* render = app.add_subcommand("render", "Render one frame of a scene file to a PNG image");
+  CLI::App* render = app.add_subcommand("render", "Render one frame of a scene to a PNG image");
   render->footer(
+      std::string(kSceneNameHelp) +
       "The scene format is documented in docs/scene-format.md. The frame is drawn into a buffer of the "
       "chosen\n"
       "pixel format and converted to RGBA, so the PNG shows what that framebuffer would display.\n"
       "Exit codes: 0 written, 1 could not write the output, 2 bad input (scene, asset files or options).\n"
       "On failure no output file is left behind.");
-  render->add_option("scene", options->scene_path, "Scene file to render")->required();
+  render->add_option("scene", options->scene_path, "Scene name or file to render")->required();
   render
       ->add_option("--out,-o", options->out_path,
                    "PNG file to write (atomically: temporary file + rename; missing directories are created)")
@@ -139,6 +148,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand("run", "Play a view-dependent scene in stereo on an HMD display");
   run->footer(
+      std::string(kSceneNameHelp) +
       "Each eye is rendered with its own camera (the stereo rig: IPD, the profile's FOV) from a head pose\n"
       "latched just before it and predicted to the refresh it goes out at (docs/tracking.md).\n"
       "Scene time advances with the display's refresh counter; the run ends after --frames N, else at the\n"
@@ -148,7 +158,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
       "raster, present and motion-to-photon). The default display writes DIR/frame-NNNNNN.png.\n"
       "Exit codes: 0 ok, 1 runtime failure (output, device), 2 bad input (scene, --hmd, --display, "
       "--tracker).");
-  run->add_option("scene", options->scene_path, "Scene file (docs/scene-format.md)")->required();
+  run->add_option("scene", options->scene_path, "Scene name or file (docs/scene-format.md)")->required();
   run->add_option("--hmd", options->hmd, "HMD profile: v8, v8-1280, 5dt-800, z800 or FILE.json")
       ->capture_default_str();
   run->add_option(
@@ -187,11 +197,13 @@ void register_figure_command(CLI::App& app, int& exit_code) {
       "3: helicopter lamp away / at the viewer with standard GL lighting / at the viewer amplified.\n"
       "5: TV room, standard lighting / with the negative head lamp.  6: helicopter and office building,\n"
       "beam on the viewer, standard / amplified. Panels are 320x240; DIR/figureN.png holds them side by "
-      "side.");
+      "side.\n"
+      "The helicopter and tv-room scenes are found by name as every subcommand finds a scene\n"
+      "(GAZELIGHT_SCENE_PATH, then the installed scenes; `gazelight run --help`), or in --scenes DIR.");
   figure->add_option("figure", options->figure, "Figure number")->required()->check(CLI::IsMember({3, 5, 6}));
   figure->add_option("--out,-o", options->out_dir, "Output directory")->capture_default_str();
-  figure->add_option("--scenes", options->scenes_dir, "Directory holding helicopter.json and tv-room.json")
-      ->capture_default_str();
+  figure->add_option("--scenes", options->scenes_dir,
+                     "Directory holding helicopter.json and tv-room.json (default: find them by name)");
   figure->callback([options, &exit_code] { exit_code = run_figure(*options); });
 }
 
@@ -209,6 +221,7 @@ void register_bench_command(CLI::App& app, int& exit_code) {
   CLI::App* bench =
       app.add_subcommand("bench", "Frame-latency harness: gazelight against Mesa on the same frames");
   bench->footer(
+      std::string(kSceneNameHelp) +
       "Renders warm-up frames, then measured stereo frames of the scene over its head path at the HMD's\n"
       "per-eye size; prints p50/p99/max per stage (pose, controllers, lighting, raster, present) and heap\n"
       "allocations per frame (must be 0), then the same frames through Mesa (llvmpipe LP_NUM_THREADS=0 and\n"
@@ -223,8 +236,7 @@ void register_bench_command(CLI::App& app, int& exit_code) {
       "(capture stamp -> present returned), new vs repeated frames (docs/video.md, Benchmark).\n"
       "Exit codes: 0 ok, 1 a measurement (a tracker source or the video device included) or output failed\n"
       "or the frame loop allocated, 2 bad input (a --video device that does not open included).");
-  bench->add_option("--scene", options->scene, "Scene name (scenes/NAME.json) or file")
-      ->capture_default_str();
+  bench->add_option("--scene", options->scene, "Scene name or file")->capture_default_str();
   bench->add_option("--hmd", options->hmd, "HMD profile (v8, 5dt-800, z800, ... or a .json file)")
       ->capture_default_str();
   bench

@@ -31,6 +31,7 @@
 #include "gazelight/platform/image_io.hpp"
 #include "gazelight/raster/tile_renderer.hpp"
 #include "gazelight/scene/scene_graph_desc.hpp"
+#include "scene_lookup.hpp"
 
 extern char** environ;
 
@@ -41,20 +42,6 @@ using Clock = std::chrono::steady_clock;
 
 double ms_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-Result<std::string> resolve_scene(const std::string& name) {
-  std::vector<std::string> candidates{name};
-  const std::string file = name.ends_with(".json") ? name : name + ".json";
-  candidates.push_back("scenes/" + file);
-  candidates.push_back(std::string(GAZELIGHT_SCENES_DIR) + "/" + file);
-  for (const std::string& c : candidates) {
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(c, ec)) return c;
-  }
-  std::string tried;
-  for (const std::string& c : candidates) tried += (tried.empty() ? "" : ", ") + c;
-  return Error{"no scene \"" + name + "\" (looked for " + tried + ")"};
 }
 
 /// Pins this process (and the children it starts) to the CPUs of a list such as "1" or "0,1".

@@ -11,6 +11,7 @@
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/engine/frame_stats.hpp"
 #include "gazelight/platform/image_io.hpp"
+#include "scene_lookup.hpp"
 
 namespace gazelight::apps {
 namespace {
@@ -87,8 +88,16 @@ int write_panels(engine::FrameLoop& loop, const std::vector<Panel>& panels, cons
 
 int run_figure(const FigureOptions& options) {
   const bool helicopter = options.figure != 5;
-  const std::string scene = options.scenes_dir + (helicopter ? "/helicopter.json" : "/tv-room.json");
-  Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(scene);
+  // The scene by name: in --scenes DIR when given, else where every subcommand finds scene names.
+  const std::string name = helicopter ? "helicopter" : "tv-room";
+  const Result<std::string> scene = options.scenes_dir.empty()
+                                        ? resolve_scene(name)
+                                        : resolve_scene(name, {{options.scenes_dir, "--scenes"}});
+  if (!scene) {
+    std::fprintf(stderr, "gazelight figure: %s\n", scene.error().message.c_str());
+    return kExitBadInput;
+  }
+  Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(*scene);
   if (!loaded.ok()) {
     std::fprintf(stderr, "gazelight figure: %s\n", loaded.error().message.c_str());
     return kExitBadInput;

@@ -11,7 +11,7 @@ namespace gazelight::apps {
 struct FigureOptions {
   int figure = 3;
   std::string out_dir = "out/figures";
-  std::string scenes_dir = "scenes";
+  std::string scenes_dir;  // holds helicopter.json and tv-room.json; empty: found by name (scene_lookup.hpp)
 };
 
 /// Renders the figure's panels and their strip; returns the exit code.

@@ -1,4 +1,4 @@
-// `gazelight render SCENE.json --out FILE.png`: renders one frame of a scene file headless.
+// `gazelight render NAME|SCENE.json --out FILE.png`: renders one frame of a scene headless.
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -14,6 +14,7 @@
 #include "gazelight/raster/render_target.hpp"
 #include "gazelight/scene/scene_loader.hpp"
 #include "gazelight/scene/scene_renderer.hpp"
+#include "scene_lookup.hpp"
 
 namespace gazelight::apps {
 namespace {
@@ -44,7 +45,12 @@ int run_render(const RenderOptions& options) {
                  options.format.c_str());
     return kExitBadInput;
   }
-  Result<scene::Scene> scene = scene::load_scene(options.scene_path);
+  const Result<std::string> scene_file = resolve_scene(options.scene_path);
+  if (!scene_file) {
+    std::fprintf(stderr, "gazelight render: %s\n", scene_file.error().message.c_str());
+    return kExitBadInput;
+  }
+  Result<scene::Scene> scene = scene::load_scene(*scene_file);
   if (!scene) {
     std::fprintf(stderr, "gazelight render: %s\n", scene.error().message.c_str());
     return kExitBadInput;

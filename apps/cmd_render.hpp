@@ -1,4 +1,4 @@
-// `gazelight render SCENE.json --out FILE.png`: renders one frame of a scene file headless.
+// `gazelight render NAME|SCENE.json --out FILE.png`: renders one frame of a scene headless.
 #pragma once
 
 #include <string>
@@ -9,7 +9,7 @@ namespace gazelight::apps {
 
 /// The options of `gazelight render` (declared in cli_app.cpp).
 struct RenderOptions {
-  std::string scene_path;
+  std::string scene_path;  // a scene name or file (scene_lookup.hpp)
   std::string out_path;
   int width = 640;
   int height = 480;

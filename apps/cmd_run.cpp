@@ -1,5 +1,5 @@
-// `gazelight run SCENE [--hmd PROFILE] [--display SPEC] [--tracker SOURCE] [--threads N] [--frames N]
-// [--out DIR]`:
+// `gazelight run NAME|SCENE.json [--hmd PROFILE] [--display SPEC] [--tracker SOURCE] [--threads N]
+// [--frames N] [--out DIR]`:
 // plays a view-dependent scene on an HMD profile's stereo output (each eye with its own camera and a
 // late-latched pose), through a display backend (PNG frames by default), and writes the per-frame
 // latency report (latency.txt and latency.png).
@@ -32,6 +32,7 @@
 #include "run_tracker_source.hpp"
 #include "run_video_source.hpp"
 #include "run_window_pointer.hpp"
+#include "scene_lookup.hpp"
 
 namespace gazelight::apps {
 
@@ -71,9 +72,11 @@ int run_scene(const RunOptions& options) {
 
   // One loop per eye (engine/eye_workers.hpp: a loop keeps per-frame scratch, and the eyes may render
   // at once); the left one also gives the head path and the scene camera.
+  const Result<std::string> scene_file = resolve_scene(options.scene_path);
+  if (!scene_file) return fail(kExitBadInput, scene_file.error().message);
   std::array<std::unique_ptr<engine::FrameLoop>, 2> eye_loops;
   for (std::unique_ptr<engine::FrameLoop>& eye_loop : eye_loops) {
-    Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(options.scene_path);
+    Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(*scene_file);
     if (!loaded) return fail(kExitBadInput, loaded.error().message);
     eye_loop = std::move(loaded.value());
     eye_loop->set_view_dependent(!options.standard_lighting);

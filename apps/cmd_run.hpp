@@ -1,4 +1,4 @@
-// `gazelight run SCENE ...`: plays a view-dependent scene on an HMD profile's stereo output and
+// `gazelight run NAME|SCENE.json ...`: plays a view-dependent scene on an HMD profile's stereo output and
 // writes the per-frame latency report.
 #pragma once
 
@@ -14,7 +14,7 @@ int default_run_threads();
 
 /// The options of `gazelight run` (declared in cli_app.cpp).
 struct RunOptions {
-  std::string scene_path;
+  std::string scene_path;  // a scene name or file (scene_lookup.hpp)
   std::string hmd = "v8";
   std::string display;
   std::string tracker;

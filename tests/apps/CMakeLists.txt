@@ -22,3 +22,6 @@ else()
   target_compile_definitions(run_window_test PRIVATE GAZELIGHT_EXECUTABLE="$<TARGET_FILE:gazelight>")
 endif()
 add_dependencies(run_window_test gazelight)
+# Scene names and files: the resolver's rules in-process (apps/scene_lookup.hpp).
+gazelight_add_test(scene_lookup_test SOURCES scene_lookup_test.cpp LIBS gazelight_scene_lookup GTest::gmock
+                   LABELS apps cli)

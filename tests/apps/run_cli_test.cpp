@@ -121,6 +121,24 @@ TEST_F(RunCli, OneAndTwoThreadsWriteIdenticalFrames) {
   }
 }
 
+// A name, not a file: the built binary finds the shipped scene through the scenes/ link beside it
+// (the current directory, the source tree here, is not searched).
+TEST_F(RunCli, ASceneNameFindsTheShippedScene) {
+  const ProcessResult r = run("tv-room --frames 1 --out '" + path("out") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(path("out/frame-000000.png")));
+}
+
+TEST_F(RunCli, AnUnknownSceneNameIsBadInputListingTheFoldersAndNames) {
+  const ProcessResult r = run("no-such-scene --frames 1 --out '" + path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err,
+              HasSubstr("gazelight run: no scene named \"no-such-scene\": looked for no-such-scene.json in"));
+  EXPECT_THAT(r.err, HasSubstr("share/gazelight/scenes (installed"));
+  EXPECT_THAT(r.err, HasSubstr("helicopter, lit-demo, tv-room"));
+  EXPECT_FALSE(std::filesystem::exists(path("out/frame-000000.png")));
+}
+
 TEST_F(RunCli, ZeroThreadsIsBadInput) {
   const ProcessResult r = run("scenes/tv-room.json --threads 0 --frames 1 --out '" + path("out") + "'");
   EXPECT_EQ(r.exit_code, 2) << r.err;
