@@ -52,3 +52,7 @@ else()
   set_source_files_properties(bench_mesa.cpp PROPERTIES COMPILE_DEFINITIONS GAZELIGHT_HAS_OSMESA=0)
 endif()
 install(TARGETS gazelight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The shipped scenes with their meshes, textures and head paths, where the installed CLI looks up
+# scene names: <prefix>/share/gazelight/scenes (the Python generator scripts stay in the source tree).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gazelight/scenes
+        PATTERN "*.py" EXCLUDE PATTERN "__pycache__" EXCLUDE)

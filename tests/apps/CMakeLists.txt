@@ -25,3 +25,11 @@ add_dependencies(run_window_test gazelight)
 # Scene names and files: the resolver's rules in-process (apps/scene_lookup.hpp).
 gazelight_add_test(scene_lookup_test SOURCES scene_lookup_test.cpp LIBS gazelight_scene_lookup GTest::gmock
                    LABELS apps cli)
+# The installed CLI: `cmake --install` into a scratch prefix, then scenes by name from an unrelated
+# folder, GAZELIGHT_SCENE_PATH first, and an unknown name (tests/apps/install_cli.cmake). A cross
+# build runs the installed binary under the emulator.
+add_test(NAME install.cli_scene_names
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DRUNNER=${GAZELIGHT_EMULATOR_SCRIPT}
+                 -DBIN_DIR=${CMAKE_INSTALL_BINDIR} -DDATA_DIR=${CMAKE_INSTALL_DATADIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_cli.cmake)
+set_tests_properties(install.cli_scene_names PROPERTIES LABELS "install;apps;run;cli" TIMEOUT 300)
