@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <optional>
 
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
@@ -202,14 +203,28 @@ class MesaScene {
     const scene::SceneObject& object = s.objects[index];
     const scene::Mesh& mesh = s.meshes[object.mesh];
     glLoadMatrixf(glm::value_ptr(e.view * e.object_world[index]));
-    const bool lit = object.material.has_value() && !loop_.is_luminous(index);
     glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+    // Each part of a mesh with several OBJ materials is a draw of its own, as in the frame loop.
+    if (object.parts.empty()) {
+      draw_part(e, index, object.material, object.texture, 0, mesh.indices.size());
+    } else {
+      for (const scene::ObjectPart& part : object.parts)
+        draw_part(e, index, part.material, part.texture, part.range.first_index, part.range.index_count);
+    }
+  }
+
+  void draw_part(const EyeState& e, uint32_t index, const std::optional<lighting::Material>& material,
+                 const scene::TextureBinding& texture, size_t first_index, size_t index_count) {
+    const scene::Scene& s = loop_.scene();
+    const scene::SceneObject& object = s.objects[index];
+    const scene::Mesh& mesh = s.meshes[object.mesh];
+    const bool lit = material.has_value() && !loop_.is_luminous(index);
     if (lit) {
       glEnable(GL_LIGHTING);
       // Colour material off while the material is set: GL ignores glMaterial for tracked terms.
       glDisable(GL_COLOR_MATERIAL);
-      lighting::load_gl_material(GL_FRONT, object.material->front);
-      lighting::load_gl_material(GL_BACK, object.material->back);
+      lighting::load_gl_material(GL_FRONT, material->front);
+      lighting::load_gl_material(GL_BACK, material->back);
       glEnableClientState(GL_NORMAL_ARRAY);
       glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
       // With colour material the vertex colours (or the object colour) are the current colour.
@@ -242,10 +257,10 @@ class MesaScene {
         glColor4f(c.r, c.g, c.b, c.a);
       }
     }
-    if (object.texture.texture >= 0) {
+    if (texture.texture >= 0) {
       glEnable(GL_TEXTURE_2D);
-      glBindTexture(GL_TEXTURE_2D, textures_[static_cast<size_t>(object.texture.texture)]);
-      const raster::Sampler& sampler = object.texture.sampler;
+      glBindTexture(GL_TEXTURE_2D, textures_[static_cast<size_t>(texture.texture)]);
+      const raster::Sampler& sampler = texture.sampler;
       const GLint filter = sampler.filter == raster::TextureFilter::kBilinear ? GL_LINEAR : GL_NEAREST;
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
@@ -253,10 +268,10 @@ class MesaScene {
                       sampler.wrap_s == raster::TextureWrap::kRepeat ? GL_REPEAT : GL_CLAMP_TO_EDGE);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T,
                       sampler.wrap_t == raster::TextureWrap::kRepeat ? GL_REPEAT : GL_CLAMP_TO_EDGE);
-      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, tex_env(object.texture.env));
+      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, tex_env(texture.env));
       glMatrixMode(GL_TEXTURE);
       glLoadIdentity();
-      glScalef(object.texture.uv_scale.x, object.texture.uv_scale.y, 1.0f);
+      glScalef(texture.uv_scale.x, texture.uv_scale.y, 1.0f);
       glMatrixMode(GL_MODELVIEW);
       glEnableClientState(GL_TEXTURE_COORD_ARRAY);
       glTexCoordPointer(2, GL_FLOAT, 0, mesh.uvs.data());
@@ -288,8 +303,8 @@ class MesaScene {
       glDisable(GL_DEPTH_TEST);
     }
     glDepthMask(r.depth_write ? GL_TRUE : GL_FALSE);
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT,
-                   mesh.indices.data());
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count), GL_UNSIGNED_INT,
+                   mesh.indices.data() + first_index);
   }
 
   engine::FrameLoop& loop_;

@@ -370,13 +370,14 @@ void FrameLoop::draw_object(uint32_t index, const glm::mat4& view, const glm::ma
   const glm::mat4 modelview = view * graph_.world(index);
 
   Clock::time_point start = Clock::now();
-  const bool lit = drawer_.light(index, modelview, eye_lights_, options);
+  drawer_.light(index, modelview, eye_lights_, options);
   timings.lighting_ms += elapsed_ms(start);
 
   start = Clock::now();
-  const scene::ObjectDraw draw = drawer_.draw(index, modelview, projection, viewport, lit, options);
+  const scene::ObjectDraw draw = drawer_.draw(index, modelview, projection, viewport, options);
   // Binned, the triangles are set up now, so the drawer's vertices are free for the next object.
-  rasterize(draw.state, draw.vertices, draw.indices, target, stats);
+  for (const scene::DrawCall& call : draw.calls)
+    rasterize(call.state, draw.vertices, call.indices, target, stats);
   timings.raster_ms += elapsed_ms(start);
 }
 

@@ -52,7 +52,8 @@ void compute_smooth_normals(Mesh& mesh) {
 
 bool is_consistent(const Mesh& mesh) {
   const size_t n = mesh.positions.size();
-  if (mesh.normals.size() != n || mesh.uvs.size() != n || mesh.indices.size() % 3 != 0) {
+  if (mesh.normals.size() != n || mesh.uvs.size() != n || mesh.indices.size() % 3 != 0 ||
+      (!mesh.colors.empty() && mesh.colors.size() != n)) {
     return false;
   }
   for (const uint32_t index : mesh.indices) {
@@ -60,7 +61,20 @@ bool is_consistent(const Mesh& mesh) {
       return false;
     }
   }
-  return true;
+  size_t next_vertex = 0;
+  size_t next_index = 0;
+  for (const MeshPart& part : mesh.parts) {
+    if (part.first_vertex != next_vertex || part.first_index != next_index || part.index_count % 3 != 0) {
+      return false;
+    }
+    next_vertex += part.vertex_count;
+    next_index += part.index_count;
+    if (next_vertex > n || next_index > mesh.indices.size()) return false;
+    for (size_t i = part.first_index; i < next_index; ++i) {
+      if (mesh.indices[i] < part.first_vertex || mesh.indices[i] >= next_vertex) return false;
+    }
+  }
+  return mesh.parts.empty() || (next_vertex == n && next_index == mesh.indices.size());
 }
 
 }  // namespace gazelight::scene

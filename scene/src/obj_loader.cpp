@@ -2,18 +2,22 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
+#include "mtl_library.hpp"
 
 namespace gazelight::scene {
 namespace {
@@ -64,8 +68,20 @@ bool parse_index(std::string_view token, long long& index) {
   return ec == std::errc() && end == token.data() + token.size();
 }
 
+/// A name an OBJ line gives (mtllib file, usemtl material), with its line.
+struct NamedLine {
+  std::string name;
+  size_t line = 0;
+};
+
+/// What the check found besides problems: the MTL libraries and materials the file names.
+struct ObjFacts {
+  std::vector<NamedLine> mtllibs;
+  std::vector<NamedLine> usemtls;
+};
+
 /// Checks every line tinyobjloader would read loosely. Returns the first problem, if any.
-std::optional<LineProblem> check_obj_text(std::string_view text) {
+std::optional<LineProblem> check_obj_text(std::string_view text, ObjFacts& facts) {
   if (text.find('\0') != std::string_view::npos) {
     return LineProblem{0, "contains NUL bytes: not an OBJ text file"};
   }
@@ -84,6 +100,9 @@ std::optional<LineProblem> check_obj_text(std::string_view text) {
   };
   std::vector<PendingIndex> pending;
   size_t faces = 0;
+  // Vertex colours are all or nothing: the first v line with one and the first without.
+  size_t first_colored = 0;
+  size_t first_plain = 0;
   size_t line_number = 0;
   size_t start = 0;
   while (start <= text.size()) {
@@ -118,8 +137,31 @@ std::optional<LineProblem> check_obj_text(std::string_view text) {
     };
     if (command == "v") {
       // x y z, optionally w or an r g b colour.
-      if (auto problem = numbers(3, 7, "a vertex (v)")) {
+      const size_t count = tokens.size() - 1;
+      if (count < 3 || count == 5 || count > 6) {
+        return LineProblem{line_number,
+                           "a vertex (v) needs 3 (x y z), 4 (x y z w) or 6 (x y z r g b) numbers, got " +
+                               std::to_string(count)};
+      }
+      if (auto problem = numbers(3, 6, "a vertex (v)")) {
         return problem;
+      }
+      if (count == 6) {
+        for (size_t i = 4; i < tokens.size(); ++i) {
+          double channel = 0.0;
+          std::from_chars(tokens[i].data() + (tokens[i].front() == '+' ? 1 : 0),
+                          tokens[i].data() + tokens[i].size(), channel);
+          if (channel < 0.0 || channel > 1.0) {
+            return LineProblem{line_number, "vertex colour " + quoted(tokens[i]) + " is outside [0, 1]"};
+          }
+        }
+      }
+      size_t& first = count == 6 ? first_colored : first_plain;
+      if (first == 0) first = line_number;
+      if (first_colored > 0 && first_plain > 0) {
+        return LineProblem{line_number, "vertex colours must be given for every vertex or none: line " +
+                                            std::to_string(first_colored) + " has one, line " +
+                                            std::to_string(first_plain) + " has none"};
       }
       ++positions.count;
     } else if (command == "vt") {
@@ -181,8 +223,18 @@ std::optional<LineProblem> check_obj_text(std::string_view text) {
         }
       }
       ++faces;
+    } else if (command == "mtllib") {
+      if (tokens.size() < 2) return LineProblem{line_number, "mtllib needs at least one MTL file name"};
+      for (size_t i = 1; i < tokens.size(); ++i)
+        facts.mtllibs.push_back({std::string(tokens[i]), line_number});
+    } else if (command == "usemtl") {
+      if (tokens.size() != 2) {
+        return LineProblem{line_number, "usemtl needs one material name, got " +
+                                            std::to_string(tokens.size() - 1) + " words"};
+      }
+      facts.usemtls.push_back({std::string(tokens[1]), line_number});
     }
-    // Everything else (o, g, s, usemtl, mtllib, l, p, ...) does not affect the triangles we read.
+    // Everything else (o, g, s, l, p, ...) does not affect the triangles we read.
   }
   for (const PendingIndex& p : pending) {
     if (static_cast<size_t>(p.index) > p.kind->count) {
@@ -213,55 +265,91 @@ struct IndexKeyHash {
 
 }  // namespace
 
-Result<Mesh> parse_obj(const std::string& text, const std::string& name) {
-  if (auto problem = check_obj_text(text)) {
-    std::string message = name;
-    if (problem->line > 0) {
-      message.append(":").append(std::to_string(problem->line));
-    }
-    return Error{message.append(": ").append(problem->what)};
+namespace {
+
+std::string located(const std::string& name, size_t line, const std::string& what) {
+  std::string message = name;
+  if (line > 0) message.append(":").append(std::to_string(line));
+  return message.append(": ").append(what);
+}
+
+/// Hands tinyobjloader the names of the materials read beforehand (read_mtl_file()), so that it
+/// numbers each face's material as `library` does; the values themselves come from the library.
+class KnownMaterials : public tinyobj::MaterialReader {
+ public:
+  explicit KnownMaterials(const detail::MtlLibrary& library) : library_(library) {}
+  bool operator()(const std::string& /*file*/, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* index_of, std::string* /*warnings*/,
+                  std::string* /*errors*/) override {
+    *index_of = library_.index_of;
+    materials->resize(library_.materials.size());
+    return true;
   }
+
+ private:
+  const detail::MtlLibrary& library_;
+};
+
+/// The checked text read by tinyobjloader: triangles, and per triangle its material (−1 none).
+struct ParsedObj {
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
-  std::vector<tinyobj::material_t> materials;
+};
+
+Result<ParsedObj> read_checked(const std::string& text, const std::string& name,
+                               tinyobj::MaterialReader* materials) {
+  ParsedObj parsed;
+  std::vector<tinyobj::material_t> unused;
   std::string warnings;
   std::string errors;
   std::istringstream stream(text);
-  bool parsed = false;
+  bool ok = false;
   try {
-    // No material reader: mtllib lines are skipped (materials come from the scene file).
-    parsed = tinyobj::LoadObj(&attrib, &shapes, &materials, &warnings, &errors, &stream, nullptr,
-                              /*triangulate=*/true, /*default_vcols_fallback=*/false);
+    ok = tinyobj::LoadObj(&parsed.attrib, &parsed.shapes, &unused, &warnings, &errors, &stream, materials,
+                          /*triangulate=*/true, /*default_vcols_fallback=*/false);
   } catch (const std::exception& e) {
     return Error{name + ": cannot read OBJ: " + e.what()};
   }
-  if (!parsed) {
+  if (!ok)
     return Error{name + ": cannot read OBJ: " + (errors.empty() ? std::string("unknown error") : errors)};
-  }
+  return parsed;
+}
 
-  Mesh mesh;
+/// The mesh of the triangles whose material is `material` (any material when `all`), appended to
+/// `mesh` as its vertices and indices from its current end. Returns false when tinyobjloader gave an
+/// index the line check did not expect.
+bool append_triangles(const ParsedObj& parsed, bool all, int material, Mesh& mesh,
+                      bool& every_vertex_has_normal) {
+  const tinyobj::attrib_t& attrib = parsed.attrib;
   std::unordered_map<IndexKey, uint32_t, IndexKeyHash> vertex_of;
-  bool every_vertex_has_normal = true;
   const size_t position_count = attrib.vertices.size() / 3;
   const size_t texcoord_count = attrib.texcoords.size() / 2;
   const size_t normal_count = attrib.normals.size() / 3;
-  for (const tinyobj::shape_t& shape : shapes) {
-    for (const tinyobj::index_t& index : shape.mesh.indices) {
-      // The line check above guarantees these; stay safe if tinyobjloader disagrees.
-      // Texture coordinate and normal indices are -1 when a face vertex has none.
+  const bool colored = attrib.colors.size() == attrib.vertices.size() && !attrib.colors.empty();
+  for (const tinyobj::shape_t& shape : parsed.shapes) {
+    const std::vector<tinyobj::index_t>& indices = shape.mesh.indices;
+    for (size_t corner = 0; corner < indices.size(); ++corner) {
+      const size_t face = corner / 3;
+      const int face_material = face < shape.mesh.material_ids.size() ? shape.mesh.material_ids[face] : -1;
+      if (!all && face_material != material) continue;
+      const tinyobj::index_t& index = indices[corner];
+      // The line check guarantees these; stay safe if tinyobjloader disagrees. Texture coordinate
+      // and normal indices are -1 when a face vertex has none.
       auto optional_out_of_range = [](int i, size_t count) {
         return i < -1 || (i >= 0 && static_cast<size_t>(i) >= count);
       };
       if (index.vertex_index < 0 || static_cast<size_t>(index.vertex_index) >= position_count ||
           optional_out_of_range(index.texcoord_index, texcoord_count) ||
           optional_out_of_range(index.normal_index, normal_count)) {
-        return Error{name + ": cannot read OBJ: a face index is out of range"};
+        return false;
       }
       const IndexKey key{index.vertex_index, index.texcoord_index, index.normal_index};
       auto [it, inserted] = vertex_of.emplace(key, static_cast<uint32_t>(mesh.positions.size()));
       if (inserted) {
         const auto p = static_cast<size_t>(index.vertex_index) * 3;
         mesh.positions.emplace_back(attrib.vertices[p], attrib.vertices[p + 1], attrib.vertices[p + 2]);
+        if (colored)
+          mesh.colors.emplace_back(attrib.colors[p], attrib.colors[p + 1], attrib.colors[p + 2], 1.0f);
         if (index.texcoord_index >= 0) {
           const auto t = static_cast<size_t>(index.texcoord_index) * 2;
           mesh.uvs.emplace_back(attrib.texcoords[t], attrib.texcoords[t + 1]);
@@ -280,26 +368,107 @@ Result<Mesh> parse_obj(const std::string& text, const std::string& name) {
       mesh.indices.push_back(it->second);
     }
   }
-  if (mesh.indices.empty()) {
-    return Error{name + ": contains no faces with at least 3 vertices"};
-  }
-  if (!every_vertex_has_normal) {
-    compute_smooth_normals(mesh);
-  }
+  return true;
+}
+
+Result<Mesh> finish(Mesh mesh, bool every_vertex_has_normal, const std::string& name) {
+  if (mesh.indices.empty()) return Error{name + ": contains no faces with at least 3 vertices"};
+  if (!every_vertex_has_normal) compute_smooth_normals(mesh);
   return mesh;
 }
 
-Result<Mesh> load_obj(const std::string& path) {
+Result<std::string> read_obj_file(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    return Error{path + ": cannot open OBJ file: " + std::strerror(errno)};
-  }
+  if (!file) return Error{path + ": cannot open OBJ file: " + std::strerror(errno)};
   std::ostringstream contents;
   contents << file.rdbuf();
-  if (file.bad()) {
-    return Error{path + ": cannot read OBJ file"};
+  if (file.bad()) return Error{path + ": cannot read OBJ file"};
+  return contents.str();
+}
+
+}  // namespace
+
+Result<Mesh> parse_obj(const std::string& text, const std::string& name) {
+  ObjFacts facts;
+  if (auto problem = check_obj_text(text, facts)) return Error{located(name, problem->line, problem->what)};
+  // No material reader: mtllib lines are skipped (materials come from the scene file).
+  Result<ParsedObj> parsed = read_checked(text, name, nullptr);
+  if (!parsed.ok()) return parsed.error();
+  Mesh mesh;
+  bool every_vertex_has_normal = true;
+  if (!append_triangles(parsed.value(), true, -1, mesh, every_vertex_has_normal)) {
+    return Error{name + ": cannot read OBJ: a face index is out of range"};
   }
-  return parse_obj(contents.str(), path);
+  return finish(std::move(mesh), every_vertex_has_normal, name);
+}
+
+Result<Mesh> load_obj(const std::string& path) {
+  Result<std::string> text = read_obj_file(path);
+  if (!text.ok()) return text.error();
+  return parse_obj(text.value(), path);
+}
+
+Result<ObjModel> load_obj_model(const std::string& path) {
+  Result<std::string> text = read_obj_file(path);
+  if (!text.ok()) return text.error();
+  ObjFacts facts;
+  if (auto problem = check_obj_text(text.value(), facts))
+    return Error{located(path, problem->line, problem->what)};
+
+  detail::MtlLibrary library;
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  for (const NamedLine& mtllib : facts.mtllibs) {
+    const std::filesystem::path file(mtllib.name);
+    const std::string mtl = (file.is_absolute() ? file : folder / file).lexically_normal().string();
+    if (Status read = detail::read_mtl_file(mtl, library); !read.ok()) {
+      return Error{located(path, mtllib.line, "mtllib " + mtllib.name + ": " + read.error().message)};
+    }
+  }
+  for (const NamedLine& usemtl : facts.usemtls) {
+    if (library.index_of.count(usemtl.name) == 0) {
+      return Error{located(
+          path, usemtl.line,
+          "usemtl " + usemtl.name + ": no such material in " +
+              (facts.mtllibs.empty() ? std::string("the file (it names no mtllib)") : "its MTL files"))};
+    }
+  }
+  KnownMaterials reader(library);
+  Result<ParsedObj> parsed = read_checked(text.value(), path, &reader);
+  if (!parsed.ok()) return parsed.error();
+
+  // The materials the faces use, in first-use order.
+  std::vector<int> used;
+  for (const tinyobj::shape_t& shape : parsed->shapes) {
+    for (const int material : shape.mesh.material_ids) {
+      if (std::find(used.begin(), used.end(), material) == used.end()) used.push_back(material);
+    }
+  }
+  ObjModel model;
+  model.materials = std::move(library.materials);
+  bool every_vertex_has_normal = true;
+  if (used.size() <= 1) {
+    model.single_material = used.empty() ? -1 : used.front();
+    if (!append_triangles(parsed.value(), true, -1, model.mesh, every_vertex_has_normal)) {
+      return Error{path + ": cannot read OBJ: a face index is out of range"};
+    }
+  } else {
+    for (const int material : used) {
+      MeshPart part;
+      part.first_vertex = static_cast<uint32_t>(model.mesh.positions.size());
+      part.first_index = static_cast<uint32_t>(model.mesh.indices.size());
+      part.material = material;
+      if (!append_triangles(parsed.value(), false, material, model.mesh, every_vertex_has_normal)) {
+        return Error{path + ": cannot read OBJ: a face index is out of range"};
+      }
+      part.vertex_count = static_cast<uint32_t>(model.mesh.positions.size()) - part.first_vertex;
+      part.index_count = static_cast<uint32_t>(model.mesh.indices.size()) - part.first_index;
+      model.mesh.parts.push_back(part);
+    }
+  }
+  Result<Mesh> mesh = finish(std::move(model.mesh), every_vertex_has_normal, path);
+  if (!mesh.ok()) return mesh.error();
+  model.mesh = std::move(mesh.value());
+  return model;
 }
 
 }  // namespace gazelight::scene

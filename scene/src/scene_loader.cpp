@@ -1,5 +1,6 @@
 #include "gazelight/scene/scene_loader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <exception>
@@ -151,10 +152,16 @@ class SceneParser {
     if (const json* material = object.find("material")) {
       result.material = parse_material(*material, object.path_of("material"));
     }
+    if (mesh != nullptr) {
+      apply_file_looks(result, object.find("vertex_colors") != nullptr, object.path_of("mesh"));
+    }
     if (const json* color_material = object.find("color_material")) {
       const std::string cm_path = object.path_of("color_material");
       result.color_material = checked(parse_color_material(*color_material, cm_path));
-      if (!result.material.has_value()) {
+      const bool any_material =
+          result.material.has_value() || std::any_of(result.parts.begin(), result.parts.end(),
+                                                     [](const ObjectPart& p) { return p.material; });
+      if (!any_material) {
         reader_.fail(cm_path, "needs a \"material\" (colour material changes a lit object's material)");
       }
     }
@@ -288,14 +295,49 @@ class SceneParser {
     if (const auto it = mesh_of_file_.find(file); it != mesh_of_file_.end()) {
       return it->second;
     }
-    Result<Mesh> mesh = load_obj(file);
-    if (!mesh) {
-      reader_.fail(path, mesh.error().message);
+    Result<ObjModel> model = load_obj_model(file);
+    if (!model) {
+      reader_.fail(path, model.error().message);
     }
-    scene_.meshes.push_back(std::move(mesh).value());
+    scene_.meshes.push_back(std::move(model->mesh));
     const auto index = static_cast<uint32_t>(scene_.meshes.size() - 1);
     mesh_of_file_.emplace(file, index);
+    file_looks_.emplace(index, FileLooks{std::move(model->materials), model->single_material});
     return index;
+  }
+
+  /// What an OBJ file gives an object the scene file leaves open: its vertex colours (times the
+  /// object colour), and its MTL materials and diffuse textures, per part when it has several.
+  void apply_file_looks(SceneObject& object, bool scene_vertex_colors, const std::string& mesh_path) {
+    const Mesh& mesh = scene_.meshes[object.mesh];
+    if (!scene_vertex_colors && !mesh.colors.empty()) {
+      object.vertex_colors.clear();
+      for (const glm::vec4& c : mesh.colors) object.vertex_colors.push_back(object.color * c);
+    }
+    const FileLooks& looks = file_looks_.at(object.mesh);
+    auto material_of = [&](int material) -> std::optional<lighting::Material> {
+      if (object.material.has_value()) return object.material;
+      if (material < 0) return std::nullopt;
+      const lighting::MaterialFace& face = looks.materials[static_cast<size_t>(material)].face;
+      return lighting::Material{face, face};
+    };
+    auto texture_of = [&](int material) {
+      if (object.texture.texture >= 0 || material < 0) return object.texture;
+      const ObjMaterial& m = looks.materials[static_cast<size_t>(material)];
+      if (m.diffuse_map.empty()) return object.texture;
+      TextureBinding binding;
+      binding.sampler.filter = raster::TextureFilter::kBilinear;
+      binding.texture = static_cast<int>(load_texture_file(m.diffuse_map, mesh_path, m.diffuse_map_origin));
+      return binding;
+    };
+    if (mesh.parts.empty()) {
+      object.texture = texture_of(looks.single_material);
+      object.material = material_of(looks.single_material);
+      return;
+    }
+    for (const MeshPart& part : mesh.parts) {
+      object.parts.push_back({part, material_of(part.material), texture_of(part.material)});
+    }
   }
 
   Transform parse_transform(const json& value, const std::string& path) {
@@ -444,13 +486,19 @@ class SceneParser {
   }
 
   uint32_t load_texture(const json& value, const std::string& path) {
-    const std::string file = resolve(value, path);
+    return load_texture_file(resolve(value, path), path, "");
+  }
+
+  /// The texture of image `file` (decoded once per file); errors name `path` and, for an image an
+  /// MTL file names, `origin` ("<mtl file>:<line>").
+  uint32_t load_texture_file(const std::string& file, const std::string& path, const std::string& origin) {
     if (const auto it = texture_of_file_.find(file); it != texture_of_file_.end()) {
       return it->second;
     }
     Result<platform::RgbaImage> image = platform::load_image(file);
     if (!image) {
-      reader_.fail(path, image.error().message);
+      reader_.fail(path,
+                   origin.empty() ? image.error().message : origin + ": map_Kd: " + image.error().message);
     }
     // Images are stored top row first; GL's t = 0 is the bottom row, so flip while copying.
     const int width = image->width;
@@ -506,6 +554,12 @@ class SceneParser {
   Scene scene_;
   std::map<std::string, uint32_t> mesh_of_file_;
   std::map<std::string, uint32_t> texture_of_file_;
+  /// The MTL materials of each mesh loaded from an OBJ file, by mesh index.
+  struct FileLooks {
+    std::vector<ObjMaterial> materials;
+    int single_material = -1;
+  };
+  std::map<uint32_t, FileLooks> file_looks_;
   std::map<std::string, std::string> object_of_name_;
 };
 

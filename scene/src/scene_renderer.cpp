@@ -44,7 +44,8 @@ void SceneRenderer::render(const hmd::Camera& camera, const raster::RenderTarget
   for (const DrawItem& item : draw_order_.sort(camera.position, world_centres_)) {
     const ObjectDraw draw = drawer_.prepare(item.object, model_matrices_[item.object], view, projection,
                                             viewport, eye_lights_, options_);
-    raster::draw_triangles(draw.state, draw.vertices, draw.indices, target, stats);
+    for (const DrawCall& call : draw.calls)
+      raster::draw_triangles(call.state, draw.vertices, call.indices, target, stats);
   }
 }
 

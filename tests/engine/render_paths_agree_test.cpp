@@ -94,6 +94,31 @@ const std::string kUnlitScene = R"({
   ]
 })";
 
+// An OBJ file with two MTL materials, one of them textured (map_Kd), beside the two-sided box.
+const std::string kObjMaterialsScene = R"({
+  "version": 1,
+  "camera": {"position": [0, 1.2, 3], "target": [0, 0.4, 0], "fov_y_deg": 50, "near": 0.3, "far": 30},
+  "lights": [{"position": [0.3, 1, 0.8, 0], "specular": [1, 1, 1, 1]}],
+  "objects": [
+    {"mesh": "square.obj", "render": {"cull": "none"}, "transform": {"translate": [-0.5, 0, 0], "scale": 1.2}},
+    {"mesh": "square.obj", "transform": {"translate": [0.7, 0.2, 0.3], "rotate_deg": [0, -30, 0]},
+     "material": {"diffuse": [0.9, 0.9, 0.9, 1]}}
+  ]
+})";
+
+// The files kObjMaterialsScene names, written next to it.
+void write_obj_files(const std::filesystem::path& dir) {
+  std::ofstream(dir / "square.obj") << "mtllib looks.mtl\n"
+                                       "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                       "vt 0 0\nvt 2 0\nvt 2 2\nvt 0 2\n"
+                                       "usemtl red\nf 1/1 2/2 3/3\n"
+                                       "usemtl textured\nf 1/1 3/3 4/4\n";
+  std::ofstream(dir / "looks.mtl") << "newmtl red\nKd 0.9 0.1 0.1\nKs 0.6 0.6 0.6\nNs 40\n"
+                                      "newmtl textured\nKd 0.8 0.8 1\nmap_Kd checker.png\n";
+  std::filesystem::copy_file(kTexture, dir / "checker.png",
+                             std::filesystem::copy_options::overwrite_existing);
+}
+
 struct NamedScene {
   const char* name;
   const std::string* text;
@@ -130,6 +155,7 @@ TEST_P(RenderPathsAgree, RenderCommandAndFrameLoopGiveTheSameImage) {
   const std::filesystem::path dir = gazelight::test::per_test_dir("render-paths");
   const std::string scene_path = (dir / "scene.json").string();
   std::ofstream(scene_path) << *GetParam().text;
+  write_obj_files(dir);
   const std::string png = (dir / "render.png").string();
   const gazelight::test::CliRun run = gazelight::test::run_shell(
       std::string("'") + GAZELIGHT_EXECUTABLE + "' render '" + scene_path + "' --out '" + png + "' --width " +
@@ -168,7 +194,8 @@ TEST_P(RenderPathsAgree, RenderCommandAndFrameLoopGiveTheSameImage) {
 INSTANTIATE_TEST_SUITE_P(FeatureScenes, RenderPathsAgree,
                          ::testing::Values(NamedScene{"two_sided_local_viewer_separate_specular",
                                                       &kTwoSidedScene},
-                                           NamedScene{"unlit_textured_blended", &kUnlitScene}),
+                                           NamedScene{"unlit_textured_blended", &kUnlitScene},
+                                           NamedScene{"obj_with_mtl_materials", &kObjMaterialsScene}),
                          [](const ::testing::TestParamInfo<NamedScene>& scene) { return scene.param.name; });
 
 }  // namespace

@@ -1,10 +1,12 @@
 // The lit demo scene (scenes/lit-demo.json) rendered by gazelight and by Mesa's fixed-function GL
-// (OSMesa) at 640×480, with the same geometry, camera, lights, materials and colour material. Requires at
+// (OSMesa) at 640×480, with the same geometry, camera, lights, materials (MTL ones per part) and
+// colour material. Requires at
 // least 99% of pixels within 2/255 and PSNR >= 35 dB; prints the measured numbers and writes a diff image.
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -48,15 +50,9 @@ std::vector<uint8_t> render_with_mesa(const scene::Scene& scene) {
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   for (const scene::SceneObject& object : scene.objects) {
-    EXPECT_TRUE(object.material.has_value()) << "the comparison scene lights every object";
     EXPECT_EQ(object.texture.texture, -1) << "the comparison scene has no textures";
     const scene::Mesh& mesh = scene.meshes[object.mesh];
     glLoadMatrixf(glm::value_ptr(view * object.transform.matrix()));
-    glEnable(GL_LIGHTING);
-    // Colour material off while the material is set: GL ignores glMaterial for tracked terms.
-    glDisable(GL_COLOR_MATERIAL);
-    lighting::load_gl_material(GL_FRONT, object.material->front);
-    lighting::load_gl_material(GL_BACK, object.material->back);
     if (object.render.cull == raster::CullMode::kNone) {
       glDisable(GL_CULL_FACE);
     } else {
@@ -65,17 +61,34 @@ std::vector<uint8_t> render_with_mesa(const scene::Scene& scene) {
     }
     glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
     glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
-    // Colour material: the vertex colours (or the object colour) are the current colour.
-    lighting::load_gl_color_material(object.color_material);
-    if (object.color_material.enabled && !object.vertex_colors.empty()) {
-      glEnableClientState(GL_COLOR_ARRAY);
-      glColorPointer(4, GL_FLOAT, 0, object.vertex_colors.data());
+    // One draw per part of a mesh with several MTL materials.
+    auto draw = [&](const std::optional<lighting::Material>& material, size_t first_index,
+                    size_t index_count) {
+      EXPECT_TRUE(material.has_value()) << "the comparison scene lights every object";
+      if (!material) return;
+      glEnable(GL_LIGHTING);
+      // Colour material off while the material is set: GL ignores glMaterial for tracked terms.
+      glDisable(GL_COLOR_MATERIAL);
+      lighting::load_gl_material(GL_FRONT, material->front);
+      lighting::load_gl_material(GL_BACK, material->back);
+      // Colour material: the vertex colours (or the object colour) are the current colour.
+      lighting::load_gl_color_material(object.color_material);
+      if (object.color_material.enabled && !object.vertex_colors.empty()) {
+        glEnableClientState(GL_COLOR_ARRAY);
+        glColorPointer(4, GL_FLOAT, 0, object.vertex_colors.data());
+      } else {
+        glDisableClientState(GL_COLOR_ARRAY);
+        glColor4f(object.color.r, object.color.g, object.color.b, object.color.a);
+      }
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count), GL_UNSIGNED_INT,
+                     mesh.indices.data() + first_index);
+    };
+    if (object.parts.empty()) {
+      draw(object.material, 0, mesh.indices.size());
     } else {
-      glDisableClientState(GL_COLOR_ARRAY);
-      glColor4f(object.color.r, object.color.g, object.color.b, object.color.a);
+      for (const scene::ObjectPart& part : object.parts)
+        draw(part.material, part.range.first_index, part.range.index_count);
     }
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT,
-                   mesh.indices.data());
   }
   return (*context)->read_rgba_top_down();
 }

@@ -2,8 +2,9 @@
 # scene renderer, and the `gazelight render` command run as a separate process.
 gazelight_add_test(scene_loader_test SOURCES scene_loader_test.cpp
                    LIBS gazelight::scene gazelight::platform GTest::gmock LABELS scene)
-gazelight_add_test(scene_geometry_test SOURCES primitives_test.cpp obj_loader_test.cpp transform_test.cpp
-                   LIBS gazelight::scene GTest::gmock LABELS scene)
+gazelight_add_test(scene_geometry_test SOURCES primitives_test.cpp obj_loader_test.cpp obj_materials_test.cpp
+                                               transform_test.cpp
+                   LIBS gazelight::scene gazelight::platform GTest::gmock LABELS scene)
 gazelight_add_test(scene_renderer_test SOURCES scene_renderer_test.cpp
                    LIBS gazelight::scene gazelight::platform LABELS scene)
 # Counts allocations by replacing the global operator new (tests/alloc), so not in sanitizer builds.

@@ -117,7 +117,7 @@ TEST(SceneObj, LoadsFromAFile) {
 TEST(SceneObj, MalformedLinesNameTheLine) {
   EXPECT_EQ(obj_error("v 0 0 0\nv 1 x 0\nv 0 1 0\nf 1 2 3\n"), "model.obj:2: \"x\" is not a finite number");
   EXPECT_EQ(obj_error("v 0 0 0\nv 1 0\nv 0 1 0\nf 1 2 3\n"),
-            "model.obj:2: a vertex (v) needs 3 to 7 numbers, got 2");
+            "model.obj:2: a vertex (v) needs 3 (x y z), 4 (x y z w) or 6 (x y z r g b) numbers, got 2");
   EXPECT_EQ(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 1\nf 1 2 3\n"),
             "model.obj:4: a normal (vn) needs 3 numbers, got 2");
   EXPECT_EQ(obj_error("v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),

@@ -8,8 +8,20 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace gazelight::scene {
+
+/// A run of a mesh's vertices and of its triangles that use one material of the file the mesh came
+/// from (an OBJ file's `usemtl`). Parts share no vertices.
+struct MeshPart {
+  uint32_t first_vertex = 0;
+  uint32_t vertex_count = 0;
+  uint32_t first_index = 0;
+  uint32_t index_count = 0;
+  /// Index into the file's materials, or −1 for faces before any `usemtl`.
+  int32_t material = -1;
+};
 
 /// An indexed triangle mesh. Front faces are counter-clockwise seen from outside (GL's default
 /// glFrontFace), so back-face culling keeps the outside. Texture coordinates follow GL: t = 0 is the
@@ -22,6 +34,11 @@ struct Mesh {
   std::vector<glm::vec2> uvs;
   /// Three indices per triangle.
   std::vector<uint32_t> indices;
+  /// Colours (RGBA in [0, 1]) the file gives its vertices, one per position, or empty.
+  std::vector<glm::vec4> colors;
+  /// The parts of a mesh whose file gives its faces several materials, in order; empty when it
+  /// gives them one material or none.
+  std::vector<MeshPart> parts;
 
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return indices.size() / 3; }
@@ -42,7 +59,8 @@ Bounds compute_bounds(const Mesh& mesh);
 /// not show as creases). A vertex touched only by zero-area triangles gets (0, 0, 1).
 void compute_smooth_normals(Mesh& mesh);
 
-/// True when every attribute array matches the position count and every index is in range.
+/// True when every attribute array matches the position count (colours may be empty), every index
+/// is in range, and the parts cover the vertices and indices in order, each index inside its part.
 bool is_consistent(const Mesh& mesh);
 
 }  // namespace gazelight::scene

@@ -28,15 +28,16 @@ struct LightingScratch {
   void resize(size_t n);
 };
 
-/// Lights `mesh` as seen through `modelview` into `scratch` (front colours; with `back_faces` also
-/// the back colours, for two-sided lighting). Normals are renormalised after the transform
-/// (GL_NORMALIZE), since scene objects may be scaled. `prepared` must be prepared for this object's
-/// material. With colour material the current colour of each vertex is `vertex_colors[i]`, or
-/// `color` when `vertex_colors` is empty. Returns false when light_vertices() refused the arrays.
-/// Allocates nothing.
+/// Lights vertices [first, first + count) of `mesh` as seen through `modelview` into the same
+/// entries of `scratch` (front colours; with `back_faces` also the back colours, for two-sided
+/// lighting). Normals are renormalised after the transform (GL_NORMALIZE), since scene objects may
+/// be scaled. `prepared` must be prepared for these vertices' material. With colour material the
+/// current colour of vertex i is `vertex_colors[i]`, or `color` when `vertex_colors` is empty.
+/// Returns false when light_vertices() refused the arrays. Allocates nothing.
 bool light_mesh(const lighting::PreparedLighting& prepared, lighting::Path path, const Mesh& mesh,
-                const glm::mat4& modelview, bool back_faces, LightingScratch& scratch,
-                std::span<const glm::vec4> vertex_colors = {}, const glm::vec4& color = glm::vec4(1.0f));
+                size_t first, size_t count, const glm::mat4& modelview, bool back_faces,
+                LightingScratch& scratch, std::span<const glm::vec4> vertex_colors = {},
+                const glm::vec4& color = glm::vec4(1.0f));
 
 /// An unlit colour at `brightness` (a visible beam follows its lamp's intensity): RGB scaled, alpha
 /// scaled and held at 1. Brightness 1 returns the colour as it is.
@@ -52,11 +53,17 @@ struct ObjectDrawOptions {
   float brightness = 1.0f;
 };
 
-/// What to hand the rasterizer for one object: valid until the next prepare().
-struct ObjectDraw {
+/// One draw call: a render state and the triangles (indices into the object's vertices) it draws.
+struct DrawCall {
   raster::RenderState state;
-  std::span<const raster::ClipVertex> vertices;
   std::span<const uint32_t> indices;
+};
+
+/// What to hand the rasterizer for one object, valid until the drawer's next draw(): its vertices
+/// and one call per part (one for an object without parts), to be drawn in order.
+struct ObjectDraw {
+  std::span<const raster::ClipVertex> vertices;
+  std::span<const DrawCall> calls;
 };
 
 /// Turns a scene's objects into draws, one at a time, in buffers sized for its largest mesh.
@@ -75,21 +82,29 @@ class ObjectDrawer {
                      std::span<const lighting::Light> eye_lights, const ObjectDrawOptions& options = {});
 
   /// Lights object `index` seen through `modelview` with `eye_lights` (the lights in eye space) and
-  /// the scene's light model, when it has a material and `options.lighting` is set; with two-sided
-  /// lighting also its back colours. Returns whether it is lit (false too when the lighting is
-  /// refused, which cannot happen for a scene that loaded: it is then drawn unlit).
+  /// the scene's light model: each part (or the whole object) that has a material, when
+  /// `options.lighting` is set; with two-sided lighting also its back colours. Returns whether any
+  /// of it is lit (a part whose lighting is refused, which cannot happen for a scene that loaded,
+  /// is drawn unlit).
   bool light(uint32_t index, const glm::mat4& modelview, std::span<const lighting::Light> eye_lights,
              const ObjectDrawOptions& options = {});
 
-  /// The draw of object `index`: its vertices in clip space, coloured by the last light() of it when
-  /// `lit` (two-sided lighting gives back faces the back material's colours; separate specular adds
-  /// the secondary colour after texturing), else by its colours at `options.brightness`.
+  /// The draw of object `index`: its vertices in clip space, coloured by the last light() when that
+  /// was of this object (two-sided lighting gives back faces the back material's colours; separate
+  /// specular adds the secondary colour after texturing), else by its colours at
+  /// `options.brightness`.
   ObjectDraw draw(uint32_t index, const glm::mat4& modelview, const glm::mat4& projection,
-                  const raster::PixelRect& viewport, bool lit, const ObjectDrawOptions& options = {});
+                  const raster::PixelRect& viewport, const ObjectDrawOptions& options = {});
 
  private:
   const Scene& scene_;
   std::vector<raster::ClipVertex> vertices_;
+  /// One per part of the object with the most parts (at least one).
+  std::vector<DrawCall> calls_;
+  /// Per part of the last light()'s object: lit.
+  std::vector<uint8_t> part_lit_;
+  /// The object of the last light() (none yet: the object count).
+  uint32_t lit_object_ = 0;
   lighting::PreparedLighting prepared_;
   LightingScratch lit_;
 };

@@ -73,6 +73,16 @@ struct VideoTextureSource {
 /// The placeholder texel of a video texture until its first frame: mid grey, opaque.
 inline constexpr raster::Rgba8 kVideoPlaceholderTexel{128, 128, 128, 255};
 
+/// One draw of an object whose OBJ file gives its faces several materials: a part of its mesh
+/// (Mesh::parts) with its own material and texture.
+struct ObjectPart {
+  MeshPart range;
+  /// The object's "material" when the scene gives one, else the part's MTL material; absent: unlit.
+  std::optional<lighting::Material> material;
+  /// The object's "texture" when the scene gives one, else the part's map_Kd image (if any).
+  TextureBinding texture;
+};
+
 struct SceneObject {
   /// Optional, unique within the scene when given (a later scene graph refers to objects by name).
   std::string name;
@@ -87,11 +97,16 @@ struct SceneObject {
   std::vector<glm::vec4> vertex_colors;
   TextureBinding texture;
   ObjectRenderState render;
-  /// The object's GL material ("material"); absent for unlit objects. Parsed by lighting_json.hpp.
+  /// The object's GL material ("material", or the one MTL material its OBJ file uses); absent for
+  /// unlit objects. Parsed by lighting_json.hpp.
   std::optional<lighting::Material> material;
   /// GL_COLOR_MATERIAL ("color_material", lit objects only): when enabled, the vertex colours (or
   /// the object colour) replace the tracked material terms.
   lighting::ColorMaterial color_material;
+  /// Empty: the whole mesh is drawn with `material` and `texture`. Otherwise one entry per part of a
+  /// mesh whose OBJ file uses several materials, drawn in order (`material` and `texture` then
+  /// hold what the scene file gave, if anything).
+  std::vector<ObjectPart> parts;
 };
 
 /// The scene's lights ("lights", positions and directions in world coordinates) and GL light model
