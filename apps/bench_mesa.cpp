@@ -20,6 +20,7 @@
 #include "gazelight/scene/draw_order.hpp"
 #include "gazelight/scene/mesh.hpp"
 #include "gazelight/scene/object_draw.hpp"
+#include "gazelight/scene/scene_file.hpp"
 #include "gazelight/scene/scene_graph_desc.hpp"
 #endif
 
@@ -331,14 +332,15 @@ bool mesa_available() {
 }
 
 Result<std::vector<double>> run_mesa_frames(const MesaRunRequest& request) {
-  Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(request.scene_path);
+  Result<scene::SceneFile> file = scene::load_scene_file(request.scene_path);
+  if (!file.ok()) return file.error();
+  Result<std::unique_ptr<engine::FrameLoop>> loaded =
+      engine::FrameLoop::create(std::move(file.value().scene), file.value().graph);
   if (!loaded.ok()) return loaded.error();
-  Result<scene::SceneGraphDesc> desc = scene::load_scene_graph(request.scene_path);
-  if (!desc.ok()) return desc.error();
   engine::FrameLoop& loop = *loaded.value();
   const int width = request.profile.eye_width;
   const int height = request.profile.eye_height;
-  MesaScene scene(loop, desc.value(), width, height);
+  MesaScene scene(loop, file.value().graph, width, height);
   if (scene.gl_light_count() > kMaxGlLights) {
     return Error{request.scene_path + ": " + std::to_string(scene.gl_light_count()) +
                  " lights (with the head lamp); fixed-function GL draws at most 8"};

@@ -70,17 +70,15 @@ int run_scene(const RunOptions& options) {
     return code;
   };
 
-  // One loop per eye (engine/eye_workers.hpp: a loop keeps per-frame scratch, and the eyes may render
-  // at once); the left one also gives the head path and the scene camera.
+  // One loop per eye over one parsed scene (engine/eye_workers.hpp: a loop keeps per-frame scratch,
+  // and the eyes may render at once); the left one also gives the head path and the scene camera.
   const Result<std::string> scene_file = resolve_scene(options.scene_path);
   if (!scene_file) return fail(kExitBadInput, scene_file.error().message);
-  std::array<std::unique_ptr<engine::FrameLoop>, 2> eye_loops;
-  for (std::unique_ptr<engine::FrameLoop>& eye_loop : eye_loops) {
-    Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(*scene_file);
-    if (!loaded) return fail(kExitBadInput, loaded.error().message);
-    eye_loop = std::move(loaded.value());
+  Result<std::array<std::unique_ptr<engine::FrameLoop>, 2>> loaded = engine::load_eye_loops(*scene_file);
+  if (!loaded) return fail(kExitBadInput, loaded.error().message);
+  std::array<std::unique_ptr<engine::FrameLoop>, 2> eye_loops = std::move(loaded.value());
+  for (std::unique_ptr<engine::FrameLoop>& eye_loop : eye_loops)
     eye_loop->set_view_dependent(!options.standard_lighting);
-  }
   engine::FrameLoop& frames = *eye_loops[0];
   engine::FrameLoop* const video_loops[] = {eye_loops[0].get(), eye_loops[1].get()};
   Result<std::unique_ptr<RunVideoSources>> video = RunVideoSources::open(video_loops, options.video);

@@ -96,9 +96,7 @@ Result<std::unique_ptr<EyeWorkers>> EyeWorkers::create(std::array<std::unique_pt
   return workers;
 }
 
-Result<std::unique_ptr<EyeWorkers>> EyeWorkers::load(const std::string& scene_path, int eye_width,
-                                                     int eye_height, int threads,
-                                                     raster::PixelFormat format) {
+Result<std::array<std::unique_ptr<FrameLoop>, 2>> load_eye_loops(const std::string& scene_path) {
   // The file is read once and its scene shared: each eye's loop keeps only its per-frame state.
   Result<scene::SceneFile> file = scene::load_scene_file(scene_path);
   if (!file.ok()) return file.error();
@@ -109,7 +107,15 @@ Result<std::unique_ptr<EyeWorkers>> EyeWorkers::load(const std::string& scene_pa
     if (!created.ok()) return created.error();
     loop = std::move(created.value());
   }
-  return create(std::move(loops), eye_width, eye_height, threads, format);
+  return loops;
+}
+
+Result<std::unique_ptr<EyeWorkers>> EyeWorkers::load(const std::string& scene_path, int eye_width,
+                                                     int eye_height, int threads,
+                                                     raster::PixelFormat format) {
+  Result<std::array<std::unique_ptr<FrameLoop>, 2>> loops = load_eye_loops(scene_path);
+  if (!loops.ok()) return loops.error();
+  return create(std::move(loops.value()), eye_width, eye_height, threads, format);
 }
 
 EyeWorkers::~EyeWorkers() {

@@ -73,15 +73,19 @@ class EyeBuffers {
   raster::DepthView depth_;
 };
 
+/// The two eyes' frame loops of the scene file `scene_path` (index 0 left, 1 right), read and
+/// parsed once: both loops draw one shared scene, each with its own per-frame state.
+Result<std::array<std::unique_ptr<FrameLoop>, 2>> load_eye_loops(const std::string& scene_path);
+
 class EyeWorkers {
  public:
-  /// The two eyes' loops (index 0 left, 1 right; independent instances of the same scene) and
+  /// The two eyes' loops (index 0 left, 1 right; each with its own per-frame state) and
   /// buffers of eye_width × eye_height in `format` (eye_format_for_display() of the display's).
   /// `threads` (render threads in total) is 1 .. 2 · raster::kMaxRenderThreads.
   static Result<std::unique_ptr<EyeWorkers>> create(
       std::array<std::unique_ptr<FrameLoop>, 2> loops, int eye_width, int eye_height, int threads,
       raster::PixelFormat format = raster::PixelFormat::kXrgb8888);
-  /// Loads `scene_path` once per eye.
+  /// create() with load_eye_loops(scene_path).
   static Result<std::unique_ptr<EyeWorkers>> load(
       const std::string& scene_path, int eye_width, int eye_height, int threads,
       raster::PixelFormat format = raster::PixelFormat::kXrgb8888);
