@@ -1,4 +1,5 @@
-# Header-only vocabulary shared by every module (Result, Error).
+# Header-only vocabulary shared by every module (Result, Error) and the vector-lane layer of the
+# rasterizer and lighting kernels (simd.hpp).
 add_library(gazelight_core INTERFACE)
 add_library(gazelight::core ALIAS gazelight_core)
 set_target_properties(gazelight_core PROPERTIES EXPORT_NAME core)

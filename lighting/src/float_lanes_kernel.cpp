@@ -8,21 +8,21 @@
 #include <cstring>
 #include <span>
 
-#include "controller_lanes.hpp"
+#include "gazelight/core/simd.hpp"
 #include "kernels.hpp"
 
 namespace gazelight::lighting::detail {
 namespace {
 
-using lanes::F32;
-using lanes::kLanes;
-using lanes::Mask;
+using simd::F32;
+using simd::kLanes;
+using Mask = simd::I32;  // comparison results: all bits set where true
 
-using lanes::any;
+using simd::any;
 
-/// v in every lane (lanes::splat() keeps −0.0, as the reference does).
+/// v in every lane (simd::splat() keeps −0.0, as the reference does).
 F32 broadcast(float v) {
-  return lanes::splat(v);
+  return simd::splat(v);
 }
 
 struct Vec3Lanes {
@@ -69,7 +69,7 @@ Vec3Lanes clamp_unit(const Vec3Lanes& v) {
 
 /// unit_or_zero() of float_kernel.cpp: v / length(v), or zero where the length is not positive.
 Vec3Lanes unit_or_zero_lanes(const Vec3Lanes& v) {
-  const F32 length = lanes::sqrt_of(dot(v, v));
+  const F32 length = simd::sqrt_of(dot(v, v));
   const Vec3Lanes unit{v.x / length, v.y / length, v.z / length};
   return select(length > 0.0f, unit, Vec3Lanes{});
 }
@@ -159,10 +159,10 @@ void light_group(const PreparedLighting& prepared, const Constants& c, const Gro
                  at(arrays.b),      at(arrays.a),     at(arrays.back_facing), at(arrays.out_r),
                  at(arrays.out_g),  at(arrays.out_b), at(arrays.out_a),       at(arrays.out_sr),
                  at(arrays.out_sg), at(arrays.out_sb)};
-  const Vec3Lanes vertex{lanes::load(in.x), lanes::load(in.y), lanes::load(in.z)};
-  const F32 nx = lanes::load(in.nx);
-  const F32 ny = lanes::load(in.ny);
-  const F32 nz = lanes::load(in.nz);
+  const Vec3Lanes vertex{simd::load(in.x), simd::load(in.y), simd::load(in.z)};
+  const F32 nx = simd::load(in.nx);
+  const F32 ny = simd::load(in.ny);
+  const F32 nz = simd::load(in.nz);
   // glm's mat3 · vec3: row r is m[0][r]·x + m[1][r]·y + m[2][r]·z.
   Vec3Lanes normal{c.column0.x * nx + c.column1.x * ny + c.column2.x * nz,
                    c.column0.y * nx + c.column1.y * ny + c.column2.y * nz,
@@ -177,8 +177,8 @@ void light_group(const PreparedLighting& prepared, const Constants& c, const Gro
   FaceLanes per_vertex;
   const FaceLanes* face_terms = &c.uniform_front;
   if (c.color_material) {
-    const Vec3Lanes color{lanes::load(in.r), lanes::load(in.g), lanes::load(in.b)};
-    const F32 alpha = lanes::load(in.a);
+    const Vec3Lanes color{simd::load(in.r), simd::load(in.g), simd::load(in.b)};
+    const F32 alpha = simd::load(in.a);
     per_vertex = face_lanes(surface, false, color, alpha);
     if (c.two_sided) per_vertex = select(back, face_lanes(surface, true, color, alpha), per_vertex);
     face_terms = &per_vertex;
@@ -196,7 +196,7 @@ void light_group(const PreparedLighting& prepared, const Constants& c, const Gro
     F32 scale = broadcast(1.0f);
     if (light.positional) {
       const Vec3Lanes offset = to_light - vertex;
-      const F32 distance = lanes::sqrt_of(dot(offset, offset));
+      const F32 distance = simd::sqrt_of(dot(offset, offset));
       const Vec3Lanes unit{offset.x / distance, offset.y / distance, offset.z / distance};
       to_light = select(distance > 0.0f, unit, Vec3Lanes{});
       if (light.attenuated) {
@@ -229,15 +229,15 @@ void light_group(const PreparedLighting& prepared, const Constants& c, const Gro
   const Vec3Lanes specular = face.specular * specular_sum;
   if (!c.separate) primary = primary + specular;
   primary = clamp_unit(primary);
-  lanes::store(in.out_r, primary.x);
-  lanes::store(in.out_g, primary.y);
-  lanes::store(in.out_b, primary.z);
-  lanes::store(in.out_a, clamp_unit(face.alpha));
+  simd::store(in.out_r, primary.x);
+  simd::store(in.out_g, primary.y);
+  simd::store(in.out_b, primary.z);
+  simd::store(in.out_a, clamp_unit(face.alpha));
   if (in.out_sr != nullptr) {
     const Vec3Lanes secondary = c.separate ? clamp_unit(specular) : Vec3Lanes{};
-    lanes::store(in.out_sr, secondary.x);
-    lanes::store(in.out_sg, secondary.y);
-    lanes::store(in.out_sb, secondary.z);
+    simd::store(in.out_sr, secondary.x);
+    simd::store(in.out_sg, secondary.y);
+    simd::store(in.out_sb, secondary.z);
   }
 }
 }  // namespace

@@ -8,7 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 
-#include "controller_lanes.hpp"
+#include "gazelight/core/simd.hpp"
 
 namespace gazelight::lighting {
 
@@ -23,7 +23,7 @@ float distance_to_screen_centre(const glm::mat4& view, const glm::vec3& world_po
 }
 
 // The gaze and beam loops run kLanes lights at a time on explicit vector lanes
-// (controller_lanes.hpp): branch-free, each lane selecting its terms (`mask ? a : b`) instead of
+// (gazelight/core/simd.hpp): branch-free, each lane selecting its terms (`mask ? a : b`) instead of
 // branching. GCC 12 does not auto-vectorise the scalar form even with `__restrict` (it sinks the
 // selected computations into branches and then refuses to speculate them), so the lanes make the
 // vectorisation explicit and compiler-independent. Every lane does the same IEEE operations in the
@@ -32,9 +32,9 @@ float distance_to_screen_centre(const glm::mat4& view, const glm::vec3& world_po
 
 namespace {
 
-using lanes::F32;
-using lanes::kLanes;
-using lanes::Mask;
+using simd::F32;
+using simd::kLanes;
+using Mask = simd::I32;  // comparison results: all bits set where true
 
 /// Kind codes of lights [first, first + count) as lanes (padding lanes: 0).
 Mask load_kinds(const GazeLightKind* kind, size_t count) {
@@ -65,31 +65,31 @@ struct GazeCamera {
 /// Lights [i, i + count), count ≤ kLanes. Inlined so the full groups load and store whole vectors.
 [[gnu::always_inline]] inline void gaze_group(const GazeCamera& c, const GazeInputs& in, size_t i,
                                               size_t count) {
-  const F32 px = lanes::load(in.px + i, count), py = lanes::load(in.py + i, count);
-  const F32 pz = lanes::load(in.pz + i, count);
+  const F32 px = simd::load(in.px + i, count), py = simd::load(in.py + i, count);
+  const F32 pz = simd::load(in.pz + i, count);
   const F32 x = c.r0x * px + c.r0y * py + c.r0z * pz + c.r0w;
   const F32 y = c.r1x * px + c.r1y * py + c.r1z * pz + c.r1w;
   const F32 z = c.r2x * px + c.r2y * py + c.r2z * pz + c.r2w;
   // dsc = hypot(x, y) / −z; factor_dsc = dsc_min / max(dsc, dsc_min) = dsc_min·(−z) / max(r, dsc_min·(−z)).
-  const F32 radius = lanes::sqrt_of(x * x + y * y);
+  const F32 radius = simd::sqrt_of(x * x + y * y);
   // In front (z < 0): scaled_min > 0. Beside or behind: the max() keeps the divisor positive and
   // the select zeroes the result.
-  const F32 scaled_min = lanes::load(in.dsc_min + i, count) * -z;
-  const F32 ratio = scaled_min / lanes::max_of(lanes::max_of(radius, scaled_min), lanes::splat(1e-30f));
-  const F32 foveal = lanes::select(z < 0.0f, ratio, lanes::splat(0.0f));
-  const F32 dx = lanes::load(in.dx + i, count), dy = lanes::load(in.dy + i, count);
-  const F32 dz = lanes::load(in.dz + i, count);
+  const F32 scaled_min = simd::load(in.dsc_min + i, count) * -z;
+  const F32 ratio = scaled_min / simd::max_of(simd::max_of(radius, scaled_min), simd::splat(1e-30f));
+  const F32 foveal = simd::select(z < 0.0f, ratio, simd::splat(0.0f));
+  const F32 dx = simd::load(in.dx + i, count), dy = simd::load(in.dy + i, count);
+  const F32 dz = simd::load(in.dz + i, count);
   const F32 cosine = -(dx * c.cx + dy * c.cy + dz * c.cz);
-  const F32 facing = lanes::min_of(lanes::max_of(cosine, lanes::splat(0.0f)), lanes::splat(1.0f));
+  const F32 facing = simd::min_of(simd::max_of(cosine, simd::splat(0.0f)), simd::splat(1.0f));
   // Point lights ignore the angle term, directional lights the distance term.
   const Mask kind = load_kinds(in.kind + i, count);
   const F32 angle_term =
-      lanes::select(kind == static_cast<int32_t>(GazeLightKind::kPoint), lanes::splat(1.0f), facing);
+      simd::select(kind == static_cast<int32_t>(GazeLightKind::kPoint), simd::splat(1.0f), facing);
   const F32 distance_term =
-      lanes::select(kind == static_cast<int32_t>(GazeLightKind::kDirectional), lanes::splat(1.0f), foveal);
+      simd::select(kind == static_cast<int32_t>(GazeLightKind::kDirectional), simd::splat(1.0f), foveal);
   const F32 factor = angle_term * distance_term;
-  lanes::store(in.factor + i, factor, count);
-  lanes::store(in.intensity + i, 1.0f + lanes::load(in.gain + i, count) * factor, count);
+  simd::store(in.factor + i, factor, count);
+  simd::store(in.intensity + i, 1.0f + simd::load(in.gain + i, count) * factor, count);
 }
 
 struct BeamInputs {
@@ -116,33 +116,33 @@ struct BeamCamera {
 
 [[gnu::always_inline]] inline void beam_group(const BeamCamera& c, const BeamInputs& in, size_t i,
                                               size_t count) {
-  const F32 dx = lanes::load(in.dx + i, count), dy = lanes::load(in.dy + i, count);
-  const F32 dz = lanes::load(in.dz + i, count);
+  const F32 dx = simd::load(in.dx + i, count), dy = simd::load(in.dy + i, count);
+  const F32 dz = simd::load(in.dz + i, count);
   // Distance from the viewer to the beam: to the ray's closest point, or to the lamp itself when
   // the viewer is behind it. Both are computed; `along` selects.
-  const F32 tx = c.ex - lanes::load(in.px + i, count);
-  const F32 ty = c.ey - lanes::load(in.py + i, count);
-  const F32 tz = c.ez - lanes::load(in.pz + i, count);
+  const F32 tx = c.ex - simd::load(in.px + i, count);
+  const F32 ty = c.ey - simd::load(in.py + i, count);
+  const F32 tz = c.ez - simd::load(in.pz + i, count);
   const F32 along = tx * dx + ty * dy + tz * dz;
   const F32 ox = tx - along * dx, oy = ty - along * dy, oz = tz - along * dz;
-  const F32 to_lamp = lanes::sqrt_of(tx * tx + ty * ty + tz * tz);
-  const F32 to_ray = lanes::sqrt_of(ox * ox + oy * oy + oz * oz);
-  const F32 distance = lanes::select(along <= 0.0f, to_lamp, to_ray);
+  const F32 to_lamp = simd::sqrt_of(tx * tx + ty * ty + tz * tz);
+  const F32 to_ray = simd::sqrt_of(ox * ox + oy * oy + oz * oz);
+  const F32 distance = simd::select(along <= 0.0f, to_lamp, to_ray);
   // D: 1 inside dist_min, a linear ramp to 0 at dist_max, 0 beyond (the ramp's division runs for
   // every lamp; the selects discard it outside the ramp).
-  const F32 dist_min = lanes::load(in.dist_min + i, count);
-  const F32 dist_max = lanes::load(in.dist_max + i, count);
+  const F32 dist_min = simd::load(in.dist_min + i, count);
+  const F32 dist_max = simd::load(in.dist_max + i, count);
   const F32 ramp = (dist_max - distance) / (dist_max - dist_min);
-  const F32 up_to_max = lanes::select(distance <= dist_max, ramp, lanes::splat(0.0f));
-  const F32 d_term = lanes::select(distance < dist_min, lanes::splat(1.0f), up_to_max);
+  const F32 up_to_max = simd::select(distance <= dist_max, ramp, simd::splat(0.0f));
+  const F32 d_term = simd::select(distance < dist_min, simd::splat(1.0f), up_to_max);
   // A = dot⁺(−direction, view direction), summed in glm::dot's order.
   const F32 cosine = -dx * c.cx + -dy * c.cy + -dz * c.cz;
-  const F32 a_term = lanes::min_of(lanes::max_of(cosine, lanes::splat(0.0f)), lanes::splat(1.0f));
-  lanes::store(in.distance_term + i, d_term, count);
-  lanes::store(in.angle_term + i, a_term, count);
-  const F32 intensity = lanes::load(in.c0 + i, count) + lanes::load(in.c1 + i, count) * d_term +
-                        lanes::load(in.c2 + i, count) * a_term;
-  lanes::store(in.intensity + i, intensity, count);
+  const F32 a_term = simd::min_of(simd::max_of(cosine, simd::splat(0.0f)), simd::splat(1.0f));
+  simd::store(in.distance_term + i, d_term, count);
+  simd::store(in.angle_term + i, a_term, count);
+  const F32 intensity = simd::load(in.c0 + i, count) + simd::load(in.c1 + i, count) * d_term +
+                        simd::load(in.c2 + i, count) * a_term;
+  simd::store(in.intensity + i, intensity, count);
 }
 
 }  // namespace
@@ -155,21 +155,21 @@ void evaluate_gaze_lights(const ViewerCamera& camera, const GazeLightsView& ligh
                       lights.direction_z.data(), lights.gain.data(),        lights.dsc_min.data(),
                       results.factor.data(),     results.intensity.data()};
   const glm::mat4& m = camera.view;
-  const GazeCamera c{lanes::splat(m[0][0]),
-                     lanes::splat(m[1][0]),
-                     lanes::splat(m[2][0]),
-                     lanes::splat(m[3][0]),
-                     lanes::splat(m[0][1]),
-                     lanes::splat(m[1][1]),
-                     lanes::splat(m[2][1]),
-                     lanes::splat(m[3][1]),
-                     lanes::splat(m[0][2]),
-                     lanes::splat(m[1][2]),
-                     lanes::splat(m[2][2]),
-                     lanes::splat(m[3][2]),
-                     lanes::splat(camera.direction.x),
-                     lanes::splat(camera.direction.y),
-                     lanes::splat(camera.direction.z)};
+  const GazeCamera c{simd::splat(m[0][0]),
+                     simd::splat(m[1][0]),
+                     simd::splat(m[2][0]),
+                     simd::splat(m[3][0]),
+                     simd::splat(m[0][1]),
+                     simd::splat(m[1][1]),
+                     simd::splat(m[2][1]),
+                     simd::splat(m[3][1]),
+                     simd::splat(m[0][2]),
+                     simd::splat(m[1][2]),
+                     simd::splat(m[2][2]),
+                     simd::splat(m[3][2]),
+                     simd::splat(camera.direction.x),
+                     simd::splat(camera.direction.y),
+                     simd::splat(camera.direction.z)};
   size_t i = 0;
   for (; i + kLanes <= count; i += kLanes) gaze_group(c, in, i, kLanes);
   if (i < count) gaze_group(c, in, i, count - i);
@@ -183,9 +183,9 @@ void evaluate_beam_lamps(const ViewerCamera& camera, const BeamLampsView& lamps,
                       lamps.dist_min.data(),     lamps.dist_max.data(),    lamps.c0.data(),
                       lamps.c1.data(),           lamps.c2.data(),          results.distance_term.data(),
                       results.angle_term.data(), results.intensity.data()};
-  const BeamCamera c{lanes::splat(camera.position.x),  lanes::splat(camera.position.y),
-                     lanes::splat(camera.position.z),  lanes::splat(camera.direction.x),
-                     lanes::splat(camera.direction.y), lanes::splat(camera.direction.z)};
+  const BeamCamera c{simd::splat(camera.position.x),  simd::splat(camera.position.y),
+                     simd::splat(camera.position.z),  simd::splat(camera.direction.x),
+                     simd::splat(camera.direction.y), simd::splat(camera.direction.z)};
   size_t i = 0;
   for (; i + kLanes <= count; i += kLanes) beam_group(c, in, i, kLanes);
   if (i < count) beam_group(c, in, i, count - i);

@@ -23,10 +23,10 @@
 
 #include "fill.hpp"
 #include "fragment.hpp"
+#include "gazelight/core/simd.hpp"
 #include "gazelight/raster/fill_kernels.hpp"
-#include "simd/lane_fragment.hpp"
-#include "simd/lane_texture.hpp"
-#include "simd/lanes.hpp"
+#include "lanes/fragment.hpp"
+#include "lanes/texture.hpp"
 
 namespace gazelight::raster::detail::blocks {
 

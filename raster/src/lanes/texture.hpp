@@ -7,10 +7,10 @@
 #include <cstring>
 #include <utility>
 
+#include "fragment.hpp"
+#include "gazelight/core/simd.hpp"
 #include "gazelight/raster/texture.hpp"
-#include "lane_fragment.hpp"
-#include "lane_pixels.hpp"
-#include "lanes.hpp"
+#include "pixels.hpp"
 
 namespace gazelight::raster::detail::lanes {
 
@@ -165,7 +165,7 @@ inline bool repeats_power_of_two(const LaneTexture& texture) {
 }
 
 /// sample_fixed() with the bilinear filter, for every lane, as interleaved pixels: the four taps
-/// widened to 16-bit channels, two 8-bit lerps across and one down (lane_pixels.hpp), the same
+/// widened to 16-bit channels, two 8-bit lerps across and one down (pixels.hpp), the same
 /// integer arithmetic as texture.cpp. Inlined into the fill, so the channels stay in registers.
 /// `kRepeatPowerOfTwo`: the caller has checked repeats_power_of_two(texture), so the wrap and the
 /// row multiply need no per-block branch.

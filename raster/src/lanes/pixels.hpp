@@ -1,15 +1,15 @@
 // Pixel-interleaved 16-bit lanes (private to raster/): the kLanes pixels of a block as one vector of
 // 4 · kLanes uint16_t, channels R, G, B, A of each pixel side by side (the bytes of RGBA8888 memory
 // widened). Bilinear filtering, MODULATE and the store of 32-bit pixels run here, eight channels per
-// 128-bit register, where the channel-per-vector layout of lane_fragment.hpp spends a 32-bit lane on
+// 128-bit register, where the channel-per-vector layout of fragment.hpp spends a 32-bit lane on
 // each 8-bit value. Conversions to and from that layout sit beside it.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
-#include "lane_fragment.hpp"
-#include "lanes.hpp"
+#include "fragment.hpp"
+#include "gazelight/core/simd.hpp"
 
 namespace gazelight::raster::detail::lanes {
 

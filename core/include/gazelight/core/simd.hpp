@@ -1,8 +1,13 @@
-// The vector layer (private to raster/): fixed-width lanes on GCC/Clang vector extensions.
-// kLanes is 8 where AVX2 is available at compile time, 4 otherwise (SSE2 on x86-64, NEON on ARM).
-// Every kernel is written once against these types; the compiler emits the ISA's instructions.
+// The vector-lane layer of gazelight's kernels (the rasterizer's fill and lighting's vertex and
+// controller loops): fixed-width lanes on GCC/Clang vector extensions. kLanes is 8 where AVX2 is
+// available at compile time, 4 otherwise (SSE2 on x86-64, NEON on ARM). Every kernel is written once
+// against these types; the compiler emits the ISA's instructions. Lane k of every float operation
+// is the scalar IEEE operation on element k. For use inside gazelight's source files only: the
+// lane width depends on the compiler flags, so no interface type carries these vectors.
 #pragma once
 
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -10,7 +15,7 @@
 #include <immintrin.h>
 #endif
 
-namespace gazelight::raster::simd {
+namespace gazelight::simd {
 
 #if defined(__AVX2__)
 inline constexpr int kLanes = 8;
@@ -24,15 +29,15 @@ using U32 = uint32_t __attribute__((vector_size(kLanes * sizeof(uint32_t))));
 /// 16-bit lanes, for loading and storing RGB565 pixels only (arithmetic stays in 32-bit lanes).
 using U16 = uint16_t __attribute__((vector_size(kLanes * sizeof(uint16_t))));
 
-/// v in every lane. On x86 a broadcast: F32{} + v would first add +0.0, which the compiler must keep
-/// (it turns −0.0 into +0.0), an extra instruction for every value splatted at run time.
+/// v in every lane, as one shuffle (a broadcast instruction on x86 and NEON). F32{} + v would first
+/// add +0.0, which the compiler must keep (it turns −0.0 into +0.0), an extra instruction for every
+/// value splatted at run time and a different result for −0.0.
 inline F32 splat(float v) {
+  const F32 first{v};
 #if defined(__AVX2__)
-  return reinterpret_cast<F32>(_mm256_set1_ps(v));
-#elif defined(__SSE2__)
-  return reinterpret_cast<F32>(_mm_set1_ps(v));
+  return __builtin_shufflevector(first, first, 0, 0, 0, 0, 0, 0, 0, 0);
 #else
-  return F32{} + v;
+  return __builtin_shufflevector(first, first, 0, 0, 0, 0);
 #endif
 }
 /// A compile-time constant in every lane: folded into one vector literal that instructions read
@@ -46,13 +51,6 @@ inline I32 splat(int32_t v) {
 }
 inline U32 splat(uint32_t v) {
   return U32{} + v;
-}
-
-/// {0, 1, 2, ..., kLanes − 1}.
-inline I32 lane_index() {
-  I32 index;
-  for (int i = 0; i < kLanes; ++i) index[i] = i;
-  return index;
 }
 
 inline F32 to_float(I32 v) {
@@ -141,4 +139,38 @@ void store(T* p, V v) {
   std::memcpy(p, &v, sizeof(V));
 }
 
-}  // namespace gazelight::raster::simd
+/// Lane-wise `mask ? if_true : if_false`.
+inline F32 select(I32 mask, F32 if_true, F32 if_false) {
+  return mask ? if_true : if_false;
+}
+
+/// std::max's selection, (a < b) ? b : a, lane-wise (unlike max_else_second(), a for equal lanes
+/// and for a NaN b).
+inline F32 max_of(F32 a, F32 b) {
+  return select(a < b, b, a);
+}
+/// std::min's selection, (b < a) ? b : a, lane-wise.
+inline F32 min_of(F32 a, F32 b) {
+  return select(b < a, b, a);
+}
+
+/// Correctly rounded square root per lane (GCC turns the lane loop into one sqrtps / fsqrt).
+inline F32 sqrt_of(F32 v) {
+  F32 r;
+  for (int k = 0; k < kLanes; ++k) r[k] = std::sqrt(v[k]);
+  return r;
+}
+
+/// Lanes [0, count) from p; the others are 0 (count ≤ kLanes).
+inline F32 load(const float* p, size_t count = kLanes) {
+  F32 v{};
+  std::memcpy(&v, p, count * sizeof(float));
+  return v;
+}
+
+/// Writes lanes [0, count) to p (count ≤ kLanes).
+inline void store(float* p, F32 v, size_t count = kLanes) {
+  std::memcpy(p, &v, count * sizeof(float));
+}
+
+}  // namespace gazelight::simd

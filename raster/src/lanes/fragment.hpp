@@ -6,9 +6,9 @@
 
 #include "../fill.hpp"
 #include "../triangle_setup.hpp"
+#include "gazelight/core/simd.hpp"
 #include "gazelight/raster/fixed_point.hpp"
 #include "gazelight/raster/pixel_format.hpp"
-#include "lanes.hpp"
 
 namespace gazelight::raster::detail::lanes {
 
