@@ -3,8 +3,11 @@
 // are defined in every TU that includes it), so each cmd_*.cpp compiles without it.
 #include "cli_app.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -31,6 +34,50 @@ constexpr const char* kSceneNameHelp =
     "installed scenes, <prefix>/share/gazelight/scenes beside <prefix>/bin/gazelight (for a binary in its\n"
     "build tree, the scenes/ link next to it). Asset paths inside a scene are relative to its file.\n";
 
+/// A number option's value as the user wrote it, in messages (cut: the value may be any length).
+std::string shown(const std::string& value) {
+  return value.size() <= 40 ? value : value.substr(0, 40) + "...";
+}
+
+/// A whole number from `low` to `high`: "--frames: must be a whole number from 1 to 100000, got 0".
+CLI::Validator whole_number(long long low, long long high) {
+  const std::string range = std::to_string(low) + " to " + std::to_string(high);
+  return CLI::Validator(
+      [low, high, range](std::string& value) -> std::string {
+        long long n = 0;
+        size_t used = 0;
+        try {
+          n = std::stoll(value, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != value.size() || n < low || n > high) {
+          return "must be a whole number from " + range + ", got " + shown(value);
+        }
+        return {};
+      },
+      range);
+}
+
+/// A finite number above zero (seconds, counts): "--timeout: must be a number above 0, got nan".
+CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        double x = 0.0;
+        size_t used = 0;
+        try {
+          x = std::stod(value, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != value.size() || !std::isfinite(x) || !(x > 0.0)) {
+          return "must be a number above 0, got " + shown(value);
+        }
+        return {};
+      },
+      "> 0");
+}
+
 void register_render_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* render = app.add_subcommand("render", "Render one frame of a scene to a PNG image");
@@ -47,10 +94,10 @@ void register_render_command(CLI::App& app, int& exit_code) {
                    "PNG file to write (atomically: temporary file + rename; missing directories are created)")
       ->required();
   render->add_option("--width", options->width, "Image width in pixels")
-      ->check(CLI::Range(1, raster::kMaxTargetSize))
+      ->check(whole_number(1, raster::kMaxTargetSize))
       ->capture_default_str();
   render->add_option("--height", options->height, "Image height in pixels")
-      ->check(CLI::Range(1, raster::kMaxTargetSize))
+      ->check(whole_number(1, raster::kMaxTargetSize))
       ->capture_default_str();
   render
       ->add_option("--lighting", options->lighting,
@@ -103,19 +150,21 @@ void register_track_command(CLI::App& app, int& exit_code) {
   show->add_option("SOURCE", show_options->source, source_help)->required();
   show->add_flag("--json", show_options->json,
                  "One JSON object a line: t, position, euler_deg, quaternion, faults");
-  show->add_option("--count", show_options->count, "Print N samples and exit")->check(CLI::PositiveNumber);
+  show->add_option("--count", show_options->count, "Print N samples and exit")
+      ->check(whole_number(1, 1000000000));
   show->add_option("--timeout", show_options->timeout_s, "Fail after S seconds without a sample")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   show->callback([show_options, &exit_code] { exit_code = run_track_show(*show_options); });
 
   auto record_options = std::make_shared<TrackRecordOptions>();
   CLI::App* record = track->add_subcommand("record", "Record a trace file (.csv or .jsonl) for replay:FILE");
   record->add_option("SOURCE", record_options->source, source_help)->required();
   record->add_option("--out", record_options->out, "Trace file to write (.csv or .jsonl)")->required();
-  record->add_option("--count", record_options->count, "Record N samples")->check(CLI::PositiveNumber);
-  record->add_option("--seconds", record_options->seconds, "Record S seconds")->check(CLI::PositiveNumber);
+  record->add_option("--count", record_options->count, "Record N samples")
+      ->check(whole_number(1, 1000000000));
+  record->add_option("--seconds", record_options->seconds, "Record S seconds")->check(positive_number());
   record->add_option("--timeout", record_options->timeout_s, "Fail after S seconds without a sample")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   record->callback([record_options, &exit_code] { exit_code = run_track_record(*record_options); });
 }
 
@@ -138,7 +187,7 @@ void register_hmd_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   pattern->add_option("--frames", pattern_options->frames, "Frames to show (Ctrl-C stops early)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 1000000));
+      ->check(whole_number(1, 1000000));
   pattern->add_flag("--sync-code", pattern_options->sync_code,
                     "Frame-sequential: draw the white-line sync code");
   pattern->callback([pattern_options, &exit_code] { exit_code = run_hmd_test_pattern(*pattern_options); });
@@ -173,7 +222,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
                   "Override the profile's stereo mode: side-by-side, frame-sequential or mono");
   run->add_flag("--sync-code", options->sync_code, "Frame-sequential: draw the white-line sync code");
   run->add_option("--frames", options->frames, "Stop after N presented frames (0: run to the end)")
-      ->check(CLI::Range(0L, 100000000L))
+      ->check(whole_number(0, 100000000))
       ->capture_default_str();
   run->add_option("--out,-o", options->out_dir,
                   "Report directory, and the default PNG display's (default out/<scene name>)");
@@ -183,7 +232,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
   run->add_option("--threads", options->threads,
                   "Render threads (default: one per core): side-by-side eyes render at once with 2 or "
                   "more, tiles within an eye with 3 or more; output identical for any count")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_number(1, 2LL * raster::kMaxRenderThreads))
       ->capture_default_str();
   run->add_flag("--standard-lighting", options->standard_lighting,
                 "Turn the view-dependent controllers off (plain GL lighting)");
@@ -243,18 +292,18 @@ void register_bench_command(CLI::App& app, int& exit_code) {
       ->add_option("--threads", options->threads,
                    "Render threads of the second gazelight row: 2 renders the eyes at once, more also "
                    "splits each eye into tiles")
-      ->check(CLI::Range(1, 2 * raster::kMaxRenderThreads))
+      ->check(whole_number(1, 2LL * raster::kMaxRenderThreads))
       ->capture_default_str();
   bench->add_option("--frames", options->frames, "Measured frames per renderer")
-      ->check(CLI::Range(1, 100000))
+      ->check(whole_number(1, 100000))
       ->capture_default_str();
   bench
       ->add_option("--warmup", options->warmup,
                    "Warm-up frames per renderer (Mesa compiles shaders on first use)")
-      ->check(CLI::Range(0, 100000))
+      ->check(whole_number(0, 100000))
       ->capture_default_str();
   bench->add_option("--rounds", options->rounds, "Alternating rounds (A B A B) the frames are split into")
-      ->check(CLI::Range(1, 1000))
+      ->check(whole_number(1, 1000))
       ->capture_default_str();
   bench->add_option("--json", options->json_path, "Write the results as JSON to FILE");
   bench->add_option("--chart", options->chart_path,
@@ -273,7 +322,7 @@ void register_bench_command(CLI::App& app, int& exit_code) {
                    "first luminous screen, as `gazelight run --video`")
       ->type_name("DEVICE");
   bench->add_option("--latency-frames", options->latency_frames, "Measured frames per tracker source")
-      ->check(CLI::Range(1, 100000))
+      ->check(whole_number(1, 100000))
       ->capture_default_str();
   bench->add_option("--mesa-child", options->mesa_child)->group("");  // internal: a Mesa row's process
   bench->add_option("--mesa-first-frame", options->mesa_first_frame)->group("");
@@ -298,6 +347,23 @@ int run_cli(int argc, char** argv) {
   register_figure_command(app, exit_code);
   register_video_command(app, exit_code);
   register_bench_command(app, exit_code);
+  // CLI11 calls a word that names no subcommand "A subcommand is required": name it instead.
+  if (argc >= 2 && argv[1][0] != '-') {
+    const std::vector<CLI::App*> commands = app.get_subcommands([](CLI::App*) { return true; });
+    std::string names;
+    bool known = false;
+    for (const CLI::App* command : commands) {
+      known = known || command->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + command->get_name();
+    }
+    if (!known) {
+      std::fprintf(stderr,
+                   "gazelight: unknown subcommand \"%s\" (expected one of %s)\nRun with --help for more "
+                   "information.\n",
+                   shown(argv[1]).c_str(), names.c_str());
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

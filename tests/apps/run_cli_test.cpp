@@ -44,11 +44,14 @@ class RunCli : public ::testing::Test {
     std::filesystem::remove_all(dir_, ec);
   }
 
-  ProcessResult run(const std::string& arguments) const {
+  ProcessResult run(const std::string& arguments) const { return gazelight("run " + arguments); }
+
+  /// The CLI with `arguments` after its name.
+  ProcessResult gazelight(const std::string& arguments) const {
     const std::string out = (dir_ / "stdout.txt").string();
     const std::string err = (dir_ / "stderr.txt").string();
     const std::string command = std::string("cd '") + GAZELIGHT_SOURCE_DIR + "' && '" + GAZELIGHT_EXECUTABLE +
-                                "' run " + arguments + " >'" + out + "' 2>'" + err + "' </dev/null";
+                                "' " + arguments + " >'" + out + "' 2>'" + err + "' </dev/null";
     const int status = std::system(command.c_str());
     ProcessResult result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -142,7 +145,39 @@ TEST_F(RunCli, AnUnknownSceneNameIsBadInputListingTheFoldersAndNames) {
 TEST_F(RunCli, ZeroThreadsIsBadInput) {
   const ProcessResult r = run("scenes/tv-room.json --threads 0 --frames 1 --out '" + path("out") + "'");
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("--threads"));
+  EXPECT_THAT(r.err, HasSubstr("--threads: must be a whole number from 1 to"));
+  EXPECT_THAT(r.err, HasSubstr(", got 0"));
+  EXPECT_LT(r.err.size(), 200u) << "no 309-digit bounds";
+}
+
+// Every number option names itself and its range, and refuses NaN, infinities and fractions.
+TEST_F(RunCli, NumberOptionsRefuseNanInfinityAndFractionsInTheirOwnWords) {
+  const struct {
+    const char* arguments;
+    const char* message;
+  } cases[] = {
+      {"run scenes/tv-room.json --frames nan",
+       "--frames: must be a whole number from 0 to 100000000, got nan"},
+      {"run scenes/tv-room.json --frames 2.5",
+       "--frames: must be a whole number from 0 to 100000000, got 2.5"},
+      {"render scenes/demo.json --out x.png --width inf",
+       "--width: must be a whole number from 1 to 4096, got inf"},
+      {"bench --frames 1e9", "--frames: must be a whole number from 1 to 100000, got 1e9"},
+      {"track show replay:x.csv --timeout nan", "--timeout: must be a number above 0, got nan"},
+      {"track record replay:x.csv --out y.csv --seconds -1", "--seconds: must be a number above 0, got -1"},
+  };
+  for (const auto& c : cases) {
+    const ProcessResult r = gazelight(c.arguments);
+    EXPECT_EQ(r.exit_code, 2) << c.arguments << "\n" << r.err;
+    EXPECT_THAT(r.err, HasSubstr(c.message)) << c.arguments;
+  }
+}
+
+TEST_F(RunCli, AnUnknownSubcommandIsNamed) {
+  const ProcessResult r = gazelight("nosuch helicopter");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("unknown subcommand \"nosuch\" (expected one of render,"));
+  EXPECT_THAT(r.err, HasSubstr("run"));
 }
 
 TEST_F(RunCli, ReplayTrackerDrivesTheHead) {
