@@ -22,6 +22,9 @@
 namespace gazelight::scene {
 namespace {
 
+/// Vertices one face may have (tinyobjloader counts a face's vertices in a byte).
+constexpr size_t kMaxFaceVertices = 255;
+
 /// A problem found on one line of an OBJ file.
 struct LineProblem {
   size_t line = 0;
@@ -179,6 +182,11 @@ std::optional<LineProblem> check_obj_text(std::string_view text, ObjFacts& facts
         return LineProblem{line_number,
                            "a face (f) needs at least 3 vertices, got " + std::to_string(tokens.size() - 1)};
       }
+      if (tokens.size() - 1 > kMaxFaceVertices) {
+        return LineProblem{line_number, "a face (f) has " + std::to_string(tokens.size() - 1) +
+                                            " vertices; at most " + std::to_string(kMaxFaceVertices) +
+                                            " are supported (split the polygon)"};
+      }
       for (size_t i = 1; i < tokens.size(); ++i) {
         // v, v/vt, v//vn or v/vt/vn
         const std::string_view ref = tokens[i];
@@ -306,7 +314,7 @@ Result<ParsedObj> read_checked(const std::string& text, const std::string& name,
   bool ok = false;
   try {
     ok = tinyobj::LoadObj(&parsed.attrib, &parsed.shapes, &unused, &warnings, &errors, &stream, materials,
-                          /*triangulate=*/true, /*default_vcols_fallback=*/false);
+                          /*triangulate=*/false, /*default_vcols_fallback=*/false);
   } catch (const std::exception& e) {
     return Error{name + ": cannot read OBJ: " + e.what()};
   }
@@ -326,46 +334,59 @@ bool append_triangles(const ParsedObj& parsed, bool all, int material, Mesh& mes
   const size_t texcoord_count = attrib.texcoords.size() / 2;
   const size_t normal_count = attrib.normals.size() / 3;
   const bool colored = attrib.colors.size() == attrib.vertices.size() && !attrib.colors.empty();
+  // The mesh vertex of one face corner (created on first use), or −1 for an index the line check
+  // should have refused: stay safe if tinyobjloader disagrees. Texture coordinate and normal
+  // indices are −1 when a face vertex has none.
+  auto vertex = [&](const tinyobj::index_t& index) -> int64_t {
+    auto optional_out_of_range = [](int i, size_t count) {
+      return i < -1 || (i >= 0 && static_cast<size_t>(i) >= count);
+    };
+    if (index.vertex_index < 0 || static_cast<size_t>(index.vertex_index) >= position_count ||
+        optional_out_of_range(index.texcoord_index, texcoord_count) ||
+        optional_out_of_range(index.normal_index, normal_count)) {
+      return -1;
+    }
+    const IndexKey key{index.vertex_index, index.texcoord_index, index.normal_index};
+    auto [it, inserted] = vertex_of.emplace(key, static_cast<uint32_t>(mesh.positions.size()));
+    if (inserted) {
+      const auto p = static_cast<size_t>(index.vertex_index) * 3;
+      mesh.positions.emplace_back(attrib.vertices[p], attrib.vertices[p + 1], attrib.vertices[p + 2]);
+      if (colored)
+        mesh.colors.emplace_back(attrib.colors[p], attrib.colors[p + 1], attrib.colors[p + 2], 1.0f);
+      if (index.texcoord_index >= 0) {
+        const auto t = static_cast<size_t>(index.texcoord_index) * 2;
+        mesh.uvs.emplace_back(attrib.texcoords[t], attrib.texcoords[t + 1]);
+      } else {
+        mesh.uvs.emplace_back(0.0f, 0.0f);
+      }
+      glm::vec3 normal(0.0f);
+      if (index.normal_index >= 0) {
+        const auto n = static_cast<size_t>(index.normal_index) * 3;
+        normal = glm::vec3(attrib.normals[n], attrib.normals[n + 1], attrib.normals[n + 2]);
+      }
+      const float length = glm::length(normal);
+      every_vertex_has_normal = every_vertex_has_normal && length > 0.0f;
+      mesh.normals.push_back(length > 0.0f ? normal / length : normal);
+    }
+    return it->second;
+  };
   for (const tinyobj::shape_t& shape : parsed.shapes) {
     const std::vector<tinyobj::index_t>& indices = shape.mesh.indices;
-    for (size_t corner = 0; corner < indices.size(); ++corner) {
-      const size_t face = corner / 3;
+    const std::vector<unsigned char>& corners = shape.mesh.num_face_vertices;
+    size_t first = 0;
+    for (size_t face = 0; face < corners.size(); first += corners[face], ++face) {
       const int face_material = face < shape.mesh.material_ids.size() ? shape.mesh.material_ids[face] : -1;
       if (!all && face_material != material) continue;
-      const tinyobj::index_t& index = indices[corner];
-      // The line check guarantees these; stay safe if tinyobjloader disagrees. Texture coordinate
-      // and normal indices are -1 when a face vertex has none.
-      auto optional_out_of_range = [](int i, size_t count) {
-        return i < -1 || (i >= 0 && static_cast<size_t>(i) >= count);
-      };
-      if (index.vertex_index < 0 || static_cast<size_t>(index.vertex_index) >= position_count ||
-          optional_out_of_range(index.texcoord_index, texcoord_count) ||
-          optional_out_of_range(index.normal_index, normal_count)) {
-        return false;
-      }
-      const IndexKey key{index.vertex_index, index.texcoord_index, index.normal_index};
-      auto [it, inserted] = vertex_of.emplace(key, static_cast<uint32_t>(mesh.positions.size()));
-      if (inserted) {
-        const auto p = static_cast<size_t>(index.vertex_index) * 3;
-        mesh.positions.emplace_back(attrib.vertices[p], attrib.vertices[p + 1], attrib.vertices[p + 2]);
-        if (colored)
-          mesh.colors.emplace_back(attrib.colors[p], attrib.colors[p + 1], attrib.colors[p + 2], 1.0f);
-        if (index.texcoord_index >= 0) {
-          const auto t = static_cast<size_t>(index.texcoord_index) * 2;
-          mesh.uvs.emplace_back(attrib.texcoords[t], attrib.texcoords[t + 1]);
-        } else {
-          mesh.uvs.emplace_back(0.0f, 0.0f);
+      if (first + corners[face] > indices.size()) return false;
+      // A fan from the first corner: linear in the corners, and exact for the convex polygons OBJ
+      // exporters write (as GL_POLYGON assumes).
+      for (size_t k = 1; k + 1 < corners[face]; ++k) {
+        for (const size_t corner : {first, first + k, first + k + 1}) {
+          const int64_t v = vertex(indices[corner]);
+          if (v < 0) return false;
+          mesh.indices.push_back(static_cast<uint32_t>(v));
         }
-        glm::vec3 normal(0.0f);
-        if (index.normal_index >= 0) {
-          const auto n = static_cast<size_t>(index.normal_index) * 3;
-          normal = glm::vec3(attrib.normals[n], attrib.normals[n + 1], attrib.normals[n + 2]);
-        }
-        const float length = glm::length(normal);
-        every_vertex_has_normal = every_vertex_has_normal && length > 0.0f;
-        mesh.normals.push_back(length > 0.0f ? normal / length : normal);
       }
-      mesh.indices.push_back(it->second);
     }
   }
   return true;

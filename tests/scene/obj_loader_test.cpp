@@ -99,6 +99,25 @@ TEST(SceneObj, SplitsVerticesWithDifferentAttributes) {
   EXPECT_EQ(mesh->triangle_count(), 2u);
 }
 
+TEST(SceneObj, PolygonsAreFansFromTheirFirstVertex) {
+  Result<Mesh> mesh = parse_obj(
+      "v 1 0 0\nv 0.5 1 0\nv -0.5 1 0\nv -1 0 0\nv -0.5 -1 0\nv 0.5 -1 0\nf 1 2 3 4 5 6\n", "hex.obj");
+  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+  EXPECT_EQ(mesh->indices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5}));
+}
+
+TEST(SceneObj, AFaceHasAtMost255Vertices) {
+  std::string text;
+  for (int i = 0; i < 256; ++i) text += "v " + std::to_string(i) + " " + std::to_string(i % 2) + " 0\n";
+  std::string face = "f";
+  for (int i = 1; i <= 255; ++i) face += " " + std::to_string(i);
+  Result<Mesh> largest = parse_obj(text + face + "\n", "big.obj");
+  ASSERT_TRUE(largest.ok()) << largest.error().message;
+  EXPECT_EQ(largest->triangle_count(), 253u);
+  EXPECT_EQ(obj_error(text + face + " 256\n"),
+            "model.obj:257: a face (f) has 256 vertices; at most 255 are supported (split the polygon)");
+}
+
 TEST(SceneObj, LoadsFromAFile) {
   const test::TempDir dir;
   const std::string path =
