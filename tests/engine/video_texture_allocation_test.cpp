@@ -5,8 +5,8 @@
 #include "engine_test_support.hpp"
 #include "gazelight/core/allocation_counter.hpp"
 #include "gazelight/engine/video_texture.hpp"
-#include "synthetic_video_source.hpp"
-#include "video_texture_scene.hpp"
+#include "video_scene_test_support.hpp"
+#include "video_source_test_support.hpp"
 
 namespace gazelight::engine::test {
 namespace {

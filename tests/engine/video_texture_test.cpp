@@ -12,8 +12,8 @@
 #include "engine_test_support.hpp"
 #include "gazelight/platform/video_convert.hpp"
 #include "gazelight/scene/scene.hpp"
-#include "synthetic_video_source.hpp"
-#include "video_texture_scene.hpp"
+#include "video_scene_test_support.hpp"
+#include "video_source_test_support.hpp"
 
 namespace gazelight::engine::test {
 namespace {

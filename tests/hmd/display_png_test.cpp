@@ -2,11 +2,11 @@
 
 #include <filesystem>
 
+#include "display_test_support.hpp"
 #include "gazelight/platform/display.hpp"
 #include "gazelight/platform/display_convert.hpp"
 #include "gazelight/platform/image_io.hpp"
 #include "image_compare.hpp"
-#include "sized_request.hpp"
 
 namespace gazelight::platform {
 namespace {

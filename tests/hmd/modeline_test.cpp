@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "display_test_support.hpp"
 #include "gazelight/platform/display.hpp"
-#include "sized_request.hpp"
 
 namespace gazelight::platform {
 namespace {

@@ -2,7 +2,7 @@
 // (GL_3D_COLOR returns each lit, clamped primary colour without rasterising), on thousands of random
 // configurations plus hand-made edge cases. Parts feedback cannot show (the secondary colour) and
 // Mesa's known bugs (see mesa_known_bug) are checked against the double-precision spec model
-// (spec_reference.hpp).
+// (lighting_spec_test_support.hpp).
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 
@@ -21,8 +21,8 @@
 
 #include "gazelight/lighting/batch.hpp"
 #include "gazelight/lighting/gl_state.hpp"
+#include "lighting_spec_test_support.hpp"
 #include "mesa_context.hpp"
-#include "spec_reference.hpp"
 
 namespace gazelight::lighting {
 namespace {

@@ -13,7 +13,7 @@
 #include "gazelight/lighting/batch.hpp"
 #include "gazelight/lighting/fixed_format.hpp"
 #include "gazelight/lighting/validation.hpp"
-#include "spec_reference.hpp"
+#include "lighting_spec_test_support.hpp"
 
 namespace gazelight::lighting {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "raster_test_helpers.hpp"
+#include "raster_test_support.hpp"
 
 namespace gazelight::raster::testing {
 namespace {

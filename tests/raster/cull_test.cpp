@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "raster_test_helpers.hpp"
+#include "raster_test_support.hpp"
 
 namespace gazelight::raster::testing {
 namespace {

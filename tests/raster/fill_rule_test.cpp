@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "raster_test_helpers.hpp"
+#include "raster_test_support.hpp"
 
 namespace gazelight::raster::testing {
 namespace {

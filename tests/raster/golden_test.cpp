@@ -13,7 +13,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "image_compare.hpp"
-#include "raster_test_helpers.hpp"
+#include "raster_test_support.hpp"
 
 namespace gazelight::raster::testing {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "gazelight/raster/clipper.hpp"
-#include "raster_test_helpers.hpp"
+#include "raster_test_support.hpp"
 
 namespace gazelight::raster::testing {
 namespace {

@@ -18,7 +18,7 @@
 
 #include "image_compare.hpp"
 #include "mesa_context.hpp"
-#include "raster_test_helpers.hpp"
+#include "raster_test_support.hpp"
 
 namespace gazelight::raster::testing {
 namespace {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "gazelight/raster/tile_renderer.hpp"
-#include "raster_test_helpers.hpp"
+#include "raster_test_support.hpp"
 
 namespace gazelight::raster::testing {
 namespace {

@@ -14,7 +14,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "raster_test_helpers.hpp"
+#include "raster_test_support.hpp"
 
 namespace gazelight::raster::testing {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "cli_run.hpp"
 #include "gazelight/platform/image_io.hpp"
-#include "scene_test_util.hpp"
+#include "scene_test_support.hpp"
 
 namespace gazelight::scene {
 namespace {

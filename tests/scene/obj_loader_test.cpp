@@ -6,8 +6,8 @@
 #include <glm/geometric.hpp>
 
 #include "gazelight/scene/obj_loader.hpp"
-#include "mesh_test_util.hpp"
-#include "scene_test_util.hpp"
+#include "mesh_test_support.hpp"
+#include "scene_test_support.hpp"
 
 namespace gazelight::scene {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "gazelight/scene/primitives.hpp"
-#include "mesh_test_util.hpp"
+#include "mesh_test_support.hpp"
 
 namespace gazelight::scene {
 namespace {

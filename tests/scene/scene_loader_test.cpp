@@ -9,7 +9,7 @@
 #include "gazelight/scene/scene_file.hpp"
 #include "gazelight/scene/scene_graph_desc.hpp"
 #include "gazelight/scene/scene_loader.hpp"
-#include "scene_test_util.hpp"
+#include "scene_test_support.hpp"
 
 namespace gazelight::scene {
 namespace {

@@ -9,7 +9,7 @@
 #include "gazelight/platform/image_io.hpp"
 #include "gazelight/scene/scene_loader.hpp"
 #include "gazelight/scene/scene_renderer.hpp"
-#include "scene_test_util.hpp"
+#include "scene_test_support.hpp"
 
 namespace gazelight::scene {
 namespace {

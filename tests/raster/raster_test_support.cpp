@@ -1,4 +1,4 @@
-#include "raster_test_helpers.hpp"
+#include "raster_test_support.hpp"
 
 #include <algorithm>
 #include <cmath>
