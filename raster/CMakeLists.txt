@@ -11,7 +11,8 @@ set_source_files_properties(src/tile_renderer.cpp PROPERTIES SKIP_UNITY_BUILD_IN
 # is allowed; -funsafe-math-optimizations lets it use NEON for the block fill's float lanes, and the
 # flags after it turn each of its value-changing parts back off (no reassociation, no reciprocals,
 # signed zeros, trapping maths). Denormals are flushed on every CPU (src/flush_denormals.hpp), so the
-# NEON lanes compute the scalar reference's bits (tests/equivalence, and the x86 images under qemu).
+# NEON lanes compute the scalar reference's bits (tests/raster/fill_path_equivalence_test.cpp, and
+# the x86 images under qemu).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^armv7")
   set_source_files_properties(src/fill_blocks.cpp src/fill_blocks_textured.cpp PROPERTIES COMPILE_OPTIONS
     "-funsafe-math-optimizations;-fno-associative-math;-fno-reciprocal-math;-fsigned-zeros;-ftrapping-math")

@@ -38,21 +38,19 @@ elseif(CMAKE_CROSSCOMPILING)
                  "test; the x86 build runs them")
 endif()
 
+# One directory per module, named after the module whose code its tests exercise (tests/hmd/tracking
+# mirrors hmd's tracking/); tests/apps runs the `gazelight` CLI. Shared helpers are in support/
+# (module-local ones are <topic>_test_support.hpp next to their tests), golden images in golden/,
+# the QEMU hardware-in-the-loop suite in hil/ and the installed-package consumer in consumer/.
 add_subdirectory(support)
-add_subdirectory(alloc)
-add_subdirectory(equivalence)
-add_subdirectory(vdl)
-add_subdirectory(lit_image)
 add_subdirectory(raster)
 add_subdirectory(lighting)
-add_subdirectory(scene)
+add_subdirectory(platform)
 add_subdirectory(hmd)
-add_subdirectory(hil)
-add_subdirectory(tracking)
+add_subdirectory(scene)
 add_subdirectory(engine)
-add_subdirectory(bench)
-add_subdirectory(video)
 add_subdirectory(apps)
+add_subdirectory(hil)
 
 # find_package(gazelight) from an installed tree, as a user's own project does. Sanitizer builds
 # skip it: their static libraries need the sanitizer runtime at the consumer's link.

@@ -1,8 +1,11 @@
-# `gazelight run`: the stereo frame loop in-process (cameras, eye images, frame-sequential late
-# latching, reports), its steady-state allocations, and the command run as a separate process.
+# The `gazelight` CLI: `gazelight run` (the stereo frame loop in-process: cameras, eye images,
+# frame-sequential late latching, reports; its steady-state allocations; the command run as a
+# separate process), scene names, and every other subcommand run as a user runs it, a separate
+# process with its exit code, messages and files.
 gazelight_add_test(run_loop_test SOURCES run_loop_test.cpp run_reports_test.cpp LIBS gazelight_run_loop
                    LABELS apps run)
-# Counts allocations by replacing the global operator new (tests/alloc), so not in sanitizer builds.
+# Counts allocations by replacing the global operator new (core/allocation_counter), so not in
+# sanitizer builds.
 if(NOT GAZELIGHT_SANITIZE)
   gazelight_add_test(run_allocation_test SOURCES run_allocation_test.cpp
                      LIBS gazelight_run_loop gazelight_allocation_counter LABELS apps run alloc)
@@ -33,3 +36,43 @@ add_test(NAME install.cli_scene_names
                  -DBIN_DIR=${CMAKE_INSTALL_BINDIR} -DDATA_DIR=${CMAKE_INSTALL_DATADIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_cli.cmake)
 set_tests_properties(install.cli_scene_names PROPERTIES LABELS "install;apps;run;cli" TIMEOUT 300)
+
+# `gazelight render` (the scene tests' temporary directories: tests/scene/scene_test_support.hpp).
+gazelight_add_test(scene_cli_test SOURCES render_cli_test.cpp LIBS gazelight::platform gazelight_test_cli GTest::gmock
+                   LABELS scene cli)
+target_include_directories(scene_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/scene)
+target_compile_definitions(scene_cli_test PRIVATE GAZELIGHT_EXECUTABLE="${GAZELIGHT_CLI_FOR_TESTS}")
+add_dependencies(scene_cli_test gazelight)
+
+# `gazelight light-eval` and `gazelight vdl-eval`: JSON in, JSON out, exit codes.
+gazelight_add_test(light_eval_cli_test
+  SOURCES light_eval_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json gazelight_test_cli
+  LABELS lighting cli)
+target_compile_definitions(light_eval_cli_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
+add_dependencies(light_eval_cli_test gazelight)
+gazelight_add_test(vdl_eval_cli_test SOURCES vdl_eval_cli_test.cpp LIBS nlohmann_json::nlohmann_json gazelight_test_cli LABELS vdl cli)
+target_compile_definitions(vdl_eval_cli_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
+add_dependencies(vdl_eval_cli_test gazelight)
+
+# `gazelight track show` / `record` against the bird emulator on a pseudo-terminal.
+gazelight_add_test(track_command_test
+  SOURCES track_command_test.cpp
+  LIBS gazelight::platform gazelight::hmd gazelight_bird_emulator nlohmann_json::nlohmann_json gazelight_test_cli
+  LABELS "tracking;pty")
+add_dependencies(track_command_test gazelight)
+target_compile_definitions(track_command_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
+
+# `gazelight bench`, the frame-latency harness, run end to end.
+gazelight_add_test(bench_cli_test SOURCES bench_cli_test.cpp LIBS nlohmann_json::nlohmann_json gazelight_test_cli LABELS bench cli)
+target_compile_definitions(bench_cli_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
+# Which `gazelight bench` the test expects: Mesa rows measured, or reported as built without OSMesa.
+target_compile_definitions(bench_cli_test PRIVATE GAZELIGHT_BENCH_HAS_OSMESA=$<BOOL:${GAZELIGHT_WITH_OSMESA}>)
+add_dependencies(bench_cli_test gazelight)
+# Every shipped scene rendered by gazelight and by Mesa's llvmpipe through the bench, compared.
+if(GAZELIGHT_WITH_OSMESA)
+  gazelight_add_test(scene_accuracy_test SOURCES scene_accuracy_test.cpp
+                     LIBS gazelight_test_cli gazelight_test_support LABELS bench mesa cli)
+  target_compile_definitions(scene_accuracy_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
+  add_dependencies(scene_accuracy_test gazelight)
+endif()

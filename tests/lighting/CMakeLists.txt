@@ -1,12 +1,12 @@
-# Lighting: unit tests (hand-computed values, validation, JSON), the Mesa conformance test and the
-# light-eval CLI test.
-set(LIGHTING_JSON_SOURCE ${PROJECT_SOURCE_DIR}/scene/src/lighting_json.cpp)
-
+# Lighting: unit tests (hand-computed values, validation), the Mesa conformance test, the float
+# kernel's lanes against its scalar reference (label equivalence) and the view-dependent light
+# controllers (label vdl, docs/view-dependent-lighting.md). The JSON form of the lighting types is
+# scene code (tests/scene/lighting_json_test.cpp), the light-eval and vdl-eval commands are tested
+# with the CLI (tests/apps).
 gazelight_add_test(lighting_unit_test
-  SOURCES lighting_unit_test.cpp lighting_json_test.cpp ${LIGHTING_JSON_SOURCE}
-  LIBS gazelight::lighting nlohmann_json::nlohmann_json
+  SOURCES lighting_unit_test.cpp
+  LIBS gazelight::lighting
   LABELS lighting)
-target_include_directories(lighting_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/scene/include)
 
 if(GAZELIGHT_WITH_OSMESA)
   gazelight_add_test(lighting_mesa_test
@@ -15,9 +15,10 @@ if(GAZELIGHT_WITH_OSMESA)
     LABELS lighting mesa)
 endif()
 
-gazelight_add_test(light_eval_cli_test
-  SOURCES light_eval_cli_test.cpp
-  LIBS nlohmann_json::nlohmann_json gazelight_test_cli
-  LABELS lighting cli)
-target_compile_definitions(light_eval_cli_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
-add_dependencies(light_eval_cli_test gazelight)
+# Bit-exactness of the float lighting kernel in lanes against its scalar reference.
+gazelight_add_test(lighting_lanes_equivalence_test SOURCES lighting_lanes_equivalence_test.cpp
+                   LIBS gazelight::lighting LABELS lighting equivalence)
+
+gazelight_add_test(view_dependent_test SOURCES view_dependent_test.cpp LIBS gazelight::lighting LABELS lighting vdl)
+gazelight_add_test(view_dependent_vector_test SOURCES view_dependent_vector_test.cpp LIBS gazelight::lighting
+                   LABELS lighting vdl)

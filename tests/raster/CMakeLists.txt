@@ -1,7 +1,7 @@
-# Rasterizer tests: unit tests, golden images (label golden) and the coverage comparison against
-# Mesa's OSMesa (label mesa). Every test here also carries the label raster, set on the directory:
-# gtest_discover_tests (CMake 3.25) cannot give one test several labels through PROPERTIES.
-set_property(DIRECTORY APPEND PROPERTY LABELS raster)
+# Rasterizer tests: unit tests, golden images (label golden), the coverage comparison against
+# Mesa's OSMesa (label mesa), the bit-exactness of every fill path (label equivalence) and the
+# allocation proof (label alloc). Each binary's labels are listed with it (the allocation test is
+# not labelled raster).
 
 add_library(gazelight_raster_test_support STATIC raster_test_support.cpp)
 target_include_directories(gazelight_raster_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -19,11 +19,23 @@ gazelight_add_test(raster_unit_tests
 gazelight_add_test(raster_golden_tests
   SOURCES golden_test.cpp
   LIBS gazelight_raster_test_support gazelight_test_support
-  LABELS golden)
+  LABELS raster golden)
 
 if(GAZELIGHT_WITH_OSMESA)
   gazelight_add_test(raster_mesa_tests
     SOURCES mesa_coverage_test.cpp
     LIBS gazelight_raster_test_support gazelight_test_support gazelight_mesa_reference
-    LABELS mesa)
+    LABELS raster mesa)
+endif()
+
+# Bit-exactness of every fill path against the scalar reference.
+gazelight_add_test(fill_path_equivalence_test SOURCES fill_path_equivalence_test.cpp
+                   LIBS gazelight::raster gazelight::scene gazelight_test_frames LABELS raster equivalence)
+
+# Heap-allocation proof, with the counting operator new of core/allocation_counter. Sanitizer builds
+# replace operator new themselves, so it runs in the non-sanitized builds only (ASan reports its own
+# leaks and errors in the others).
+if(NOT GAZELIGHT_SANITIZE)
+  gazelight_add_test(raster_allocation_test SOURCES raster_allocation_test.cpp
+                     LIBS gazelight::raster gazelight_allocation_counter LABELS alloc)
 endif()

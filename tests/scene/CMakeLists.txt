@@ -1,5 +1,6 @@
-# Scene module tests: the loader's values and error messages, OBJ files, primitives, transforms, the
-# scene renderer, and the `gazelight render` command run as a separate process.
+# Scene module tests: the loader's values and error messages, the JSON form of the lighting types,
+# OBJ files, primitives, transforms, the scene renderer, and the lit demo scene against Mesa. The
+# `gazelight render` command is tested with the CLI (tests/apps/render_cli_test.cpp).
 gazelight_add_test(scene_loader_test SOURCES scene_loader_test.cpp
                    LIBS gazelight::scene gazelight::platform GTest::gmock LABELS scene)
 gazelight_add_test(scene_geometry_test SOURCES primitives_test.cpp obj_loader_test.cpp obj_materials_test.cpp
@@ -7,12 +8,17 @@ gazelight_add_test(scene_geometry_test SOURCES primitives_test.cpp obj_loader_te
                    LIBS gazelight::scene gazelight::platform GTest::gmock LABELS scene)
 gazelight_add_test(scene_renderer_test SOURCES scene_renderer_test.cpp
                    LIBS gazelight::scene gazelight::platform LABELS scene)
-# Counts allocations by replacing the global operator new (tests/alloc), so not in sanitizer builds.
+# Counts allocations by replacing the global operator new (core/allocation_counter), so not in
+# sanitizer builds.
 if(NOT GAZELIGHT_SANITIZE)
   gazelight_add_test(scene_allocation_test SOURCES scene_allocation_test.cpp
                      LIBS gazelight::scene gazelight_allocation_counter LABELS scene alloc)
 endif()
-gazelight_add_test(scene_cli_test SOURCES cli_test.cpp LIBS gazelight::platform gazelight_test_cli GTest::gmock
-                   LABELS scene cli)
-target_compile_definitions(scene_cli_test PRIVATE GAZELIGHT_EXECUTABLE="${GAZELIGHT_CLI_FOR_TESTS}")
-add_dependencies(scene_cli_test gazelight)
+# scene/lighting_json: JSON → lighting state (GL's names and defaults, errors naming the JSON path).
+gazelight_add_test(lighting_json_test SOURCES lighting_json_test.cpp
+                   LIBS gazelight::scene nlohmann_json::nlohmann_json LABELS lighting)
+# The lit demo scene rendered by gazelight and by Mesa's fixed-function GL, compared as images.
+if(GAZELIGHT_WITH_OSMESA)
+  gazelight_add_test(lit_scene_mesa_test SOURCES lit_scene_mesa_test.cpp
+                     LIBS gazelight::scene gazelight_lighting_gl gazelight_test_support gazelight_mesa_reference LABELS lighting mesa)
+endif()

@@ -91,7 +91,7 @@ void expect_gazelight_measured(const CliRun& run, const nlohmann::json& report, 
   expect_png_file(dir + "/bench.png");
 }
 
-// GAZELIGHT_BENCH_HAS_OSMESA (tests/bench/CMakeLists.txt) follows GAZELIGHT_WITH_OSMESA: the x86
+// GAZELIGHT_BENCH_HAS_OSMESA (tests/apps/CMakeLists.txt) follows GAZELIGHT_WITH_OSMESA: the x86
 // builds have OSMesa (tools/install-deps.sh installs it; if it is missing this test fails saying
 // "built without OSMesa"), the ARM cross builds do not (llvmpipe's LLVM JIT under qemu-user).
 #if GAZELIGHT_BENCH_HAS_OSMESA

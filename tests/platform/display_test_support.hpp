@@ -1,4 +1,4 @@
-// A display request that sets only the size, for the display tests of hmd_tests.
+// A display request that sets only the size, for the display backend tests (display_tests).
 #pragma once
 
 #include "gazelight/platform/display.hpp"
