@@ -5,6 +5,7 @@ that silently changes which function a call picks. Repeating the same using-decl
 Usage: tools/unity-clash-check.py BUILD_DIR. Exit 1 with the clashes listed, 2 without batches."""
 import collections
 import glob
+import os
 import re
 import sys
 
@@ -43,9 +44,15 @@ def main():
         print(f"{build_dir}: no unity batches (configure it with GAZELIGHT_UNITY_TESTS=ON)", file=sys.stderr)
         return 2
     clashes = 0
+    stale = 0
     for batch in batches:
         with open(batch) as text:
             sources = re.findall(r'#include "([^"]+)"', text.read())
+        # A batch of a target that moved or was removed stays in an existing build directory (CMake
+        # does not delete it); its sources are gone, and it is no longer compiled.
+        if not all(os.path.exists(source) for source in sources):
+            stale += 1
+            continue
         declared = collections.defaultdict(dict)  # name -> {source: how}
         for source in sources:
             for name, how in file_scope_names(source):
@@ -55,7 +62,8 @@ def main():
             if len(where) > 1 and not (len(hows) == 1 and None not in hows):
                 clashes += 1
                 print(f"{batch}: {name} in {', '.join(sorted(where))}")
-    print(f"unity batches: {len(batches)} checked, {clashes} shared file-scope names")
+    stale_note = f" ({stale} stale ones of removed targets skipped)" if stale else ""
+    print(f"unity batches: {len(batches) - stale} checked{stale_note}, {clashes} shared file-scope names")
     return 1 if clashes else 0
 
 
