@@ -1,10 +1,11 @@
 // `gazelight vdl-eval`: the view-dependent controllers' results for one camera, JSON in (stdin or
 // --in FILE), JSON out. Schema and defaults: docs/view-dependent-lighting.md.
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
-
-#include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "cmd_vdl_eval.hpp"
 #include "gazelight/scene/vdl_request.hpp"
@@ -30,20 +31,48 @@ int run_vdl_eval(const VdlEvalOptions& options) {
   const float head_lamp = lighting::evaluate_luminous_objects(request.camera, request.luminous.inputs(),
                                                               request.luminous.visible);
 
-  nlohmann::json lights = nlohmann::json::array();
-  for (const scene::VdlRequest::LightRef& ref : request.lights) {
-    if (ref.beam) {
-      lights.push_back({{"intensity", request.beam_lamps.intensity[ref.index]},
-                        {"D", request.beam_lamps.distance_term[ref.index]},
-                        {"A", request.beam_lamps.angle_term[ref.index]}});
+  // Written as it goes (a request may hold a million lights), in chunks: numbers in their shortest
+  // form that reads back as the same float.
+  constexpr size_t kOutputChunk = size_t{64} << 10;
+  std::string out;
+  out.reserve(kOutputChunk + 256);
+  auto flush = [&out] {
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    out.clear();
+  };
+  auto number = [&out](std::string_view name, float value) {
+    char digits[32];
+    const auto [end, ec] = std::to_chars(digits, digits + sizeof digits, value);
+    out.append("\"").append(name).append("\":");
+    // JSON has no NaN or infinity: null, as nlohmann::json writes them.
+    if (ec != std::errc() || !std::isfinite(value)) {
+      out.append("null");
     } else {
-      lights.push_back({{"intensity", request.gaze_lights.intensity[ref.index]},
-                        {"factor", request.gaze_lights.factor[ref.index]}});
+      out.append(digits, end);
     }
+  };
+  out.append("{\"lights\":[");
+  for (size_t i = 0; i < request.lights.size(); ++i) {
+    const scene::VdlRequest::LightRef& ref = request.lights[i];
+    out.append(i == 0 ? "{" : ",{");
+    if (ref.beam) {
+      number("intensity", request.beam_lamps.intensity[ref.index]);
+      out.append(",");
+      number("D", request.beam_lamps.distance_term[ref.index]);
+      out.append(",");
+      number("A", request.beam_lamps.angle_term[ref.index]);
+    } else {
+      number("intensity", request.gaze_lights.intensity[ref.index]);
+      out.append(",");
+      number("factor", request.gaze_lights.factor[ref.index]);
+    }
+    out.append("}");
+    if (out.size() > kOutputChunk) flush();
   }
-  const nlohmann::json output = {{"lights", lights}, {"head_lamp", head_lamp}};
-  const std::string dumped = output.dump() + "\n";
-  std::fwrite(dumped.data(), 1, dumped.size(), stdout);
+  out.append("],");
+  number("head_lamp", head_lamp);
+  out.append("}\n");
+  flush();
   return kExitOk;
 }
 

@@ -1,6 +1,11 @@
 #include "gazelight/scene/vdl_request.hpp"
 
 #include <cmath>
+#include <functional>
+#include <set>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -112,32 +117,158 @@ void read_luminous(const JsonReader& reader, const json& value, const std::strin
                        object.number_or("c1", lighting::kDefaultLuminousC1, kAnyCoefficient));
 }
 
+/// Builds the request's JSON document event by event (nlohmann's SAX interface) with two
+/// differences from a whole-document parse: each element of the top-level "lights" and "luminous"
+/// arrays is handed to `on_element` as soon as it is complete and then dropped, so a million lights
+/// never sit in memory as JSON values, and a key repeated within one object is an error.
+class StreamingDocument {
+ public:
+  using ElementHandler = std::function<void(bool lights, size_t index, const json& element)>;
+
+  StreamingDocument(std::string_view text, const std::string& source, ElementHandler on_element)
+      : text_(text), source_(source), on_element_(std::move(on_element)) {}
+
+  json& root() { return root_; }
+
+  // The SAX interface.
+  bool null() { return add(json(nullptr)); }
+  bool boolean(bool value) { return add(json(value)); }
+  bool number_integer(json::number_integer_t value) { return add(json(value)); }
+  bool number_unsigned(json::number_unsigned_t value) { return add(json(value)); }
+  bool number_float(json::number_float_t value, const std::string& /*text*/) { return add(json(value)); }
+  bool string(std::string& value) { return add(json(std::move(value))); }
+  bool binary(json::binary_t& value) { return add(json(std::move(value))); }
+  bool start_object(size_t /*size*/) { return open(json::object()); }
+  bool start_array(size_t /*size*/) { return open(json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(std::string& key) {
+    Frame& frame = frames_.back();
+    if (!frame.keys.insert(key).second) {
+      throw detail::LoadError(source_ + ": " + child_path(path(), key) +
+                              ": key given twice in the same object");
+    }
+    frame.key = std::move(key);
+    return true;
+  }
+  bool parse_error(size_t position, const std::string& /*token*/, const nlohmann::detail::exception& error) {
+    // The error's text is "[json.exception.parse_error.101] parse error at line 1, column 5: why";
+    // keep only "why", since the place goes in front.
+    std::string reason = error.what();
+    const size_t column_at = reason.find("column ");
+    const size_t colon = reason.find(": ", column_at == std::string::npos ? 0 : column_at);
+    if (colon != std::string::npos) reason = reason.substr(colon + 2);
+    const size_t bracket = reason.find("] ");
+    if (reason.starts_with("[json.exception") && bracket != std::string::npos)
+      reason = reason.substr(bracket + 2);
+    if (reason.size() > 100) reason = reason.substr(0, 100) + "...";  // it may quote a huge token
+    const auto [line, column] = detail::line_and_column(text_, position == 0 ? 0 : position - 1);
+    throw detail::LoadError(source_ + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                            ": malformed JSON: " + reason);
+  }
+
+ private:
+  struct Frame {
+    json* value = nullptr;
+    std::string key;             // the key of the member being read (objects)
+    std::set<std::string> keys;  // the keys read so far (objects)
+    bool streamed = false;       // a top-level "lights" or "luminous" array
+    bool lights = false;
+    size_t elements = 0;  // arrays: elements read so far
+  };
+
+  // Where the next value goes: the document's root, a member of the innermost object or an
+  // element of the innermost array.
+  json* insert(json value) {
+    if (frames_.empty()) {
+      root_ = std::move(value);
+      return &root_;
+    }
+    Frame& frame = frames_.back();
+    if (frame.value->is_object()) return &((*frame.value)[frame.key] = std::move(value));
+    ++frame.elements;
+    frame.value->push_back(std::move(value));
+    return &frame.value->back();
+  }
+
+  bool add(json value) {
+    insert(std::move(value));
+    finish_element();
+    return true;
+  }
+
+  bool open(json value) {
+    const bool top_level_list = frames_.size() == 1 && value.is_array() &&
+                                (frames_.back().key == "lights" || frames_.back().key == "luminous");
+    const bool lights = top_level_list && frames_.back().key == "lights";
+    json* inserted = insert(std::move(value));
+    frames_.push_back(Frame{inserted, {}, {}, top_level_list, lights, 0});
+    return true;
+  }
+
+  bool close() {
+    frames_.pop_back();
+    finish_element();
+    return true;
+  }
+
+  // Hands a completed element of a streamed array to the handler and drops it.
+  void finish_element() {
+    if (frames_.empty()) return;
+    Frame& frame = frames_.back();
+    if (!frame.streamed || frame.value->empty()) return;
+    on_element_(frame.lights, frame.elements - 1, frame.value->back());
+    frame.value->erase(frame.value->size() - 1);
+  }
+
+  // The JSON pointer of the innermost open object or array: each outer frame's member or element
+  // that leads to the next one.
+  std::string path() const {
+    std::string result;
+    for (size_t i = 0; i + 1 < frames_.size(); ++i) {
+      const Frame& frame = frames_[i];
+      result =
+          frame.value->is_array() ? child_path(result, frame.elements - 1) : child_path(result, frame.key);
+    }
+    return result;
+  }
+
+  std::string_view text_;
+  const std::string& source_;
+  ElementHandler on_element_;
+  json root_;
+  std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 Result<VdlRequest> parse_vdl_request(const std::string& text, const std::string& source) {
   try {
     const JsonReader reader(source);
-    const json document = detail::parse_json_text(text, source);
-    const ObjectReader top(reader, document, "", {"camera", "lights", "luminous"});
     VdlRequest request;
+    StreamingDocument document(text, source, [&](bool lights, size_t index, const json& element) {
+      const std::string path = child_path(lights ? "/lights" : "/luminous", index);
+      if (lights) {
+        read_light(reader, element, path, request);
+      } else {
+        read_luminous(reader, element, path, request);
+      }
+    });
+    json::sax_parse(text, &document, json::input_format_t::json, /*strict=*/true, /*ignore_comments=*/true);
+    const ObjectReader top(reader, document.root(), "", {"camera", "lights", "luminous"});
     request.camera = read_camera(reader, top.find("camera"));
     for (const char* key : {"lights", "luminous"}) {
+      // The elements of an array were read while parsing; anything else is refused here.
       const json* list = top.find(key);
-      if (list == nullptr) continue;
-      if (!list->is_array())
+      if (list != nullptr && !list->is_array())
         reader.fail(top.path_of(key), "expected an array, got " + detail::describe(*list));
-      for (size_t i = 0; i < list->size(); ++i) {
-        const std::string path = child_path(top.path_of(key), i);
-        if (std::string_view(key) == "lights") {
-          read_light(reader, (*list)[i], path, request);
-        } else {
-          read_luminous(reader, (*list)[i], path, request);
-        }
-      }
     }
     return request;
   } catch (const detail::LoadError& error) {
     return Error{error.what()};
+  } catch (const std::exception& error) {
+    // Not expected (every check names its problem), but never let it escape.
+    return Error{source + ": cannot read the request: " + error.what()};
   }
 }
 

@@ -49,6 +49,35 @@ TEST(VdlEvalCli, DefaultsFillMissingKeys) {
   EXPECT_NEAR(out["head_lamp"].get<double>(), 0.0, 0.0);
 }
 
+// Lights are read one at a time as the text is parsed; many of them give one result each, in order.
+TEST(VdlEvalCli, ManyLightsGiveOneResultEachInOrder) {
+  constexpr int kLights = 30000;
+  std::string input = R"({"camera": {"position": [0, 0, 0]}, "lights": [)";
+  for (int i = 0; i < kLights; ++i) {
+    if (i > 0) input += ",";
+    input += i % 2 == 0 ? R"({"kind": "point", "position": [0, 0, -)" + std::to_string(i + 1) + "]}"
+                        : R"({"kind": "spot", "position": [0, 0, -50], "direction": [0, 0, 1],
+                             "controller": {"type": "beam", "dist_min": 1, "dist_max": 10, "c0": 5, "c1": 5, "c2": 6}})";
+  }
+  input += "]}";
+  const CliRun run = run_vdl_eval(input);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json out = nlohmann::json::parse(run.out);
+  ASSERT_EQ(out["lights"].size(), static_cast<size_t>(kLights));
+  for (int i = 0; i < kLights; i += 997) {
+    const nlohmann::json& light = out["lights"][static_cast<size_t>(i)];
+    if (i % 2 == 0) {
+      // On the axis: factor 1, intensity 1 + gain (1) · factor.
+      EXPECT_NEAR(light["intensity"].get<double>(), 2.0, 1e-6) << i;
+    } else {
+      // The beam's ray passes through the viewer (D = 1), who looks straight into it (A = 1).
+      EXPECT_NEAR(light["D"].get<double>(), 1.0, 1e-6) << i;
+      EXPECT_NEAR(light["A"].get<double>(), 1.0, 1e-6) << i;
+      EXPECT_NEAR(light["intensity"].get<double>(), 16.0, 1e-5) << i;
+    }
+  }
+}
+
 TEST(VdlEvalCli, BadInputExitsTwoNamingThePlace) {
   const std::pair<const char*, const char*> cases[] = {
       {R"({"camera": {"direction": [0, 0, 0]}})", "/camera/direction"},
@@ -59,6 +88,15 @@ TEST(VdlEvalCli, BadInputExitsTwoNamingThePlace) {
       {R"({"luminous": [{"half_size": [0, 1]}]})", "/luminous/0/half_size"},
       {R"({"lightz": []})", "lightz"},
       {R"({"lights": [)", "<stdin>"},
+      {R"({"lights": 3})", "/lights: expected an array"},
+      {R"({"lights": [4]})", "/lights/0"},
+      {R"({"lights": [{"kind": "point", "kind": "spot"}]})",
+       "/lights/0/kind: key given twice in the same object"},
+      {R"({"camera": {}, "lights": [], "camera": {}})", "/camera: key given twice in the same object"},
+      {R"({"lights": [{"controller": {"gain": 1, "gain": 2}}]})",
+       "/lights/0/controller/gain: key given twice"},
+      {R"({"lights": [{"position": [1e999, 0, 0]}]})", "<stdin>:1:"},
+      {"{\n  \"lights\": [{\"position\": [1, 2, }]}", "<stdin>:2:"},
   };
   for (const auto& [input, expected] : cases) {
     const CliRun run = run_vdl_eval(input);
