@@ -28,7 +28,7 @@ float distance_to_screen_centre(const glm::mat4& view, const glm::vec3& world_po
 // selected computations into branches and then refuses to speculate them), so the lanes make the
 // vectorisation explicit and compiler-independent. Every lane does the same IEEE operations in the
 // same order as the per-light definition, so the results are those of a scalar loop bit for bit
-// (tests/vdl/view_dependent_vector_test.cpp); the last partial group runs with padded lanes.
+// (tests/lighting/view_dependent_vector_test.cpp); the last partial group runs with padded lanes.
 
 namespace {
 
