@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include "cli_run.hpp"
@@ -20,6 +21,11 @@ struct SceneFrame {
   const char* scene;
   int frame;
 };
+
+// How ctest lists a case: by its values, not its bytes (which would change with every build).
+void PrintTo(const SceneFrame& c, std::ostream* out) {
+  *out << c.scene << " frame " << c.frame;
+}
 
 class SceneAccuracy : public ::testing::TestWithParam<SceneFrame> {};
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <ostream>
 #include <string>
 
 #include "cli_run.hpp"
@@ -123,6 +124,11 @@ struct NamedScene {
   const char* name;
   const std::string* text;
 };
+
+// How ctest lists a case: by its name, not its bytes (which would change with every build).
+void PrintTo(const NamedScene& scene, std::ostream* out) {
+  *out << scene.name;
+}
 
 class RenderPathsAgree : public ::testing::TestWithParam<NamedScene> {};
 

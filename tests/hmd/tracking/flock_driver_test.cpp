@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 #include <vector>
 
 #include "bird_emulator.hpp"
@@ -132,6 +133,11 @@ struct FormatCase {
   BirdRecordFormat format;
   double full_scale;
 };
+
+// How ctest lists a case: by its values, not its bytes (which would change with every build).
+void PrintTo(const FormatCase& c, std::ostream* out) {
+  *out << hmd::tracking::bird_format_name(c.format) << " " << c.full_scale;
+}
 
 class FlockFormats : public ::testing::TestWithParam<FormatCase> {};
 
