@@ -22,6 +22,7 @@
 #include "cmd_video.hpp"
 #include "gazelight/raster/fixed_point.hpp"
 #include "gazelight/raster/tile_renderer.hpp"
+#include "gazelight/scene/scene_loader.hpp"
 
 namespace gazelight::apps {
 namespace {
@@ -78,6 +79,19 @@ CLI::Validator positive_number() {
       "> 0");
 }
 
+/// --max-scene-mb: the memory budget of the scene's meshes, primitives and textures
+/// (scene::set_scene_memory_limit), for every subcommand that loads a scene.
+void add_scene_memory_option(CLI::App* command) {
+  command
+      ->add_option_function<long long>(
+          "--max-scene-mb",
+          [](const long long& mb) { scene::set_scene_memory_limit(static_cast<std::uintmax_t>(mb) << 20); },
+          "Memory the scene's meshes, primitives and textures may need, in MB, checked before they are "
+          "built (default " +
+              std::to_string(scene::kDefaultSceneMemoryBytes >> 20) + ")")
+      ->check(whole_number(1, 1LL << 20));
+}
+
 void register_render_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* render = app.add_subcommand("render", "Render one frame of a scene to a PNG image");
@@ -86,12 +100,15 @@ void register_render_command(CLI::App& app, int& exit_code) {
       "The scene format is documented in docs/scene-format.md. The frame is drawn into a buffer of the "
       "chosen\n"
       "pixel format and converted to RGBA, so the PNG shows what that framebuffer would display.\n"
-      "Exit codes: 0 written, 1 could not write the output, 2 bad input (scene, asset files or options).\n"
+      "Exit codes: 0 written, 1 could not write the output, 2 bad input (scene, asset files, options, or\n"
+      "an --out that is a directory or a file being read).\n"
       "On failure no output file is left behind.");
   render->add_option("scene", options->scene_path, "Scene name or file to render")->required();
   render
-      ->add_option("--out,-o", options->out_path,
-                   "PNG file to write (atomically: temporary file + rename; missing directories are created)")
+      ->add_option(
+          "--out,-o", options->out_path,
+          "PNG file to write: a file is replaced atomically (temporary file + rename), /dev/stdout or a "
+          "FIFO written straight through; missing directories are created")
       ->required();
   render->add_option("--width", options->width, "Image width in pixels")
       ->check(whole_number(1, raster::kMaxTargetSize))
@@ -107,6 +124,7 @@ void register_render_command(CLI::App& app, int& exit_code) {
   render->add_option("--format", options->format, "Framebuffer pixel format: rgba8888, xrgb8888 or rgb565")
       ->check(CLI::IsMember({"rgba8888", "xrgb8888", "rgb565"}))
       ->capture_default_str();
+  add_scene_memory_option(render);
   render->callback([options, &exit_code] { exit_code = run_render(*options); });
 }
 
@@ -236,6 +254,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   run->add_flag("--standard-lighting", options->standard_lighting,
                 "Turn the view-dependent controllers off (plain GL lighting)");
+  add_scene_memory_option(run);
   run->callback([options, &exit_code] { exit_code = run_scene(*options); });
 }
 
@@ -253,6 +272,7 @@ void register_figure_command(CLI::App& app, int& exit_code) {
   figure->add_option("--out,-o", options->out_dir, "Output directory")->capture_default_str();
   figure->add_option("--scenes", options->scenes_dir,
                      "Directory holding helicopter.json and tv-room.json (default: find them by name)");
+  add_scene_memory_option(figure);
   figure->callback([options, &exit_code] { exit_code = run_figure(*options); });
 }
 
@@ -327,6 +347,7 @@ void register_bench_command(CLI::App& app, int& exit_code) {
   bench->add_option("--mesa-child", options->mesa_child)->group("");  // internal: a Mesa row's process
   bench->add_option("--mesa-first-frame", options->mesa_first_frame)->group("");
   bench->add_option("--image", options->image_path)->group("");  // a Mesa child's last frame as PNG
+  add_scene_memory_option(bench);
   bench->callback([options, &exit_code] { exit_code = run_bench(*options); });
 }
 

@@ -28,9 +28,11 @@
 #include "gazelight/engine/eye_workers.hpp"
 #include "gazelight/engine/frame_stats.hpp"
 #include "gazelight/platform/display_convert.hpp"
+#include "gazelight/platform/file_output.hpp"
 #include "gazelight/platform/image_io.hpp"
 #include "gazelight/raster/tile_renderer.hpp"
 #include "gazelight/scene/scene_graph_desc.hpp"
+#include "gazelight/scene/scene_loader.hpp"
 #include "scene_lookup.hpp"
 
 extern char** environ;
@@ -134,7 +136,9 @@ Result<std::vector<double>> run_mesa_child(const MesaRow& row, const BenchOption
                                 "--mesa-child",
                                 row.driver,
                                 "--mesa-first-frame",
-                                std::to_string(first)};
+                                std::to_string(first),
+                                "--max-scene-mb",
+                                std::to_string(scene::scene_memory_limit() >> 20)};
   std::vector<std::string> env;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string entry = *e;
@@ -293,6 +297,16 @@ int run_bench(const BenchOptions& options) {
     series[i].workers = std::move(workers.value());
     series[i].reserve(static_cast<size_t>(options.frames));
   }
+  // The outputs are written after the measurements: refuse a directory or an input now.
+  for (const auto& [option, path] : {std::pair<const char*, const std::string&>{"--json", options.json_path},
+                                     {"--chart", options.chart_path},
+                                     {"--image", options.image_path}}) {
+    if (path.empty()) continue;
+    if (Result<platform::OutputTarget> target = platform::check_output_path(path); !target) {
+      std::fprintf(stderr, "gazelight bench: %s %s\n", option, target.error().message.c_str());
+      return kExitBadInput;
+    }
+  }
   raster::ColorBuffer scanout(2 * hmd.eye_width, hmd.eye_height, raster::PixelFormat::kXrgb8888);
   const raster::ColorView scanout_view = scanout.view();
 
@@ -396,8 +410,7 @@ int run_bench(const BenchOptions& options) {
   std::printf("%s", format_report(report).c_str());
   int code = kExitOk;
   if (!options.json_path.empty()) {
-    if (Status written = platform::write_text_atomically(options.json_path, report_json(report));
-        !written.ok()) {
+    if (Status written = platform::write_output_text(options.json_path, report_json(report)); !written.ok()) {
       std::fprintf(stderr, "gazelight bench: %s\n", written.error().message.c_str());
       code = kExitFailure;
     }

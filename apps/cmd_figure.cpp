@@ -10,6 +10,7 @@
 #include "cmd_figure.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/engine/frame_stats.hpp"
+#include "gazelight/platform/file_output.hpp"
 #include "gazelight/platform/image_io.hpp"
 #include "scene_lookup.hpp"
 
@@ -103,11 +104,10 @@ int run_figure(const FigureOptions& options) {
     return kExitBadInput;
   }
   engine::FrameLoop& loop = *loaded.value();
-  std::error_code ec;
-  std::filesystem::create_directories(options.out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "gazelight figure: %s: cannot create directory: %s\n", options.out_dir.c_str(),
-                 ec.message().c_str());
+  // Removed again, with what was written into it, unless every panel is written.
+  Result<platform::OutputDirectory> out_directory = platform::OutputDirectory::create(options.out_dir);
+  if (!out_directory) {
+    std::fprintf(stderr, "gazelight figure: %s\n", out_directory.error().message.c_str());
     return kExitFailure;
   }
   const hmd::Camera base = loop.scene().camera.camera(static_cast<float>(kPanelWidth) / kPanelHeight);
@@ -132,7 +132,9 @@ int run_figure(const FigureOptions& options) {
       panels = {{"standard", toward, false, wide}, {"amplified", toward, true, wide}};
     }
   }
-  return write_panels(loop, panels, options.out_dir, prefix);
+  const int code = write_panels(loop, panels, options.out_dir, prefix);
+  if (code == kExitOk) out_directory->keep();
+  return code;
 }
 
 }  // namespace gazelight::apps

@@ -10,6 +10,7 @@
 
 #include "cmd_light_eval.hpp"
 #include "gazelight/lighting/batch.hpp"
+#include "gazelight/platform/json_text.hpp"
 #include "gazelight/scene/lighting_json.hpp"
 #include "text_input.hpp"
 
@@ -167,13 +168,12 @@ int run_light_eval(const LightEvalOptions& options) {
     std::cerr << "light-eval: " << text.error().message << "\n";
     return kExitBadInput;
   }
-  json document;
-  try {
-    document = json::parse(*text);
-  } catch (const json::parse_error& e) {
-    std::cerr << "light-eval: " << source << ": invalid JSON: " << e.what() << "\n";
+  Result<json> parsed = platform::parse_json_text(*text, source);
+  if (!parsed) {
+    std::cerr << "light-eval: " << parsed.error().message << "\n";
     return kExitBadInput;
   }
+  const json document = std::move(parsed).value();
   Result<Request> request = parse_request(document);
   if (!request) {
     std::cerr << "light-eval: " << source << ": " << request.error().message << "\n";

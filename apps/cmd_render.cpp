@@ -7,6 +7,7 @@
 
 #include "cmd_render.hpp"
 #include "gazelight/lighting/batch.hpp"
+#include "gazelight/platform/file_output.hpp"
 #include "gazelight/platform/image_io.hpp"
 #include "gazelight/raster/fixed_point.hpp"
 #include "gazelight/raster/pixel_format.hpp"
@@ -55,6 +56,12 @@ int run_render(const RenderOptions& options) {
     std::fprintf(stderr, "gazelight render: %s\n", scene.error().message.c_str());
     return kExitBadInput;
   }
+  // Before rendering: a directory or an input (the scene, its meshes and images) is refused.
+  const Result<platform::OutputTarget> target_kind = platform::check_output_path(options.out_path);
+  if (!target_kind) {
+    std::fprintf(stderr, "gazelight render: --out %s\n", target_kind.error().message.c_str());
+    return kExitBadInput;
+  }
 
   raster::ColorBuffer color(options.width, options.height, *format);
   raster::DepthBuffer depth(options.width, options.height);
@@ -68,14 +75,10 @@ int run_render(const RenderOptions& options) {
   renderer.render(scene->camera.camera(aspect), target, &stats);
 
   const std::filesystem::path out(options.out_path);
-  std::error_code ec;
-  if (out.has_parent_path()) {
-    std::filesystem::create_directories(out.parent_path(), ec);
-    if (ec) {
-      std::fprintf(stderr, "gazelight render: %s: cannot create directory: %s\n",
-                   out.parent_path().string().c_str(), ec.message().c_str());
-      return kExitFailure;
-    }
+  Result<platform::OutputDirectory> directories = platform::create_parent_directories(options.out_path);
+  if (!directories) {
+    std::fprintf(stderr, "gazelight render: %s\n", directories.error().message.c_str());
+    return kExitFailure;
   }
   if (Status written =
           platform::write_png(options.out_path, options.width, options.height, displayed_rgba(color));
@@ -83,12 +86,16 @@ int run_render(const RenderOptions& options) {
     std::fprintf(stderr, "gazelight render: %s\n", written.error().message.c_str());
     return kExitFailure;
   }
+  directories->keep();
+  std::error_code ec;
   const std::string where = std::filesystem::absolute(out, ec).lexically_normal().string();
-  std::printf("wrote %s (%dx%d %s; %llu of %llu triangles drawn, %llu fragments)\n",
-              ec ? options.out_path.c_str() : where.c_str(), options.width, options.height,
-              options.format.c_str(), static_cast<unsigned long long>(stats.triangles_rasterized),
-              static_cast<unsigned long long>(stats.triangles_submitted),
-              static_cast<unsigned long long>(stats.fragments_written));
+  // A PNG written to /dev/stdout or a pipe must not get the summary line appended.
+  std::fprintf(*target_kind == platform::OutputTarget::kStream ? stderr : stdout,
+               "wrote %s (%dx%d %s; %llu of %llu triangles drawn, %llu fragments)\n",
+               ec ? options.out_path.c_str() : where.c_str(), options.width, options.height,
+               options.format.c_str(), static_cast<unsigned long long>(stats.triangles_rasterized),
+               static_cast<unsigned long long>(stats.triangles_submitted),
+               static_cast<unsigned long long>(stats.fragments_written));
   return kExitOk;
 }
 

@@ -23,6 +23,7 @@
 #include "gazelight/platform/display.hpp"
 #include "gazelight/platform/display_restore.hpp"
 #include "gazelight/platform/display_sdl.hpp"
+#include "gazelight/platform/file_output.hpp"
 #include "gazelight/platform/image_io.hpp"
 #include "gazelight/raster/pixel_format.hpp"
 #include "gazelight/raster/tile_renderer.hpp"
@@ -115,9 +116,9 @@ int run_scene(const RunOptions& options) {
 
   const std::filesystem::path out =
       options.out_dir.empty() ? default_out_dir(options) : std::filesystem::path(options.out_dir);
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) return fail(kExitFailure, out.string() + ": cannot create directory: " + ec.message());
+  // Removed again, with what was written into it, unless the run succeeds.
+  Result<platform::OutputDirectory> out_directory = platform::OutputDirectory::create(out);
+  if (!out_directory) return fail(kExitFailure, out_directory.error().message);
 
   std::unique_ptr<platform::DisplayBackend> display;
   platform::WindowInput* window_input = nullptr;
@@ -209,7 +210,7 @@ int run_scene(const RunOptions& options) {
                 static_cast<unsigned long long>(loop.frames_presented()),
                 static_cast<unsigned long long>(loop.presenter_stats().parity_slips));
   summary += facts;
-  if (Status written = platform::write_text_atomically((out / "latency.txt").string(), summary); !written) {
+  if (Status written = platform::write_output_text((out / "latency.txt").string(), summary); !written) {
     return fail(kExitFailure, written.error().message);
   }
   const LatencyChart chart = draw_latency_chart(reports);
@@ -218,6 +219,7 @@ int run_scene(const RunOptions& options) {
       !written) {
     return fail(kExitFailure, written.error().message);
   }
+  out_directory->keep();
   std::printf("presented %llu frames (%s, %s, %dx%d scan-out, %s lighting) on %s\n%s",
               static_cast<unsigned long long>(loop.frames_presented()), profile->name.c_str(),
               std::string(hmd::stereo_mode_name(profile->stereo)).c_str(), hmd::scanout_width(*profile),

@@ -171,8 +171,8 @@ int run_track_record(const TrackRecordOptions& options) {
     std::string message;
     if (!next_sample(tracker, sample, options.timeout_s, ended, message)) {
       if (g_interrupted.load() || (ended && message.empty())) break;
-      std::fprintf(stderr, "gazelight track record: %s (%ld samples kept in %s.partial)\n", message.c_str(),
-                   recorded, options.out.c_str());
+      std::fprintf(stderr, "gazelight track record: %s (%ld samples kept in %s)\n", message.c_str(), recorded,
+                   writer->written_path().c_str());
       return kExitFailure;
     }
     if (recorded == 0) first_time = sample.time_s;

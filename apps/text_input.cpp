@@ -1,22 +1,16 @@
 #include "text_input.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <iostream>
-#include <iterator>
+#include <cstdio>
+
+#include "gazelight/platform/file_input.hpp"
 
 namespace gazelight::apps {
 
 Result<std::string> read_text_input(const std::string& file) {
   if (file.empty()) {
-    return std::string(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+    return platform::read_stream(stdin, input_name(file), "input", platform::kMaxJsonInputBytes);
   }
-  std::ifstream stream(file, std::ios::binary);
-  if (!stream) return Error{file + ": cannot open: " + std::strerror(errno)};
-  std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
-  if (stream.bad()) return Error{file + ": read error"};
-  return text;
+  return platform::read_file(file, "input file", platform::kMaxJsonInputBytes);
 }
 
 }  // namespace gazelight::apps

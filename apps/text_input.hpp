@@ -7,7 +7,8 @@
 
 namespace gazelight::apps {
 
-/// The text of `file`, or of standard input when `file` is empty. Errors name the file.
+/// The text of `file` (a regular file), or of standard input when `file` is empty, at most
+/// platform::kMaxJsonInputBytes (64 MB). Errors name the file.
 Result<std::string> read_text_input(const std::string& file);
 
 /// How messages name the input: the file name, or "<stdin>".

@@ -1,11 +1,12 @@
 // Built-in HMD profiles and the user-profile JSON reader.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <utility>
 
 #include "gazelight/hmd/profile.hpp"
+#include "gazelight/platform/file_input.hpp"
+#include "gazelight/platform/json_text.hpp"
 
 namespace gazelight::hmd {
 namespace {
@@ -198,25 +199,20 @@ Result<HmdProfile> find_profile(std::string_view name_or_path) {
 }
 
 Result<HmdProfile> load_profile_json(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{"cannot open HMD profile " + path};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_profile_json(text.str(), path);
+  Result<std::string> text = platform::read_file(path, "HMD profile", platform::kMaxProfileFileBytes);
+  if (!text) return text.error();
+  return parse_profile_json(*text, path);
 }
 
 Result<HmdProfile> parse_profile_json(std::string_view json_text, const std::string& source_name) {
-  Json root;
-  try {
-    root = Json::parse(json_text);
-  } catch (const Json::parse_error& e) {
-    return Error{source_name + ": not valid JSON: " + e.what()};
-  }
+  Result<Json> parsed = platform::parse_json_text(json_text, source_name);
+  if (!parsed) return parsed.error();
+  const Json root = std::move(parsed).value();
   if (!root.is_object()) return Error{source_name + ": the profile must be a JSON object"};
   for (const auto& item : root.items()) {
     bool known = false;
     for (const char* key : kKnownKeys) known = known || item.key() == key;
-    if (!known) return fail(source_name, item.key(), "unknown key").error();
+    if (!known) return fail(source_name, platform::shorten_for_message(item.key()), "unknown key").error();
   }
   for (const char* key : {"name", "eye_width", "eye_height", "stereo"}) {
     if (!root.contains(key)) return fail(source_name, key, "missing (required)").error();

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <set>
+#include <utility>
+
+#include "gazelight/platform/json_text.hpp"
 
 namespace gazelight::scene::detail {
 namespace {
@@ -37,130 +39,24 @@ size_t edit_distance(std::string_view a, std::string_view b) {
   return previous[b.size()];
 }
 
-/// Tracks the JSON pointer of the value being parsed, to name a key repeated in one object (which
-/// nlohmann::json would silently resolve to the last value).
-class DuplicateKeyFinder {
- public:
-  bool on_event(json::parse_event_t event, const json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        count_array_element();
-        frames_.push_back(Frame{event == json::parse_event_t::array_start, 0, {}, {}});
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        if (!frames_.empty()) {
-          frames_.pop_back();
-        }
-        break;
-      case json::parse_event_t::key: {
-        Frame& frame = frames_.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.keys.insert(frame.key).second && duplicate_path_.empty()) {
-          duplicate_path_ = current_path();
-        }
-        break;
-      }
-      case json::parse_event_t::value:
-        count_array_element();
-        break;
-    }
-    return true;
-  }
-
-  /// JSON pointer of the first repeated key, or empty.
-  const std::string& duplicate_path() const { return duplicate_path_; }
-
- private:
-  struct Frame {
-    bool is_array = false;
-    size_t elements = 0;
-    std::string key;
-    std::set<std::string> keys;
-  };
-
-  void count_array_element() {
-    if (!frames_.empty() && frames_.back().is_array) {
-      ++frames_.back().elements;
-    }
-  }
-
-  std::string current_path() const {
-    std::string path;
-    for (const Frame& frame : frames_) {
-      path = frame.is_array ? child_path(path, frame.elements - 1) : child_path(path, frame.key);
-    }
-    return path;
-  }
-
-  std::vector<Frame> frames_;
-  std::string duplicate_path_;
-};
-
 }  // namespace
 
 std::pair<size_t, size_t> line_and_column(std::string_view text, size_t byte_offset) {
-  const size_t end = std::min(byte_offset, text.size());
-  size_t line = 1;
-  size_t line_start = 0;
-  for (size_t i = 0; i < end; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      line_start = i + 1;
-    }
-  }
-  return {line, end - line_start + 1};
+  return platform::line_and_column(text, byte_offset);
 }
 
 json parse_json_text(const std::string& text, const std::string& file) {
-  DuplicateKeyFinder duplicates;
-  json root;
-  try {
-    root = json::parse(
-        text,
-        [&](int /*depth*/, json::parse_event_t event, json& parsed) {
-          return duplicates.on_event(event, parsed);
-        },
-        /*allow_exceptions=*/true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    // e.byte is the 1-based offset of the last character read: the place the parser gave up.
-    const auto [line, column] = line_and_column(text, e.byte == 0 ? 0 : e.byte - 1);
-    std::string reason = e.what();
-    // nlohmann's text is "[json.exception.parse_error.101] parse error at line 1, column 5: why";
-    // keep only "why", since the place is already in front.
-    const size_t column_at = reason.find("column ");
-    const size_t colon = reason.find(": ", column_at == std::string::npos ? 0 : column_at);
-    if (colon != std::string::npos) {
-      reason = reason.substr(colon + 2);
-    }
-    throw LoadError(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                    ": malformed JSON: " + reason);
-  } catch (const json::exception& e) {
-    throw LoadError(file + ": malformed JSON: " + e.what());
-  }
-  if (!duplicates.duplicate_path().empty()) {
-    throw LoadError(file + ": " + duplicates.duplicate_path() + ": key given twice in the same object");
-  }
-  return root;
+  Result<json> root = platform::parse_json_text(text, file);
+  if (!root) throw LoadError(root.error().message);
+  return std::move(root).value();
 }
 
 std::string child_path(const std::string& parent, std::string_view key) {
-  std::string path = parent + "/";
-  for (const char c : key) {
-    if (c == '~') {
-      path += "~0";
-    } else if (c == '/') {
-      path += "~1";
-    } else {
-      path += c;
-    }
-  }
-  return path;
+  return platform::json_child_path(parent, key);
 }
 
 std::string child_path(const std::string& parent, size_t index) {
-  return parent + "/" + std::to_string(index);
+  return platform::json_child_path(parent, index);
 }
 
 std::string describe(const json& value) {
@@ -186,7 +82,10 @@ std::string describe(const json& value) {
 }
 
 void JsonReader::fail(const std::string& path, const std::string& what) const {
-  throw LoadError(file_ + ": " + (path.empty() ? std::string("top level") : path) + ": " + what);
+  // A path quotes keys of the input, which may be megabytes long.
+  throw LoadError(file_ + ": " +
+                  (path.empty() ? std::string("top level") : platform::shorten_for_message(path)) + ": " +
+                  what);
 }
 
 float JsonReader::number(const json& value, const std::string& path, const NumberRange& range) const {
@@ -302,7 +201,7 @@ ObjectReader::ObjectReader(const JsonReader& reader, const json& value, std::str
       }
     }
     reader_.fail(child_path(path_, key),
-                 "unknown key \"" + key + "\"" +
+                 "unknown key \"" + platform::shorten_for_message(key) + "\"" +
                      (closest.empty() ? " (known keys here: " + known + ")"
                                       : " (did you mean \"" + std::string(closest) + "\"?)"));
   }

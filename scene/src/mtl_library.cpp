@@ -3,17 +3,16 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string_view>
 
 #include "gazelight/lighting/validation.hpp"
+#include "gazelight/platform/file_input.hpp"
 
 namespace gazelight::scene::detail {
 namespace {
@@ -135,12 +134,9 @@ glm::vec4 opaque(const tinyobj::real_t (&rgb)[3]) {
 }  // namespace
 
 Status read_mtl_file(const std::string& path, MtlLibrary& library) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return Error{path + ": cannot open MTL file: " + std::strerror(errno)};
-  std::ostringstream contents;
-  contents << file.rdbuf();
-  if (file.bad()) return Error{path + ": cannot read MTL file"};
-  const std::string text = contents.str();
+  Result<std::string> contents = platform::read_file(path, "MTL file", platform::kMaxMtlFileBytes);
+  if (!contents) return contents.error();
+  const std::string& text = *contents;
 
   std::vector<GivenKeys> given;
   if (auto problem = check_mtl_text(text, given)) {

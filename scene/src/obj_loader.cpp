@@ -3,12 +3,10 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <glm/geometric.hpp>
 #include <limits>
 #include <map>
@@ -17,6 +15,7 @@
 #include <string_view>
 #include <unordered_map>
 #include <vector>
+#include "gazelight/platform/file_input.hpp"
 #include "mtl_library.hpp"
 
 namespace gazelight::scene {
@@ -399,12 +398,7 @@ Result<Mesh> finish(Mesh mesh, bool every_vertex_has_normal, const std::string& 
 }
 
 Result<std::string> read_obj_file(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return Error{path + ": cannot open OBJ file: " + std::strerror(errno)};
-  std::ostringstream contents;
-  contents << file.rdbuf();
-  if (file.bad()) return Error{path + ": cannot read OBJ file"};
-  return contents.str();
+  return platform::read_file(path, "OBJ file", platform::kMaxObjFileBytes);
 }
 
 }  // namespace

@@ -1,15 +1,16 @@
 #include "gazelight/scene/scene_loader.hpp"
 
 #include <algorithm>
-#include <cerrno>
+#include <atomic>
 #include <cstring>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <glm/geometric.hpp>
 #include <map>
+#include <set>
 #include <sstream>
 
+#include "gazelight/platform/file_input.hpp"
 #include "gazelight/platform/image_io.hpp"
 #include "gazelight/scene/lighting_json.hpp"
 #include "gazelight/scene/obj_loader.hpp"
@@ -27,15 +28,20 @@ using detail::kPositive;
 using detail::NumberRange;
 using detail::ObjectReader;
 
-/// Scene files larger than this are refused before reading (a scene is text; meshes live in OBJs).
-constexpr std::uintmax_t kMaxSceneFileBytes = 64u << 20;
-
 /// Capture size of a video texture unless it names its own, and the largest side it may ask for.
 constexpr glm::ivec2 kDefaultVideoSize{640, 480};
 constexpr int kMaxVideoSide = 8192;
 
 /// Angles may be any finite number of degrees within the general coordinate bound.
 constexpr NumberRange kFieldOfView{0.0, 180.0, true, true};
+
+/// The memory budget's per-item costs: a vertex's attributes (position, normal, texture
+/// coordinates, a colour), and the memory an OBJ file takes per byte of its text while it is read
+/// and turned into a mesh.
+constexpr std::uintmax_t kMemoryPerVertex = 48;
+constexpr std::uintmax_t kMemoryPerObjByte = 10;
+
+std::atomic<std::uintmax_t> g_scene_memory_limit{kDefaultSceneMemoryBytes};
 
 enum class PrimitiveType { kBox, kSphere, kCylinder, kCone, kGrid };
 
@@ -61,6 +67,7 @@ class SceneParser {
     if (!objects.is_array()) {
       reader_.fail(top.path_of("objects"), "expected an array of objects, got " + detail::describe(objects));
     }
+    check_memory_budget(objects);
     for (size_t i = 0; i < objects.size(); ++i) {
       parse_object(objects[i], detail::child_path(top.path_of("objects"), i));
     }
@@ -82,6 +89,104 @@ class SceneParser {
   }
 
  private:
+  /// What the scene's meshes, primitives and textures will take, added up before any of them is
+  /// built (primitives from their segment counts, OBJ files from their size, images from their
+  /// headers), and refused when above scene_memory_limit(). Malformed entries are skipped here:
+  /// parsing them reports them properly. Textures an MTL file names are counted when loaded.
+  void check_memory_budget(const json& objects) {
+    std::set<std::string> files;
+    for (const json& object : objects) {
+      if (!object.is_object()) continue;
+      if (const auto primitive = object.find("primitive"); primitive != object.end()) {
+        estimated_bytes_ += primitive_bytes(*primitive);
+      }
+      if (const auto mesh = object.find("mesh");
+          mesh != object.end() && mesh->is_string() && !mesh->get_ref<const std::string&>().empty()) {
+        const std::string file = resolve_path(mesh->get<std::string>());
+        std::error_code ec;
+        const std::uintmax_t size = std::filesystem::file_size(file, ec);
+        if (!ec && files.insert(file).second) estimated_bytes_ += size * kMemoryPerObjByte;
+      }
+      if (const auto texture = object.find("texture"); texture != object.end() && texture->is_object()) {
+        if (const auto image = texture->find("image");
+            image != texture->end() && image->is_string() && !image->get_ref<const std::string&>().empty()) {
+          const std::string file = resolve_path(image->get<std::string>());
+          if (files.insert(file).second) {
+            if (Result<platform::ImageInfo> info = platform::read_image_info(file); info) {
+              estimated_bytes_ += texture_bytes(info->width, info->height);
+            }
+          }
+        }
+      }
+    }
+    check_estimate();
+  }
+
+  void check_estimate() const {
+    const std::uintmax_t limit = scene_memory_limit();
+    if (estimated_bytes_ > limit) {
+      throw detail::LoadError(reader_.file() + ": the scene needs " +
+                              platform::format_bytes(estimated_bytes_) +
+                              " for meshes and textures, the limit is " + platform::format_bytes(limit) +
+                              "; --max-scene-mb raises it");
+    }
+  }
+
+  static std::uintmax_t texture_bytes(int width, int height) {
+    return static_cast<std::uintmax_t>(width) * static_cast<std::uintmax_t>(height) * sizeof(raster::Rgba8);
+  }
+
+  static std::uintmax_t mesh_bytes(std::uintmax_t vertices, std::uintmax_t indices) {
+    return vertices * kMemoryPerVertex + indices * sizeof(uint32_t);
+  }
+
+  /// A primitive's mesh size from its segment counts (clamped to their ranges; defaults when absent).
+  static std::uintmax_t primitive_bytes(const json& value) {
+    if (!value.is_object()) return 0;
+    auto count = [&](const char* key, int fallback, int max) -> std::uintmax_t {
+      const auto it = value.find(key);
+      if (it == value.end() || !it->is_number()) return static_cast<std::uintmax_t>(fallback);
+      const double v = it->get<double>();
+      return static_cast<std::uintmax_t>(std::clamp(v, 1.0, static_cast<double>(max)));
+    };
+    const auto type = value.find("type");
+    if (type == value.end() || !type->is_string()) return 0;
+    const std::string& name = type->get_ref<const std::string&>();
+    if (name == "sphere") {
+      const std::uintmax_t segments = count("segments", SphereParams{}.segments, kMaxRoundSegments);
+      const std::uintmax_t rings = count("rings", SphereParams{}.rings, kMaxSphereRings);
+      return mesh_bytes((segments + 1) * (rings + 1), 6 * segments * rings);
+    }
+    if (name == "cylinder" || name == "cone") {
+      const std::uintmax_t segments = count("segments", CylinderParams{}.segments, kMaxRoundSegments);
+      return mesh_bytes(4 * (segments + 2), 12 * segments);
+    }
+    if (name == "grid") {
+      std::uintmax_t x = 1;
+      std::uintmax_t y = 1;
+      if (const auto segments = value.find("segments"); segments != value.end()) {
+        auto side = [](const json& v) {
+          return v.is_number() ? static_cast<std::uintmax_t>(
+                                     std::clamp(v.get<double>(), 1.0, static_cast<double>(kMaxGridSegments)))
+                               : std::uintmax_t{1};
+        };
+        if (segments->is_array() && segments->size() == 2) {
+          x = side((*segments)[0]);
+          y = side((*segments)[1]);
+        } else {
+          x = y = side(*segments);
+        }
+      }
+      return mesh_bytes((x + 1) * (y + 1), 6 * x * y);
+    }
+    return mesh_bytes(24, 36);  // a box
+  }
+
+  std::string resolve_path(const std::string& relative) const {
+    const std::filesystem::path file(relative);
+    return (file.is_absolute() ? file : base_directory_ / file).lexically_normal().string();
+  }
+
   SceneCamera parse_camera(const json& value, const std::string& path) {
     const ObjectReader camera(reader_, value, path, {"position", "target", "up", "fov_y_deg", "near", "far"});
     SceneCamera result;
@@ -286,8 +391,7 @@ class SceneParser {
     if (relative.empty()) {
       reader_.fail(path, "expected a file name, got an empty string");
     }
-    const std::filesystem::path file(relative);
-    return (file.is_absolute() ? file : base_directory_ / file).lexically_normal().string();
+    return resolve_path(relative);
   }
 
   uint32_t load_mesh_file(const json& value, const std::string& path) {
@@ -495,6 +599,13 @@ class SceneParser {
     if (const auto it = texture_of_file_.find(file); it != texture_of_file_.end()) {
       return it->second;
     }
+    if (!origin.empty()) {
+      // An MTL file's texture: not in the estimate made before the objects were read.
+      Result<platform::ImageInfo> info = platform::read_image_info(file);
+      if (!info) reader_.fail(path, origin + ": map_Kd: " + info.error().message);
+      estimated_bytes_ += texture_bytes(info->width, info->height);
+      check_estimate();
+    }
     Result<platform::RgbaImage> image = platform::load_image(file);
     if (!image) {
       reader_.fail(path,
@@ -551,6 +662,7 @@ class SceneParser {
 
   JsonReader reader_;
   std::filesystem::path base_directory_;
+  std::uintmax_t estimated_bytes_ = 0;
   Scene scene_;
   std::map<std::string, uint32_t> mesh_of_file_;
   std::map<std::string, uint32_t> texture_of_file_;
@@ -565,6 +677,14 @@ class SceneParser {
 
 }  // namespace
 
+void set_scene_memory_limit(std::uintmax_t bytes) {
+  g_scene_memory_limit.store(bytes, std::memory_order_relaxed);
+}
+
+std::uintmax_t scene_memory_limit() {
+  return g_scene_memory_limit.load(std::memory_order_relaxed);
+}
+
 namespace detail {
 
 Scene parse_scene_root(const json& root, const std::string& path) {
@@ -572,27 +692,7 @@ Scene parse_scene_root(const json& root, const std::string& path) {
 }
 
 Result<std::string> read_scene_text(const std::string& path) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) {
-    return Error{path + ": cannot open scene file: no such file"};
-  }
-  if (!std::filesystem::is_regular_file(status)) {
-    return Error{path + ": cannot open scene file: not a regular file"};
-  }
-  if (std::filesystem::file_size(path, ec) > kMaxSceneFileBytes) {
-    return Error{path + ": scene file is larger than " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB"};
-  }
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    return Error{path + ": cannot open scene file: " + std::strerror(errno)};
-  }
-  std::ostringstream contents;
-  contents << file.rdbuf();
-  if (file.bad()) {
-    return Error{path + ": cannot read scene file"};
-  }
-  return contents.str();
+  return platform::read_file(path, "scene file", platform::kMaxSceneFileBytes);
 }
 
 }  // namespace detail

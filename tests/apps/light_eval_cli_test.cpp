@@ -93,7 +93,7 @@ TEST(LightEvalCli, InvalidInputExitsWithTwoAndSaysWhy) {
     const char* input;
     const char* message;
   } cases[] = {
-      {"{\"lights\": [", "invalid JSON"},
+      {"{\"lights\": [", "<stdin>:1:13: malformed JSON"},
       {R"({"lights": [{}, {"name": "rim", "spot_cutoff": 120}]})",
        "/lights/1 (\"rim\"): spot_cutoff is 120, must be in [0, 90] or exactly 180"},
       {R"({"material": {"shininess": -1}})", "/material: shininess is -1, must be in [0, 128]"},

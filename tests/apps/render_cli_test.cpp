@@ -174,16 +174,16 @@ TEST(SceneCli, BadOptionsExitWithTwo) {
   EXPECT_THAT(no_out.err, HasSubstr("--out"));
 }
 
-TEST(SceneCli, UnwritableOutputExitsWithOne) {
+TEST(SceneCli, DirectoryAsOutputIsRefused) {
   const test::TempDir logs;
   const test::TempDir dir;
   const std::string scene = dir.write("s.json", kSmallScene);
-  // The output path is an existing directory: the rename fails and the temporary file is removed.
+  // The output path is an existing directory: refused before rendering, nothing is written.
   std::filesystem::create_directories(dir.path() / "taken.png");
   const ProcessResult run =
       run_gazelight("render " + quoted(scene) + " --out " + quoted(dir.file("taken.png")), logs);
-  EXPECT_EQ(run.exit_code, 1);
-  EXPECT_THAT(run.err, HasSubstr(dir.file("taken.png")));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, HasSubstr("--out " + dir.file("taken.png") + " is a directory"));
   EXPECT_EQ(files_in(dir.path()), (std::set<std::string>{"s.json", "taken.png"}));
 }
 

@@ -111,7 +111,7 @@ class HmdProfileErrors : public ::testing::TestWithParam<BadProfile> {};
 TEST_P(HmdProfileErrors, NameFileKeyAndProblem) {
   Result<HmdProfile> p = parse_profile_json(GetParam().json, "bad.json");
   ASSERT_FALSE(p.ok());
-  EXPECT_EQ(p.error().message.rfind("bad.json: ", 0), 0u) << p.error().message;
+  EXPECT_EQ(p.error().message.rfind("bad.json:", 0), 0u) << p.error().message;
   EXPECT_NE(p.error().message.find(GetParam().expected), std::string::npos) << p.error().message;
 }
 
@@ -146,7 +146,8 @@ INSTANTIATE_TEST_SUITE_P(
             R"({"name": "x", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60, "stereo": "mono",
                        "modeline": "25.175 640 656 752 800 480 490 492 525", "refresh_hz": 75})",
             "disagrees"},
-        BadProfile{R"({"name": "x", )", "not valid JSON"}, BadProfile{R"([1, 2])", "must be a JSON object"}));
+        BadProfile{R"({"name": "x", )", "bad.json:1:15: malformed JSON"},
+        BadProfile{R"([1, 2])", "must be a JSON object"}));
 
 TEST(HmdProfile, LoadFromFileAndMissingFile) {
   const std::string path =

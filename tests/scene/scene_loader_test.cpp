@@ -259,7 +259,8 @@ TEST(SceneLoader, MissingFile) {
   const TempDir dir;
   Result<Scene> scene = load_scene(dir.file("nope.json"));
   ASSERT_FALSE(scene.ok());
-  EXPECT_EQ(scene.error().message, dir.file("nope.json") + ": cannot open scene file: no such file");
+  EXPECT_EQ(scene.error().message,
+            dir.file("nope.json") + ": cannot open scene file: No such file or directory");
   Result<Scene> directory = load_scene(dir.path().string());
   ASSERT_FALSE(directory.ok());
   EXPECT_THAT(directory.error().message, HasSubstr("not a regular file"));
@@ -537,7 +538,8 @@ TEST(SceneFile, ErrorsNameTheFileAndThePartThatIsWrong) {
   const TempDir dir;
   Result<SceneFile> missing = load_scene_file(dir.file("nope.json"));
   ASSERT_FALSE(missing.ok());
-  EXPECT_EQ(missing.error().message, dir.file("nope.json") + ": cannot open scene file: no such file");
+  EXPECT_EQ(missing.error().message,
+            dir.file("nope.json") + ": cannot open scene file: No such file or directory");
   std::string graph_text = scene_with_objects(R"({"primitive": {"type": "box"}})");
   graph_text.insert(graph_text.rfind('}'), R"(, "scene_graph": {"lights": 3})");
   const std::string bad_graph = dir.write("graph.json", graph_text);

@@ -6,12 +6,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <initializer_list>
-#include <sstream>
 #include <utility>
 
 #include <nlohmann/json.hpp>
+
+#include "gazelight/platform/file_input.hpp"
+#include "gazelight/platform/json_text.hpp"
 
 namespace gazelight::hmd::tracking {
 namespace {
@@ -153,12 +154,16 @@ Result<PoseTrace> parse_json_lines(std::string_view text, std::string_view name)
   std::string_view line;
   while (lines.next(line)) {
     const std::size_t line_number = lines.number();
-    nlohmann::json object;
-    try {
-      object = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception& e) {
-      return line_error(name, line_number, std::string("not a JSON object (truncated line?): ") + e.what());
+    Result<nlohmann::json> parsed = platform::parse_json_text(line, "line");
+    if (!parsed) {
+      // "line:1:7: malformed JSON: why" for the line alone: keep the column, name the file.
+      const std::string& why = parsed.error().message;
+      if (why.starts_with("line:1:")) {
+        return line_error(name, line_number, "not a JSON object (truncated line?): column " + why.substr(7));
+      }
+      return line_error(name, line_number, why.starts_with("line: ") ? why.substr(6) : why);
     }
+    nlohmann::json object = std::move(parsed).value();
     try {
       if (!object.is_object()) return line_error(name, line_number, "expected a JSON object");
       PoseSample sample;
@@ -274,12 +279,9 @@ Result<PoseTrace> parse_trace(std::string_view text, std::string_view name) {
 }
 
 Result<PoseTrace> load_trace(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return Error{path + ": cannot open trace file: " + std::strerror(errno)};
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) return Error{path + ": read error"};
-  return parse_trace(text.str(), path);
+  Result<std::string> text = platform::read_file(path, "trace file", platform::kMaxTraceFileBytes);
+  if (!text) return text.error();
+  return parse_trace(*text, path);
 }
 
 std::string format_sample_json(const PoseSample& sample, double t) {
@@ -316,63 +318,32 @@ std::string csv_trace_header() {
          std::string(kCsvColumnsWithSensor) + "\n";
 }
 
-TraceWriter::TraceWriter(std::FILE* file, std::string path, TraceFormat format)
-    : file_(file), path_(std::move(path)), format_(format) {}
-
-TraceWriter::TraceWriter(TraceWriter&& other) noexcept
-    : file_(std::exchange(other.file_, nullptr)), path_(std::move(other.path_)), format_(other.format_) {}
-
-TraceWriter& TraceWriter::operator=(TraceWriter&& other) noexcept {
-  if (this != &other) {
-    if (file_ != nullptr) std::fclose(file_);
-    file_ = std::exchange(other.file_, nullptr);
-    path_ = std::move(other.path_);
-    format_ = other.format_;
-  }
-  return *this;
-}
-
-TraceWriter::~TraceWriter() {
-  // Not finished: leave the partial file for inspection rather than pretend it is complete.
-  if (file_ != nullptr) std::fclose(file_);
-}
+TraceWriter::TraceWriter(platform::OutputFile file, TraceFormat format)
+    : file_(std::move(file)), format_(format) {}
 
 Result<TraceWriter> TraceWriter::create(const std::string& path, TraceFormat format) {
-  const std::string partial = path + ".partial";
-  std::FILE* file = std::fopen(partial.c_str(), "wb");
-  if (file == nullptr) return Error{partial + ": cannot create trace file: " + std::strerror(errno)};
-  TraceWriter writer(file, path, format);
+  // A recording cut short keeps PATH.partial for inspection rather than pretend it is complete.
+  Result<platform::OutputFile> file = platform::OutputFile::open(path, /*keep_partial=*/true);
+  if (!file) return file.error();
+  TraceWriter writer(std::move(file).value(), format);
   if (format == TraceFormat::csv) {
-    const std::string header = csv_trace_header();
-    if (std::fwrite(header.data(), 1, header.size(), file) != header.size()) {
-      return Error{partial + ": write failed: " + std::strerror(errno)};
-    }
+    if (Status s = writer.file_.write(csv_trace_header()); !s) return s.error();
   }
   return writer;
 }
 
 Status TraceWriter::append(const PoseSample& sample, double t) {
-  if (file_ == nullptr) return Error{path_ + ": trace writer is closed"};
+  if (!open_) return Error{file_.path() + ": trace writer is closed"};
   std::string line =
       format_ == TraceFormat::csv ? format_sample_csv(sample, t) : format_sample_json(sample, t);
   line += '\n';
-  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {
-    return Error{path_ + ".partial: write failed: " + std::strerror(errno)};
-  }
-  return {};
+  return file_.write(line);
 }
 
 Status TraceWriter::finish() {
-  if (file_ == nullptr) return Error{path_ + ": trace writer is closed"};
-  const bool flushed = std::fflush(file_) == 0;
-  const bool closed = std::fclose(file_) == 0;
-  file_ = nullptr;
-  const std::string partial = path_ + ".partial";
-  if (!flushed || !closed) return Error{partial + ": write failed: " + std::strerror(errno)};
-  if (std::rename(partial.c_str(), path_.c_str()) != 0) {
-    return Error{path_ + ": cannot move " + partial + " into place: " + std::strerror(errno)};
-  }
-  return {};
+  if (!open_) return Error{file_.path() + ": trace writer is closed"};
+  open_ = false;
+  return file_.commit();
 }
 
 Status save_trace(const PoseTrace& trace, const std::string& path, TraceFormat format) {

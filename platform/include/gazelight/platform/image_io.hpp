@@ -1,4 +1,4 @@
-// Image files: decoding PNG/JPEG (stb_image) and writing PNG atomically.
+// Image files: decoding PNG/JPEG (stb_image) and writing PNG (file_output.hpp).
 #pragma once
 
 #include <cstdint>
@@ -21,17 +21,26 @@ struct RgbaImage {
 /// Largest width or height accepted when decoding (larger files are refused, not allocated).
 inline constexpr int kMaxImageSize = 16384;
 
-/// Decodes a PNG, JPEG, BMP or TGA file into RGBA. Errors name the file and stb_image's reason.
+/// Width and height from an image file's header.
+struct ImageInfo {
+  int width = 0;
+  int height = 0;
+};
+
+/// The size an image file's header gives (PNG, JPEG, BMP, TGA), checked against kMaxImageSize:
+/// "<name> is 100000x100000; the largest side accepted is 16384". Nothing is decoded.
+Result<ImageInfo> image_info_from_memory(std::string_view bytes, const std::string& name);
+
+/// image_info_from_memory() of file `path` (read with the image limit of file_input.hpp).
+Result<ImageInfo> read_image_info(const std::string& path);
+
+/// Decodes a PNG, JPEG, BMP or TGA file (at most kMaxImageFileBytes, file_input.hpp) into RGBA,
+/// after checking its size from the header. Errors name the file and the reason.
 Result<RgbaImage> load_image(const std::string& path);
 
-/// Writes RGBA rows as a PNG file. The file appears complete or not at all: it is written to a
-/// temporary file in the same directory and renamed over `path`.
+/// Writes RGBA rows as a PNG file by the rules of write_output_file() (file_output.hpp): a regular
+/// file appears complete or not at all (temporary file + rename); /dev/stdout or a FIFO is written
+/// straight through; an input being read is refused.
 Status write_png(const std::string& path, int width, int height, std::span<const uint8_t> rgba);
-
-/// Writes `contents` to `path` atomically (temporary file + rename), for text outputs.
-Status write_file_atomically(const std::string& path, std::span<const uint8_t> contents);
-
-/// write_file_atomically() for text: a report, a latency table, a JSON document.
-Status write_text_atomically(const std::string& path, std::string_view text);
 
 }  // namespace gazelight::platform

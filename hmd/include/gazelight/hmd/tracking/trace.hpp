@@ -20,6 +20,7 @@
 
 #include "gazelight/core/result.hpp"
 #include "gazelight/hmd/tracking/pose.hpp"
+#include "gazelight/platform/file_output.hpp"
 
 namespace gazelight::hmd::tracking {
 
@@ -53,26 +54,26 @@ std::string format_sample_csv(const PoseSample& sample, double t);
 std::string csv_trace_header();
 
 /// Writes samples to a file as they come (a recording may be cut short and stays readable up to
-/// the last full line). Writes to PATH.partial and renames to PATH on finish().
+/// the last full line). A regular file (or a new one) is written to PATH.partial and renamed to
+/// PATH on finish() (a recording cut short leaves PATH.partial); a character device or FIFO
+/// (/dev/stdout, a pipe) gets each line as it comes; an input being read is refused
+/// (platform/file_output.hpp).
 class TraceWriter {
  public:
   static Result<TraceWriter> create(const std::string& path, TraceFormat format);
-  TraceWriter(TraceWriter&& other) noexcept;
-  TraceWriter& operator=(TraceWriter&& other) noexcept;
-  TraceWriter(const TraceWriter&) = delete;
-  TraceWriter& operator=(const TraceWriter&) = delete;
-  ~TraceWriter();
 
   /// Appends one sample with trace time `t`.
   Status append(const PoseSample& sample, double t);
   /// Flushes, closes and moves the file into place.
   Status finish();
+  /// Where the samples go until finish(): PATH.partial, or PATH itself for a device or FIFO.
+  const std::string& written_path() const { return file_.written_path(); }
 
  private:
-  TraceWriter(std::FILE* file, std::string path, TraceFormat format);
+  TraceWriter(platform::OutputFile file, TraceFormat format);
 
-  std::FILE* file_ = nullptr;
-  std::string path_;
+  platform::OutputFile file_;
+  bool open_ = true;
   TraceFormat format_ = TraceFormat::csv;
 };
 
