@@ -76,3 +76,9 @@ if(GAZELIGHT_WITH_OSMESA)
   target_compile_definitions(scene_accuracy_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
   add_dependencies(scene_accuracy_test gazelight)
 endif()
+
+# Inputs and outputs of every subcommand: devices, FIFOs, directories, link loops, the memory budget.
+gazelight_add_test(cli_io_test SOURCES cli_io_test.cpp LIBS gazelight_test_cli GTest::gmock Threads::Threads
+                   LABELS apps cli io)
+target_compile_definitions(cli_io_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
+add_dependencies(cli_io_test gazelight)

@@ -13,3 +13,8 @@ gazelight_add_test(video_tests
   LABELS video)
 
 gazelight_add_test(serial_port_test SOURCES serial_port_test.cpp LIBS gazelight::platform LABELS "tracking;pty")
+
+# The CLI's file reader and writer and its JSON text parser (file_input.hpp, file_output.hpp,
+# json_text.hpp): limits, devices, FIFOs, symbolic link loops, inputs never replaced.
+gazelight_add_test(file_io_test SOURCES file_io_test.cpp LIBS gazelight::platform GTest::gmock Threads::Threads
+                   LABELS io)
