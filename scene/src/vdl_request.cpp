@@ -23,7 +23,7 @@ using detail::NumberRange;
 using detail::ObjectReader;
 using nlohmann::json;
 
-constexpr NumberRange kFieldOfView{0.0, 180.0, true, true};
+constexpr NumberRange kVerticalFieldOfView{0.0, 180.0, true, true};
 constexpr NumberRange kAnyCoefficient{-1e6, 1e6, false, false};
 
 // A direction: any non-zero vector, returned normalised.
@@ -53,7 +53,7 @@ lighting::ViewerCamera read_camera(const JsonReader& reader, const json* value) 
   if (glm::length(glm::cross(camera.direction, up)) < 1e-6f) {
     reader.fail(object.path_of("up"), "must not be parallel to the camera direction");
   }
-  const float fov_y = object.number_or("fov_y", 45.0f, kFieldOfView);
+  const float fov_y = object.number_or("fov_y", 45.0f, kVerticalFieldOfView);
   const float aspect = object.number_or("aspect", 4.0f / 3.0f, kPositive);
   const float near_plane = object.number_or("near", 0.1f, kPositive);
   const float far_plane = object.number_or("far", 1000.0f, kPositive);

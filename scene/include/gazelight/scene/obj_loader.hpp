@@ -16,10 +16,11 @@
 namespace gazelight::scene {
 
 /// Loads the faces of every object and group in the OBJ file at `path` into one mesh (each polygon
-/// as a fan of triangles from its first vertex: linear time, exact for convex polygons). Vertices are shared where position, texture coordinate and normal indices agree.
-/// Missing normals are computed (compute_smooth_normals); missing texture coordinates are (0, 0).
-/// Vertex colours (`v x y z r g b`, every vertex or none) go to Mesh::colors. Materials (mtllib,
-/// usemtl) are ignored: no parts. Errors: "<path>:<line>: <what>" or "<path>: <what>".
+/// as a fan of triangles from its first vertex: linear time, exact for convex polygons). Vertices are shared
+/// where position, texture coordinate and normal indices agree. Missing normals are computed
+/// (compute_smooth_normals); missing texture coordinates are (0, 0). Vertex colours (`v x y z r g b`, every
+/// vertex or none) go to Mesh::colors. Materials (mtllib, usemtl) are ignored: no parts. Errors:
+/// "<path>:<line>: <what>" or "<path>: <what>".
 Result<Mesh> load_obj(const std::string& path);
 
 /// The same for OBJ text already in memory; `name` stands for the file in messages.
