@@ -14,7 +14,7 @@
 namespace gazelight::apps {
 int run_vdl_eval(const VdlEvalOptions& options) {
   const std::string& input_file = options.input_file;
-  const Result<std::string> text = read_text_input(input_file);
+  const Result<std::string> text = read_text_input(input_file, platform::kMaxStreamedJsonInputBytes);
   if (!text) {
     std::cerr << "vdl-eval: " << text.error().message << "\n";
     return kExitBadInput;

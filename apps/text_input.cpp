@@ -6,11 +6,9 @@
 
 namespace gazelight::apps {
 
-Result<std::string> read_text_input(const std::string& file) {
-  if (file.empty()) {
-    return platform::read_stream(stdin, input_name(file), "input", platform::kMaxJsonInputBytes);
-  }
-  return platform::read_file(file, "input file", platform::kMaxJsonInputBytes);
+Result<std::string> read_text_input(const std::string& file, std::size_t max_bytes) {
+  if (file.empty()) return platform::read_stream(stdin, input_name(file), "input", max_bytes);
+  return platform::read_file(file, "input file", max_bytes);
 }
 
 }  // namespace gazelight::apps

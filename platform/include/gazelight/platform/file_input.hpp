@@ -26,6 +26,8 @@ inline constexpr std::size_t kMaxImageFileBytes = 256 * kMiB;  // a texture or o
 inline constexpr std::size_t kMaxProfileFileBytes = 1 * kMiB;  // an HMD profile
 inline constexpr std::size_t kMaxTraceFileBytes = 256 * kMiB;  // a head trace / head path
 inline constexpr std::size_t kMaxJsonInputBytes = 64 * kMiB;   // a JSON document (file or stdin)
+/// vdl-eval's request, read as it is parsed (10^6 lights take about 120 MB of text).
+inline constexpr std::size_t kMaxStreamedJsonInputBytes = 256 * kMiB;
 
 /// "64 MB", "1.5 GB": a byte count for messages (1 MB = 2^20 bytes).
 std::string format_bytes(std::uintmax_t bytes);
