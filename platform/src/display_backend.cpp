@@ -134,7 +134,7 @@ std::string describe(const DisplayInfo& info) {
   return text;
 }
 
-Result<std::unique_ptr<DisplayBackend>> open_display(std::string_view spec, const DisplayRequest& request) {
+Result<DisplaySpec> parse_display_spec(std::string_view spec) {
   const std::string quoted = "--display '" + std::string(spec) + "': ";
   const size_t colon = spec.find(':');
   const size_t comma = spec.find(',');
@@ -152,8 +152,10 @@ Result<std::unique_ptr<DisplayBackend>> open_display(std::string_view spec, cons
     }
     options = split(rest, ',');
   }
+  DisplaySpec parsed;
   if (kind == "png") {
-    PngSinkOptions png;
+    parsed.kind = DisplaySpec::Kind::kPng;
+    PngSinkOptions& png = parsed.png;
     png.directory = std::string(target);
     if (png.directory.empty()) return Error{quoted + "png needs a directory: png:DIR[,every=N]"};
     for (std::string_view option : options) {
@@ -161,13 +163,14 @@ Result<std::unique_ptr<DisplayBackend>> open_display(std::string_view spec, cons
         continue;
       return Error{quoted + "unknown or bad png option '" + std::string(option) + "' (every=N, N >= 1)"};
     }
-    return open_png_sink(png, request);
+    return parsed;
   }
   if (kind == "fbdev") {
     if (target.find('+') != std::string_view::npos) {
       return Error{quoted + "fbdev drives one framebuffer; for one output per eye use kms:CARD+CARD"};
     }
-    FbdevOptions fbdev;
+    parsed.kind = DisplaySpec::Kind::kFbdev;
+    FbdevOptions& fbdev = parsed.fbdev;
     if (!target.empty()) fbdev.device = std::string(target);
     for (std::string_view option : options) {
       if (option == "set-mode") {
@@ -181,10 +184,11 @@ Result<std::unique_ptr<DisplayBackend>> open_display(std::string_view spec, cons
                      "' (set-mode, pan, single-buffer)"};
       }
     }
-    return open_fbdev_display(fbdev, request);
+    return parsed;
   }
   if (kind == "kms") {
-    KmsOptions kms;
+    parsed.kind = DisplaySpec::Kind::kKms;
+    KmsOptions& kms = parsed.kms;
     if (!target.empty()) kms.device = std::string(target);
     for (std::string_view option : options) {
       if (option.substr(0, 10) == "connector=" && option.size() > 10) {
@@ -213,13 +217,39 @@ Result<std::unique_ptr<DisplayBackend>> open_display(std::string_view spec, cons
                      "two heads are LEFT+RIGHT: kms:/dev/dri/card0+/dev/dri/card1 or "
                      "kms:/dev/dri/card0,connector=HDMI-A-1+HDMI-A-2"};
       }
-      return open_kms_pair(left, right, request);
+      parsed.kind = DisplaySpec::Kind::kKmsPair;
+      parsed.kms = std::move(left);
+      parsed.kms_right = std::move(right);
     }
-    return open_kms_display(kms, request);
+    return parsed;
   }
-  if (kind == "v4l2out") return open_v4l2_output_spec(target, options, request);
+  if (kind == "v4l2out") {
+    Result<V4l2OutputOptions> v4l2out = parse_v4l2_output_options(target, options);
+    if (!v4l2out) return v4l2out.error();
+    parsed.kind = DisplaySpec::Kind::kV4l2Out;
+    parsed.v4l2out = std::move(v4l2out).value();
+    return parsed;
+  }
   return Error{quoted + "unknown display kind '" + std::string(kind) +
                "'; use kms[:/dev/dri/cardN], fbdev[:/dev/fbN] or png:DIR"};
+}
+
+Result<std::unique_ptr<DisplayBackend>> open_display(std::string_view spec, const DisplayRequest& request) {
+  Result<DisplaySpec> parsed = parse_display_spec(spec);
+  if (!parsed) return parsed.error();
+  switch (parsed->kind) {
+    case DisplaySpec::Kind::kPng:
+      return open_png_sink(parsed->png, request);
+    case DisplaySpec::Kind::kFbdev:
+      return open_fbdev_display(parsed->fbdev, request);
+    case DisplaySpec::Kind::kKms:
+      return open_kms_display(parsed->kms, request);
+    case DisplaySpec::Kind::kKmsPair:
+      return open_kms_pair(parsed->kms, parsed->kms_right, request);
+    case DisplaySpec::Kind::kV4l2Out:
+      return open_v4l2_output_display(parsed->v4l2out, request);
+  }
+  return Error{"--display '" + std::string(spec) + "': unknown display kind"};
 }
 
 }  // namespace gazelight::platform

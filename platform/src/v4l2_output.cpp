@@ -201,9 +201,8 @@ Result<std::unique_ptr<DisplayBackend>> open_v4l2_output_display(const V4l2Outpu
       std::move(*fd), std::move(*buffers), *format, std::move(info), request.refresh_hz));
 }
 
-Result<std::unique_ptr<DisplayBackend>> open_v4l2_output_spec(std::string_view target,
-                                                              std::span<const std::string_view> options,
-                                                              const DisplayRequest& request) {
+Result<V4l2OutputOptions> parse_v4l2_output_options(std::string_view target,
+                                                    std::span<const std::string_view> options) {
   V4l2OutputOptions v4l2out;
   if (!target.empty()) v4l2out.device = std::string(target);
   for (std::string_view option : options) {
@@ -218,7 +217,15 @@ Result<std::unique_ptr<DisplayBackend>> open_v4l2_output_spec(std::string_view t
     return Error{"--display v4l2out: unknown or bad option '" + std::string(option) +
                  "' (output=N, format=FOURCC such as XR24 or RGB3)"};
   }
-  return open_v4l2_output_display(v4l2out, request);
+  return v4l2out;
+}
+
+Result<std::unique_ptr<DisplayBackend>> open_v4l2_output_spec(std::string_view target,
+                                                              std::span<const std::string_view> options,
+                                                              const DisplayRequest& request) {
+  Result<V4l2OutputOptions> v4l2out = parse_v4l2_output_options(target, options);
+  if (!v4l2out) return v4l2out.error();
+  return open_v4l2_output_display(*v4l2out, request);
 }
 
 }  // namespace gazelight::platform

@@ -4,8 +4,10 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "gazelight/platform/display.hpp"
+#include "gazelight/platform/v4l2_output.hpp"
 
 namespace gazelight::platform {
 
@@ -48,5 +50,20 @@ struct PngSinkOptions {
 /// Writes presented frames as DIR/frame-NNNNNN.png (RGBA); the directory is created.
 Result<std::unique_ptr<DisplayBackend>> open_png_sink(const PngSinkOptions& options,
                                                       const DisplayRequest& request);
+
+/// A `--display` spec (open_display()) checked and split into its backend's options; nothing is
+/// opened or created. Errors are open_display()'s for a malformed spec.
+struct DisplaySpec {
+  enum class Kind : uint8_t { kPng, kFbdev, kKms, kKmsPair, kV4l2Out };
+  Kind kind = Kind::kPng;
+  PngSinkOptions png;
+  FbdevOptions fbdev;
+  /// kKms, and the left head of kKmsPair.
+  KmsOptions kms;
+  /// The right head of kKmsPair.
+  KmsOptions kms_right;
+  V4l2OutputOptions v4l2out;
+};
+Result<DisplaySpec> parse_display_spec(std::string_view spec);
 
 }  // namespace gazelight::platform

@@ -32,7 +32,11 @@ Result<std::unique_ptr<DisplayBackend>> open_v4l2_output_display(const V4l2Outpu
                                                                  const DisplayRequest& request);
 
 /// open_display()'s "v4l2out[:/dev/videoN][,output=N][,format=FOURCC]" once split into the
-/// target and its comma-separated options.
+/// target and its comma-separated options, checked; nothing is opened.
+Result<V4l2OutputOptions> parse_v4l2_output_options(std::string_view target,
+                                                    std::span<const std::string_view> options);
+
+/// parse_v4l2_output_options(), then open_v4l2_output_display().
 Result<std::unique_ptr<DisplayBackend>> open_v4l2_output_spec(std::string_view target,
                                                               std::span<const std::string_view> options,
                                                               const DisplayRequest& request);
