@@ -13,6 +13,18 @@ if(GAZELIGHT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The fuzz build (fuzz/, docs/reliability.md): clang's libFuzzer with ASan and UBSan. Every library
+# gets the fuzzer's coverage instrumentation (fuzzer-no-link); only the fuzz targets link libFuzzer.
+option(GAZELIGHT_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
+if(GAZELIGHT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GAZELIGHT_FUZZ needs clang (libFuzzer): use the fuzz preset (clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Libraries and programs compile per source by default: clang-tidy reads the release build's
 # compile_commands.json one source at a time. The sanitizer and ARM presets, which nobody lints and
 # CI builds from scratch, batch them as the tests are batched (below), which saves much of their

@@ -9,8 +9,10 @@ gazelight_add_module(lighting
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mgeneral-regs-only GAZELIGHT_HAS_GENERAL_REGS_ONLY)
 # 32-bit ARM's hard-float ABI rejects every float parameter under the flag, even in the standard
-# headers: there the integer-only guarantee rests on the x86-64 and aarch64 builds.
-if(GAZELIGHT_HAS_GENERAL_REGS_ONLY AND NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")
+# headers: there the integer-only guarantee rests on the x86-64 and aarch64 builds. Clang (the fuzz
+# build) rejects libstdc++'s long double declarations under the flag, so only GCC gets it.
+if(GAZELIGHT_HAS_GENERAL_REGS_ONLY AND NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^arm"
+   AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(src/fixed_kernel.cpp PROPERTIES COMPILE_OPTIONS -mgeneral-regs-only)
 endif()
 

@@ -51,6 +51,7 @@ add_subdirectory(scene)
 add_subdirectory(engine)
 add_subdirectory(apps)
 add_subdirectory(hil)
+add_subdirectory(fuzz)  # the fuzz targets' corpora and regression inputs (fuzz/)
 
 # find_package(gazelight) from an installed tree, as a user's own project does. Sanitizer builds
 # skip it: their static libraries need the sanitizer runtime at the consumer's link.
