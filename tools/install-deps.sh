@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev            # Mesa's software GL: the reference for coverage and lighting tests
   clang-format clang-tidy
+  clang-14 libclang-rt-14-dev   # the fuzz preset: libFuzzer, ASan and UBSan runtimes (tools/fuzz.sh)
   libdrm-dev                # the DRM/KMS display backend
   libusb-1.0-0-dev          # USB head trackers (hmd/src/tracking/usb_*)
   qemu-system-x86 busybox-static python3   # HIL tests: Debian's kernel under QEMU (tests/hil)

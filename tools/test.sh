@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Quick start, step 2: every test, in the release build, the ASan+UBSan build and the two ARM cross
 # builds (aarch64 Cortex-A53, armhf Cortex-A7) under qemu-user.
-# Usage: tools/test.sh [release|asan|debug|aarch64|armhf ...]   (default: release asan aarch64 armhf)
+# Usage: tools/test.sh [release|asan|debug|fuzz|aarch64|armhf ...]
+#        (default: release asan fuzz aarch64 armhf)
+# The fuzz preset (clang-14, libFuzzer) builds the fuzz targets, replays their seeds and regression
+# inputs, then fuzzes every target for GAZELIGHT_CI_FUZZ_SECONDS each (default 20: 14 targets, under
+# 5 minutes of fuzzing; docs/reliability.md).
 # The ARM presets (aarch64, armhf) go through tools/test-arm.sh after the x86 ones: cross packages,
 # cross build, the suite under qemu-user, and the images compared byte for byte with the x86 release
 # build's CLI (build/release: already built when `release` is in the list, else only its CLI is built;
@@ -10,7 +14,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
 presets=("$@")
-((${#presets[@]})) || presets=(release asan aarch64 armhf)
+((${#presets[@]})) || presets=(release asan fuzz aarch64 armhf)
 jobs=$(nproc)
 x86_presets=()
 arm_presets=()
@@ -45,6 +49,10 @@ for preset in "${x86_presets[@]}"; do
   finish_cross_install
   echo "=== gazelight: testing preset '$preset'"
   ctest --preset "$preset" -j"$jobs"
+  if [[ $preset == fuzz ]]; then
+    echo "=== gazelight: fuzzing every target for ${GAZELIGHT_CI_FUZZ_SECONDS:-20} s"
+    GAZELIGHT_FUZZ_NO_BUILD=1 tools/fuzz.sh all "${GAZELIGHT_CI_FUZZ_SECONDS:-20}"
+  fi
 done
 if ((${#arm_presets[@]})); then
   GAZELIGHT_X86_BUILD=${GAZELIGHT_X86_BUILD:-build/release} tools/test-arm.sh "${arm_presets[@]}"
