@@ -28,6 +28,8 @@ gazelight_configure_target(gazelight)
 # only where it is absent); allocations are counted by the replacement operator new of
 # core/allocation_counter (compiled out in sanitizer builds).
 target_sources(gazelight PRIVATE cmd_bench.cpp bench_frames.cpp bench_report.cpp bench_mesa.cpp)
+# --soak S: the frame loop for a long time, with the process's memory, files and threads sampled.
+target_sources(gazelight PRIVATE bench_soak.cpp)
 # --latency measures a Flock of Birds on a pty too: the project's bird emulator runs in-process.
 target_sources(gazelight PRIVATE bench_latency.cpp)
 # --video DEVICE: the live video texture section, through gazelight_run_loop's RunVideoSources.

@@ -341,6 +341,13 @@ void register_bench_command(CLI::App& app, int& exit_code) {
                    "Live video section: this V4L2 capture device on the scene's \"v4l2:\" textures or its "
                    "first luminous screen, as `gazelight run --video`")
       ->type_name("DEVICE");
+  bench
+      ->add_option("--soak", options->soak_s,
+                   "Instead of the timed rows: run the frame loop for S seconds (two render threads, or "
+                   "--threads N above 1; the head path looped; no output files) and report resident "
+                   "memory, open files, threads and heap allocations at the start and the end")
+      ->check(positive_number())
+      ->type_name("S");
   bench->add_option("--latency-frames", options->latency_frames, "Measured frames per tracker source")
       ->check(whole_number(1, 100000))
       ->capture_default_str();

@@ -22,6 +22,7 @@
 #include "bench_latency.hpp"
 #include "bench_mesa.hpp"
 #include "bench_report.hpp"
+#include "bench_soak.hpp"
 #include "bench_video.hpp"
 #include "cmd_bench.hpp"
 #include "gazelight/core/allocation_counter.hpp"
@@ -264,6 +265,22 @@ int run_bench(const BenchOptions& options) {
   }
   const hmd::HmdProfile& hmd = profile.value();
   if (!options.mesa_child.empty()) return run_mesa_child_mode(options, hmd, scene.value());
+  if (options.soak_s > 0.0) {
+    SoakRequest request;
+    request.scene_path = scene.value();
+    request.profile = hmd;
+    request.seconds = options.soak_s;
+    request.threads = options.threads > 1 ? options.threads : 2;
+    request.progress = isatty(fileno(stderr)) != 0;
+    Result<SoakResult> soak = run_soak(request);
+    if (!soak.ok()) {
+      std::fprintf(stderr, "gazelight bench: %s\n", soak.error().message.c_str());
+      return kExitBadInput;
+    }
+    const std::string report = soak_report(request, soak.value());
+    std::fwrite(report.data(), 1, report.size(), stdout);
+    return kExitOk;
+  }
 
   // The video section first, on its own copy of the scene, and its capture closed before the other
   // sections: no capture thread runs while they are measured. A device that does not open is bad input.

@@ -27,6 +27,8 @@ struct BenchOptions {
   int latency_frames = 120;
   /// Live video section (--video DEVICE): the device on the scene's screen texture, paced frames.
   std::string video;
+  /// --soak S: instead of the timed rows, the frame loop for S seconds (bench_soak.hpp).
+  double soak_s = 0.0;
   // Hidden: this process is a Mesa child measuring frames [first, first + frames).
   std::string mesa_child;
   int mesa_first_frame = 0;

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -147,6 +148,44 @@ TEST(BenchCli, SceneByNameWithoutMesaRows) {
   EXPECT_EQ(report["scene"], "tv-room.json");
   ASSERT_EQ(report["renderers"].size(), 1u);
   EXPECT_EQ(report["renderers"][0]["frame"]["frames"], 3);
+}
+
+// A short soak: the report's rows are there, and open files, threads and heap allocations stay put.
+// (Resident memory is reported but not held here: under qemu-user it includes the emulator's own
+// code cache, which grows as it translates.)
+TEST(BenchCli, SoakReportsUsageAtStartAndEnd) {
+  const std::string dir = test_dir();
+  const CliRun run = run_bench(dir, "--scene helicopter --hmd " + small_hmd(dir) + " --soak 2");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* row : {"resident memory (kB)", "open files", "threads", "heap allocations"}) {
+    EXPECT_NE(run.out.find(row), std::string::npos) << row << "\n" << run.out;
+  }
+  auto numbers = [&](const std::string& row) {
+    // The row's line, not the title line (which also says "threads").
+    const size_t at = run.out.find("\n" + row);
+    if (at == std::string::npos) return std::array<long, 3>{-1, -1, -1};
+    std::istringstream line(run.out.substr(at + 1 + row.size()));
+    long start = -1, end = -1, largest = -1;
+    line >> start >> end >> largest;
+    return std::array<long, 3>{start, end, largest};
+  };
+  const auto files = numbers("open files");
+  EXPECT_GT(files[0], 2);
+  EXPECT_EQ(files[0], files[1]) << run.out;
+  EXPECT_EQ(files[1], files[2]) << run.out;
+  const auto threads = numbers("threads");
+  EXPECT_GE(threads[0], 2) << "two render threads";
+  EXPECT_EQ(threads[0], threads[1]) << run.out;
+  if (run.out.find("not counted") == std::string::npos) {
+    EXPECT_NE(run.out.find("heap allocations after the first frame: 0\n"), std::string::npos) << run.out;
+  }
+}
+
+TEST(BenchCli, SoakNeedsAPositiveDuration) {
+  const std::string dir = test_dir();
+  const CliRun run = run_bench(dir, "--soak nan");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--soak: must be a number above 0, got nan"), std::string::npos) << run.err;
 }
 
 TEST(BenchCli, UnknownSceneIsBadInputNamingIt) {
