@@ -17,8 +17,11 @@ hmd::Camera SceneCamera::camera(float aspect) const {
 
 bool Scene::uses_lighting() const {
   return !lighting.lights.empty() || lighting.light_model.has_value() ||
-         std::any_of(objects.begin(), objects.end(),
-                     [](const SceneObject& o) { return o.material.has_value(); });
+         std::any_of(objects.begin(), objects.end(), [](const SceneObject& o) {
+           return o.material.has_value() ||
+                  std::any_of(o.parts.begin(), o.parts.end(),
+                              [](const ObjectPart& p) { return p.material.has_value(); });
+         });
 }
 
 }  // namespace gazelight::scene

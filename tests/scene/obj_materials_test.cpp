@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "gazelight/platform/image_io.hpp"
+#include "gazelight/raster/render_target.hpp"
 #include "gazelight/scene/obj_loader.hpp"
 #include "gazelight/scene/scene_loader.hpp"
+#include "gazelight/scene/scene_renderer.hpp"
 #include "scene_test_support.hpp"
 
 namespace gazelight::scene {
@@ -185,6 +187,33 @@ TEST(ObjMaterials, SceneObjectsTakeTheFilesLooksUnlessTheSceneGivesThem) {
   const SceneObject& colored = scene->objects[2];
   ASSERT_EQ(colored.vertex_colors.size(), 3u);
   EXPECT_EQ(colored.vertex_colors[1], glm::vec4(0, 1, 0, 0.5f)) << "file colour × object colour";
+}
+
+// A scene whose only lit surfaces are the parts of an OBJ file, without lights: GL still lights
+// them (ambient and emission), so the scene uses lighting and renders its parts lit.
+TEST(ObjMaterials, PartsWithMaterialsAreLitInASceneWithoutLights) {
+  const TempDir dir;
+  dir.write("looks.mtl", "newmtl red\nKa 1 0 0\nKd 1 0 0\nnewmtl green\nKa 0 1 0\nKe 0 0.5 0\n");
+  dir.write("square.obj",
+            "mtllib looks.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nusemtl red\nf 1 2 3\nusemtl green\nf "
+            "1 3 4\n");
+  const std::string path =
+      dir.write("s.json", R"({"version": 1, "camera": {"position": [0, 0, 3], "target": [0, 0, 0]},
+                    "background": [0, 0, 0], "objects": [{"mesh": "square.obj"}]})");
+  Result<Scene> scene = load_scene(path);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_TRUE(scene->uses_lighting());
+  raster::ColorBuffer color(64, 64, raster::PixelFormat::kRgba8888);
+  raster::DepthBuffer depth(64, 64);
+  SceneRenderer renderer(*scene);
+  renderer.render(scene->camera.camera(1.0f), raster::RenderTarget{color.view(), depth.view()});
+  // The lower right triangle is red (ambient 0.2 · 1), the upper left green (0.2 + emission 0.5).
+  const raster::Rgba8 red = color.pixel(44, 44);
+  const raster::Rgba8 green = color.pixel(20, 20);
+  EXPECT_GT(red.r, 40);
+  EXPECT_EQ(red.g, 0);
+  EXPECT_EQ(green.r, 0);
+  EXPECT_GT(green.g, 150);
 }
 
 TEST(ObjMaterials, AMissingTextureNamesTheMtlLine) {

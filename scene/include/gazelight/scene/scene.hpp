@@ -131,7 +131,8 @@ struct Scene {
   std::vector<SceneObject> objects;
   SceneLighting lighting;
 
-  /// True when the file asks for lighting (lights, a light model or a material on any object).
+  /// True when the file asks for lighting (lights, a light model, or a material on any object or
+  /// object part).
   bool uses_lighting() const;
 };
 
