@@ -77,12 +77,11 @@ jpeg = bytes.fromhex(
     "ffda0008010100003f00" "d2cf20" "ffd9")
 put("image_decode", "grey-8x8.jpg", jpeg)
 
-# --- video_mjpeg: expected size bytes (8x8 → 1, 1), then the frame; also truncated and padded.
-put("video_mjpeg", "grey-8x8", b"\x01\x01" + jpeg)
-put("video_mjpeg", "any-size", b"\x00\x00" + jpeg)
+# --- video_mjpeg: the stream size ((n + 1) × 8: 8x8 → 0, 0), then the frame; truncated, padded.
+put("video_mjpeg", "grey-8x8", b"\x00\x00" + jpeg)
 put("video_mjpeg", "padded", b"\x00\x00" + jpeg + bytes(16))
-put("video_mjpeg", "truncated", b"\x01\x01" + jpeg[: len(jpeg) // 2])
-put("video_mjpeg", "wrong-size", b"\x02\x02" + jpeg)
+put("video_mjpeg", "truncated", b"\x00\x00" + jpeg[: len(jpeg) // 2])
+put("video_mjpeg", "wrong-size", b"\x01\x01" + jpeg)
 
 # --- video_yuyv: format, width, height, padding, step, then pixels.
 for fmt, name in enumerate(("yuyv", "rgb24", "bgr24", "bgrx32")):

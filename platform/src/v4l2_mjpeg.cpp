@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "gazelight/platform/image_io.hpp"
 #include "gazelight/platform/video_convert.hpp"
 
 namespace gazelight::platform {
@@ -27,6 +28,21 @@ Status decode_mjpeg(std::span<const uint8_t> jpeg, int expected_width, int expec
   int width = 0;
   int height = 0;
   int channels = 0;
+  // The header's size is checked before decoding: stb_image allocates and decodes whatever size
+  // the header claims, so a garbage frame of a few bytes would otherwise cost up to gigabytes.
+  if (!stbi_info_from_memory(jpeg.data(), static_cast<int>(size), &width, &height, &channels)) {
+    return Error{"MJPEG frame of " + std::to_string(jpeg.size()) +
+                 " bytes does not decode: " + stbi_failure_reason()};
+  }
+  if ((expected_width != 0 && width != expected_width) ||
+      (expected_height != 0 && height != expected_height)) {
+    return Error{"MJPEG frame is " + std::to_string(width) + "x" + std::to_string(height) +
+                 ", the stream is " + std::to_string(expected_width) + "x" + std::to_string(expected_height)};
+  }
+  if (width > kMaxImageSize || height > kMaxImageSize) {
+    return Error{"MJPEG frame is " + std::to_string(width) + "x" + std::to_string(height) +
+                 "; the largest side accepted is " + std::to_string(kMaxImageSize)};
+  }
   const std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
       stbi_load_from_memory(jpeg.data(), static_cast<int>(size), &width, &height, &channels, 3),
       stbi_image_free);
