@@ -137,8 +137,10 @@ Result<PoseTrace> parse_csv(std::string_view text, std::string_view name) {
       if (values[8] != std::floor(values[8]) || values[9] < 0 || values[9] != std::floor(values[9])) {
         return line_error(name, line_number, "sensor and faults must be whole numbers");
       }
-      sample.sensor = static_cast<int>(values[8]);
-      sample.fault_count = static_cast<std::uint64_t>(values[9]);
+      // Beyond int (uint64) a conversion is undefined: such a sensor is refused by check_sample(),
+      // such a count saturates.
+      sample.sensor = values[8] >= 0 && values[8] <= 0x7fffffff ? static_cast<int>(values[8]) : -1;
+      sample.fault_count = values[9] < 0x1p64 ? static_cast<std::uint64_t>(values[9]) : UINT64_MAX;
     }
     if (Status s = check_sample(sample, trace, name, line_number); !s) return s.error();
     trace.samples.push_back(sample);
