@@ -11,6 +11,49 @@
 
 namespace gazelight::platform {
 
+namespace {
+
+/// True when every Huffman table (DHT segment) of the JPEG is a valid prefix code. Debian's
+/// stb_image (2.27) builds over-subscribed tables without complaint and then aborts on an
+/// assertion in stbi__jpeg_huff_decode(), which would end the whole process on one bad frame.
+bool huffman_tables_valid(std::span<const uint8_t> jpeg) {
+  size_t at = 2;  // after SOI
+  while (at + 4 <= jpeg.size()) {
+    if (jpeg[at] != 0xFF) {
+      ++at;  // entropy-coded data or fill: look for the next marker
+      continue;
+    }
+    const uint8_t marker = jpeg[at + 1];
+    if (marker == 0xFF || marker == 0x00 || (marker >= 0xD0 && marker <= 0xD7) || marker == 0x01) {
+      ++at;  // fill byte, stuffed zero, restart marker or TEM: no length follows
+      continue;
+    }
+    if (marker == 0xD9) break;  // EOI
+    const size_t length = static_cast<size_t>(jpeg[at + 2]) << 8 | jpeg[at + 3];
+    if (length < 2 || at + 2 + length > jpeg.size()) return true;  // stb_image reports it
+    if (marker == 0xC4) {
+      size_t table = at + 4;
+      const size_t end = at + 2 + length;
+      while (table + 17 <= end) {
+        uint32_t code = 0;
+        size_t symbols = 0;
+        for (int bits = 1; bits <= 16; ++bits) {
+          const uint32_t count = jpeg[table + static_cast<size_t>(bits)];
+          code += count;
+          symbols += count;
+          if (code > (1u << bits)) return false;
+          code <<= 1;
+        }
+        table += 17 + symbols;
+      }
+    }
+    at += 2 + length;
+  }
+  return true;
+}
+
+}  // namespace
+
 Status decode_mjpeg(std::span<const uint8_t> jpeg, int expected_width, int expected_height,
                     std::vector<uint8_t>& rgb) {
   // Drivers may report bytesused past the image: zero padding after EOI is allowed.
@@ -28,6 +71,10 @@ Status decode_mjpeg(std::span<const uint8_t> jpeg, int expected_width, int expec
   int width = 0;
   int height = 0;
   int channels = 0;
+  if (!huffman_tables_valid(jpeg.first(size))) {
+    return Error{"MJPEG frame of " + std::to_string(jpeg.size()) +
+                 " bytes does not decode: bad Huffman table"};
+  }
   // The header's size is checked before decoding: stb_image allocates and decodes whatever size
   // the header claims, so a garbage frame of a few bytes would otherwise cost up to gigabytes.
   if (!stbi_info_from_memory(jpeg.data(), static_cast<int>(size), &width, &height, &channels)) {
