@@ -51,7 +51,9 @@ for preset in "${x86_presets[@]}"; do
   ctest --preset "$preset" -j"$jobs"
   if [[ $preset == fuzz ]]; then
     echo "=== gazelight: fuzzing every target for ${GAZELIGHT_CI_FUZZ_SECONDS:-20} s"
-    GAZELIGHT_FUZZ_NO_BUILD=1 tools/fuzz.sh all "${GAZELIGHT_CI_FUZZ_SECONDS:-20}"
+    # A fixed seed: CI repeats the same mutations from the committed corpus, so a run fails on a
+    # parser change, not on the luck of a draw (open-ended exploration is tools/fuzz.sh's job).
+    GAZELIGHT_FUZZ_NO_BUILD=1 tools/fuzz.sh all "${GAZELIGHT_CI_FUZZ_SECONDS:-20}" -seed=1
   fi
 done
 if ((${#arm_presets[@]})); then
