@@ -27,7 +27,7 @@ void copy3(const int32_t* from, int32_t* to) {
   to[2] = from[2];
 }
 
-Face face_terms(const FixedCall& call, bool back, const int32_t color[4]) {
+Face fixed_face_terms(const FixedCall& call, bool back, const int32_t color[4]) {
   const FixedFace& source = back ? call.surface->back : call.surface->front;
   Face face;
   copy3(source.ambient, face.ambient);
@@ -152,7 +152,7 @@ void light_fixed(const FixedCall& call) {
       color[2] = q24_from(call.b + i);
       color[3] = q24_from(call.a + i);
     }
-    const Face face = face_terms(call, back, color);
+    const Face face = fixed_face_terms(call, back, color);
     int32_t to_eye[3] = {0, 0, static_cast<int32_t>(kOneQ30)};
     if (call.local_viewer) {
       const fixed::Normalized eye = fixed::normalize(-vertex[0], -vertex[1], -vertex[2]);

@@ -18,9 +18,6 @@
 
 namespace gazelight::platform {
 
-using v4l2::errno_text;
-using v4l2::xioctl;
-
 namespace {
 
 constexpr uint32_t kCaptureType = V4L2_BUF_TYPE_VIDEO_CAPTURE;
@@ -90,7 +87,7 @@ Result<std::unique_ptr<V4l2Capture>> V4l2Capture::open(const CaptureRequest& req
   std::unique_ptr<V4l2Capture> capture(new V4l2Capture(request));
   if (Status started = capture->start_stream(); !started) return started.error();
   capture->wake_fd_ = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
-  if (capture->wake_fd_ < 0) return Error{request.device + ": eventfd: " + errno_text(errno)};
+  if (capture->wake_fd_ < 0) return Error{request.device + ": eventfd: " + v4l2::errno_text(errno)};
   capture->thread_ = std::thread([raw = capture.get()] { raw->run(); });
   return capture;
 }
@@ -127,8 +124,8 @@ Status V4l2Capture::start_stream() {
   s.fd = std::move(*fd);
   if (request_.input >= 0) {
     int input = request_.input;
-    if (xioctl(s.fd.get(), VIDIOC_S_INPUT, &input) < 0) {
-      const std::string why = errno_text(errno);
+    if (v4l2::xioctl(s.fd.get(), VIDIOC_S_INPUT, &input) < 0) {
+      const std::string why = v4l2::errno_text(errno);
       s.fd.reset();
       return Error{request_.device + ": cannot select input " + std::to_string(request_.input) + ": " + why};
     }
@@ -153,15 +150,15 @@ Status V4l2Capture::start_stream() {
     buffer.type = kCaptureType;
     buffer.memory = V4L2_MEMORY_MMAP;
     buffer.index = static_cast<uint32_t>(index);
-    if (xioctl(s.fd.get(), VIDIOC_QBUF, &buffer) < 0) {
-      const std::string why = errno_text(errno);
+    if (v4l2::xioctl(s.fd.get(), VIDIOC_QBUF, &buffer) < 0) {
+      const std::string why = v4l2::errno_text(errno);
       stop_stream();
       return Error{request_.device + ": VIDIOC_QBUF: " + why};
     }
   }
   int type = kCaptureType;
-  if (xioctl(s.fd.get(), VIDIOC_STREAMON, &type) < 0) {
-    const std::string why = errno_text(errno);
+  if (v4l2::xioctl(s.fd.get(), VIDIOC_STREAMON, &type) < 0) {
+    const std::string why = v4l2::errno_text(errno);
     stop_stream();
     return Error{request_.device + ": VIDIOC_STREAMON: " + why};
   }
@@ -179,7 +176,7 @@ void V4l2Capture::stop_stream() {
   Stream& s = *stream_;
   if (s.fd.valid()) {
     int type = kCaptureType;
-    xioctl(s.fd.get(), VIDIOC_STREAMOFF, &type);  // fails on a lost device: it is closed anyway
+    v4l2::xioctl(s.fd.get(), VIDIOC_STREAMOFF, &type);  // fails on a lost device: it is closed anyway
   }
   s.buffers.release();
   s.fd.reset();
@@ -237,7 +234,7 @@ bool V4l2Capture::capture_one(uint64_t& last_frame_ns) {
   const int ready = poll(fds, 2, kPollMs);
   if (stopping_.load() || (ready > 0 && fds[1].revents != 0)) return true;
   if (ready < 0 && errno != EINTR) {
-    fault(request_.device + ": poll: " + errno_text(errno));
+    fault(request_.device + ": poll: " + v4l2::errno_text(errno));
     stop_stream();
     return false;
   }
@@ -253,9 +250,9 @@ bool V4l2Capture::capture_one(uint64_t& last_frame_ns) {
   v4l2_buffer buffer{};
   buffer.type = kCaptureType;
   buffer.memory = V4L2_MEMORY_MMAP;
-  if (xioctl(s.fd.get(), VIDIOC_DQBUF, &buffer) < 0) {
+  if (v4l2::xioctl(s.fd.get(), VIDIOC_DQBUF, &buffer) < 0) {
     if (errno == EAGAIN) return true;
-    fault(request_.device + ": device lost (VIDIOC_DQBUF: " + errno_text(errno) + ")");
+    fault(request_.device + ": device lost (VIDIOC_DQBUF: " + v4l2::errno_text(errno) + ")");
     stop_stream();
     return false;
   }
@@ -312,8 +309,8 @@ bool V4l2Capture::capture_one(uint64_t& last_frame_ns) {
       corrupt_reported_ = true;
     }
   }
-  if (xioctl(s.fd.get(), VIDIOC_QBUF, &buffer) < 0) {
-    fault(request_.device + ": device lost (VIDIOC_QBUF: " + errno_text(errno) + ")");
+  if (v4l2::xioctl(s.fd.get(), VIDIOC_QBUF, &buffer) < 0) {
+    fault(request_.device + ": device lost (VIDIOC_QBUF: " + v4l2::errno_text(errno) + ")");
     stop_stream();
     return false;
   }

@@ -15,9 +15,6 @@
 
 namespace gazelight::platform {
 
-using v4l2::errno_text;
-using v4l2::xioctl;
-
 namespace {
 
 constexpr uint32_t kOutputType = V4L2_BUF_TYPE_VIDEO_OUTPUT;
@@ -43,7 +40,7 @@ class V4l2OutputDisplay final : public DisplayBackend {
 
   ~V4l2OutputDisplay() override {
     int type = kOutputType;
-    if (streaming_) xioctl(fd_.get(), VIDIOC_STREAMOFF, &type);
+    if (streaming_) v4l2::xioctl(fd_.get(), VIDIOC_STREAMOFF, &type);
     buffers_.release();
   }
 
@@ -61,14 +58,14 @@ class V4l2OutputDisplay final : public DisplayBackend {
     buffer.index = *index;
     buffer.bytesused = format_.size_image;
     buffer.field = format_.field;
-    if (xioctl(fd_.get(), VIDIOC_QBUF, &buffer) < 0) {
+    if (v4l2::xioctl(fd_.get(), VIDIOC_QBUF, &buffer) < 0) {
       free_.push_back(*index);
-      return Error{info_.device + ": VIDIOC_QBUF: " + errno_text(errno)};
+      return Error{info_.device + ": VIDIOC_QBUF: " + v4l2::errno_text(errno)};
     }
     if (!streaming_) {
       int type = kOutputType;
-      if (xioctl(fd_.get(), VIDIOC_STREAMON, &type) < 0) {
-        return Error{info_.device + ": VIDIOC_STREAMON: " + errno_text(errno)};
+      if (v4l2::xioctl(fd_.get(), VIDIOC_STREAMON, &type) < 0) {
+        return Error{info_.device + ": VIDIOC_STREAMON: " + v4l2::errno_text(errno)};
       }
       streaming_ = true;
     }
@@ -96,8 +93,8 @@ class V4l2OutputDisplay final : public DisplayBackend {
     v4l2_buffer buffer{};
     buffer.type = kOutputType;
     buffer.memory = V4L2_MEMORY_MMAP;
-    if (xioctl(fd_.get(), VIDIOC_DQBUF, &buffer) < 0) {
-      return Error{info_.device + ": device lost (VIDIOC_DQBUF: " + errno_text(errno) + ")"};
+    if (v4l2::xioctl(fd_.get(), VIDIOC_DQBUF, &buffer) < 0) {
+      return Error{info_.device + ": device lost (VIDIOC_DQBUF: " + v4l2::errno_text(errno) + ")"};
     }
     return buffer.index;
   }
@@ -151,9 +148,9 @@ Result<std::unique_ptr<DisplayBackend>> open_v4l2_output_display(const V4l2Outpu
   if (!fd) return fd.error();
   if (options.output >= 0) {
     int output = options.output;
-    if (xioctl(fd->get(), VIDIOC_S_OUTPUT, &output) < 0) {
+    if (v4l2::xioctl(fd->get(), VIDIOC_S_OUTPUT, &output) < 0) {
       return Error{path + ": cannot select output " + std::to_string(options.output) + ": " +
-                   errno_text(errno)};
+                   v4l2::errno_text(errno)};
     }
   }
   std::vector<uint32_t> preferences = {V4L2_PIX_FMT_XBGR32, V4L2_PIX_FMT_ABGR32, V4L2_PIX_FMT_RGB24,
@@ -179,7 +176,7 @@ Result<std::unique_ptr<DisplayBackend>> open_v4l2_output_display(const V4l2Outpu
   if (!buffers) return buffers.error();
 
   v4l2_capability cap{};
-  xioctl(fd->get(), VIDIOC_QUERYCAP, &cap);
+  v4l2::xioctl(fd->get(), VIDIOC_QUERYCAP, &cap);
   DisplayInfo info;
   info.backend = "v4l2out";
   info.device = path;
