@@ -189,9 +189,11 @@ int run_track_record(const TrackRecordOptions& options) {
     return kExitFailure;
   }
   const auto counters = tracker.counters();
-  std::fprintf(stderr, "gazelight track record: %ld samples from %s to %s (faults %llu)\n", recorded,
-               tracker.source().c_str(), options.out.c_str(),
-               static_cast<unsigned long long>(counters.faults()));
+  std::fprintf(stderr,
+               "gazelight track record: %ld samples from %s to %s (faults %llu, reconnections %llu)\n",
+               recorded, tracker.source().c_str(), options.out.c_str(),
+               static_cast<unsigned long long>(counters.faults()),
+               static_cast<unsigned long long>(counters.reconnects));
   return recorded > 0 ? kExitOk : kExitFailure;
 }
 

@@ -75,7 +75,12 @@ SerialPort& SerialPort::operator=(SerialPort&& other) noexcept {
 }
 
 SerialPort::~SerialPort() {
+  close();
+}
+
+void SerialPort::close() {
   if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
 }
 
 Result<SerialPort> SerialPort::open(const std::string& path, int baud) {
@@ -119,6 +124,7 @@ Status SerialPort::set_rts(bool asserted) {
 }
 
 Result<std::size_t> SerialPort::read(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) {
+  if (fd_ < 0) return Error{path_ + ": the port is closed"};
   const auto deadline = Clock::now() + timeout;
   for (;;) {
     pollfd pfd{fd_, POLLIN, 0};
@@ -147,6 +153,7 @@ Result<std::size_t> SerialPort::read(std::span<std::uint8_t> buffer, std::chrono
 }
 
 Status SerialPort::write_all(std::span<const std::uint8_t> bytes, std::chrono::milliseconds timeout) {
+  if (fd_ < 0) return Error{path_ + ": the port is closed"};
   const auto deadline = Clock::now() + timeout;
   std::size_t done = 0;
   while (done < bytes.size()) {

@@ -2,7 +2,8 @@
 # frame-sequential late latching, reports; its steady-state allocations; the command run as a
 # separate process), scene names, and every other subcommand run as a user runs it, a separate
 # process with its exit code, messages and files.
-gazelight_add_test(run_loop_test SOURCES run_loop_test.cpp run_reports_test.cpp LIBS gazelight_run_loop
+gazelight_add_test(run_loop_test SOURCES run_loop_test.cpp run_reports_test.cpp run_pose_source_test.cpp
+                   LIBS gazelight_run_loop
                    LABELS apps run)
 # Counts allocations by replacing the global operator new (core/allocation_counter), so not in
 # sanitizer builds.

@@ -60,7 +60,7 @@ gazelight_add_hil_guest(hil_display_guest
   SOURCES guest/display_guest_test.cpp guest/run_guest_test.cpp guest/guest_display_state.cpp
   LIBS PkgConfig::DRM
   MODULES bochs vfb
-  SUITES FbdevBochs FbdevVfb KmsBochs PresentersKms KmsTwoHeads RunCliKms RunCliFbdev
+  SUITES FbdevBochs FbdevVfb KmsBochs PresentersKms KmsTwoHeads RunCliKms RunCliKmsSigterm RunCliFbdev
   KERNEL_ARGS video=Virtual-1:1600x600)
 # The display guest's run tests start the real CLI on its own scene: both go into the initramfs.
 # The CLI's OSMesa bench rows and SDL2 window are never used there; their libraries (libOSMesa

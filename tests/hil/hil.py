@@ -40,7 +40,7 @@ MODULE_GROUPS = {
     "usb-hid-host": [("usbhid", ""), ("hid_generic", "")],
 }
 
-TIMEOUT_S = 300
+TIMEOUT_S = 480
 
 
 def log(message):

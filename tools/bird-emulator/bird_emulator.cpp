@@ -58,25 +58,11 @@ EmulatedPose default_emulated_pose(int address, std::uint64_t index) {
 }
 
 std::unique_ptr<BirdEmulator> BirdEmulator::start(BirdEmulatorOptions options, std::string* error) {
-  int master = -1;
-  int slave = -1;
-  std::array<char, 128> name{};
-  if (::openpty(&master, &slave, name.data(), nullptr, nullptr) != 0) {
-    if (error != nullptr) *error = std::string("openpty failed: ") + std::strerror(errno);
-    return nullptr;
-  }
-  // Raw from the start, so nothing echoes or translates before the driver configures the port.
-  termios tio{};
-  ::tcgetattr(slave, &tio);
-  ::cfmakeraw(&tio);
-  ::tcsetattr(slave, TCSANOW, &tio);
-  ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
-  ::fcntl(master, F_SETFD, FD_CLOEXEC);
-  ::fcntl(slave, F_SETFD, FD_CLOEXEC);
   if (!options.pose_source) options.pose_source = default_emulated_pose;
   options.bird_count = std::clamp(options.bird_count, 1, 14);
-  auto emulator = std::make_unique<BirdEmulator>(std::move(options), master, slave, std::string(name.data()));
-  emulator->thread_ = std::thread([e = emulator.get()] { e->run(); });
+  auto emulator = std::make_unique<BirdEmulator>(std::move(options), -1, -1, std::string());
+  if (!emulator->open_pair(error)) return nullptr;
+  emulator->start_thread();
   return emulator;
 }
 
@@ -90,13 +76,77 @@ BirdEmulator::BirdEmulator(BirdEmulatorOptions options, int master_fd, int slave
 }
 
 BirdEmulator::~BirdEmulator() {
+  unplug();
+}
+
+bool BirdEmulator::open_pair(std::string* error) {
+  int master = -1;
+  int slave = -1;
+  std::array<char, 128> name{};
+  if (::openpty(&master, &slave, name.data(), nullptr, nullptr) != 0) {
+    if (error != nullptr) *error = std::string("openpty failed: ") + std::strerror(errno);
+    return false;
+  }
+  // Raw from the start, so nothing echoes or translates before the driver configures the port.
+  termios tio{};
+  ::tcgetattr(slave, &tio);
+  ::cfmakeraw(&tio);
+  ::tcsetattr(slave, TCSANOW, &tio);
+  ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+  ::fcntl(master, F_SETFD, FD_CLOEXEC);
+  ::fcntl(slave, F_SETFD, FD_CLOEXEC);
+  master_fd_ = master;
+  slave_fd_ = slave;
+  device_path_ = name.data();
+  if (!options_.link_path.empty()) {
+    // Replace the link in one step: a driver polling the path never sees it missing half-way.
+    const std::string temporary = options_.link_path + ".new";
+    ::unlink(temporary.c_str());
+    if (::symlink(device_path_.c_str(), temporary.c_str()) != 0 ||
+        ::rename(temporary.c_str(), options_.link_path.c_str()) != 0) {
+      if (error != nullptr) *error = options_.link_path + ": cannot link to the pty: " + std::strerror(errno);
+      return false;
+    }
+  }
+  return true;
+}
+
+void BirdEmulator::start_thread() {
+  {
+    const std::lock_guard lock(mutex_);
+    stop_ = false;
+  }
+  thread_ = std::thread([this] { run(); });
+}
+
+void BirdEmulator::stop_thread() {
   {
     const std::lock_guard lock(mutex_);
     stop_ = true;
   }
   if (thread_.joinable()) thread_.join();
-  ::close(master_fd_);
-  ::close(slave_fd_);
+}
+
+void BirdEmulator::unplug() {
+  stop_thread();
+  if (!options_.link_path.empty()) ::unlink(options_.link_path.c_str());
+  if (master_fd_ >= 0) ::close(master_fd_);
+  if (slave_fd_ >= 0) ::close(slave_fd_);
+  master_fd_ = -1;
+  slave_fd_ = -1;
+}
+
+bool BirdEmulator::replug(std::string* error) {
+  unplug();
+  {
+    const std::lock_guard lock(mutex_);
+    ++connection_;
+    pending_.clear();  // a command cut by the pull is gone with the line
+    addressed_ = 0;
+  }
+  if (!open_pair(error)) return false;
+  start_thread();
+  return true;
 }
 
 void BirdEmulator::inject_garbage(std::vector<std::uint8_t> bytes) {
@@ -277,6 +327,7 @@ void BirdEmulator::send_records() {
     record.full_scale_inches = bird.full_scale_inches;
     record.format_command = bird.format_command;
     record.group_mode = group_mode_;
+    record.connection = connection_;
     std::vector<std::uint8_t> bytes = encode_record(address, record.pose, bird);
     if (!garbage_.empty()) {
       write_out(garbage_);

@@ -5,7 +5,9 @@
 // scaling / group mode / FBB auto-configuration, EXAMINE position scaling, and the FBB address
 // prefix. It streams known poses (pose_source, or default_emulated_pose) and logs every record it
 // sends, so a test can compare what the driver decoded with what was sent. Faults on demand:
-// garbage bytes, bytes dropped from a record, a stall; and two personalities that are not birds.
+// garbage bytes, bytes dropped from a record, a stall, an unplugged and re-plugged cable (the pty
+// pair closed and a new one opened behind a stable symlink); and two personalities that are not
+// birds.
 //
 // The encoding here is written independently of gazelight's decoder (hmd/tracking), from the
 // protocol facts in docs/tracking.md, so the two check each other.
@@ -52,6 +54,9 @@ struct BirdEmulatorOptions {
   EmulatorPersonality personality = EmulatorPersonality::bird;
   /// Pose of bird `address` for its `index`-th record; default_emulated_pose when empty.
   std::function<EmulatedPose(int address, std::uint64_t index)> pose_source;
+  /// When set, device_path() is this symlink to the current pty (as udev's /dev/serial/by-id links
+  /// name an adapter), so it stays the same through unplug() and replug().
+  std::string link_path;
 };
 
 /// One record the emulator sent.
@@ -64,6 +69,8 @@ struct SentRecord {
   bool group_mode = false;
   /// Bytes were dropped from this record (fault injection): the driver cannot decode it.
   bool damaged = false;
+  /// Which pty pair it went out on: 0 at start, one more after each replug().
+  int connection = 0;
 };
 
 class BirdEmulator {
@@ -74,8 +81,17 @@ class BirdEmulator {
   BirdEmulator(const BirdEmulator&) = delete;
   BirdEmulator& operator=(const BirdEmulator&) = delete;
 
-  /// The terminal the driver opens (/dev/pts/N).
-  const std::string& device_path() const { return device_path_; }
+  /// The terminal the driver opens (/dev/pts/N, or the link_path option).
+  const std::string& device_path() const {
+    return options_.link_path.empty() ? device_path_ : options_.link_path;
+  }
+
+  /// Pulls the cable: stops the emulator thread and closes both ends of the pty pair (the driver's
+  /// end hangs up) and removes the link. The birds keep their settings, as with a cable pulled.
+  void unplug();
+  /// Plugs it back: a new pty pair, the link pointed at it, the thread running again. False (and
+  /// `error` set) when no pty could be opened.
+  bool replug(std::string* error = nullptr);
 
   /// Sends these bytes before the next record.
   void inject_garbage(std::vector<std::uint8_t> bytes);
@@ -99,6 +115,10 @@ class BirdEmulator {
   BirdEmulator(BirdEmulatorOptions options, int master_fd, int slave_fd, std::string device_path);
 
  private:
+  /// Opens a raw pty pair into master_fd_, slave_fd_ and device_path_ and points the link at it.
+  bool open_pair(std::string* error);
+  void start_thread();
+  void stop_thread();
   struct Bird {
     std::uint8_t format_command = 'Y';  // POS/ANGLES after reset
     double full_scale_inches = 36.0;
@@ -133,6 +153,7 @@ class BirdEmulator {
   bool group_mode_ = false;
   bool stalled_ = false;
   bool stop_ = false;
+  int connection_ = 0;
   std::thread thread_;
 };
 

@@ -1,5 +1,6 @@
 #include "gazelight/hmd/tracking/flock_of_birds_tracker.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <vector>
@@ -121,9 +122,15 @@ Result<FlockOfBirdsConfig> parse_flock_of_birds_spec(std::string_view spec) {
       int ms = 0;
       if (!parse_source_int(value, ms) || ms < 10 || ms > 60000) return bad("10 to 60000 milliseconds");
       config.stall_timeout = std::chrono::milliseconds(ms);
+    } else if (key == "reconnect_ms") {
+      int ms = 0;
+      if (!parse_source_int(value, ms) || (ms != 0 && (ms < 10 || ms > 60000))) {
+        return bad("0 (never reconnect) or 10 to 60000 milliseconds");
+      }
+      config.reconnect_interval = std::chrono::milliseconds(ms);
     } else {
       return Error{where + ": unknown option \"" + std::string(option.text) +
-                   "\" (known: baud, hemisphere, range, mode, birds, report, stall_ms)"};
+                   "\" (known: baud, hemisphere, range, mode, birds, report, stall_ms, reconnect_ms)"};
     }
   }
   return config;
@@ -170,21 +177,22 @@ Status FlockOfBirdsTracker::send(std::initializer_list<std::uint8_t> bytes) {
 Status FlockOfBirdsTracker::configure() {
   // RTS high holds the bird in reset. Pseudo-terminals and some adapters lack the line: then the
   // flock is not reset, only stopped (POINT) in case it is still streaming from an earlier session.
+  const Error stopped{source_ + ": stopped while configuring"};
   if (port_.set_rts(true)) {
-    std::this_thread::sleep_for(config_.reset_hold);
+    if (!pause(config_.reset_hold)) return stopped;
     if (Status s = port_.set_rts(false); !s) return s;
-    std::this_thread::sleep_for(config_.reset_settle);
+    if (!pause(config_.reset_settle)) return stopped;
     hardware_reset_done_ = true;
   }
   if (Status s = send({kPoint}); !s) return s;
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  if (!pause(std::chrono::milliseconds(20))) return stopped;
   (void)port_.discard_input();
 
   const bool group = config_.bird_count > 1;
   if (group) {
     if (Status s = send({kChange, kParamFbbAutoConfig, static_cast<std::uint8_t>(config_.bird_count)}); !s)
       return s;
-    std::this_thread::sleep_for(config_.autoconfig_settle);
+    if (!pause(config_.autoconfig_settle)) return stopped;
   }
   const auto hemisphere = hemisphere_bytes(config_.hemisphere);
   for (int address = 1; address <= config_.bird_count; ++address) {
@@ -217,9 +225,12 @@ Status FlockOfBirdsTracker::probe() {
   int records = 0;
   const double deadline = hmd::tracking::monotonic_seconds() + to_seconds(config_.answer_timeout);
   while (records < config_.bird_count) {
+    if (stop_.load()) return Error{source_ + ": stopped while probing"};
     const double left = deadline - hmd::tracking::monotonic_seconds();
     if (left <= 0.0) break;
-    auto n = port_.read(buffer, std::chrono::milliseconds(static_cast<int>(left * 1000.0) + 1));
+    const auto wait =
+        std::min(config_.poll_slice, std::chrono::milliseconds(static_cast<int>(left * 1000.0) + 1));
+    auto n = port_.read(buffer, wait);
     if (!n) return Error{source_ + ": " + n.error().message};
     const double now = hmd::tracking::monotonic_seconds();
     for (std::size_t i = 0; i < *n; ++i) {
@@ -273,7 +284,53 @@ void FlockOfBirdsTracker::note_problem(const std::string& text) {
   last_problem_ = text;
 }
 
+bool FlockOfBirdsTracker::pause(std::chrono::milliseconds duration) const {
+  const auto until = std::chrono::steady_clock::now() + duration;
+  while (!stop_.load()) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= until) return true;
+    std::this_thread::sleep_for(
+        std::min<std::chrono::steady_clock::duration>(until - now, config_.poll_slice));
+  }
+  return false;
+}
+
 void FlockOfBirdsTracker::reader_loop() {
+  for (;;) {
+    if (stream_records()) break;  // stopped
+    if (config_.reconnect_interval.count() == 0 || !reconnect()) break;
+  }
+  channel_.close();
+}
+
+bool FlockOfBirdsTracker::reconnect() {
+  const std::string every = std::to_string(config_.reconnect_interval.count()) + " ms";
+  while (pause(config_.reconnect_interval)) {
+    auto reopened = platform::SerialPort::open(config_.device, config_.baud);
+    if (!reopened) {
+      note_problem(reopened.error().message + "; trying again every " + every);
+      continue;
+    }
+    port_ = std::move(reopened.value());
+    framer_.reset();  // a partial record from before the gap is not a sync loss
+    Status ready = configure();
+    if (ready) ready = probe();
+    if (ready && config_.stream) ready = send({kStream});
+    if (!ready) {
+      port_.close();
+      if (stop_.load()) return false;
+      note_problem(ready.error().message + "; trying again every " + every);
+      continue;
+    }
+    const std::lock_guard lock(state_mutex_);
+    ++counters_.reconnects;
+    last_problem_ = source_ + ": reconnected after the port failed";
+    return true;
+  }
+  return false;
+}
+
+bool FlockOfBirdsTracker::stream_records() {
   std::array<std::uint8_t, 512> buffer{};
   const double stall_s = to_seconds(config_.stall_timeout);
   double last_record_s = hmd::tracking::monotonic_seconds();
@@ -297,11 +354,19 @@ void FlockOfBirdsTracker::reader_loop() {
     auto n = port_.read(buffer, config_.poll_slice);
     const double now = hmd::tracking::monotonic_seconds();
     if (!n) {
+      port_.close();  // a re-plugged adapter can only be opened once this end lets go
       const std::lock_guard lock(state_mutex_);
       ++counters_.io_errors;
-      last_problem_ = n.error().message;
-      health_ = TrackerHealth::failed;
-      break;
+      ++counters_.disconnects;
+      if (config_.reconnect_interval.count() > 0) {
+        health_ = TrackerHealth::reconnecting;
+        last_problem_ = n.error().message + "; reopening it every " +
+                        std::to_string(config_.reconnect_interval.count()) + " ms";
+      } else {
+        health_ = TrackerHealth::failed;
+        last_problem_ = n.error().message;
+      }
+      return false;
     }
     for (std::size_t i = 0; i < *n; ++i) {
       const auto record = framer_.push(buffer[i]);
@@ -334,7 +399,7 @@ void FlockOfBirdsTracker::reader_loop() {
       stalled = false;
     }
   }
-  channel_.close();
+  return true;
 }
 
 std::optional<PoseSample> FlockOfBirdsTracker::latest(int sensor) const {

@@ -66,6 +66,8 @@ const char* health_name(TrackerHealth health) {
       return "stalled";
     case TrackerHealth::failed:
       return "failed";
+    case TrackerHealth::reconnecting:
+      return "reconnecting";
     case TrackerHealth::ended:
       return "ended";
     case TrackerHealth::stopped:

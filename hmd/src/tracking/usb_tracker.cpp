@@ -101,7 +101,7 @@ void UsbTracker::reader_loop() {
       next_attempt_s = now + to_seconds(config_.reconnect_interval);
       if (Status s = connect(); !s) continue;  // still away: the unplug message stays
       const std::lock_guard lock(state_mutex_);
-      ++usb_counters_.reconnects;
+      ++counters_.reconnects;
       health_ = TrackerHealth::starting;
       last_problem_ = source_ + ": reconnected (" + description_ + ")";
       last_samples_change_s = now;
@@ -114,8 +114,8 @@ void UsbTracker::reader_loop() {
       const std::string reason = connection_->gone_reason();
       connection_.reset();
       const std::lock_guard lock(state_mutex_);
-      ++usb_counters_.unplugs;
-      health_ = TrackerHealth::failed;
+      ++counters_.disconnects;
+      health_ = TrackerHealth::reconnecting;
       last_problem_ = source_ + ": " + reason + "; looking for it again every " +
                       std::to_string(config_.reconnect_interval.count()) + " ms";
       next_attempt_s = now + to_seconds(config_.reconnect_interval);

@@ -5,7 +5,8 @@
 // and the run is ended with SIGTERM: it must exit 0 and leave the console as it found it (mode,
 // framebuffer, VT text mode). The host (tests/hil/host) compares each dump with the PNG that
 // `gazelight run --display png:` writes for the same scene: every frame of that scene is the same
-// image, so the dump may be of any frame.
+// image, so the dump may be of any frame. RunCliKmsSigterm ends 50 runs with SIGTERM at random
+// moments, from start-up to the frame loop, and requires the console back after each.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <linux/fb.h>
@@ -17,7 +18,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <functional>
+#include <random>
 #include <set>
 #include <string>
 #include <thread>
@@ -135,6 +138,68 @@ TEST(RunCliKms, FrameSequential5dtWithSyncCode) {
 TEST(RunCliKms, SideBySideV8OnTwoCards) {
   run_on_kms("run-kms2-v8", {"--hmd", "v8", "--display", "kms:/dev/dri/card0+/dev/dri/card1"},
              {{"run-kms2-v8-left", ""}, {"run-kms2-v8-right", "eye2"}}, {"/dev/dri/card0", "/dev/dri/card1"});
+}
+
+// SIGTERM at 50 random moments: 25 measured from the start of the process (loading, opening the
+// card, the mode set), 25 from the first page flip (the frame loop). Each run must end within 30 s
+// (exit 0, or killed by the signal if it came before gazelight installed its handler, when nothing
+// on screen was touched yet) and leave card0's CRTC and the VT as they were.
+TEST(RunCliKmsSigterm, FiftyRandomMomentsEachRestoreTheConsole) {
+  constexpr int kRuns = 50;
+  const std::string card = "/dev/dri/card0";
+  ASSERT_EQ(console_mode(), KD_TEXT);
+  const CrtcState console = crtc_state(card);
+  std::mt19937 random(20261224);  // fixed: the same moments in every run of the test
+  std::uniform_int_distribution<int> from_start_ms(0, 1500);
+  std::uniform_int_distribution<int> from_flip_ms(0, 1000);
+  int exited_cleanly = 0;
+  int killed_before_handler = 0;
+  int in_frame_loop = 0;
+  for (int i = 0; i < kRuns; ++i) {
+    const bool after_flip = i % 2 == 1;
+    const int delay_ms = after_flip ? from_flip_ms(random) : from_start_ms(random);
+    CliRun run("run-kms-sigterm-" + std::to_string(i), {"--hmd", "v8", "--display", "kms"});
+    ASSERT_TRUE(run.started());
+    if (after_flip) {
+      ASSERT_TRUE(wait_until(run, flipped_on(card, console.buffer_id)))
+          << "run " << i << ": no rendered frame flipped onto " << card << ":\n"
+          << run.log();
+      ++in_frame_loop;
+    }
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(delay_ms);
+    while (run.running() && std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ASSERT_TRUE(run.running()) << "run " << i << " ended by itself:\n" << run.log();
+    run.signal(SIGTERM);
+    const int status = run.wait_exit(std::chrono::seconds(30));
+    const std::string log = run.log();
+    ASSERT_NE(status, -1) << "run " << i << " (SIGTERM " << delay_ms << " ms after "
+                          << (after_flip ? "the first flip" : "start") << ") did not end within 30 s:\n"
+                          << log;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+      ++exited_cleanly;
+    } else {
+      EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM && !after_flip)
+          << "run " << i << ": wait status " << status << ":\n"
+          << log;
+      ++killed_before_handler;
+    }
+    const CrtcState after = crtc_state(card);
+    EXPECT_EQ(after.buffer_id, console.buffer_id) << "run " << i << ": the console's framebuffer is not back";
+    EXPECT_EQ(after.width, console.width) << "run " << i;
+    EXPECT_EQ(after.height, console.height) << "run " << i;
+    EXPECT_EQ(console_mode(), KD_TEXT) << "run " << i << ": the VT is not back in text mode";
+    if (HasFailure()) {
+      std::cout << log;
+      return;
+    }
+  }
+  EXPECT_EQ(in_frame_loop, kRuns / 2);
+  std::printf(
+      "run guest: SIGTERM at %d moments: %d exited 0, %d ended by the signal before the handler; %d in "
+      "the frame loop; the console came back every time\n",
+      kRuns, exited_cleanly, killed_before_handler, in_frame_loop);
 }
 
 /// The share of non-black pixels in the top-left W×H of an XRGB8888 framebuffer's visible rows,

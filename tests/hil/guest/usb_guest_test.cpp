@@ -1,7 +1,7 @@
 // USB tracker tests that run inside the HIL guest (Debian's kernel under QEMU): a configfs HID
 // gadget on dummy_hcd plays a gazelight tracker (reports written to /dev/hidg0 by a thread of
 // this program), and the libusb driver on the host side of the same kernel reads them: every
-// report in order with the values written, through an unbind/rebind of the gadget (unplug and
+// report in order with the values written, through 20 unbinds/rebinds of the gadget (unplug and
 // re-plug), and with short and corrupt reports counted rather than fatal.
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -247,8 +247,8 @@ void expect_reports(UsbTracker& tracker, std::uint32_t first, std::uint32_t coun
     const NextResult result = tracker.next(sample, kStepTimeout);
     ASSERT_EQ(result, NextResult::sample)
         << "waiting for report " << n << " (health " << hmd::tracking::health_name(tracker.health())
-        << ", unplugs " << tracker.usb_counters().unplugs << ", reconnects "
-        << tracker.usb_counters().reconnects << "): " << tracker.last_problem();
+        << ", disconnects " << tracker.counters().disconnects << ", reconnects "
+        << tracker.counters().reconnects << "): " << tracker.last_problem();
     std::string why;
     ASSERT_TRUE(matches(sample, n, why)) << why;
     if (on_sample) on_sample(n, sample);
@@ -273,7 +273,7 @@ class UsbHidGadget : public ::testing::Test {
 };
 std::string UsbHidGadget::setup_error_;
 
-TEST_F(UsbHidGadget, EveryReportInOrderAcrossUnplugAndReplug) {
+TEST_F(UsbHidGadget, EveryReportInOrderAcross20UnplugsAndReplugs) {
   const std::string path = host_device_path();
   ASSERT_TRUE(wait_for([&] { return interface_driver(path) == "usbhid"; }, std::chrono::milliseconds(5000)))
       << "usbhid did not bind to " << path << ":1.0 (driver '" << interface_driver(path) << "')";
@@ -288,73 +288,85 @@ TEST_F(UsbHidGadget, EveryReportInOrderAcrossUnplugAndReplug) {
   EXPECT_EQ(interface_driver(path), "usbfs");  // claimed through libusb now, not usbhid
   std::printf("usb guest: %s\n", tracker->device_description().c_str());
 
-  constexpr std::uint32_t kBefore = 400;
-  constexpr std::uint32_t kAfter = 400;
-  std::atomic<bool> unplugged{false};
+  // 400 reports, then 20 times: unplug (unbind the gadget), re-plug (bind it), 40 more reports.
+  // The sequence runs on through every gap: nothing may be lost but the time the cable was out.
+  constexpr std::uint32_t kFirst = 400;
+  constexpr int kCycles = 20;
+  constexpr std::uint32_t kPerCycle = 40;
+  constexpr std::uint32_t kTotal = kFirst + kCycles * kPerCycle;
+  const auto segment_start = [](int cycle) { return cycle == 0 ? 0U : kFirst + (cycle - 1) * kPerCycle; };
+  const auto segment_end = [](int cycle) { return cycle == 0 ? kFirst : kFirst + cycle * kPerCycle; };
+  std::atomic<int> replugged{0};  // the last cycle whose re-plug is done; kCycles + 1 releases the writer
   std::string writer_error;
   // write() → pose available (the sample's arrival stamp), per report: the USB path's latency.
-  std::vector<std::atomic<double>> written_at(kBefore + kAfter);
-  std::vector<double> arrived_at(kBefore + kAfter, 0.0);
+  std::vector<std::atomic<double>> written_at(kTotal);
+  std::vector<double> arrived_at(kTotal, 0.0);
+  std::vector<bool> first_after_plug(kTotal, false);
   const auto note_arrival = [&](std::uint32_t n, const PoseSample& sample) { arrived_at[n] = sample.time_s; };
   std::thread writer_thread([&] {
     HidgWriter hidg;
-    for (std::uint32_t n = 0; n < kBefore + kAfter && writer_error.empty(); ++n) {
-      if (n == kBefore) {
+    for (int cycle = 0; cycle <= kCycles && writer_error.empty(); ++cycle) {
+      if (cycle > 0) {
         hidg.close_device();  // the gadget is unbound and bound again meanwhile
-        while (!unplugged.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        while (replugged.load() < cycle) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        if (replugged.load() > kCycles) break;  // released: the test gave up
       }
-      if (n == 0 || n == kBefore) writer_error = hidg.open_device(kStepTimeout);
-      if (!writer_error.empty()) break;
-      writer_error = hidg.write_report(hmd::tracking::encode_gazelight_report(fields_for(n)), kStepTimeout);
-      written_at[n].store(hidg.last_write_s());
+      writer_error = hidg.open_device(kStepTimeout);
+      for (std::uint32_t n = segment_start(cycle); n < segment_end(cycle) && writer_error.empty(); ++n) {
+        writer_error = hidg.write_report(hmd::tracking::encode_gazelight_report(fields_for(n)), kStepTimeout);
+        written_at[n].store(hidg.last_write_s());
+      }
     }
   });
   // Whatever happens below, the writer is released and joined (its writes give up after 5 s).
   struct JoinOnExit {
     std::thread& thread;
-    std::atomic<bool>& release;
+    std::atomic<int>& release;
     const std::string& error;
     ~JoinOnExit() {
-      release.store(true);
+      release.store(kCycles + 1);
       if (thread.joinable()) thread.join();
       if (!error.empty()) std::printf("usb guest: writer: %s\n", error.c_str());
     }
-  } join_writer{writer_thread, unplugged, writer_error};
+  } join_writer{writer_thread, replugged, writer_error};
 
   const auto started = std::chrono::steady_clock::now();
-  ASSERT_NO_FATAL_FAILURE(expect_reports(*tracker, 0, kBefore, note_arrival));
-  const double before_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  ASSERT_NO_FATAL_FAILURE(expect_reports(*tracker, 0, kFirst, note_arrival));
+  const double first_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   EXPECT_EQ(tracker->health(), TrackerHealth::ok);
 
-  // Unplug: the gadget leaves the bus; the driver notices and says so.
-  ASSERT_EQ(unbind_gadget(), "");
-  const auto unplug_time = std::chrono::steady_clock::now();
-  EXPECT_TRUE(wait_for([&] { return tracker->health() == TrackerHealth::failed; }, kStepTimeout))
-      << "health " << hmd::tracking::health_name(tracker->health());
-  // Depending on timing the kernel first fails the queued transfers (EPROTO) or reports the device
-  // gone at once; both end the connection with one of these messages.
-  const std::string problem = tracker->last_problem();
-  EXPECT_TRUE(problem.find("the device was unplugged") != std::string::npos ||
-              problem.find("the device stopped responding") != std::string::npos)
-      << problem;
-  EXPECT_EQ(tracker->usb_counters().unplugs, 1U);
-  // Re-plug: bind again; the writer reopens /dev/hidg0 and continues the sequence.
-  ASSERT_EQ(bind_gadget(), "");
-  unplugged.store(true);
-  ASSERT_NO_FATAL_FAILURE(expect_reports(*tracker, kBefore, 1));
-  const double replug_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - unplug_time).count();
-  const auto after_started = std::chrono::steady_clock::now();
-  ASSERT_NO_FATAL_FAILURE(expect_reports(*tracker, kBefore + 1, kAfter - 1, note_arrival));
-  const double after_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - after_started).count();
+  std::vector<double> gaps_s;
+  for (int cycle = 1; cycle <= kCycles; ++cycle) {
+    // Unplug: the gadget leaves the bus; the driver notices and says so.
+    ASSERT_EQ(unbind_gadget(), "");
+    const auto unplug_time = std::chrono::steady_clock::now();
+    EXPECT_TRUE(wait_for([&] { return tracker->health() == TrackerHealth::reconnecting; }, kStepTimeout))
+        << "cycle " << cycle << ": health " << hmd::tracking::health_name(tracker->health());
+    // Depending on timing the kernel first fails the queued transfers (EPROTO) or reports the device
+    // gone at once; both end the connection with one of these messages.
+    const std::string problem = tracker->last_problem();
+    EXPECT_TRUE(problem.find("the device was unplugged") != std::string::npos ||
+                problem.find("the device stopped responding") != std::string::npos)
+        << problem;
+    EXPECT_EQ(tracker->counters().disconnects, static_cast<std::uint64_t>(cycle));
+    // Re-plug: bind again; the writer reopens /dev/hidg0 and continues the sequence.
+    ASSERT_EQ(bind_gadget(), "");
+    replugged.store(cycle);
+    ASSERT_NO_FATAL_FAILURE(expect_reports(*tracker, segment_start(cycle), 1)) << "cycle " << cycle;
+    first_after_plug[segment_start(cycle)] = true;
+    gaps_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - unplug_time).count());
+    ASSERT_NO_FATAL_FAILURE(expect_reports(*tracker, segment_start(cycle) + 1, kPerCycle - 1, note_arrival))
+        << "cycle " << cycle;
+    EXPECT_EQ(tracker->counters().reconnects, static_cast<std::uint64_t>(cycle));
+  }
   writer_thread.join();
   EXPECT_EQ(writer_error, "");
   std::vector<double> latencies_ms;
-  for (std::uint32_t n = 0; n < kBefore + kAfter; ++n) {
-    if (n != kBefore) latencies_ms.push_back((arrived_at[n] - written_at[n].load()) * 1000.0);
+  for (std::uint32_t n = 0; n < kTotal; ++n) {
+    if (!first_after_plug[n]) latencies_ms.push_back((arrived_at[n] - written_at[n].load()) * 1000.0);
   }
   std::sort(latencies_ms.begin(), latencies_ms.end());
+  std::sort(gaps_s.begin(), gaps_s.end());
   std::printf(
       "usb guest: write() to pose available: p50 %.3f ms, p99 %.3f ms, max %.3f ms (%zu reports, TCG)\n",
       latencies_ms[latencies_ms.size() / 2], latencies_ms[latencies_ms.size() * 99 / 100],
@@ -363,16 +375,18 @@ TEST_F(UsbHidGadget, EveryReportInOrderAcrossUnplugAndReplug) {
   EXPECT_EQ(tracker->health(), TrackerHealth::ok);
   const auto counters = tracker->counters();
   const auto usb = tracker->usb_counters();
-  EXPECT_EQ(counters.samples, kBefore + kAfter);
+  EXPECT_EQ(counters.samples, kTotal);
   EXPECT_EQ(counters.rejected_records, 0U);
   EXPECT_EQ(counters.framing_faults, 0U);  // no sequence gap
   EXPECT_EQ(usb.lost_reports, 0U);
-  EXPECT_EQ(usb.reconnects, 1U);
+  EXPECT_EQ(counters.disconnects, static_cast<std::uint64_t>(kCycles));
+  EXPECT_EQ(counters.reconnects, static_cast<std::uint64_t>(kCycles));
   EXPECT_EQ(counters.dropped_samples, 0U);
   std::printf(
-      "usb guest: %u reports in %.2f s (%.0f/s) before the unplug, %u in %.2f s (%.0f/s) after; unplug "
-      "to first report after re-plug %.2f s; zero-length transfers skipped %llu, io errors %llu\n",
-      kBefore, before_s, kBefore / before_s, kAfter - 1, after_s, (kAfter - 1) / after_s, replug_s,
+      "usb guest: %u reports in %.2f s (%.0f/s) before the first unplug; %d unplugs and re-plugs, %u reports "
+      "after each; unplug to first report after re-plug: median %.2f s, max %.2f s; zero-length transfers "
+      "skipped %llu, io errors %llu\n",
+      kFirst, first_s, kFirst / first_s, kCycles, kPerCycle, gaps_s[gaps_s.size() / 2], gaps_s.back(),
       static_cast<unsigned long long>(usb.zero_length_transfers),
       static_cast<unsigned long long>(counters.io_errors));
 

@@ -1,11 +1,14 @@
 // The Flock of Birds driver against the bird emulator on a real pseudo-terminal pair: decoded poses
 // equal the emulated ones (every supported format, scalings 36/72/144, group mode), faults are
-// resynchronised and counted, stalls are reported, non-birds give clear errors, exit puts the
-// flock to sleep. All waits are bounded; nothing asserts on timing.
+// resynchronised and counted, stalls are reported, a pulled cable is reconnected (100 times over),
+// non-birds give clear errors, exit puts the flock to sleep. All waits are bounded; nothing asserts
+// on timing.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <ostream>
 #include <vector>
 
@@ -294,6 +297,126 @@ TEST(FlockDriver, DestroyingWhileStalledDoesNotHang) {
   EXPECT_EQ(bytes.back(), 'G');
 }
 
+// A pose for every index up to 31,000 records with its own position, so samples from many
+// connections can be matched to their records (default_emulated_pose repeats after 4,096).
+EmulatedPose unique_pose(int /*address*/, std::uint64_t index) {
+  const double i = static_cast<double>(index);
+  EmulatedPose pose;
+  pose.position_in = {-30.0 + std::fmod(0.31 * i, 60.0),
+                      -25.0 + std::fmod(0.31 * std::floor(i / 194.0), 50.0),
+                      -8.0 + 10.0 * std::cos(0.037 * i)};
+  pose.angles_deg = {170.0 * std::sin(0.021 * i), 80.0 * std::sin(0.013 * i + 0.3),
+                     150.0 * std::cos(0.017 * i)};
+  return pose;
+}
+
+// A stable device path for one test: a symlink the emulator re-points at each new pty.
+std::string link_path_for(const std::string& name) {
+  const auto path =
+      std::filesystem::temp_directory_path() / ("gazelight-bird-" + std::to_string(::getpid()) + "-" + name);
+  std::filesystem::remove(path);
+  return path.string();
+}
+
+// Drains next() until the tracker reports `health` (bounded), then what is still queued; returns
+// the samples drained.
+std::vector<PoseSample> drain_until(hmd::tracking::Tracker& tracker, TrackerHealth health) {
+  std::vector<PoseSample> drained;
+  const auto deadline = std::chrono::steady_clock::now() + kWait;
+  while (tracker.health() != health && std::chrono::steady_clock::now() < deadline) {
+    PoseSample s;
+    if (tracker.next(s, std::chrono::milliseconds(20)) == NextResult::sample) drained.push_back(s);
+  }
+  // What the driver published before the change is still queued: it belongs to the time before.
+  PoseSample s;
+  while (tracker.next(s, std::chrono::milliseconds(0)) == NextResult::sample) drained.push_back(s);
+  return drained;
+}
+
+// Pulls and re-plugs the emulated cable `cycles` times. After each re-plug the pose stream must be
+// back, from the new connection, with consecutive records (nothing lost but what was in flight
+// when the cable went); the counters count every disconnect and reconnection.
+void unplug_and_replug(bool stream, int cycles) {
+  BirdEmulatorOptions options;
+  options.pose_source = unique_pose;
+  options.link_path = link_path_for(stream ? "stream" : "point");
+  auto emulator = start_emulator(options);
+  ASSERT_TRUE(emulator);
+  FlockOfBirdsConfig config = test_config(*emulator);
+  config.stream = stream;
+  config.reconnect_interval = std::chrono::milliseconds(20);
+  auto opened = FlockOfBirdsTracker::open(config);
+  ASSERT_TRUE(opened) << opened.error().message;
+  auto& tracker = **opened;
+  std::vector<std::vector<PoseSample>> segments{collect(tracker, 5)};
+  ASSERT_EQ(segments.back().size(), 5u);
+  for (int cycle = 1; cycle <= cycles; ++cycle) {
+    emulator->unplug();
+    std::vector<PoseSample> tail = drain_until(tracker, TrackerHealth::reconnecting);
+    segments.back().insert(segments.back().end(), tail.begin(), tail.end());
+    ASSERT_EQ(tracker.health(), TrackerHealth::reconnecting)
+        << "cycle " << cycle << ": " << tracker.last_problem();
+    EXPECT_NE(tracker.last_problem().find(emulator->device_path()), std::string::npos)
+        << tracker.last_problem();
+    EXPECT_EQ(tracker.counters().disconnects, static_cast<std::uint64_t>(cycle));
+    std::string error;
+    ASSERT_TRUE(emulator->replug(&error)) << error;
+    segments.push_back(collect(tracker, 5));
+    ASSERT_EQ(segments.back().size(), 5u)
+        << "cycle " << cycle << ": no pose stream after the re-plug ("
+        << hmd::tracking::health_name(tracker.health()) << "): " << tracker.last_problem();
+    EXPECT_EQ(tracker.health(), TrackerHealth::ok) << "cycle " << cycle;
+  }
+  const auto counters = tracker.counters();
+  opened->reset();
+  EXPECT_EQ(counters.disconnects, static_cast<std::uint64_t>(cycles));
+  EXPECT_EQ(counters.reconnects, static_cast<std::uint64_t>(cycles));
+  EXPECT_EQ(counters.rejected_records, 0u);
+  const auto sent = emulator->sent_records();
+  for (std::size_t c = 0; c < segments.size(); ++c) {
+    const std::vector<std::size_t> matched = match_samples(segments[c], sent, 1);
+    ASSERT_EQ(matched.size(), segments[c].size()) << "connection " << c;
+    for (const std::size_t index : matched) {
+      EXPECT_EQ(sent[index].connection, static_cast<int>(c))
+          << "a sample of connection " << c << " came from another";
+    }
+  }
+}
+
+TEST(FlockDriver, StreamComesBackAfterEachOf100CablePulls) {
+  unplug_and_replug(true, 100);
+}
+
+TEST(FlockDriver, PointModeComesBackAfterCablePulls) {
+  unplug_and_replug(false, 5);
+}
+
+TEST(FlockDriver, WithoutReconnectionAPulledCableFailsTheTracker) {
+  BirdEmulatorOptions options;
+  options.link_path = link_path_for("no-reconnect");
+  auto emulator = start_emulator(options);
+  ASSERT_TRUE(emulator);
+  FlockOfBirdsConfig config = test_config(*emulator);
+  config.reconnect_interval = std::chrono::milliseconds(0);
+  auto opened = FlockOfBirdsTracker::open(config);
+  ASSERT_TRUE(opened) << opened.error().message;
+  auto& tracker = **opened;
+  ASSERT_EQ(collect(tracker, 3).size(), 3u);
+  emulator->unplug();
+  (void)drain_until(tracker, TrackerHealth::failed);
+  ASSERT_EQ(tracker.health(), TrackerHealth::failed);
+  EXPECT_NE(tracker.last_problem().find("hung up"), std::string::npos) << tracker.last_problem();
+  // The stream has ended: next() says so instead of waiting.
+  PoseSample s;
+  NextResult result = NextResult::sample;
+  for (int i = 0; i < 1000 && result == NextResult::sample; ++i)
+    result = tracker.next(s, std::chrono::milliseconds(100));
+  EXPECT_EQ(result, NextResult::ended);
+  ASSERT_TRUE(emulator->replug());
+  EXPECT_EQ(tracker.health(), TrackerHealth::failed);
+  EXPECT_EQ(tracker.counters().reconnects, 0u);
+}
+
 TEST(FlockDriver, PointModeRequestsEachRecord) {
   auto emulator = start_emulator();
   ASSERT_TRUE(emulator);
@@ -363,6 +486,14 @@ TEST(FlockDriver, SpecParsing) {
   EXPECT_EQ(config->bird_count, 2);
   EXPECT_FALSE(config->stream);
   EXPECT_EQ(config->stall_timeout, std::chrono::milliseconds(400));
+  EXPECT_EQ(config->reconnect_interval, std::chrono::milliseconds(250));
+  auto never = parse_flock_of_birds_spec("/dev/ttyS0,reconnect_ms=0");
+  ASSERT_TRUE(never) << never.error().message;
+  EXPECT_EQ(never->reconnect_interval, std::chrono::milliseconds(0));
+  auto bad_reconnect = parse_flock_of_birds_spec("/dev/ttyS0,reconnect_ms=5");
+  ASSERT_FALSE(bad_reconnect);
+  EXPECT_NE(bad_reconnect.error().message.find("reconnect_ms=5 is not valid"), std::string::npos)
+      << bad_reconnect.error().message;
   auto defaults = parse_flock_of_birds_spec("/dev/ttyS0");
   ASSERT_TRUE(defaults);
   EXPECT_EQ(defaults->baud, 38400);

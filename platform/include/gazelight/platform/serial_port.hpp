@@ -37,6 +37,10 @@ class SerialPort {
   Status write_all(std::span<const std::uint8_t> bytes, std::chrono::milliseconds timeout);
   /// Throws away received bytes not yet read.
   Status discard_input();
+  /// Closes the device now (after a hang-up, so a re-plugged one can be opened); every later call
+  /// fails until a newly opened port is assigned.
+  void close();
+  bool is_open() const { return fd_ >= 0; }
 
   const std::string& path() const { return path_; }
   int baud() const { return baud_; }

@@ -6,8 +6,12 @@
 // decodes records (resynchronising on the phasing bit), stamps them with the monotonic clock and
 // hands them over through a SampleChannel. In STREAM mode the bird sends continuously; in POINT
 // mode the thread requests each record. No record for `stall_timeout` → health `stalled` (counted;
-// it recovers when records return). Destruction stops the thread (it never waits longer than
-// `poll_slice` for the device), stops streaming (POINT) and puts the flock to sleep (SLEEP).
+// it recovers when records return). When the port fails (a USB serial adapter unplugged, the far end
+// of a pty closed, an I/O error) the health turns `reconnecting`: the thread reopens the device path
+// every `reconnect_interval`, configures and probes the flock again as at opening, and resumes — a
+// re-plugged adapter or a power-cycled bird costs only the gap. Destruction stops the thread (it
+// never waits longer than `poll_slice` for the device), stops streaming (POINT) and puts the flock
+// to sleep (SLEEP).
 #pragma once
 
 #include <atomic>
@@ -49,11 +53,14 @@ struct FlockOfBirdsConfig {
   std::chrono::milliseconds answer_timeout{1000};    ///< for the POINT probe when opening
   std::chrono::milliseconds stall_timeout{250};      ///< no record for this long → stalled
   std::chrono::milliseconds poll_slice{20};          ///< reader thread's longest wait on the port
+  /// After the port fails, how often the device is reopened; 0: never (the tracker fails).
+  std::chrono::milliseconds reconnect_interval{250};
 };
 
 /// Parses the part of a source after "fob:": DEVICE[,baud=N][,hemisphere=forward|aft|upper|lower|
 /// left|right][,range=36|72|144|standard|ert][,mode=pos-angles|pos-quat|pos-matrix][,birds=N]
-/// [,report=stream|point][,stall_ms=N]. Errors name the option and the allowed values.
+/// [,report=stream|point][,stall_ms=N][,reconnect_ms=N]. Errors name the option and the allowed
+/// values.
 Result<FlockOfBirdsConfig> parse_flock_of_birds_spec(std::string_view spec);
 
 class FlockOfBirdsTracker final : public hmd::tracking::Tracker {
@@ -72,7 +79,7 @@ class FlockOfBirdsTracker final : public hmd::tracking::Tracker {
   std::string last_problem() const override;
 
   /// Whether the port let the driver pulse RTS (pseudo-terminals do not).
-  bool hardware_reset_done() const { return hardware_reset_done_; }
+  bool hardware_reset_done() const { return hardware_reset_done_.load(); }
 
   FlockOfBirdsTracker(const FlockOfBirdsConfig& config, platform::SerialPort port);
 
@@ -80,6 +87,13 @@ class FlockOfBirdsTracker final : public hmd::tracking::Tracker {
   Status configure();
   Status probe();
   void reader_loop();
+  /// Reads and publishes records until stopped (true) or the port fails (false).
+  bool stream_records();
+  /// Reopens, reconfigures and probes the device until it answers (true) or the tracker is
+  /// stopped (false).
+  bool reconnect();
+  /// Sleeps for `duration` in `poll_slice` steps; false when stopped meanwhile.
+  bool pause(std::chrono::milliseconds duration) const;
   /// Decodes one framed record and publishes it; false when the record was rejected.
   bool handle_record(std::span<const std::uint8_t> record, double arrival_s);
   void note_problem(const std::string& text);
@@ -90,7 +104,7 @@ class FlockOfBirdsTracker final : public hmd::tracking::Tracker {
   platform::SerialPort port_;
   hmd::tracking::BirdRecordFramer framer_;
   hmd::tracking::SampleChannel channel_;
-  bool hardware_reset_done_ = false;
+  std::atomic<bool> hardware_reset_done_{false};  // set again by a reconnection
 
   mutable std::mutex state_mutex_;  // guards the three members below
   hmd::tracking::TrackerCounters counters_;

@@ -16,12 +16,13 @@
 namespace gazelight::hmd::tracking {
 
 enum class TrackerHealth : std::uint8_t {
-  starting,  ///< opened, no sample yet
-  ok,        ///< samples arriving
-  stalled,   ///< no sample for longer than the driver's stall timeout; may recover by itself
-  failed,    ///< the device failed (I/O error, unplugged); last_problem() says why
-  ended,     ///< a finite source (replay) has delivered everything
-  stopped,   ///< shut down
+  starting,      ///< opened, no sample yet
+  ok,            ///< samples arriving
+  stalled,       ///< no sample for longer than the driver's stall timeout; may recover by itself
+  failed,        ///< the device failed for good (I/O error, no reconnection); last_problem() says why
+  reconnecting,  ///< the device went away (unplugged, hung up); the driver is looking for it again
+  ended,         ///< a finite source (replay) has delivered everything
+  stopped,       ///< shut down
 };
 
 const char* health_name(TrackerHealth health);
@@ -35,6 +36,8 @@ struct TrackerCounters {
   std::uint64_t stalls = 0;            ///< times the tracker went quiet past the stall timeout
   std::uint64_t io_errors = 0;         ///< failed reads or writes
   std::uint64_t dropped_samples = 0;   ///< samples overwritten before next() read them (consumer slow)
+  std::uint64_t disconnects = 0;  ///< times the device went away (unplugged, hung up, stopped responding)
+  std::uint64_t reconnects = 0;   ///< times it was opened and answering again afterwards
 
   /// Everything that indicates the device or link misbehaved (dropped_samples is the consumer's doing).
   std::uint64_t faults() const { return framing_faults + rejected_records + stalls + io_errors; }

@@ -10,7 +10,7 @@
 //
 // Unplug (transfers end with "no device", nine fail in a row, or libusb's hotplug callback reports
 // the device left):
-// health `failed` with last_problem() saying so; the thread then looks for the device again every
+// health `reconnecting` with last_problem() saying so; the thread then looks for the device again every
 // `reconnect_interval` with a fresh libusb context — polling, because libusb's udev backend only
 // learns of arrivals through udevd, which boards running busybox/mdev (and the HIL guest) lack.
 // When it is back the driver claims it again and health returns to `ok`.
@@ -66,13 +66,12 @@ Result<UsbTrackerConfig> parse_usb_tracker_spec(std::string_view spec);
 std::unique_ptr<UsbReportDecoder> make_usb_report_decoder(const UsbTrackerConfig& config);
 
 /// USB-specific counts, beside the common TrackerCounters (where malformed reports are
-/// rejected_records, failed transfers io_errors and sequence gaps framing_faults).
+/// rejected_records, failed transfers io_errors, sequence gaps framing_faults, unplugs disconnects
+/// and claims after a re-plug reconnects).
 struct UsbTrackerCounters {
   std::uint64_t zero_length_transfers = 0;  ///< empty transfers skipped
   std::uint64_t lost_reports = 0;           ///< reports missing according to the sequence counter
   std::uint64_t device_faults = 0;          ///< reports the device itself flagged as faulty
-  std::uint64_t unplugs = 0;                ///< times the device went away (or stopped responding)
-  std::uint64_t reconnects = 0;             ///< times it was claimed again afterwards
 };
 
 class UsbConnection;
