@@ -178,6 +178,8 @@ void register_track_command(CLI::App& app, int& exit_code) {
   CLI::App* record = track->add_subcommand("record", "Record a trace file (.csv or .jsonl) for replay:FILE");
   record->add_option("SOURCE", record_options->source, source_help)->required();
   record->add_option("--out", record_options->out, "Trace file to write (.csv or .jsonl)")->required();
+  record->add_option("--format", record_options->format,
+                     "csv or jsonl (default: from --out's extension; needed for /dev/stdout)");
   record->add_option("--count", record_options->count, "Record N samples")
       ->check(whole_number(1, 1000000000));
   record->add_option("--seconds", record_options->seconds, "Record S seconds")->check(positive_number());

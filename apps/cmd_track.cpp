@@ -10,6 +10,7 @@
 
 #include <gazelight/hmd/tracking/trace.hpp>
 #include <gazelight/hmd/tracking/tracker.hpp>
+#include <gazelight/platform/file_output.hpp>
 
 #include "cmd_track.hpp"
 #include "run_tracker_source.hpp"
@@ -140,9 +141,19 @@ int run_track_record(const TrackRecordOptions& options) {
     std::fprintf(stderr, "gazelight track record: give exactly one of --count N or --seconds S\n");
     return kExitBadInput;
   }
-  auto format = hmd::tracking::trace_format_for_path(options.out);
+  Result<hmd::tracking::TraceFormat> format = hmd::tracking::TraceFormat::csv;
+  if (options.format == "csv") {
+    format = hmd::tracking::TraceFormat::csv;
+  } else if (options.format == "jsonl") {
+    format = hmd::tracking::TraceFormat::json_lines;
+  } else if (options.format.empty()) {
+    format = hmd::tracking::trace_format_for_path(options.out);
+  } else {
+    format = Error{"--format '" + options.format + "': expected csv or jsonl"};
+  }
   if (!format) {
-    std::fprintf(stderr, "gazelight track record: %s\n", format.error().message.c_str());
+    std::fprintf(stderr, "gazelight track record: %s%s\n", format.error().message.c_str(),
+                 options.format.empty() ? ", or --format csv|jsonl" : "");
     return kExitBadInput;
   }
   OpenedTracker opened = open_source(options.source);
@@ -151,6 +162,12 @@ int run_track_record(const TrackRecordOptions& options) {
     return opened.exit_code;
   }
   Tracker& tracker = *opened.tracker;
+  // Checked once the source is open, so a replay's own trace counts as an input: an output that
+  // is a directory or the trace being replayed is bad input, not a failed write.
+  if (Result<platform::OutputTarget> target = platform::check_output_path(options.out); !target) {
+    std::fprintf(stderr, "gazelight track record: %s\n", target.error().message.c_str());
+    return kExitBadInput;
+  }
   auto writer = hmd::tracking::TraceWriter::create(options.out, *format);
   if (!writer) {
     std::fprintf(stderr, "gazelight track record: %s\n", writer.error().message.c_str());

@@ -19,6 +19,8 @@ struct TrackShowOptions {
 struct TrackRecordOptions {
   std::string source;
   std::string out;
+  /// "csv" or "jsonl"; empty: from --out's extension (needed for a name without one, /dev/stdout).
+  std::string format;
   long count = 0;
   double seconds = 0.0;
   double timeout_s = 5.0;

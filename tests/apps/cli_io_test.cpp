@@ -3,8 +3,10 @@
 // an input file as outputs; the scene memory budget; number overflow and repeated keys in JSON inputs.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -144,10 +146,32 @@ TEST_F(CliIo, TrackRecordStreamsToAFifoAndRefusesItsOwnInput) {
   const std::string before = slurp(trace);
   const test::CliRun same =
       run("track record replay:" + q(trace) + ",speed=max --out " + q(trace) + " --count 2");
-  EXPECT_NE(same.exit_code, 0);
+  EXPECT_EQ(same.exit_code, 2) << "refusing its own input is bad input";
   EXPECT_THAT(same.err, HasSubstr(trace.string() + " is the trace file being read"));
   EXPECT_EQ(slurp(trace), before);
   EXPECT_FALSE(fs::exists(trace.string() + ".partial"));
+}
+
+TEST_F(CliIo, TrackRecordToStandardOutputTakesItsFormatFromTheOption) {
+  const fs::path trace =
+      write("in.csv", "t,x,y,z,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n0.01,0,0,0,1,0,0,0\n0.02,0,0,0,1,0,0,0\n");
+  const std::string source = "track record replay:" + q(trace) + ",speed=max --count 2 --out /dev/stdout";
+  const test::CliRun unnamed = run(source);
+  EXPECT_EQ(unnamed.exit_code, 2);
+  EXPECT_THAT(unnamed.err, HasSubstr("/dev/stdout: unknown trace format"));
+  EXPECT_THAT(unnamed.err, HasSubstr("--format csv|jsonl"));
+  const test::CliRun lines = run(source + " --format jsonl");
+  EXPECT_EQ(lines.exit_code, 0) << lines.err;
+  // Two JSON lines on standard output, the summary on standard error.
+  EXPECT_EQ(std::count(lines.out.begin(), lines.out.end(), '\n'), 2) << lines.out;
+  EXPECT_THAT(lines.out, HasSubstr("\"quaternion\""));
+  EXPECT_THAT(lines.err, HasSubstr("2 samples"));
+  const test::CliRun csv = run(source + " --format csv");
+  EXPECT_EQ(csv.exit_code, 0) << csv.err;
+  EXPECT_THAT(csv.out, HasSubstr("t,x,y,z,qw,qx,qy,qz"));
+  const test::CliRun wrong = run(source + " --format xml");
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_THAT(wrong.err, HasSubstr("--format 'xml': expected csv or jsonl"));
 }
 
 TEST_F(CliIo, AFailedRunLeavesNoOutputFolder) {
