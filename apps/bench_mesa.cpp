@@ -64,8 +64,7 @@ struct EyeState {
   glm::vec3 position{0.0f};
   std::vector<GlLight> lights;
   std::vector<glm::mat4> object_world;
-  std::vector<glm::vec3> world_centres;  // per object, its bounding box's centre
-  std::vector<float> brightness;         // per object (FrameLoop::object_brightness())
+  std::vector<float> brightness;  // per object (FrameLoop::object_brightness())
 };
 
 GLenum depth_func(raster::DepthFunc f) {
@@ -111,8 +110,6 @@ class MesaScene {
       has_head_lamp_ = true;
       head_lamp_ = engine::head_lamp_light(*desc.head_lamp);
     }
-    for (const scene::SceneObject& object : s.objects)
-      local_centres_.push_back(scene::compute_bounds(s.meshes[object.mesh]).centre());
     size_t most_colors = 0;
     for (const scene::SceneObject& object : s.objects)
       most_colors = std::max(most_colors, object.vertex_colors.size());
@@ -141,11 +138,9 @@ class MesaScene {
     if (has_head_lamp_)
       out.lights.push_back({engine::scaled_light(head_lamp_, -loop_.head_lamp_intensity()), true});
     out.object_world.clear();
-    out.world_centres.clear();
     out.brightness.clear();
     for (uint32_t i = 0; i < s.objects.size(); ++i) {
       out.object_world.push_back(loop_.graph().world(i));
-      out.world_centres.emplace_back(loop_.graph().world(i) * glm::vec4(local_centres_[i], 1.0f));
       out.brightness.push_back(loop_.object_brightness(i));
     }
   }
@@ -195,7 +190,7 @@ class MesaScene {
       lighting::load_gl_light(GL_LIGHT0 + static_cast<GLenum>(i), e.lights[i].light);
     }
     // The frame loop's order, so both sides reject the same hidden pixels early.
-    for (const scene::DrawItem& item : draw_order_.sort(e.position, e.world_centres))
+    for (const scene::DrawItem& item : draw_order_.sort(e.position, e.object_world))
       draw_object(e, item.object);
   }
 
@@ -221,22 +216,9 @@ class MesaScene {
     const scene::Mesh& mesh = s.meshes[object.mesh];
     const bool lit = material.has_value() && !loop_.is_luminous(index);
     if (lit) {
-      glEnable(GL_LIGHTING);
-      // Colour material off while the material is set: GL ignores glMaterial for tracked terms.
-      glDisable(GL_COLOR_MATERIAL);
-      lighting::load_gl_material(GL_FRONT, material->front);
-      lighting::load_gl_material(GL_BACK, material->back);
       glEnableClientState(GL_NORMAL_ARRAY);
       glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
-      // With colour material the vertex colours (or the object colour) are the current colour.
-      lighting::load_gl_color_material(object.color_material);
-      if (object.color_material.enabled && !object.vertex_colors.empty()) {
-        glEnableClientState(GL_COLOR_ARRAY);
-        glColorPointer(4, GL_FLOAT, 0, object.vertex_colors.data());
-      } else {
-        glDisableClientState(GL_COLOR_ARRAY);
-        glColor4f(object.color.r, object.color.g, object.color.b, object.color.a);
-      }
+      lighting::load_gl_lit_surface(*material, object.color_material, object.vertex_colors, object.color);
     } else {
       glDisable(GL_COLOR_MATERIAL);
       glDisable(GL_LIGHTING);
@@ -319,7 +301,6 @@ class MesaScene {
   } probe_;
   bool has_head_lamp_ = false;
   lighting::Light head_lamp_;
-  std::vector<glm::vec3> local_centres_;
   scene::DrawOrder draw_order_;
   std::vector<GLuint> textures_;
   std::vector<glm::vec4> scaled_colors_;  // vertex colours at an object's brightness

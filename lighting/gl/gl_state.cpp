@@ -64,4 +64,20 @@ void load_gl_color_material(const ColorMaterial& color_material) {
   }
 }
 
+void load_gl_lit_surface(const Material& material, const ColorMaterial& color_material,
+                         std::span<const glm::vec4> vertex_colors, const glm::vec4& color) {
+  glEnable(GL_LIGHTING);
+  glDisable(GL_COLOR_MATERIAL);
+  load_gl_material(GL_FRONT, material.front);
+  load_gl_material(GL_BACK, material.back);
+  load_gl_color_material(color_material);
+  if (color_material.enabled && !vertex_colors.empty()) {
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(4, GL_FLOAT, 0, vertex_colors.data());
+  } else {
+    glDisableClientState(GL_COLOR_ARRAY);
+    glColor4f(color.r, color.g, color.b, color.a);
+  }
+}
+
 }  // namespace gazelight::lighting

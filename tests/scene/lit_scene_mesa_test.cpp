@@ -66,20 +66,7 @@ std::vector<uint8_t> render_with_mesa(const scene::Scene& scene) {
                     size_t index_count) {
       EXPECT_TRUE(material.has_value()) << "the comparison scene lights every object";
       if (!material) return;
-      glEnable(GL_LIGHTING);
-      // Colour material off while the material is set: GL ignores glMaterial for tracked terms.
-      glDisable(GL_COLOR_MATERIAL);
-      lighting::load_gl_material(GL_FRONT, material->front);
-      lighting::load_gl_material(GL_BACK, material->back);
-      // Colour material: the vertex colours (or the object colour) are the current colour.
-      lighting::load_gl_color_material(object.color_material);
-      if (object.color_material.enabled && !object.vertex_colors.empty()) {
-        glEnableClientState(GL_COLOR_ARRAY);
-        glColorPointer(4, GL_FLOAT, 0, object.vertex_colors.data());
-      } else {
-        glDisableClientState(GL_COLOR_ARRAY);
-        glColor4f(object.color.r, object.color.g, object.color.b, object.color.a);
-      }
+      lighting::load_gl_lit_surface(*material, object.color_material, object.vertex_colors, object.color);
       glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count), GL_UNSIGNED_INT,
                      mesh.indices.data() + first_index);
     };

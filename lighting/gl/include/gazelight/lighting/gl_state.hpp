@@ -5,6 +5,10 @@
 
 #include <GL/gl.h>
 
+#include <span>
+
+#include <glm/vec4.hpp>
+
 #include "gazelight/lighting/types.hpp"
 
 namespace gazelight::lighting {
@@ -22,5 +26,13 @@ void load_gl_light_model(const LightModel& model);
 /// Sets glColorMaterial's face and mode and enables or disables GL_COLOR_MATERIAL. Enabling copies
 /// the current colour into the tracked terms, so set the material (with it disabled) first.
 void load_gl_color_material(const ColorMaterial& color_material);
+
+/// The state of one lit draw, in the order GL needs: lighting on, colour material off while both
+/// faces' materials are set (GL ignores glMaterial for the terms it tracks), then colour material
+/// as `color_material` says. The current colour it tracks is the per-vertex `vertex_colors` (as the
+/// colour array) when colour material is on and there are some, else `color`; the colour array is
+/// disabled otherwise.
+void load_gl_lit_surface(const Material& material, const ColorMaterial& color_material,
+                         std::span<const glm::vec4> vertex_colors, const glm::vec4& color);
 
 }  // namespace gazelight::lighting
