@@ -102,10 +102,6 @@ Status FrameLoop::configure(const scene::SceneGraphDesc& desc) {
   }
 
   luminous_.assign(object_count, 0);
-  local_centres_.clear();
-  for (const scene::SceneObject& object : scene_.objects) {
-    local_centres_.push_back(scene::compute_bounds(scene_.meshes[object.mesh]).centre());
-  }
   for (const scene::LuminousDesc& l : desc.luminous) {
     const int node = graph_.find(l.object);
     if (node < 0 || static_cast<size_t>(node) >= object_count) {
@@ -154,7 +150,6 @@ Status FrameLoop::configure(const scene::SceneGraphDesc& desc) {
   flare_strength_.assign(flares_.size(), 0.0f);
   if (Status status = set_render_threads(1); !status.ok()) return Error{file + ": " + status.error().message};
 
-  world_centres_.resize(object_count);
   eye_lights_.resize(light_count + (has_head_lamp_ ? 1 : 0));
   // Validate the lights once (prepare() reuses its buffers afterwards, so frames allocate nothing).
   lighting::SurfaceState surface;
@@ -312,9 +307,8 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
     raster::clear_color(target, background, &viewport);
     if (target.depth.values != nullptr) raster::clear_depth(target, 1.0, &viewport);
   }
-  for (size_t i = 0; i < world_centres_.size(); ++i)
-    world_centres_[i] = glm::vec3(graph_.world(i) * glm::vec4(local_centres_[i], 1.0f));
-  const std::span<const scene::DrawItem> order = draw_order_.sort(camera.position, world_centres_);
+  const std::span<const scene::DrawItem> order =
+      draw_order_.sort(camera.position, graph_.worlds().first(scene_.objects.size()));
   t.raster_ms += elapsed_ms(start);
   for (const scene::DrawItem& item : order)
     draw_object(item.object, view, projection, target, viewport, t, stats);

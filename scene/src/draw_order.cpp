@@ -1,7 +1,10 @@
 #include "gazelight/scene/draw_order.hpp"
 
 #include <algorithm>
+
 #include <glm/geometric.hpp>
+
+#include "gazelight/scene/mesh.hpp"
 
 namespace gazelight::scene {
 namespace {
@@ -38,15 +41,17 @@ DrawOrder::DrawOrder(const Scene& scene) {
     const ObjectRenderState& render = scene.objects[i].render;
     (render.blend == raster::BlendMode::kOff ? opaque_ : blended_).push_back(i);
     if (render.blend == raster::BlendMode::kOff && !order_independent(render)) opaque_reorderable_ = false;
+    local_centres_.push_back(compute_bounds(scene.meshes[scene.objects[i].mesh]).centre());
   }
   items_.resize(scene.objects.size());
 }
 
 std::span<const DrawItem> DrawOrder::sort(const glm::vec3& camera_position,
-                                          std::span<const glm::vec3> world_centres) {
+                                          std::span<const glm::mat4> object_worlds) {
   size_t count = 0;
   auto item = [&](uint32_t object) {
-    const glm::vec3 offset = world_centres[object] - camera_position;
+    const glm::vec3 centre(object_worlds[object] * glm::vec4(local_centres_[object], 1.0f));
+    const glm::vec3 offset = centre - camera_position;
     return DrawItem{object, glm::dot(offset, offset)};
   };
   for (const uint32_t object : opaque_) items_[count++] = item(object);

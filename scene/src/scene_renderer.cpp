@@ -16,11 +16,7 @@ uint8_t to_byte(float channel) {
 
 SceneRenderer::SceneRenderer(const Scene& scene)
     : scene_(scene), draw_order_(scene), drawer_(scene), eye_lights_(scene.lighting.lights.size()) {
-  for (const SceneObject& object : scene.objects) {
-    const glm::mat4 model = object.transform.matrix();
-    model_matrices_.push_back(model);
-    world_centres_.emplace_back(model * glm::vec4(compute_bounds(scene.meshes[object.mesh]).centre(), 1.0f));
-  }
+  for (const SceneObject& object : scene.objects) model_matrices_.push_back(object.transform.matrix());
 }
 
 void SceneRenderer::render(const hmd::Camera& camera, const raster::RenderTarget& target,
@@ -41,7 +37,7 @@ void SceneRenderer::render(const hmd::Camera& camera, const raster::RenderTarget
   for (size_t i = 0; i < eye_lights_.size(); ++i) {
     eye_lights_[i] = lighting::light_to_eye(scene_.lighting.lights[i], view);
   }
-  for (const DrawItem& item : draw_order_.sort(camera.position, world_centres_)) {
+  for (const DrawItem& item : draw_order_.sort(camera.position, model_matrices_)) {
     const ObjectDraw draw = drawer_.prepare(item.object, model_matrices_[item.object], view, projection,
                                             viewport, eye_lights_, options_);
     for (const DrawCall& call : draw.calls)

@@ -175,8 +175,6 @@ class FrameLoop {
   // Per-frame scratch, sized by create().
   glm::mat4 camera_world_{1.0f};
   std::vector<lighting::Light> eye_lights_;
-  std::vector<glm::vec3> local_centres_;
-  std::vector<glm::vec3> world_centres_;
   scene::DrawOrder draw_order_;
   scene::ObjectDrawer drawer_;
 };

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,8 @@ class SceneGraph {
 
   size_t size() const { return parent_.size(); }
   const glm::mat4& world(size_t node) const { return world_[node]; }
+  /// Every node's world matrix; the scene's objects are nodes 0 … object count − 1.
+  std::span<const glm::mat4> worlds() const { return world_; }
   int parent(size_t node) const { return parent_[node]; }
   /// The node of a name (an object's or a group node's), or −1.
   int find(const std::string& name) const;

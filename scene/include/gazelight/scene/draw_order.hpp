@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "gazelight/scene/scene.hpp"
@@ -40,12 +41,13 @@ bool order_independent(const ObjectRenderState& state);
 class DrawOrder {
  public:
   DrawOrder() = default;
-  /// Classifies `scene`'s objects (opaque or blended; whether opaque ones may be reordered).
+  /// Classifies `scene`'s objects (opaque or blended; whether opaque ones may be reordered) and
+  /// keeps the centre of each one's mesh bounding box.
   explicit DrawOrder(const Scene& scene);
 
-  /// The order for a camera at `camera_position`, given every object's world-space centre
-  /// (indexed by object). Valid until the next call.
-  std::span<const DrawItem> sort(const glm::vec3& camera_position, std::span<const glm::vec3> world_centres);
+  /// The order for a camera at `camera_position`, each object placed by its model-to-world matrix
+  /// (`object_worlds`, indexed by object). Valid until the next call.
+  std::span<const DrawItem> sort(const glm::vec3& camera_position, std::span<const glm::mat4> object_worlds);
 
   /// The order of the last sort().
   std::span<const DrawItem> last() const { return items_; }
@@ -55,6 +57,7 @@ class DrawOrder {
   std::vector<uint32_t> blended_;
   /// Every opaque object is order_independent(): they are drawn front to back.
   bool opaque_reorderable_ = true;
+  std::vector<glm::vec3> local_centres_;  // per object, its mesh's bounding box centre
   std::vector<DrawItem> items_;
 };
 

@@ -51,7 +51,6 @@ class SceneRenderer {
   const Scene& scene_;
   std::vector<glm::mat4> model_matrices_;
   /// World-space centre of each object's bounding box.
-  std::vector<glm::vec3> world_centres_;
   DrawOrder draw_order_;
   ObjectDrawer drawer_;
   ObjectDrawOptions options_;
