@@ -16,6 +16,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "gazelight/core/result.hpp"
+
 namespace gazelight::scene::detail {
 
 using nlohmann::json;
@@ -25,6 +27,21 @@ class LoadError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The module's boundary: runs `parse` (which throws LoadError with its full message) and returns
+/// what it returns, or the error — a LoadError's message as it is, anything unexpected (never
+/// meant to happen, but never let out) as "<source>: cannot <action>: <what>".
+template <class Parse>
+auto catch_load_errors(const std::string& source, const char* action, Parse&& parse)
+    -> Result<decltype(parse())> {
+  try {
+    return parse();
+  } catch (const LoadError& e) {
+    return Error{e.what()};
+  } catch (const std::exception& e) {
+    return Error{source + ": cannot " + action + ": " + e.what()};
+  }
+}
 
 /// Parses JSON text (comments allowed). Malformed text fails with "<file>:<line>:<column>: malformed
 /// JSON: <reason>"; a key repeated within one object fails with its JSON pointer.

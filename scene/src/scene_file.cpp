@@ -1,23 +1,15 @@
 #include "gazelight/scene/scene_file.hpp"
 
-#include <exception>
-
 #include "json_reader.hpp"
 #include "scene_parsers.hpp"
 
 namespace gazelight::scene {
 
 Result<SceneFile> parse_scene_file(const std::string& text, const std::string& path) {
-  try {
+  return detail::catch_load_errors(path, "load scene", [&] {
     const detail::json root = detail::parse_json_text(text, path);
-    SceneFile file{detail::parse_scene_root(root, path), detail::parse_scene_graph_root(root, path)};
-    return file;
-  } catch (const detail::LoadError& e) {
-    return Error{e.what()};
-  } catch (const std::exception& e) {
-    // Not expected (every check names its problem), but never let it escape.
-    return Error{path + ": cannot load scene: " + e.what()};
-  }
+    return SceneFile{detail::parse_scene_root(root, path), detail::parse_scene_graph_root(root, path)};
+  });
 }
 
 Result<SceneFile> load_scene_file(const std::string& path) {

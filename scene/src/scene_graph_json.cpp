@@ -184,13 +184,9 @@ SceneGraphDesc detail::parse_scene_graph_root(const json& root, const std::strin
 }
 
 Result<SceneGraphDesc> parse_scene_graph(const std::string& text, const std::string& path) {
-  try {
+  return detail::catch_load_errors(path, "load scene graph", [&] {
     return detail::parse_scene_graph_root(detail::parse_json_text(text, path), path);
-  } catch (const detail::LoadError& e) {
-    return Error{e.what()};
-  } catch (const std::exception& e) {
-    return Error{path + ": cannot load scene graph: " + e.what()};
-  }
+  });
 }
 
 Result<SceneGraphDesc> load_scene_graph(const std::string& path) {

@@ -698,14 +698,9 @@ Result<std::string> read_scene_text(const std::string& path) {
 }  // namespace detail
 
 Result<Scene> parse_scene(const std::string& text, const std::string& path) {
-  try {
+  return detail::catch_load_errors(path, "load scene", [&] {
     return detail::parse_scene_root(detail::parse_json_text(text, path), path);
-  } catch (const detail::LoadError& e) {
-    return Error{e.what()};
-  } catch (const std::exception& e) {
-    // Not expected (every check above names its problem), but never let it escape.
-    return Error{path + ": cannot load scene: " + e.what()};
-  }
+  });
 }
 
 Result<Scene> load_scene(const std::string& path) {
