@@ -22,6 +22,21 @@ find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# The image decoders: Debian's prebuilt libstb, except in the fuzz build, which compiles the same
+# headers with its instrumentation (fuzz/stb_image_instrumented.cpp).
+if(GAZELIGHT_FUZZ)
+  add_library(gazelight_stb_instrumented STATIC fuzz/stb_image_instrumented.cpp)
+  target_include_directories(gazelight_stb_instrumented SYSTEM PUBLIC ${STB_INCLUDE_DIRS})
+  # stb_image 2.27's JPEG bit reader shifts by 32 or more on corrupt entropy-coded data (UB that
+  # gives garbage pixels, nothing worse; github.com/nothings/stb/issues/1293, fixed upstream after
+  # 2.27): the shift check is off for this one source, every other check on.
+  target_compile_options(gazelight_stb_instrumented PRIVATE -fno-sanitize=shift)
+  # In the export set only because the platform library links it; a fuzz build is not installed.
+  install(TARGETS gazelight_stb_instrumented EXPORT gazelightTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  set(GAZELIGHT_STB gazelight_stb_instrumented)
+else()
+  set(GAZELIGHT_STB PkgConfig::STB)
+endif()
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)

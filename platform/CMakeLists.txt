@@ -3,10 +3,10 @@ gazelight_add_module(platform
   SOURCES src/image_io.cpp src/file_input.cpp src/file_output.cpp src/json_text.cpp src/serial_port.cpp
           src/display_backend.cpp src/display_convert.cpp src/display_pacer.cpp src/display_restore.cpp
           src/display_console.cpp src/display_fbdev.cpp src/display_kms.cpp src/display_kms_pair.cpp src/display_png.cpp
-          src/v4l2_frame_convert.cpp src/v4l2_frame_exchange.cpp src/v4l2_mjpeg.cpp src/v4l2_probe.cpp
+          src/v4l2_frame_convert.cpp src/v4l2_frame_exchange.cpp src/jpeg_structure.cpp src/v4l2_mjpeg.cpp src/v4l2_probe.cpp
           src/v4l2_stream.cpp src/v4l2_capture.cpp src/v4l2_output.cpp
   PUBLIC_DEPS gazelight::core gazelight::raster nlohmann_json::nlohmann_json
-  PRIVATE_DEPS PkgConfig::STB Threads::Threads PkgConfig::DRM)
+  PRIVATE_DEPS ${GAZELIGHT_STB} Threads::Threads PkgConfig::DRM)
 
 # The desktop preview window (display_sdl.hpp), optional: a library of its own that only the CLI
 # links, so the installed platform module does not depend on SDL2. Without sdl2 a stub says so.

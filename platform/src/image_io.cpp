@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <span>
 
 #include "gazelight/platform/file_input.hpp"
 #include "gazelight/platform/file_output.hpp"
+#include "jpeg_structure.hpp"
 
 namespace gazelight::platform {
 namespace {
@@ -60,6 +62,10 @@ bool header_size(std::string_view bytes, int& width, int& height) {
 }  // namespace
 
 Result<ImageInfo> image_info_from_memory(std::string_view bytes, const std::string& name) {
+  const std::span<const uint8_t> data(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+  if (!detail::jpeg_huffman_tables_valid(data)) {
+    return Error{name + ": not a readable image: bad JPEG Huffman table"};
+  }
   ImageInfo info;
   if (!header_size(bytes, info.width, info.height)) {
     int channels = 0;

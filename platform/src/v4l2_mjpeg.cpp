@@ -8,66 +8,9 @@
 
 #include "gazelight/platform/image_io.hpp"
 #include "gazelight/platform/video_convert.hpp"
+#include "jpeg_structure.hpp"
 
 namespace gazelight::platform {
-
-namespace {
-
-/// True when every Huffman table (DHT segment) of the JPEG is a valid prefix code and every scan
-/// (SOS) uses only tables defined before it. Debian's stb_image (2.27) accepts both faults and then
-/// aborts on an assertion in stbi__jpeg_huff_decode() or reads through an empty table (SEGV), which
-/// would end the whole process on one bad frame.
-bool huffman_tables_valid(std::span<const uint8_t> jpeg) {
-  bool defined[2][4] = {};  // [class: 0 DC, 1 AC][table id]
-  size_t at = 2;            // after SOI
-  while (at + 4 <= jpeg.size()) {
-    if (jpeg[at] != 0xFF) {
-      ++at;  // entropy-coded data or fill: look for the next marker
-      continue;
-    }
-    const uint8_t marker = jpeg[at + 1];
-    if (marker == 0xFF || marker == 0x00 || (marker >= 0xD0 && marker <= 0xD7) || marker == 0x01) {
-      ++at;  // fill byte, stuffed zero, restart marker or TEM: no length follows
-      continue;
-    }
-    if (marker == 0xD9) break;  // EOI
-    const size_t length = static_cast<size_t>(jpeg[at + 2]) << 8 | jpeg[at + 3];
-    if (length < 2 || at + 2 + length > jpeg.size()) return true;  // stb_image reports it
-    if (marker == 0xC4) {
-      size_t table = at + 4;
-      const size_t end = at + 2 + length;
-      while (table + 17 <= end) {
-        if ((jpeg[table] >> 4) > 1 || (jpeg[table] & 0x0F) > 3) return false;
-        defined[jpeg[table] >> 4][jpeg[table] & 0x0F] = true;
-        uint32_t code = 0;
-        size_t symbols = 0;
-        for (int bits = 1; bits <= 16; ++bits) {
-          const uint32_t count = jpeg[table + static_cast<size_t>(bits)];
-          code += count;
-          symbols += count;
-          if (code > (1u << bits)) return false;
-          code <<= 1;
-        }
-        table += 17 + symbols;
-      }
-    } else if (marker == 0xDA) {
-      // Ns, Ns × (component, DC table << 4 | AC table), Ss, Se, Ah/Al.
-      const size_t components = jpeg[at + 4];
-      if (length < 6 + 2 * components) return true;  // stb_image reports it
-      const uint8_t spectral_start = jpeg[at + 5 + 2 * components];
-      const uint8_t spectral_end = jpeg[at + 6 + 2 * components];
-      for (size_t i = 0; i < components; ++i) {
-        const uint8_t tables = jpeg[at + 6 + 2 * i];
-        if (spectral_start == 0 && ((tables >> 4) > 3 || !defined[0][tables >> 4])) return false;
-        if (spectral_end > 0 && ((tables & 0x0F) > 3 || !defined[1][tables & 0x0F])) return false;
-      }
-    }
-    at += 2 + length;
-  }
-  return true;
-}
-
-}  // namespace
 
 Status decode_mjpeg(std::span<const uint8_t> jpeg, int expected_width, int expected_height,
                     std::vector<uint8_t>& rgb) {
@@ -86,7 +29,7 @@ Status decode_mjpeg(std::span<const uint8_t> jpeg, int expected_width, int expec
   int width = 0;
   int height = 0;
   int channels = 0;
-  if (!huffman_tables_valid(jpeg.first(size))) {
+  if (!detail::jpeg_huffman_tables_valid(jpeg.first(size))) {
     return Error{"MJPEG frame of " + std::to_string(jpeg.size()) +
                  " bytes does not decode: bad Huffman table"};
   }

@@ -9,7 +9,7 @@ gazelight_add_test(display_tests
 
 gazelight_add_test(video_tests
   SOURCES yuv_convert_test.cpp mjpeg_decode_test.cpp frame_exchange_test.cpp v4l2_errors_test.cpp
-  LIBS gazelight::platform PkgConfig::STB Threads::Threads
+  LIBS gazelight::platform ${GAZELIGHT_STB} Threads::Threads
   LABELS video)
 
 gazelight_add_test(serial_port_test SOURCES serial_port_test.cpp LIBS gazelight::platform LABELS "tracking;pty")
