@@ -11,6 +11,7 @@ bool jpeg_huffman_tables_valid(std::span<const uint8_t> jpeg) {
   if (at == 0 || at >= jpeg.size() || jpeg[at] != 0xD8) return true;  // not a JPEG: not checked here
   ++at;                                                               // after SOI
   bool defined[2][4] = {};                                            // [class: 0 DC, 1 AC][table id]
+  bool progressive = false;
   while (at + 4 <= jpeg.size()) {
     if (jpeg[at] != 0xFF) {
       ++at;  // entropy-coded data or fill: look for the next marker
@@ -52,13 +53,19 @@ bool jpeg_huffman_tables_valid(std::span<const uint8_t> jpeg) {
       // Ns, Ns × (component, DC table << 4 | AC table), Ss, Se, Ah/Al.
       const size_t components = jpeg[at + 4];
       if (length < 6 + 2 * components) return true;  // stb_image reports it
+      // A progressive scan uses the DC tables for band 0 and the AC tables above it; a baseline or
+      // sequential scan decodes whole blocks with both, whatever its band says.
       const uint8_t spectral_start = jpeg[at + 5 + 2 * components];
       const uint8_t spectral_end = jpeg[at + 6 + 2 * components];
+      const bool uses_dc = !progressive || spectral_start == 0;
+      const bool uses_ac = !progressive || spectral_end > 0;
       for (size_t i = 0; i < components; ++i) {
         const uint8_t tables = jpeg[at + 6 + 2 * i];
-        if (spectral_start == 0 && ((tables >> 4) > 3 || !defined[0][tables >> 4])) return false;
-        if (spectral_end > 0 && ((tables & 0x0F) > 3 || !defined[1][tables & 0x0F])) return false;
+        if (uses_dc && ((tables >> 4) > 3 || !defined[0][tables >> 4])) return false;
+        if (uses_ac && ((tables & 0x0F) > 3 || !defined[1][tables & 0x0F])) return false;
       }
+    } else if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC) {
+      progressive = marker == 0xC2 || marker == 0xC6 || marker == 0xCA || marker == 0xCE;  // a frame (SOFn)
     }
     at += 2 + length;
   }
