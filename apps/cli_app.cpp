@@ -92,6 +92,15 @@ void add_scene_memory_option(CLI::App* command) {
       ->check(whole_number(1, 1LL << 20));
 }
 
+/// --lod on|off: the scene's levels of detail ("lod" in the scene file), on unless turned off.
+void add_level_of_detail_option(CLI::App* command, bool& enabled) {
+  command
+      ->add_option_function<std::string>(
+          "--lod", [&enabled](const std::string& value) { enabled = value == "on"; },
+          "Levels of detail of a scene with \"lod\": on (default) or off (every object at full detail)")
+      ->check(CLI::IsMember({"on", "off"}));
+}
+
 void register_render_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* render = app.add_subcommand("render", "Render one frame of a scene to a PNG image");
@@ -256,6 +265,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   run->add_flag("--standard-lighting", options->standard_lighting,
                 "Turn the view-dependent controllers off (plain GL lighting)");
+  add_level_of_detail_option(run, options->level_of_detail);
   add_scene_memory_option(run);
   run->callback([options, &exit_code] { exit_code = run_scene(*options); });
 }
@@ -332,6 +342,7 @@ void register_bench_command(CLI::App& app, int& exit_code) {
                     "Write a PNG bar chart of the stereo-frame table to FILE");
   bench->add_option("--cpu", options->cpus, "Pin to these CPUs (e.g. 1 or 0,1), Mesa children included");
   bench->add_flag("--no-mesa", options->skip_mesa, "gazelight rows only");
+  add_level_of_detail_option(bench, options->level_of_detail);
   bench->add_flag("--latency", options->latency,
                   "Tracker latency section: the scene's head path replayed and the bird emulator on a pty");
   bench->add_option(

@@ -312,6 +312,9 @@ int run_bench(const BenchOptions& options) {
       return kExitBadInput;
     }
     series[i].workers = std::move(workers.value());
+    if (!options.level_of_detail) {
+      for (int eye = 0; eye < 2; ++eye) series[i].workers->loop(eye).set_level_of_detail(false);
+    }
     series[i].reserve(static_cast<size_t>(options.frames));
   }
   // The outputs are written after the measurements: refuse a directory or an input now.

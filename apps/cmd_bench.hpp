@@ -20,6 +20,8 @@ struct BenchOptions {
   std::string chart_path;
   std::string cpus;
   bool skip_mesa = false;
+  /// False (--lod off): gazelight draws every object at full detail (Mesa always does).
+  bool level_of_detail = true;
   /// Tracker latency section: --latency (the scene's head path replayed and the bird emulator) or
   /// the --tracker sources.
   bool latency = false;

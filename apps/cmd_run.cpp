@@ -78,8 +78,10 @@ int run_scene(const RunOptions& options) {
   Result<std::array<std::unique_ptr<engine::FrameLoop>, 2>> loaded = engine::load_eye_loops(*scene_file);
   if (!loaded) return fail(kExitBadInput, loaded.error().message);
   std::array<std::unique_ptr<engine::FrameLoop>, 2> eye_loops = std::move(loaded.value());
-  for (std::unique_ptr<engine::FrameLoop>& eye_loop : eye_loops)
+  for (std::unique_ptr<engine::FrameLoop>& eye_loop : eye_loops) {
     eye_loop->set_view_dependent(!options.standard_lighting);
+    if (!options.level_of_detail) eye_loop->set_level_of_detail(false);
+  }
   engine::FrameLoop& frames = *eye_loops[0];
   engine::FrameLoop* const video_loops[] = {eye_loops[0].get(), eye_loops[1].get()};
   Result<std::unique_ptr<RunVideoSources>> video = RunVideoSources::open(video_loops, options.video);

@@ -23,6 +23,8 @@ struct RunOptions {
   long frames = 0;  // 0: to the end of the head path (or of the tracker's samples)
   bool sync_code = false;
   bool standard_lighting = false;
+  /// False (--lod off): every object at full detail, whatever the scene's "lod" says.
+  bool level_of_detail = true;
   int threads = default_run_threads();
   std::string video;  // --video DEVICE: live texture on the scene's screen (run_video_source.hpp)
 };

@@ -5,4 +5,5 @@ gazelight_add_module(engine
           src/effective_lights.cpp  # the head lamp and scaled lights, shared with the Mesa bench
           src/eye_workers.cpp  # one persistent worker per eye (gazelight run and bench)
           src/video_texture.cpp  # live V4L2 frames into a scene texture
+          src/lod_selection.cpp  # view-dependent level of detail per eye
   PUBLIC_DEPS gazelight::scene gazelight::lighting gazelight::raster gazelight::hmd Threads::Threads)

@@ -21,7 +21,8 @@ for target in "${targets[@]}"; do
   esac
   dpkg --print-foreign-architectures | grep -qx "$arch" || dpkg --add-architecture "$arch"
   packages+=("g++-$triplet"
-             "libstb-dev:$arch" "libtinyobjloader-dev:$arch" "libdrm-dev:$arch" "libusb-1.0-0-dev:$arch"
+             "libstb-dev:$arch" "libtinyobjloader-dev:$arch" "libmeshoptimizer-dev:$arch"
+             "libdrm-dev:$arch" "libusb-1.0-0-dev:$arch"
              "libgtest-dev:$arch" "libgmock-dev:$arch")
   # Not installed: the aarch64/armhf presets build without the Mesa comparisons and benchmarks
   # (GAZELIGHT_WITH_OSMESA=OFF, GAZELIGHT_BUILD_BENCH=OFF). libosmesa6-dev:$arch and

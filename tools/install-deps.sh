@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libglm-dev libstb-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
+  libmeshoptimizer-dev      # levels of detail: mesh simplification at scene load (scene/src/mesh_levels.cpp)
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev            # Mesa's software GL: the reference for coverage and lighting tests
   clang-format clang-tidy

@@ -32,7 +32,8 @@ FrameLoop::FrameLoop(std::shared_ptr<scene::Scene> scene, SceneGraph graph, Head
       graph_(std::move(graph)),
       head_path_(std::move(head_path)),
       draw_order_(scene_),
-      drawer_(scene_, 1) {}  // room for a head lamp
+      drawer_(scene_, 1),  // room for a head lamp
+      lod_(scene_) {}
 
 Result<std::unique_ptr<FrameLoop>> FrameLoop::load(const std::string& path) {
   Result<scene::SceneFile> file = scene::load_scene_file(path);
@@ -294,6 +295,10 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
         lighting::light_to_eye(scaled_light(scene_.lighting.lights[i], intensity_[i]), modelview);
   }
   if (has_head_lamp_) eye_lights_[light_count] = scaled_light(head_lamp_base_, -head_lamp_intensity_);
+  // Levels of detail for this eye: the gaze is its view axis; sizes in this viewport's pixels.
+  const std::span<const glm::mat4> object_worlds = graph_.worlds().first(scene_.objects.size());
+  lod_counts_ =
+      lod_.select(view, projection[1][1] * static_cast<float>(viewport.height) * 0.5f, object_worlds);
   t.controllers_ms += elapsed_ms(start);
 
   start = Clock::now();
@@ -307,8 +312,7 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
     raster::clear_color(target, background, &viewport);
     if (target.depth.values != nullptr) raster::clear_depth(target, 1.0, &viewport);
   }
-  const std::span<const scene::DrawItem> order =
-      draw_order_.sort(camera.position, graph_.worlds().first(scene_.objects.size()));
+  const std::span<const scene::DrawItem> order = draw_order_.sort(camera.position, object_worlds);
   t.raster_ms += elapsed_ms(start);
   for (const scene::DrawItem& item : order)
     draw_object(item.object, view, projection, target, viewport, t, stats);
@@ -361,6 +365,7 @@ void FrameLoop::draw_object(uint32_t index, const glm::mat4& view, const glm::ma
   // Luminous objects are exempt from lighting (they are light sources, drawn as decals).
   options.lighting = luminous_[index] == 0;
   options.brightness = object_brightness(index);  // a visible beam follows its lamp
+  options.level = lod_.level(index);
   const glm::mat4 modelview = view * graph_.world(index);
 
   Clock::time_point start = Clock::now();

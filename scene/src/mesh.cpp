@@ -1,5 +1,7 @@
 #include "gazelight/scene/mesh.hpp"
 
+#include <span>
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/epsilon.hpp>
 #include <map>
@@ -74,7 +76,30 @@ bool is_consistent(const Mesh& mesh) {
       if (mesh.indices[i] < part.first_vertex || mesh.indices[i] >= next_vertex) return false;
     }
   }
-  return mesh.parts.empty() || (next_vertex == n && next_index == mesh.indices.size());
+  if (!mesh.parts.empty() && (next_vertex != n || next_index != mesh.indices.size())) return false;
+  // Each level: one range per part, each inside its part's vertices and using only its prefix.
+  const MeshPart whole{0, static_cast<uint32_t>(n), 0, static_cast<uint32_t>(mesh.indices.size()), -1};
+  const std::span<const MeshPart> base =
+      mesh.parts.empty() ? std::span<const MeshPart>(&whole, 1) : std::span<const MeshPart>(mesh.parts);
+  for (const MeshLevel& level : mesh.levels) {
+    if (level.parts.size() != base.size() || level.indices.size() % 3 != 0) return false;
+    size_t next = 0;
+    for (size_t p = 0; p < base.size(); ++p) {
+      const MeshPart& range = level.parts[p];
+      if (range.first_vertex != base[p].first_vertex || range.vertex_count > base[p].vertex_count ||
+          range.first_index != next || range.index_count % 3 != 0) {
+        return false;
+      }
+      next += range.index_count;
+      if (next > level.indices.size()) return false;
+      for (size_t i = range.first_index; i < next; ++i) {
+        const uint32_t index = level.indices[i];
+        if (index < range.first_vertex || index >= range.first_vertex + range.vertex_count) return false;
+      }
+    }
+    if (next != level.indices.size()) return false;
+  }
+  return true;
 }
 
 }  // namespace gazelight::scene

@@ -71,17 +71,32 @@ struct Look {
   const TextureBinding* texture;
 };
 
+/// The triangles a level of detail draws: the mesh's own (level 0) or one of its levels.
+struct LevelView {
+  std::span<const uint32_t> indices;
+  /// The level's ranges per part (empty for level 0: the object's own).
+  std::span<const MeshPart> ranges;
+};
+
+LevelView level_view(const Mesh& mesh, int level) {
+  const int k = std::min(level, static_cast<int>(mesh.levels.size()));
+  if (k <= 0) return {mesh.indices, {}};
+  const MeshLevel& chosen = mesh.levels[static_cast<size_t>(k - 1)];
+  return {chosen.indices, chosen.parts};
+}
+
 template <typename Visit>
-void for_each_look(const SceneObject& object, const Mesh& mesh, Visit&& visit) {
+void for_each_look(const SceneObject& object, const Mesh& mesh, const LevelView& level, Visit&& visit) {
   if (object.parts.empty()) {
-    const MeshPart whole{0, static_cast<uint32_t>(mesh.vertex_count()), 0,
-                         static_cast<uint32_t>(mesh.indices.size()), -1};
+    const MeshPart whole = level.ranges.empty() ? MeshPart{0, static_cast<uint32_t>(mesh.vertex_count()), 0,
+                                                           static_cast<uint32_t>(mesh.indices.size()), -1}
+                                                : level.ranges[0];
     visit(0, Look{whole, &object.material, &object.texture});
     return;
   }
   for (size_t k = 0; k < object.parts.size(); ++k) {
     const ObjectPart& part = object.parts[k];
-    visit(k, Look{part.range, &part.material, &part.texture});
+    visit(k, Look{level.ranges.empty() ? part.range : level.ranges[k], &part.material, &part.texture});
   }
 }
 
@@ -116,11 +131,12 @@ bool ObjectDrawer::light(uint32_t index, const glm::mat4& modelview,
   const SceneObject& object = scene_.objects[index];
   const Mesh& mesh = scene_.meshes[object.mesh];
   lit_object_ = index;
+  lit_level_ = options.level;
   bool any = false;
   lighting::SurfaceState surface;
   surface.model = scene_.lighting.light_model.value_or(lighting::LightModel{});
   surface.color_material = object.color_material;
-  for_each_look(object, mesh, [&](size_t k, const Look& look) {
+  for_each_look(object, mesh, level_view(mesh, options.level), [&](size_t k, const Look& look) {
     bool lit = false;
     if (options.lighting && look.material->has_value()) {
       surface.material = **look.material;
@@ -144,8 +160,9 @@ ObjectDraw ObjectDrawer::draw(uint32_t index, const glm::mat4& modelview, const 
   const glm::vec4 color = scaled_color(object.color, options.brightness);
   const bool per_vertex_color = !object.vertex_colors.empty();
   size_t call_count = 0;
-  for_each_look(object, mesh, [&](size_t k, const Look& look) {
-    const bool lit = lit_object_ == index && part_lit_[k] != 0;
+  const LevelView level = level_view(mesh, options.level);
+  for_each_look(object, mesh, level, [&](size_t k, const Look& look) {
+    const bool lit = lit_object_ == index && lit_level_ == options.level && part_lit_[k] != 0;
     const bool two_sided = lit && light_model.two_side;
     const uint32_t end = look.range.first_vertex + look.range.vertex_count;
     for (uint32_t i = look.range.first_vertex; i < end; ++i) {
@@ -184,8 +201,7 @@ ObjectDraw ObjectDrawer::draw(uint32_t index, const glm::mat4& modelview, const 
       state.sampler = texture.sampler;
       state.tex_env = texture.env;
     }
-    call.indices =
-        std::span<const uint32_t>(mesh.indices).subspan(look.range.first_index, look.range.index_count);
+    call.indices = level.indices.subspan(look.range.first_index, look.range.index_count);
   });
   return {std::span<const raster::ClipVertex>(vertices_.data(), mesh.vertex_count()),
           std::span<const DrawCall>(calls_.data(), call_count)};

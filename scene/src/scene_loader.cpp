@@ -54,7 +54,7 @@ class SceneParser {
 
   Scene parse(const json& root) {
     const ObjectReader top(reader_, root, "",
-                           {"version", "camera", "background", "objects", "lights", "light_model",
+                           {"version", "camera", "background", "objects", "lights", "light_model", "lod",
                             "scene_graph"});  // "scene_graph": scene_graph_json.cpp
     if (const json* version = top.find("version")) {
       reader_.integer(*version, top.path_of("version"), 1, 1);
@@ -84,6 +84,10 @@ class SceneParser {
     }
     if (const json* light_model = top.find("light_model")) {
       scene_.lighting.light_model = checked(parse_light_model(*light_model, top.path_of("light_model")));
+    }
+    if (const json* lod = top.find("lod")) {
+      scene_.lod = parse_lod(*lod, top.path_of("lod"));
+      build_levels();
     }
     return std::move(scene_);
   }
@@ -185,6 +189,56 @@ class SceneParser {
   std::string resolve_path(const std::string& relative) const {
     const std::filesystem::path file(relative);
     return (file.is_absolute() ? file : base_directory_ / file).lexically_normal().string();
+  }
+
+  LodSettings parse_lod(const json& value, const std::string& path) const {
+    const ObjectReader lod(
+        reader_, value, path,
+        {"min_triangles", "max_levels", "max_error", "eccentricity_deg", "radius_px", "bias", "hysteresis"});
+    LodSettings settings;
+    settings.enabled = true;
+    settings.generation.min_triangles = static_cast<uint32_t>(
+        lod.integer_or("min_triangles", static_cast<int>(settings.generation.min_triangles), 1, 1 << 30));
+    settings.generation.max_levels = lod.integer_or("max_levels", settings.generation.max_levels, 1, 3);
+    settings.generation.max_relative_error = lod.number_or(
+        "max_error", settings.generation.max_relative_error, NumberRange{0.0, 1.0, true, false});
+    // Three bounds each, increasing eccentricity and decreasing size from level to level.
+    const auto bounds = [&](const char* key, std::array<float, 3>& out, bool increasing) {
+      const json* given = lod.find(key);
+      if (given == nullptr) return;
+      const glm::vec3 values = reader_.vec3(*given, lod.path_of(key), kPositive);
+      for (int k = 0; k < 3; ++k) out[static_cast<size_t>(k)] = values[k];
+      for (size_t k = 1; k < 3; ++k) {
+        if (increasing ? !(out[k] > out[k - 1]) : !(out[k] < out[k - 1])) {
+          reader_.fail(lod.path_of(key), std::string("must be three ") +
+                                             (increasing ? "increasing" : "decreasing") +
+                                             " numbers, one per coarser level");
+        }
+      }
+    };
+    bounds("eccentricity_deg", settings.eccentricity_deg, true);
+    if (!(settings.eccentricity_deg[2] < 180.0f)) {
+      reader_.fail(lod.path_of("eccentricity_deg"), "angles must be below 180 degrees");
+    }
+    bounds("radius_px", settings.radius_px, false);
+    settings.bias = lod.integer_or("bias", 0, -3, 3);
+    settings.hysteresis =
+        lod.number_or("hysteresis", settings.hysteresis, NumberRange{0.0, 0.5, false, true});
+    return settings;
+  }
+
+  /// Every mesh that some object draws gets its levels; the objects' per-vertex colours follow the
+  /// vertices' new order.
+  void build_levels() {
+    std::vector<uint8_t> drawn(scene_.meshes.size(), 0);
+    for (const SceneObject& object : scene_.objects) drawn[object.mesh] = 1;
+    for (uint32_t m = 0; m < scene_.meshes.size(); ++m) {
+      if (drawn[m] == 0) continue;
+      const std::vector<uint32_t> order = build_mesh_levels(scene_.meshes[m], scene_.lod.generation);
+      for (SceneObject& object : scene_.objects) {
+        if (object.mesh == m) reorder_vertex_values(object.vertex_colors, order);
+      }
+    }
   }
 
   SceneCamera parse_camera(const json& value, const std::string& path) {

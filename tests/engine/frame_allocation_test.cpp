@@ -32,6 +32,9 @@ TEST(FrameLoopAllocation, HelicopterSteadyStateAllocatesNothing) {
 TEST(FrameLoopAllocation, TvRoomSteadyStateAllocatesNothing) {
   expect_no_allocation("tv-room.json");
 }
+TEST(FrameLoopAllocation, CityWithLevelsOfDetailAllocatesNothing) {
+  expect_no_allocation("city.json");
+}
 
 }  // namespace
 }  // namespace gazelight::engine::test

@@ -14,6 +14,7 @@
 #include "gazelight/core/result.hpp"
 #include "gazelight/engine/head_path.hpp"
 #include "gazelight/engine/lamp_flare.hpp"
+#include "gazelight/engine/lod_selection.hpp"
 #include "gazelight/engine/scene_graph.hpp"
 #include "gazelight/hmd/camera.hpp"
 #include "gazelight/lighting/batch.hpp"
@@ -77,6 +78,13 @@ class FrameLoop {
   void set_view_dependent(bool enabled) { view_dependent_ = enabled; }
   bool view_dependent() const { return view_dependent_; }
 
+  /// Levels of detail (engine/lod_selection.hpp): on after create() when the scene has "lod";
+  /// off draws every object at full detail.
+  void set_level_of_detail(bool enabled) { lod_.set_enabled(enabled); }
+  bool level_of_detail() const { return lod_.enabled(); }
+  /// The level object `object` was drawn at in the last render_eye(), and that eye's counts.
+  int object_level(uint32_t object) const { return lod_.level(object); }
+  const LodCounts& last_lod_counts() const { return lod_counts_; }
   /// Evaluates the scene graph at t seconds.
   void update(double t);
 
@@ -177,6 +185,8 @@ class FrameLoop {
   std::vector<lighting::Light> eye_lights_;
   scene::DrawOrder draw_order_;
   scene::ObjectDrawer drawer_;
+  LodSelector lod_;
+  LodCounts lod_counts_;
 };
 
 }  // namespace gazelight::engine

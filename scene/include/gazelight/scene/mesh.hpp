@@ -23,6 +23,22 @@ struct MeshPart {
   int32_t material = -1;
 };
 
+/// A coarser level of detail of a mesh (mesh_levels.hpp): triangles of its own over the first
+/// vertices of each of the mesh's parts. The mesh's vertices are ordered so that a coarser level
+/// uses a shorter prefix of every part, so a level lights and transforms only what it draws.
+struct MeshLevel {
+  /// Three indices per triangle, into the mesh's vertices.
+  std::vector<uint32_t> indices;
+  /// One per part of the mesh (one for a mesh without parts): the part's first vertex, the length
+  /// of the prefix this level uses, and its index range in `indices`.
+  std::vector<MeshPart> parts;
+  /// The simplifier's deviation from the full mesh, relative to the mesh's extent (its bounding
+  /// box diagonal): 0.01 is 1 %.
+  float relative_error = 0.0f;
+
+  size_t triangle_count() const { return indices.size() / 3; }
+};
+
 /// An indexed triangle mesh. Front faces are counter-clockwise seen from outside (GL's default
 /// glFrontFace), so back-face culling keeps the outside. Texture coordinates follow GL: t = 0 is the
 /// bottom of the image.
@@ -39,6 +55,8 @@ struct Mesh {
   /// The parts of a mesh whose file gives its faces several materials, in order; empty when it
   /// gives them one material or none.
   std::vector<MeshPart> parts;
+  /// Coarser levels of detail, finest first (level k + 1 is levels[k]); empty: the mesh only.
+  std::vector<MeshLevel> levels;
 
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return indices.size() / 3; }

@@ -51,6 +51,9 @@ struct ObjectDrawOptions {
   bool lighting = true;
   /// Scales the colours of an unlit object (scaled_color()).
   float brightness = 1.0f;
+  /// Level of detail of the object's mesh: 0 the mesh itself, k its levels[k − 1] (clamped to the
+  /// levels it has). Only the vertices the level uses are lit and transformed.
+  int level = 0;
 };
 
 /// One draw call: a render state and the triangles (indices into the object's vertices) it draws.
@@ -90,8 +93,8 @@ class ObjectDrawer {
              const ObjectDrawOptions& options = {});
 
   /// The draw of object `index`: its vertices in clip space, coloured by the last light() when that
-  /// was of this object (two-sided lighting gives back faces the back material's colours; separate
-  /// specular adds the secondary colour after texturing), else by its colours at
+  /// was of this object at this level (two-sided lighting gives back faces the back material's colours;
+  /// separate specular adds the secondary colour after texturing), else by its colours at
   /// `options.brightness`.
   ObjectDraw draw(uint32_t index, const glm::mat4& modelview, const glm::mat4& projection,
                   const raster::PixelRect& viewport, const ObjectDrawOptions& options = {});
@@ -103,8 +106,9 @@ class ObjectDrawer {
   std::vector<DrawCall> calls_;
   /// Per part of the last light()'s object: lit.
   std::vector<uint8_t> part_lit_;
-  /// The object of the last light() (none yet: the object count).
+  /// The object of the last light() (none yet: the object count) and the level it lit.
   uint32_t lit_object_ = 0;
+  int lit_level_ = 0;
   lighting::PreparedLighting prepared_;
   LightingScratch lit_;
 };

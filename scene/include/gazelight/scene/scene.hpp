@@ -3,6 +3,7 @@
 // The format is documented in docs/scene-format.md.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -17,6 +18,7 @@
 #include "gazelight/raster/render_state.hpp"
 #include "gazelight/raster/texture.hpp"
 #include "gazelight/scene/mesh.hpp"
+#include "gazelight/scene/mesh_levels.hpp"
 #include "gazelight/scene/transform.hpp"
 
 namespace gazelight::scene {
@@ -116,6 +118,25 @@ struct SceneLighting {
   std::optional<lighting::LightModel> light_model;
 };
 
+/// Levels of detail ("lod", docs/scene-format.md): how meshes get their levels when the scene
+/// loads, and how a frame picks one per object and eye (engine/lod_selection.hpp).
+struct LodSettings {
+  /// The file asks for levels: every mesh of at least `generation.min_triangles` gets them.
+  bool enabled = false;
+  MeshLevelOptions generation;
+  /// Level k + 1 is used beyond eccentricity_deg[k]: the angle between the gaze and the object's
+  /// nearest edge, in degrees (0 when the gaze meets its bounding sphere).
+  std::array<float, 3> eccentricity_deg{10.0f, 25.0f, 45.0f};
+  /// Level k + 1 is used below radius_px[k]: the radius of the object's bounding sphere on the
+  /// eye's image, in pixels.
+  std::array<float, 3> radius_px{48.0f, 24.0f, 12.0f};
+  /// Levels added to every choice (negative: finer), before clamping to the levels a mesh has.
+  int bias = 0;
+  /// A level changes only when its bound is passed by this fraction, so a level does not flip
+  /// back and forth at a bound while the head is still.
+  float hysteresis = 0.15f;
+};
+
 struct Scene {
   /// The scene file as it was named to load_scene(); relative asset paths were resolved against
   /// its directory.
@@ -130,6 +151,7 @@ struct Scene {
   std::vector<VideoTextureSource> video_textures;
   std::vector<SceneObject> objects;
   SceneLighting lighting;
+  LodSettings lod;
 
   /// True when the file asks for lighting (lights, a light model, or a material on any object or
   /// object part).

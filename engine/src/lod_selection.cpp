@@ -1,0 +1,121 @@
+#include "gazelight/engine/lod_selection.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace gazelight::engine {
+namespace {
+
+constexpr float kDegreesToRadians = 0.017453292519943295f;
+
+/// The level a measure asks for against three bounds (`beyond` true: a larger measure is coarser).
+int level_for(float measure, const float (&bounds)[3], bool beyond) {
+  int level = 0;
+  for (const float bound : bounds) level += (beyond ? measure > bound : measure < bound) ? 1 : 0;
+  return level;
+}
+
+}  // namespace
+
+LodSelector::LodSelector(const scene::Scene& scene) : enabled_(scene.lod.enabled), settings_(scene.lod) {
+  const size_t n = scene.objects.size();
+  for (const scene::SceneObject& object : scene.objects) {
+    const scene::Mesh& mesh = scene.meshes[object.mesh];
+    const scene::Bounds bounds = scene::compute_bounds(mesh);
+    const glm::vec3 centre = bounds.centre();
+    local_x_.push_back(centre.x);
+    local_y_.push_back(centre.y);
+    local_z_.push_back(centre.z);
+    local_radius_.push_back(glm::length(bounds.max - centre));
+    max_level_.push_back(static_cast<uint8_t>(std::min<size_t>(mesh.levels.size(), 3)));
+  }
+  choice_.assign(n, 0);
+  level_.assign(n, 0);
+  x_.assign(n, 0.0f);
+  y_.assign(n, 0.0f);
+  z_.assign(n, 0.0f);
+  radius_.assign(n, 0.0f);
+  const float h = settings_.hysteresis;
+  for (size_t k = 0; k < 3; ++k) {
+    const float angle = settings_.eccentricity_deg[k] * kDegreesToRadians;
+    const float up = std::tan(std::min(angle * (1.0f + h), 1.55f));
+    const float down = std::tan(angle * (1.0f - h));
+    coarser_tan_[k] = up * up;
+    finer_tan_[k] = down * down;
+    coarser_px_[k] = settings_.radius_px[k] * (1.0f - h);
+    finer_px_[k] = settings_.radius_px[k] * (1.0f + h);
+    const float exact = std::tan(std::min(angle, 1.55f));
+    exact_tan_[k] = exact * exact;
+    exact_px_[k] = settings_.radius_px[k];
+  }
+}
+
+LodCounts LodSelector::select(const glm::mat4& view, float focal_px,
+                              std::span<const glm::mat4> object_worlds) {
+  LodCounts counts;
+  const size_t n = level_.size();
+  if (!enabled_) {
+    counts.at_level[0] = static_cast<uint32_t>(n);
+    for (size_t i = 0; i < n; ++i) {
+      counts.changed += level_[i] != 0 ? 1 : 0;
+      level_[i] = 0;
+      choice_[i] = 0;
+    }
+    primed_ = false;
+    return counts;
+  }
+  // Pass 1: bounding spheres into camera space (the radius grows with the largest axis scale).
+  for (size_t i = 0; i < n; ++i) {
+    const glm::mat4 model_view = view * object_worlds[i];
+    const glm::vec4 c = model_view * glm::vec4(local_x_[i], local_y_[i], local_z_[i], 1.0f);
+    const float scale_squared = std::max({glm::dot(glm::vec3(model_view[0]), glm::vec3(model_view[0])),
+                                          glm::dot(glm::vec3(model_view[1]), glm::vec3(model_view[1])),
+                                          glm::dot(glm::vec3(model_view[2]), glm::vec3(model_view[2]))});
+    x_[i] = c.x;
+    y_[i] = c.y;
+    z_[i] = c.z;
+    radius_[i] = local_radius_[i] * std::sqrt(scale_squared);
+  }
+  // Pass 2: the levels. Eccentricity of the nearest edge as tan²: with a = atan(off-axis / depth)
+  // and r = asin(radius / distance), tan(a − r) = (off·d' − radius·depth) / (depth·d' + off·radius),
+  // where off = hypot(x, y) and d' = sqrt(distance² − radius²).
+  const int bias = settings_.bias;
+  for (size_t i = 0; i < n; ++i) {
+    const float depth = -z_[i];
+    const float off = std::sqrt(x_[i] * x_[i] + y_[i] * y_[i]);
+    const float radius = radius_[i];
+    const float distance_squared = off * off + depth * depth;
+    const float radius_squared = radius * radius;
+    int lo = 0;  // the finest level the measures allow, going coarser only past the shifted bounds
+    int hi = 0;  // the coarsest they allow, coming back finer only past the other shifted bounds
+    if (distance_squared > radius_squared) {
+      const float tangent_run = std::sqrt(distance_squared - radius_squared);
+      const float numerator = off * tangent_run - radius * depth;
+      const float denominator = depth * tangent_run + off * radius;
+      // Past 90° from the gaze (denominator ≤ 0) the edge is as eccentric as it gets.
+      const float ecc_tan_squared =
+          numerator <= 0.0f
+              ? 0.0f
+              : (denominator <= 0.0f ? 1e30f : (numerator * numerator) / (denominator * denominator));
+      const float radius_px = depth > 0.0f ? radius * focal_px / depth : 1e30f;
+      lo = std::max(level_for(ecc_tan_squared, coarser_tan_, true), level_for(radius_px, coarser_px_, false));
+      hi = std::max(level_for(ecc_tan_squared, finer_tan_, true), level_for(radius_px, finer_px_, false));
+      if (!primed_) {
+        lo = hi =
+            std::max(level_for(ecc_tan_squared, exact_tan_, true), level_for(radius_px, exact_px_, false));
+      }
+    }
+    const int choice = std::clamp(static_cast<int>(choice_[i]), lo, hi);
+    choice_[i] = static_cast<uint8_t>(choice);
+    const auto level = static_cast<uint8_t>(std::clamp(choice + bias, 0, static_cast<int>(max_level_[i])));
+    counts.changed += level != level_[i] ? 1 : 0;
+    level_[i] = level;
+    ++counts.at_level[level];
+  }
+  primed_ = true;
+  return counts;
+}
+
+}  // namespace gazelight::engine
