@@ -20,6 +20,12 @@ namespace gazelight::platform {
 /// Any input text a message quotes is cut to at most 80 characters.
 Result<nlohmann::json> parse_json_text(std::string_view text, const std::string& name);
 
+/// The message parse_json_text() gives for the first error in `text`, found without building the
+/// document, or "" when there is none: for parsers that read the text in their own way and need the
+/// same messages. With `with_path` a syntax error names the JSON pointer of the value being read
+/// as well: "<name>:<line>:<column>: <pointer>: malformed JSON: <why>".
+std::string first_json_text_error(std::string_view text, const std::string& name, bool with_path = false);
+
 /// read_file(path, what, max_bytes) (file_input.hpp) and parse_json_text().
 Result<nlohmann::json> read_json_file(const std::string& path, std::string_view what, std::size_t max_bytes);
 
