@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
@@ -277,6 +279,14 @@ void GazeLightSet::add(GazeLightKind light_kind, const glm::vec3& position, cons
   factor.push_back(0.0f), intensity.push_back(1.0f);
 }
 
+void GazeLightSet::reserve(size_t count) {
+  kind.reserve(count);
+  for (std::vector<float>* v : {&position_x, &position_y, &position_z, &direction_x, &direction_y,
+                                &direction_z, &gain, &dsc_min, &factor, &intensity}) {
+    v->reserve(count);
+  }
+}
+
 GazeLightsView GazeLightSet::inputs() const {
   return {kind, position_x, position_y, position_z, direction_x, direction_y, direction_z, gain, dsc_min};
 }
@@ -295,6 +305,14 @@ void BeamLampSet::add(const glm::vec3& position, const glm::vec3& direction, flo
   distance_term.push_back(0.0f), angle_term.push_back(0.0f), intensity.push_back(lamp_c0);
 }
 
+void BeamLampSet::reserve(size_t count) {
+  for (std::vector<float>* v :
+       {&position_x, &position_y, &position_z, &direction_x, &direction_y, &direction_z, &dist_min, &dist_max,
+        &c0, &c1, &c2, &distance_term, &angle_term, &intensity}) {
+    v->reserve(count);
+  }
+}
+
 BeamLampsView BeamLampSet::inputs() const {
   return {position_x, position_y, position_z, direction_x, direction_y, direction_z,
           dist_min,   dist_max,   c0,         c1,          c2};
@@ -311,6 +329,14 @@ void LuminousObjectSet::add(const glm::vec3& center, const glm::vec3& normal, fl
   normal_x.push_back(n.x), normal_y.push_back(n.y), normal_z.push_back(n.z);
   half_width.push_back(object_half_width), half_height.push_back(object_half_height), c1.push_back(object_c1);
   visible.push_back(0);
+}
+
+void LuminousObjectSet::reserve(size_t count) {
+  for (std::vector<float>* v :
+       {&center_x, &center_y, &center_z, &normal_x, &normal_y, &normal_z, &half_width, &half_height, &c1}) {
+    v->reserve(count);
+  }
+  visible.reserve(count);
 }
 
 LuminousObjectsView LuminousObjectSet::inputs() const {

@@ -124,6 +124,8 @@ struct GazeLightSet {
   /// Appends a light; `direction` is normalised here.
   void add(GazeLightKind light_kind, const glm::vec3& position, const glm::vec3& direction, float light_gain,
            float light_dsc_min);
+  /// Room for `count` in every array, so that adding that many allocates once.
+  void reserve(size_t count);
   size_t size() const { return kind.size(); }
   GazeLightsView inputs() const;
   GazeResultsView results();
@@ -137,6 +139,8 @@ struct BeamLampSet {
 
   void add(const glm::vec3& position, const glm::vec3& direction, float lamp_dist_min, float lamp_dist_max,
            float lamp_c0, float lamp_c1, float lamp_c2);
+  /// Room for `count` in every array, so that adding that many allocates once.
+  void reserve(size_t count);
   size_t size() const { return position_x.size(); }
   BeamLampsView inputs() const;
   BeamResultsView results();
@@ -150,6 +154,8 @@ struct LuminousObjectSet {
 
   void add(const glm::vec3& center, const glm::vec3& normal, float object_half_width,
            float object_half_height, float object_c1);
+  /// Room for `count` in every array, so that adding that many allocates once.
+  void reserve(size_t count);
   size_t size() const { return center_x.size(); }
   LuminousObjectsView inputs() const;
 };
