@@ -46,6 +46,10 @@ struct NumberRange {
   double max = 1e6;
   bool min_exclusive = false;
   bool max_exclusive = false;
+
+  constexpr bool contains(double v) const {
+    return (min_exclusive ? v > min : v >= min) && (max_exclusive ? v < max : v <= max);
+  }
 };
 
 /// Bounds every coordinate, size and angle in a scene file must respect unless stated otherwise.
