@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -78,6 +80,26 @@ TEST(VdlEvalCli, ManyLightsGiveOneResultEachInOrder) {
   }
 }
 
+// A file and standard input give the same output.
+TEST(VdlEvalCli, FileInputGivesTheSameOutputAsStandardInput) {
+  std::string input = R"({"lights": [)";
+  for (int i = 0; i < 2000; ++i) {
+    input += (i > 0 ? "," : "") + std::string(R"({"kind": "spot", "position": [)") + std::to_string(i % 17) +
+             ".5, 1, -" + std::to_string(i) + R"(], "direction": [0, 0.5, 1]})";
+  }
+  input += "]}";
+  const std::filesystem::path file = gazelight::test::per_test_dir("vdl-eval-cli") / "request.json";
+  std::ofstream(file) << input;
+  const CliRun from_stdin = run_vdl_eval(input);
+  const CliRun from_file =
+      gazelight::test::run_shell(std::string(GAZELIGHT_CLI) + " vdl-eval --in '" + file.string() + "'",
+                                 gazelight::test::per_test_dir("vdl-eval-cli"));
+  ASSERT_EQ(from_stdin.exit_code, 0) << from_stdin.err;
+  ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
+  EXPECT_EQ(from_file.out, from_stdin.out);
+  EXPECT_EQ(nlohmann::json::parse(from_file.out)["lights"].size(), 2000u);
+}
+
 TEST(VdlEvalCli, BadInputExitsTwoNamingThePlace) {
   const std::pair<const char*, const char*> cases[] = {
       {R"({"camera": {"direction": [0, 0, 0]}})", "/camera/direction"},
@@ -97,6 +119,12 @@ TEST(VdlEvalCli, BadInputExitsTwoNamingThePlace) {
        "/lights/0/controller/gain: key given twice"},
       {R"({"lights": [{"position": [1e999, 0, 0]}]})", "<stdin>:1:"},
       {"{\n  \"lights\": [{\"position\": [1, 2, }]}", "<stdin>:2:"},
+      {R"({"lights": [{}, {"position": [NaN, 0, 0]}]})",
+       "<stdin>:1:31: /lights/1/position/0: malformed JSON"},
+      {R"({"lights": [{}, {"position": [-inf, 0, 0]}]})", "/lights/1/position/0: malformed JSON"},
+      {R"({"lights": [{"position": [1e999, 0, 0]}]})",
+       "/lights/0/position/0: the number 1e999 is out of range"},
+      {R"({"lights": [{"controller": {"gain": +2}}]})", "/lights/0/controller/gain: malformed JSON"},
   };
   for (const auto& [input, expected] : cases) {
     const CliRun run = run_vdl_eval(input);

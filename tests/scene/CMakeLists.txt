@@ -14,6 +14,9 @@ if(NOT GAZELIGHT_SANITIZE)
   gazelight_add_test(scene_allocation_test SOURCES scene_allocation_test.cpp
                      LIBS gazelight::scene gazelight_allocation_counter LABELS scene alloc)
 endif()
+# scene/vdl_request: the vdl-eval request read in one pass, against the same lights read one by one.
+gazelight_add_test(vdl_request_test SOURCES vdl_request_test.cpp
+                   LIBS gazelight::scene GTest::gmock LABELS scene vdl)
 # scene/lighting_json: JSON → lighting state (GL's names and defaults, errors naming the JSON path).
 gazelight_add_test(lighting_json_test SOURCES lighting_json_test.cpp
                    LIBS gazelight::scene nlohmann_json::nlohmann_json LABELS lighting)
