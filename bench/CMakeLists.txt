@@ -8,7 +8,7 @@ endfunction()
 
 gazelight_add_bench(raster_bench SOURCES raster_bench.cpp LIBS gazelight::raster)
 gazelight_add_bench(lighting_bench SOURCES lighting_bench.cpp LIBS gazelight::lighting)
-gazelight_add_bench(vdl_bench SOURCES vdl_bench.cpp LIBS gazelight::lighting)
+gazelight_add_bench(vdl_bench SOURCES vdl_bench.cpp LIBS gazelight::lighting gazelight::scene)
 
 add_library(gazelight_bench_scene STATIC reference_scene.cpp)
 target_include_directories(gazelight_bench_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
