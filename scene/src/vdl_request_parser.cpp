@@ -1,7 +1,8 @@
-// parse_vdl_request(): one pass over the request's text, straight into the controllers' sets. A
-// request may hold 10^6 lights; building even one nlohmann::json value per light (through its SAX
-// events) took most of the time and memory, so lights and luminous objects in their common form are
-// read by JsonCursor with no allocation.
+// parse_vdl_request(): one pass over the request's text, straight into the controllers' sets (after
+// a scan that only counts the elements of each list, so that the sets are allocated once). A request
+// may hold 10^6 lights; building even one nlohmann::json value per light (through its SAX events)
+// took most of the time and memory, so lights and luminous objects in their common form are read by
+// JsonCursor with no allocation.
 //
 // The common form is plain keys of the schema, each once, numbers in range and the known strings.
 // Anything else in an element (an unknown or repeated key, a wrong type, a value out of range, an
