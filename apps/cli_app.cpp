@@ -266,6 +266,9 @@ void register_run_command(CLI::App& app, int& exit_code) {
   run->add_flag("--standard-lighting", options->standard_lighting,
                 "Turn the view-dependent controllers off (plain GL lighting)");
   add_level_of_detail_option(run, options->level_of_detail);
+  run->add_option("--foveation", options->foveation,
+                  "Foveated eyes: INSET_DEG[:DIVISOR[:SEAM_PX]], a full-resolution inset of that field "
+                  "round the view axis in a periphery at 1/DIVISOR (2 or 4) per axis, e.g. 20 or 24:4");
   add_scene_memory_option(run);
   run->callback([options, &exit_code] { exit_code = run_scene(*options); });
 }
@@ -343,6 +346,9 @@ void register_bench_command(CLI::App& app, int& exit_code) {
   bench->add_option("--cpu", options->cpus, "Pin to these CPUs (e.g. 1 or 0,1), Mesa children included");
   bench->add_flag("--no-mesa", options->skip_mesa, "gazelight rows only");
   add_level_of_detail_option(bench, options->level_of_detail);
+  bench->add_option(
+      "--foveation", options->foveation,
+      "gazelight's eyes foveated: INSET_DEG[:DIVISOR[:SEAM_PX]] as for run (Mesa renders in full)");
   bench->add_flag("--latency", options->latency,
                   "Tracker latency section: the scene's head path replayed and the bird emulator on a pty");
   bench->add_option(

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -300,6 +301,15 @@ int run_bench(const BenchOptions& options) {
     video.push_back(video_bench.value()->measure(request));
   }
 
+  std::optional<engine::FoveationSettings> foveation;
+  if (!options.foveation.empty()) {
+    Result<engine::FoveationSettings> parsed = engine::parse_foveation(options.foveation);
+    if (!parsed) {
+      std::fprintf(stderr, "gazelight bench: %s\n", parsed.error().message.c_str());
+      return kExitBadInput;
+    }
+    foveation = *parsed;
+  }
   // gazelight with one thread, and with two when asked.
   std::vector<int> thread_counts{1};
   if (options.threads > 1) thread_counts.push_back(options.threads);
@@ -314,6 +324,13 @@ int run_bench(const BenchOptions& options) {
     series[i].workers = std::move(workers.value());
     if (!options.level_of_detail) {
       for (int eye = 0; eye < 2; ++eye) series[i].workers->loop(eye).set_level_of_detail(false);
+    }
+    if (foveation) {
+      if (Status s = series[i].workers->set_foveation(foveation); !s) {
+        std::fprintf(stderr, "gazelight bench: --foveation %s: %s\n", options.foveation.c_str(),
+                     s.error().message.c_str());
+        return kExitBadInput;
+      }
     }
     series[i].reserve(static_cast<size_t>(options.frames));
   }

@@ -22,6 +22,8 @@ struct BenchOptions {
   bool skip_mesa = false;
   /// False (--lod off): gazelight draws every object at full detail (Mesa always does).
   bool level_of_detail = true;
+  /// --foveation INSET_DEG[:DIVISOR[:SEAM_PX]]: gazelight's eyes foveated; empty: full resolution.
+  std::string foveation;
   /// Tracker latency section: --latency (the scene's head path replayed and the bird emulator) or
   /// the --tracker sources.
   bool latency = false;

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -73,6 +74,12 @@ int run_scene(const RunOptions& options) {
 
   // One loop per eye over one parsed scene (engine/eye_workers.hpp: a loop keeps per-frame scratch,
   // and the eyes may render at once); the left one also gives the head path and the scene camera.
+  std::optional<engine::FoveationSettings> foveation;
+  if (!options.foveation.empty()) {
+    Result<engine::FoveationSettings> parsed = engine::parse_foveation(options.foveation);
+    if (!parsed) return fail(kExitBadInput, parsed.error().message);
+    foveation = *parsed;
+  }
   const Result<std::string> scene_file = resolve_scene(options.scene_path);
   if (!scene_file) return fail(kExitBadInput, scene_file.error().message);
   Result<std::array<std::unique_ptr<engine::FrameLoop>, 2>> loaded = engine::load_eye_loops(*scene_file);
@@ -164,6 +171,9 @@ int run_scene(const RunOptions& options) {
   if (!workers)
     return fail(kExitBadInput,
                 "--threads " + std::to_string(options.threads) + ": " + workers.error().message);
+  if (Status s = workers.value()->set_foveation(foveation); !s) {
+    return fail(kExitBadInput, "--foveation " + options.foveation + ": " + s.error().message);
+  }
   Result<std::unique_ptr<StereoRunLoop>> created = StereoRunLoop::create(
       *workers.value(), *profile, *display, *poses,
       report_capacity(options, scripted, duration_s, profile->input_refresh_hz), presenter_options);

@@ -25,6 +25,8 @@ struct RunOptions {
   bool standard_lighting = false;
   /// False (--lod off): every object at full detail, whatever the scene's "lod" says.
   bool level_of_detail = true;
+  /// --foveation INSET_DEG[:DIVISOR[:SEAM_PX]] (engine/foveated_eye.hpp); empty: full resolution.
+  std::string foveation;
   int threads = default_run_threads();
   std::string video;  // --video DEVICE: live texture on the scene's screen (run_video_source.hpp)
 };

@@ -6,4 +6,5 @@ gazelight_add_module(engine
           src/eye_workers.cpp  # one persistent worker per eye (gazelight run and bench)
           src/video_texture.cpp  # live V4L2 frames into a scene texture
           src/lod_selection.cpp  # view-dependent level of detail per eye
+          src/foveated_eye.cpp  # a full-resolution inset in a low-resolution periphery
   PUBLIC_DEPS gazelight::scene gazelight::lighting gazelight::raster gazelight::hmd Threads::Threads)

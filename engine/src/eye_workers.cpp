@@ -132,7 +132,27 @@ void EyeWorkers::render_one(Eye& eye) {
   const Clock::time_point start = Clock::now();
   eye.loop->update(t_);
   eye.timings.update_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  eye.loop->render_eye(eye.camera, eye.buffers->target(), eye.buffers->viewport(), &eye.timings.frame);
+  if (eye.foveated) {
+    eye.foveated->render(*eye.loop, eye.camera, eye.buffers->target(), eye.buffers->viewport(),
+                         &eye.timings.frame);
+  } else {
+    eye.loop->render_eye(eye.camera, eye.buffers->target(), eye.buffers->viewport(), &eye.timings.frame);
+  }
+}
+
+Status EyeWorkers::set_foveation(const std::optional<FoveationSettings>& settings) {
+  std::array<std::unique_ptr<FoveatedEye>, 2> foveated;
+  if (settings) {
+    for (size_t i = 0; i < eyes_.size(); ++i) {
+      const raster::ColorView& color = eyes_[i].buffers->color();
+      Result<std::unique_ptr<FoveatedEye>> eye =
+          FoveatedEye::create(color.width, color.height, color.format, *settings);
+      if (!eye) return eye.error();
+      foveated[i] = std::move(eye.value());
+    }
+  }
+  for (size_t i = 0; i < eyes_.size(); ++i) eyes_[i].foveated = std::move(foveated[i]);
+  return {};
 }
 
 void EyeWorkers::finish_eye(int eye) {

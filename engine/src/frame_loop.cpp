@@ -33,7 +33,7 @@ FrameLoop::FrameLoop(std::shared_ptr<scene::Scene> scene, SceneGraph graph, Head
       head_path_(std::move(head_path)),
       draw_order_(scene_),
       drawer_(scene_, 1),  // room for a head lamp
-      lod_(scene_) {}
+      lod_{LodSelector(scene_), LodSelector(scene_)} {}
 
 Result<std::unique_ptr<FrameLoop>> FrameLoop::load(const std::string& path) {
   Result<scene::SceneFile> file = scene::load_scene_file(path);
@@ -275,8 +275,8 @@ void FrameLoop::run_controllers(const hmd::Camera& camera, const glm::mat4& view
 }
 
 void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget& target,
-                           const raster::PixelRect& viewport, FrameTimings* timings,
-                           raster::DrawStats* stats) {
+                           const raster::PixelRect& viewport, FrameTimings* timings, raster::DrawStats* stats,
+                           const EyePass& pass) {
   FrameTimings local;
   FrameTimings& t = timings != nullptr ? *timings : local;
   const glm::mat4 view = camera.view_matrix();
@@ -297,8 +297,12 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
   if (has_head_lamp_) eye_lights_[light_count] = scaled_light(head_lamp_base_, -head_lamp_intensity_);
   // Levels of detail for this eye: the gaze is its view axis; sizes in this viewport's pixels.
   const std::span<const glm::mat4> object_worlds = graph_.worlds().first(scene_.objects.size());
-  lod_counts_ =
-      lod_.select(view, projection[1][1] * static_cast<float>(viewport.height) * 0.5f, object_worlds);
+  const auto selection = static_cast<size_t>(std::clamp(pass.lod_selection, 0, 1));
+  lod_counts_[selection] = lod_[selection].select(
+      view, projection[1][1] * static_cast<float>(viewport.height) * 0.5f, object_worlds);
+  lod_pass_ = selection;
+  const raster::PixelRect area =
+      pass.scissor != nullptr ? raster::intersect(*pass.scissor, viewport) : viewport;
   t.controllers_ms += elapsed_ms(start);
 
   start = Clock::now();
@@ -307,27 +311,32 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
   if (tile_binning_) {
     // Binned, each tile is cleared just before its triangles are drawn, while it is in cache.
     tiles_->begin(target);
-    tiles_->clear(background, 1.0, viewport);
+    tiles_->clear(background, 1.0, area);
   } else {
-    raster::clear_color(target, background, &viewport);
-    if (target.depth.values != nullptr) raster::clear_depth(target, 1.0, &viewport);
+    raster::clear_color(target, background, &area);
+    if (target.depth.values != nullptr) raster::clear_depth(target, 1.0, &area);
   }
   const std::span<const scene::DrawItem> order = draw_order_.sort(camera.position, object_worlds);
   t.raster_ms += elapsed_ms(start);
-  for (const scene::DrawItem& item : order)
-    draw_object(item.object, view, projection, target, viewport, t, stats);
+  for (const scene::DrawItem& item : order) {
+    if (pass.draw_within_tan_squared > 0.0f &&
+        lod_[selection].beyond(item.object, pass.draw_within_tan_squared)) {
+      continue;
+    }
+    draw_object(item.object, view, projection, target, viewport, area, t, stats);
+  }
   // Glare is in the eye, over everything: last, once the depth buffer can tell whether the lamp
   // is hidden (so the binned triangles are filled first).
   start = Clock::now();
   if (tile_binning_) tiles_->flush(stats);
-  draw_flares(camera, view, projection, target, viewport, stats);
+  draw_flares(camera, view, projection, target, viewport, area, pass.keep_flare_strengths, stats);
   if (tile_binning_) tiles_->flush(stats);
   t.raster_ms += elapsed_ms(start);
 }
 
 void FrameLoop::draw_flares(const hmd::Camera& camera, const glm::mat4& view, const glm::mat4& projection,
                             const raster::RenderTarget& target, const raster::PixelRect& viewport,
-                            raster::DrawStats* stats) {
+                            const raster::PixelRect& scissor, bool keep_strengths, raster::DrawStats* stats) {
   for (size_t f = 0; f < flares_.size(); ++f) {
     LampFlare& flare = flares_[f];
     const auto light = static_cast<size_t>(flare.desc().light);
@@ -341,15 +350,17 @@ void FrameLoop::draw_flares(const hmd::Camera& camera, const glm::mat4& view, co
                                : 1.0f;
       facing = std::pow(std::clamp(cosine, 0.0f, 1.0f), flare.desc().facing_exponent);
     }
-    const float strength = intensity_[light] * facing *
-                           lamp_visibility(target.depth, viewport, projection * glm::vec4(eye, 1.0f));
+    const float strength =
+        keep_strengths ? flare_strength_[f]
+                       : intensity_[light] * facing *
+                             lamp_visibility(target.depth, viewport, projection * glm::vec4(eye, 1.0f));
     flare_strength_[f] = 0.0f;
     if (!flare.build(eye, strength, projection)) continue;
     flare_strength_[f] = strength;
     raster::RenderState state;
     state.viewport = viewport;
     state.scissor_enabled = true;
-    state.scissor = viewport;
+    state.scissor = scissor;
     state.cull = raster::CullMode::kNone;
     state.blend = raster::BlendMode::kAdditive;
     state.depth_test = false;
@@ -360,12 +371,14 @@ void FrameLoop::draw_flares(const hmd::Camera& camera, const glm::mat4& view, co
 
 void FrameLoop::draw_object(uint32_t index, const glm::mat4& view, const glm::mat4& projection,
                             const raster::RenderTarget& target, const raster::PixelRect& viewport,
-                            FrameTimings& timings, raster::DrawStats* stats) {
+                            const raster::PixelRect& scissor, FrameTimings& timings,
+                            raster::DrawStats* stats) {
   scene::ObjectDrawOptions options;
   // Luminous objects are exempt from lighting (they are light sources, drawn as decals).
   options.lighting = luminous_[index] == 0;
   options.brightness = object_brightness(index);  // a visible beam follows its lamp
-  options.level = lod_.level(index);
+  options.level = lod_[lod_pass_].level(index);
+  options.scissor = &scissor;
   const glm::mat4 modelview = view * graph_.world(index);
 
   Clock::time_point start = Clock::now();

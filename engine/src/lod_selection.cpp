@@ -4,11 +4,10 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 namespace gazelight::engine {
 namespace {
-
-constexpr float kDegreesToRadians = 0.017453292519943295f;
 
 /// The level a measure asks for against three bounds (`beyond` true: a larger measure is coarser).
 int level_for(float measure, const float (&bounds)[3], bool beyond) {
@@ -37,9 +36,10 @@ LodSelector::LodSelector(const scene::Scene& scene) : enabled_(scene.lod.enabled
   y_.assign(n, 0.0f);
   z_.assign(n, 0.0f);
   radius_.assign(n, 0.0f);
+  eccentricity_tan_squared_.assign(n, 0.0f);
   const float h = settings_.hysteresis;
   for (size_t k = 0; k < 3; ++k) {
-    const float angle = settings_.eccentricity_deg[k] * kDegreesToRadians;
+    const float angle = glm::radians(settings_.eccentricity_deg[k]);
     const float up = std::tan(std::min(angle * (1.0f + h), 1.55f));
     const float down = std::tan(angle * (1.0f - h));
     coarser_tan_[k] = up * up;
@@ -56,16 +56,6 @@ LodCounts LodSelector::select(const glm::mat4& view, float focal_px,
                               std::span<const glm::mat4> object_worlds) {
   LodCounts counts;
   const size_t n = level_.size();
-  if (!enabled_) {
-    counts.at_level[0] = static_cast<uint32_t>(n);
-    for (size_t i = 0; i < n; ++i) {
-      counts.changed += level_[i] != 0 ? 1 : 0;
-      level_[i] = 0;
-      choice_[i] = 0;
-    }
-    primed_ = false;
-    return counts;
-  }
   // Pass 1: bounding spheres into camera space (the radius grows with the largest axis scale).
   for (size_t i = 0; i < n; ++i) {
     const glm::mat4 model_view = view * object_worlds[i];
@@ -90,6 +80,7 @@ LodCounts LodSelector::select(const glm::mat4& view, float focal_px,
     const float radius_squared = radius * radius;
     int lo = 0;  // the finest level the measures allow, going coarser only past the shifted bounds
     int hi = 0;  // the coarsest they allow, coming back finer only past the other shifted bounds
+    eccentricity_tan_squared_[i] = 0.0f;
     if (distance_squared > radius_squared) {
       const float tangent_run = std::sqrt(distance_squared - radius_squared);
       const float numerator = off * tangent_run - radius * depth;
@@ -99,6 +90,7 @@ LodCounts LodSelector::select(const glm::mat4& view, float focal_px,
           numerator <= 0.0f
               ? 0.0f
               : (denominator <= 0.0f ? 1e30f : (numerator * numerator) / (denominator * denominator));
+      eccentricity_tan_squared_[i] = ecc_tan_squared;
       const float radius_px = depth > 0.0f ? radius * focal_px / depth : 1e30f;
       lo = std::max(level_for(ecc_tan_squared, coarser_tan_, true), level_for(radius_px, coarser_px_, false));
       hi = std::max(level_for(ecc_tan_squared, finer_tan_, true), level_for(radius_px, finer_px_, false));
@@ -107,14 +99,17 @@ LodCounts LodSelector::select(const glm::mat4& view, float focal_px,
             std::max(level_for(ecc_tan_squared, exact_tan_, true), level_for(radius_px, exact_px_, false));
       }
     }
+    if (!enabled_) lo = hi = 0;
     const int choice = std::clamp(static_cast<int>(choice_[i]), lo, hi);
     choice_[i] = static_cast<uint8_t>(choice);
-    const auto level = static_cast<uint8_t>(std::clamp(choice + bias, 0, static_cast<int>(max_level_[i])));
+    const auto level =
+        enabled_ ? static_cast<uint8_t>(std::clamp(choice + bias, 0, static_cast<int>(max_level_[i])))
+                 : uint8_t{0};
     counts.changed += level != level_[i] ? 1 : 0;
     level_[i] = level;
     ++counts.at_level[level];
   }
-  primed_ = true;
+  primed_ = enabled_;  // turned off, the next select() on starts afresh
   return counts;
 }
 

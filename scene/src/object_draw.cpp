@@ -186,7 +186,7 @@ ObjectDraw ObjectDrawer::draw(uint32_t index, const glm::mat4& modelview, const 
     state = raster::RenderState{};
     state.viewport = viewport;
     state.scissor_enabled = true;  // confine the draw to the viewport (e.g. one eye of a side-by-side target)
-    state.scissor = viewport;
+    state.scissor = options.scissor != nullptr ? raster::intersect(*options.scissor, viewport) : viewport;
     state.cull = object.render.cull;
     state.blend = object.render.blend;
     state.depth_test = object.render.depth_test;

@@ -24,11 +24,13 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <semaphore>
 #include <string>
 #include <thread>
 
 #include "gazelight/core/result.hpp"
+#include "gazelight/engine/foveated_eye.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/hmd/camera.hpp"
 #include "gazelight/raster/render_target.hpp"
@@ -102,6 +104,12 @@ class EyeWorkers {
   /// refresh of frame-sequential output, each with its own late pose.
   void render_single(int eye, double t, const hmd::Camera& camera);
 
+  /// Foveated rendering of both eyes (foveated_eye.hpp) with these settings; empty: full resolution.
+  /// Allocates: not for the frame loop. Fails for eye formats it cannot blend.
+  Status set_foveation(const std::optional<FoveationSettings>& settings);
+  /// Eye `eye`'s foveated renderer, or null.
+  const FoveatedEye* foveated(int eye) const { return eyes_[static_cast<size_t>(eye)].foveated.get(); }
+
   /// Render threads in total (the eye worker and every tile worker counted, the caller too).
   int threads() const { return threads_; }
   FrameLoop& loop(int eye) { return *eyes_[static_cast<size_t>(eye)].loop; }
@@ -120,6 +128,7 @@ class EyeWorkers {
   struct Eye {
     std::unique_ptr<FrameLoop> loop;
     std::unique_ptr<EyeBuffers> buffers;
+    std::unique_ptr<FoveatedEye> foveated;  // set: foveated rendering
     hmd::Camera camera;
     EyeTimings timings;
   };

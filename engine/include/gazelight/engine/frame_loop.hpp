@@ -6,6 +6,7 @@
 // All memory is allocated by create(); update() and render_eye() allocate nothing and throw nothing.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -45,6 +46,23 @@ enum class LightParent : unsigned char { kWorld, kNode, kHead };
 /// take (measured against 64 and 256: docs/performance.md, "What matters for speed").
 inline constexpr int kEyeTileSize = 128;
 
+/// How one render_eye() pass draws, for an eye rendered in pieces (foveated_eye.hpp); the defaults
+/// draw the whole viewport as one pass.
+struct EyePass {
+  /// Only these pixels are cleared and drawn (within the viewport); null: the whole viewport.
+  const raster::PixelRect* scissor = nullptr;
+  /// Which of the loop's two level-of-detail selections this pass uses (each keeps its own
+  /// hysteresis): 0 for the eye's full-resolution image, 1 for a low-resolution one of the same
+  /// view. Levels are chosen for this pass's viewport.
+  int lod_selection = 0;
+  /// Objects whose bounding sphere lies entirely beyond this angle from the view axis (as its
+  /// tangent squared) are not drawn; 0 draws every object.
+  float draw_within_tan_squared = 0.0f;
+  /// The lamp flares keep the strengths of the previous pass (whose depth buffer saw the lamps)
+  /// instead of testing this pass's depth, which is only valid inside the scissor.
+  bool keep_flare_strengths = false;
+};
+
 class FrameLoop {
  public:
   /// Loads the scene file (read and parsed once) with its "scene_graph" section and head path.
@@ -80,18 +98,25 @@ class FrameLoop {
 
   /// Levels of detail (engine/lod_selection.hpp): on after create() when the scene has "lod";
   /// off draws every object at full detail.
-  void set_level_of_detail(bool enabled) { lod_.set_enabled(enabled); }
-  bool level_of_detail() const { return lod_.enabled(); }
-  /// The level object `object` was drawn at in the last render_eye(), and that eye's counts.
-  int object_level(uint32_t object) const { return lod_.level(object); }
-  const LodCounts& last_lod_counts() const { return lod_counts_; }
+  void set_level_of_detail(bool enabled) {
+    for (LodSelector& selector : lod_) selector.set_enabled(enabled);
+  }
+  bool level_of_detail() const { return lod_[0].enabled(); }
+  /// The level object `object` was drawn at in the last render_eye() with selection `selection`
+  /// (EyePass::lod_selection), and that pass's counts.
+  int object_level(uint32_t object, int selection = 0) const {
+    return lod_[static_cast<size_t>(selection)].level(object);
+  }
+  const LodCounts& last_lod_counts(int selection = 0) const {
+    return lod_counts_[static_cast<size_t>(selection)];
+  }
   /// Evaluates the scene graph at t seconds.
   void update(double t);
 
   /// Renders `viewport` of `target` as seen by `camera` (clears it first). Adds to `timings`.
   void render_eye(const hmd::Camera& camera, const raster::RenderTarget& target,
                   const raster::PixelRect& viewport, FrameTimings* timings = nullptr,
-                  raster::DrawStats* stats = nullptr);
+                  raster::DrawStats* stats = nullptr, const EyePass& pass = {});
 
   const scene::Scene& scene() const { return scene_; }
   const SceneGraph& graph() const { return graph_; }
@@ -133,14 +158,14 @@ class FrameLoop {
   void run_controllers(const hmd::Camera& camera, const glm::mat4& view);
   void draw_object(uint32_t object, const glm::mat4& view, const glm::mat4& projection,
                    const raster::RenderTarget& target, const raster::PixelRect& viewport,
-                   FrameTimings& timings, raster::DrawStats* stats);
+                   const raster::PixelRect& scissor, FrameTimings& timings, raster::DrawStats* stats);
   // Draws through the tile renderer when binning, else at once.
   void rasterize(const raster::RenderState& state, std::span<const raster::ClipVertex> vertices,
                  std::span<const uint32_t> indices, const raster::RenderTarget& target,
                  raster::DrawStats* stats);
   void draw_flares(const hmd::Camera& camera, const glm::mat4& view, const glm::mat4& projection,
                    const raster::RenderTarget& target, const raster::PixelRect& viewport,
-                   raster::DrawStats* stats);
+                   const raster::PixelRect& scissor, bool keep_strengths, raster::DrawStats* stats);
   const glm::mat4& parent_world(size_t light, const glm::mat4& camera_world) const;
 
   std::shared_ptr<scene::Scene> shared_scene_;
@@ -185,8 +210,9 @@ class FrameLoop {
   std::vector<lighting::Light> eye_lights_;
   scene::DrawOrder draw_order_;
   scene::ObjectDrawer drawer_;
-  LodSelector lod_;
-  LodCounts lod_counts_;
+  std::array<LodSelector, 2> lod_;  // EyePass::lod_selection
+  std::array<LodCounts, 2> lod_counts_;
+  size_t lod_pass_ = 0;  // the selection of the pass being drawn
 };
 
 }  // namespace gazelight::engine

@@ -45,6 +45,11 @@ class LodSelector {
 
   /// The level of `object` from the last select() (0 before the first).
   int level(uint32_t object) const { return level_[object]; }
+  /// Whether the whole bounding sphere of `object` lay, in the last select(), farther from the view
+  /// axis than the angle whose tangent squared is `tan_squared` (on or off).
+  bool beyond(uint32_t object, float tan_squared) const {
+    return eccentricity_tan_squared_[object] > tan_squared;
+  }
   size_t object_count() const { return level_.size(); }
 
  private:
@@ -56,6 +61,8 @@ class LodSelector {
   std::vector<uint8_t> max_level_, choice_, level_;
   // Per frame, camera space: centre and radius.
   std::vector<float> x_, y_, z_, radius_;
+  // Per frame: tan² of the eccentricity of the sphere's nearest edge (0 when the eye is inside).
+  std::vector<float> eccentricity_tan_squared_;
   // tan² of the eccentricity bounds and the radius bounds, each shifted by ± the hysteresis: the
   // bounds to go coarser ([0]) and to come back finer ([1]).
   float coarser_tan_[3] = {}, finer_tan_[3] = {};

@@ -48,6 +48,15 @@ struct PixelRect {
   int height = 0;
 };
 
+/// The pixels both rectangles cover (width or height 0 when none).
+inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+  const int x0 = a.x > b.x ? a.x : b.x;
+  const int y0 = a.y > b.y ? a.y : b.y;
+  const int x1 = a.x + a.width < b.x + b.width ? a.x + a.width : b.x + b.width;
+  const int y1 = a.y + a.height < b.y + b.height ? a.y + a.height : b.y + b.height;
+  return {x0, y0, x1 > x0 ? x1 - x0 : 0, y1 > y0 ? y1 - y0 : 0};
+}
+
 struct RenderState {
   /// Where normalised device coordinates land: NDC (−1, +1) is the top-left corner of the rect.
   PixelRect viewport;

@@ -54,6 +54,8 @@ struct ObjectDrawOptions {
   /// Level of detail of the object's mesh: 0 the mesh itself, k its levels[k − 1] (clamped to the
   /// levels it has). Only the vertices the level uses are lit and transformed.
   int level = 0;
+  /// Pixels the draw may touch, within the viewport; null: the whole viewport.
+  const raster::PixelRect* scissor = nullptr;
 };
 
 /// One draw call: a render state and the triangles (indices into the object's vertices) it draws.
