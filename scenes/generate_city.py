@@ -10,12 +10,27 @@ Everything comes from a fixed random seed, so the files are the same on every ru
 
 Run: python3 scenes/generate_city.py   (writes scenes/city.json, scenes/head-paths/city_walk.csv)
 """
+import importlib.util
 import json
 import math
 import os
 import random
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def _head_path_helpers():
+    # The quaternion helpers of the office head path's generator (its folder name is not a module).
+    path = os.path.join(HERE, "head-paths", "generate_office_lookaround.py")
+    spec = importlib.util.spec_from_file_location("generate_office_lookaround", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+_HELPERS = _head_path_helpers()
+qmul = _HELPERS.qmul
+axis_angle = _HELPERS.axis_angle
 RANDOM = random.Random(20261224)
 STREET_HALF_WIDTH = 9.0   # kerb to kerb, metres
 PAVEMENT = 4.0            # pavement width in front of the facades
@@ -194,19 +209,6 @@ DURATION_S = 10.0
 # (time s, azimuth deg, elevation deg): azimuth > 0 turns right, elevation > 0 looks up.
 KEYFRAMES = [(0.0, 0.0, 2.0), (1.5, -40.0, 5.0), (2.5, -40.0, 8.0), (4.0, 35.0, 4.0), (5.0, 35.0, 4.0),
              (6.5, 5.0, 30.0), (7.5, 10.0, 32.0), (9.0, -10.0, 0.0), (10.0, 0.0, 2.0)]
-
-
-def qmul(a, b):
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return (aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw)
-
-
-def axis_angle(axis, degrees):
-    h = math.radians(degrees) / 2.0
-    s = math.sin(h)
-    return (math.cos(h), axis[0] * s, axis[1] * s, axis[2] * s)
 
 
 def head_angles(t):
