@@ -19,7 +19,7 @@ target_compile_definitions(gazelight_scene_lookup
                            PRIVATE GAZELIGHT_INSTALLED_SCENES_FROM_BINDIR="${installed_scenes_from_bindir}")
 # cli_app.cpp is the only TU that includes CLI11 (its headers are costly to compile, in every TU that
 # includes them): the cmd_*.cpp subcommands take the plain option structs of their cmd_*.hpp.
-add_executable(gazelight main.cpp cli_app.cpp text_input.cpp cmd_vdl_eval.cpp cmd_render.cpp cmd_light_eval.cpp cmd_track.cpp cmd_hmd.cpp cmd_run.cpp cmd_figure.cpp cmd_video.cpp)
+add_executable(gazelight main.cpp cli_app.cpp text_input.cpp cmd_vdl_eval.cpp cmd_render.cpp cmd_light_eval.cpp cmd_track.cpp cmd_hmd.cpp cmd_run.cpp cmd_figure.cpp figure_lod.cpp cmd_video.cpp)
 target_link_libraries(gazelight PRIVATE gazelight_run_loop gazelight_display_window gazelight::engine gazelight::scene gazelight::lighting gazelight::raster
                                         gazelight::platform gazelight::hmd CLI11::CLI11
                                         nlohmann_json::nlohmann_json)

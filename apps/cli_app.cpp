@@ -275,18 +275,24 @@ void register_run_command(CLI::App& app, int& exit_code) {
 
 void register_figure_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<FigureOptions>();
-  CLI::App* figure = app.add_subcommand("figure", "Render the paper's Figure 3, 5 or 6 as PNG panels");
+  CLI::App* figure = app.add_subcommand(
+      "figure", "Render the paper's Figure 3, 5 or 6, or the city's levels of detail (lod), as PNG panels");
   figure->footer(
       "3: helicopter lamp away / at the viewer with standard GL lighting / at the viewer amplified.\n"
       "5: TV room, standard lighting / with the negative head lamp.  6: helicopter and office building,\n"
       "beam on the viewer, standard / amplified. Panels are 320x240; DIR/figureN.png holds them side by "
       "side.\n"
-      "The helicopter and tv-room scenes are found by name as every subcommand finds a scene\n"
+      "lod: the city as the gaze sweeps, objects in their level's colour (figure_lod_levels.png), and a\n"
+      "full-resolution frame next to a foveated one with the inset outlined (figure_lod_foveation.png).\n"
+      "The helicopter, tv-room and city scenes are found by name as every subcommand finds a scene\n"
       "(GAZELIGHT_SCENE_PATH, then the installed scenes; `gazelight run --help`), or in --scenes DIR.");
-  figure->add_option("figure", options->figure, "Figure number")->required()->check(CLI::IsMember({3, 5, 6}));
+  figure->add_option("figure", options->figure, "Figure: 3, 5, 6 or lod")
+      ->required()
+      ->check(CLI::IsMember({"3", "5", "6", "lod"}));
   figure->add_option("--out,-o", options->out_dir, "Output directory")->capture_default_str();
-  figure->add_option("--scenes", options->scenes_dir,
-                     "Directory holding helicopter.json and tv-room.json (default: find them by name)");
+  figure->add_option(
+      "--scenes", options->scenes_dir,
+      "Directory holding helicopter.json, tv-room.json and city.json (default: find them by name)");
   add_scene_memory_option(figure);
   figure->callback([options, &exit_code] { exit_code = run_figure(*options); });
 }

@@ -1,5 +1,6 @@
 // `gazelight figure 3|5|6 --out DIR`: the paper's Figures 3, 5 and 6 as PNG panels, standard GL
-// lighting next to view-dependent lighting for the same frame (and a strip of all panels).
+// lighting next to view-dependent lighting for the same frame (and a strip of all panels);
+// `figure lod` is figure_lod.cpp's.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "cmd_figure.hpp"
+#include "figure_lod.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/engine/frame_stats.hpp"
 #include "gazelight/platform/file_output.hpp"
@@ -88,9 +90,10 @@ int write_panels(engine::FrameLoop& loop, const std::vector<Panel>& panels, cons
 }  // namespace
 
 int run_figure(const FigureOptions& options) {
-  const bool helicopter = options.figure != 5;
+  const int figure = options.figure == "lod" ? 0 : std::stoi(options.figure);
+  const bool helicopter = figure == 3 || figure == 6;
   // The scene by name: in --scenes DIR when given, else where every subcommand finds scene names.
-  const std::string name = helicopter ? "helicopter" : "tv-room";
+  const std::string name = figure == 0 ? "city" : helicopter ? "helicopter" : "tv-room";
   const Result<std::string> scene = options.scenes_dir.empty()
                                         ? resolve_scene(name)
                                         : resolve_scene(name, {{options.scenes_dir, "--scenes"}});
@@ -98,6 +101,7 @@ int run_figure(const FigureOptions& options) {
     std::fprintf(stderr, "gazelight figure: %s\n", scene.error().message.c_str());
     return kExitBadInput;
   }
+  if (figure == 0) return write_lod_figures(*scene, options.out_dir);
   Result<std::unique_ptr<engine::FrameLoop>> loaded = engine::FrameLoop::load(*scene);
   if (!loaded.ok()) {
     std::fprintf(stderr, "gazelight figure: %s\n", loaded.error().message.c_str());
@@ -112,15 +116,15 @@ int run_figure(const FigureOptions& options) {
   }
   const hmd::Camera base = loop.scene().camera.camera(static_cast<float>(kPanelWidth) / kPanelHeight);
   std::vector<Panel> panels;
-  const std::string prefix = "figure" + std::to_string(options.figure);
-  if (options.figure == 5) {
+  const std::string prefix = "figure" + options.figure;
+  if (figure == 5) {
     panels = {{"standard", 0.0, false, base}, {"negative_light", 0.0, true, base}};
   } else {
     // Aim at the lamp where it faces the viewer, then find when it points away for that camera.
     const double toward = lamp_extreme_time(loop, base, true);
     loop.update(toward);
     const glm::vec3 lamp(loop.light_world_position(0, glm::mat4(1.0f)));
-    if (options.figure == 3) {
+    if (figure == 3) {
       const hmd::Camera at_lamp = looking_at(base, lamp);
       const double away = lamp_extreme_time(loop, at_lamp, false);
       panels = {{"away", away, true, at_lamp},

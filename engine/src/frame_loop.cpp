@@ -369,6 +369,15 @@ void FrameLoop::draw_flares(const hmd::Camera& camera, const glm::mat4& view, co
   }
 }
 
+const glm::vec4& FrameLoop::level_colour(int level) {
+  static const glm::vec4 kColours[5] = {{0.35f, 0.35f, 0.38f, 1.0f},
+                                        {0.25f, 0.8f, 0.3f, 1.0f},
+                                        {0.95f, 0.85f, 0.2f, 1.0f},
+                                        {0.95f, 0.5f, 0.15f, 1.0f},
+                                        {0.85f, 0.15f, 0.15f, 1.0f}};
+  return kColours[std::clamp(level, -1, 3) + 1];
+}
+
 void FrameLoop::draw_object(uint32_t index, const glm::mat4& view, const glm::mat4& projection,
                             const raster::RenderTarget& target, const raster::PixelRect& viewport,
                             const raster::PixelRect& scissor, FrameTimings& timings,
@@ -378,6 +387,11 @@ void FrameLoop::draw_object(uint32_t index, const glm::mat4& view, const glm::ma
   options.lighting = luminous_[index] == 0;
   options.brightness = object_brightness(index);  // a visible beam follows its lamp
   options.level = lod_[lod_pass_].level(index);
+  if (level_colours_) {
+    options.lighting = false;
+    const bool has_levels = !scene_.meshes[scene_.objects[index].mesh].levels.empty();
+    options.flat_color = &level_colour(has_levels ? options.level : -1);
+  }
   options.scissor = &scissor;
   const glm::mat4 modelview = view * graph_.world(index);
 

@@ -157,12 +157,14 @@ ObjectDraw ObjectDrawer::draw(uint32_t index, const glm::mat4& modelview, const 
   const Mesh& mesh = scene_.meshes[object.mesh];
   const glm::mat4 model_view_projection = projection * modelview;
   const lighting::LightModel light_model = scene_.lighting.light_model.value_or(lighting::LightModel{});
-  const glm::vec4 color = scaled_color(object.color, options.brightness);
-  const bool per_vertex_color = !object.vertex_colors.empty();
+  const glm::vec4 color =
+      options.flat_color != nullptr ? *options.flat_color : scaled_color(object.color, options.brightness);
+  const bool per_vertex_color = !object.vertex_colors.empty() && options.flat_color == nullptr;
   size_t call_count = 0;
   const LevelView level = level_view(mesh, options.level);
   for_each_look(object, mesh, level, [&](size_t k, const Look& look) {
-    const bool lit = lit_object_ == index && lit_level_ == options.level && part_lit_[k] != 0;
+    const bool lit = lit_object_ == index && lit_level_ == options.level && part_lit_[k] != 0 &&
+                     options.flat_color == nullptr;
     const bool two_sided = lit && light_model.two_side;
     const uint32_t end = look.range.first_vertex + look.range.vertex_count;
     for (uint32_t i = look.range.first_vertex; i < end; ++i) {
@@ -196,7 +198,7 @@ ObjectDraw ObjectDrawer::draw(uint32_t index, const glm::mat4& modelview, const 
     state.secondary_color = lit && light_model.color_control == lighting::ColorControl::kSeparateSpecular;
     state.fill_path = options.fill_path;
     const TextureBinding& texture = *look.texture;
-    if (texture.texture >= 0) {
+    if (texture.texture >= 0 && options.flat_color == nullptr) {
       state.texture = &scene_.textures[static_cast<size_t>(texture.texture)];
       state.sampler = texture.sampler;
       state.tex_env = texture.env;

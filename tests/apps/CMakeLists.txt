@@ -55,6 +55,9 @@ add_dependencies(light_eval_cli_test gazelight)
 gazelight_add_test(vdl_eval_cli_test SOURCES vdl_eval_cli_test.cpp LIBS nlohmann_json::nlohmann_json gazelight_test_cli LABELS vdl cli)
 target_compile_definitions(vdl_eval_cli_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
 add_dependencies(vdl_eval_cli_test gazelight)
+gazelight_add_test(figure_cli_test SOURCES figure_cli_test.cpp LIBS gazelight::engine gazelight_test_cli LABELS figure cli)
+target_compile_definitions(figure_cli_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
+add_dependencies(figure_cli_test gazelight)
 
 # `gazelight track show` / `record` against the bird emulator on a pseudo-terminal.
 gazelight_add_test(track_command_test

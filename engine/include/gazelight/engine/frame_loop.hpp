@@ -102,6 +102,12 @@ class FrameLoop {
     for (LodSelector& selector : lod_) selector.set_enabled(enabled);
   }
   bool level_of_detail() const { return lod_[0].enabled(); }
+  /// On: every object is drawn unlit in the colour of its level of detail (level_colour()), to see
+  /// the levels; off (the default): as the scene says.
+  void set_level_colours(bool enabled) { level_colours_ = enabled; }
+  /// The colour set_level_colours() draws level `level` in: 0 green, 1 yellow, 2 orange, 3 red;
+  /// −1 (a mesh without levels) grey.
+  static const glm::vec4& level_colour(int level);
   /// The level object `object` was drawn at in the last render_eye() with selection `selection`
   /// (EyePass::lod_selection), and that pass's counts.
   int object_level(uint32_t object, int selection = 0) const {
@@ -213,6 +219,7 @@ class FrameLoop {
   std::array<LodSelector, 2> lod_;  // EyePass::lod_selection
   std::array<LodCounts, 2> lod_counts_;
   size_t lod_pass_ = 0;  // the selection of the pass being drawn
+  bool level_colours_ = false;
 };
 
 }  // namespace gazelight::engine

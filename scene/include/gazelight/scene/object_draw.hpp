@@ -56,6 +56,8 @@ struct ObjectDrawOptions {
   int level = 0;
   /// Pixels the draw may touch, within the viewport; null: the whole viewport.
   const raster::PixelRect* scissor = nullptr;
+  /// Set: the object is drawn unlit and untextured in this one colour (a diagnostic view).
+  const glm::vec4* flat_color = nullptr;
 };
 
 /// One draw call: a render state and the triangles (indices into the object's vertices) it draws.
