@@ -76,6 +76,9 @@ if(NOT GAZELIGHT_SANITIZE)
              COMMAND ${PROJECT_SOURCE_DIR}/tools/lint.sh tidy ${PROJECT_BINARY_DIR} ${shard}/${tidy_shards})
     set_tests_properties(lint.clang_tidy.${shard} PROPERTIES LABELS lint TIMEOUT 1800 COST 150)
   endforeach()
+  # The lint itself: a missing, crashing or complaining clang-tidy must fail it.
+  add_test(NAME lint.self_test COMMAND ${PROJECT_SOURCE_DIR}/tests/lint/lint_self_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(lint.self_test PROPERTIES LABELS lint TIMEOUT 300)
 endif()
 # The unity batches of the test binaries share no file-scope names (tools/unity-clash-check.py).
 if(GAZELIGHT_UNITY_TESTS)

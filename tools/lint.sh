@@ -39,15 +39,33 @@ case "$mode" in
     batches=$(mktemp -d)
     mapfile -t sources < <(git ls-files -co --exclude-standard '*.cpp' |
       grep -E '^(raster|lighting|platform|hmd|scene|engine|apps)/' | while read -r f; do [ -f "$f" ] && echo "$f"; done)
-    python3 tools/tidy-batches.py "$database" "$batches" "$shard_index" "$shard_count" "${sources[@]}" |
-      xargs -r -P "$jobs" -n 1 clang-tidy --quiet --config-file=.clang-tidy -p "$batches" >"$out" 2>/dev/null || true
-    rm -rf "$database" "$batches"
+    command -v clang-tidy >/dev/null || { echo "clang-tidy is not installed (tools/install-deps.sh)" >&2; exit 2; }
+    # Every step's failure is a lint failure: a missing or crashing clang-tidy, or no batch list,
+    # must never read as "clean".
+    list=$(mktemp)
+    errors=$(mktemp)
+    if ! python3 tools/tidy-batches.py "$database" "$batches" "$shard_index" "$shard_count" "${sources[@]}" >"$list"; then
+      echo "clang-tidy: tools/tidy-batches.py failed" >&2
+      exit 2
+    fi
+    [ -s "$list" ] || { echo "clang-tidy: no sources to analyse${shard:+ in shard $shard}" >&2; exit 2; }
+    status=0
+    xargs -r -P "$jobs" -n 1 clang-tidy --quiet --config-file=.clang-tidy -p "$batches" <"$list" >"$out" 2>"$errors" ||
+      status=$?
+    rm -rf "$database" "$batches" "$list"
     if grep -E "(warning|error):" "$out"; then
       echo "clang-tidy: findings above" >&2
-      rm -f "$out"
+      rm -f "$out" "$errors"
       exit 1
     fi
-    rm -f "$out"
+    if ((status != 0)); then
+      # clang-tidy exits non-zero on errors (a source that does not compile), not on warnings.
+      grep -v -E "^[0-9]+ warnings? (and [0-9]+ errors? )?generated\.$|^Suppressed [0-9]+ warnings|^Use -header-filter" "$errors" >&2 || true
+      echo "clang-tidy: failed (exit status $status)" >&2
+      rm -f "$out" "$errors"
+      exit 1
+    fi
+    rm -f "$out" "$errors"
     echo "clang-tidy: clean${shard:+ (shard $shard)}"
     ;;
   *) echo "unknown mode $mode" >&2; exit 2 ;;

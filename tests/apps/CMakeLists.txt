@@ -72,6 +72,8 @@ gazelight_add_test(bench_cli_test SOURCES bench_cli_test.cpp LIBS nlohmann_json:
 target_compile_definitions(bench_cli_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
 # Which `gazelight bench` the test expects: Mesa rows measured, or reported as built without OSMesa.
 target_compile_definitions(bench_cli_test PRIVATE GAZELIGHT_BENCH_HAS_OSMESA=$<BOOL:${GAZELIGHT_WITH_OSMESA}>)
+# Whether its allocation counter is compiled in (everywhere but the sanitizer builds).
+target_compile_definitions(bench_cli_test PRIVATE GAZELIGHT_BENCH_COUNTS_ALLOCATIONS=$<NOT:$<BOOL:${GAZELIGHT_SANITIZE}>>)
 add_dependencies(bench_cli_test gazelight)
 # Every shipped scene rendered by gazelight and by Mesa's llvmpipe through the bench, compared.
 if(GAZELIGHT_WITH_OSMESA)

@@ -61,10 +61,9 @@ void expect_gazelight_measured(const CliRun& run, const nlohmann::json& report, 
   EXPECT_EQ(report["eye_width"], 160);
   EXPECT_EQ(report["frames"], 4);
   EXPECT_EQ(report["rounds"], 2);
-  // The steady-state frame loop allocates nothing (counted except in sanitizer builds).
-  if (report["allocations_counted"].get<bool>()) {
-    EXPECT_EQ(report["allocations_per_frame"].get<double>(), 0.0);
-  }
+  // The steady-state frame loop allocates nothing: counted in every build but the sanitizer ones.
+  ASSERT_EQ(report["allocations_counted"].get<bool>(), GAZELIGHT_BENCH_COUNTS_ALLOCATIONS != 0);
+  if (GAZELIGHT_BENCH_COUNTS_ALLOCATIONS != 0) EXPECT_EQ(report["allocations_per_frame"].get<double>(), 0.0);
   ASSERT_EQ(report["gazelight_stages"].size(), 2u);
   for (const nlohmann::json& configuration : report["gazelight_stages"]) {
     const nlohmann::json& stages = configuration["stages"];

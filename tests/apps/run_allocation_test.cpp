@@ -24,6 +24,7 @@ void expect_steady_state_allocates_nothing(const std::string& scene, const std::
   ASSERT_TRUE(loop.ok()) << loop.error().message;
   // Warm-up: lighting scratch reaches its size, both eyes of a frame-sequential pair have rendered.
   for (int i = 0; i < 4; ++i) ASSERT_TRUE((*loop)->step().ok());
+  ASSERT_TRUE(gazelight::allocation_counting_available()) << "this build does not count allocations";
   const gazelight::AllocationScope scope;
   for (int i = 0; i < 40; ++i) ASSERT_TRUE((*loop)->step().ok());
   EXPECT_EQ(scope.allocations(), 0u) << scene << " on " << profile_name << ", " << threads << " thread(s)";

@@ -228,8 +228,12 @@ TEST(RunLoop, ReportsEveryStageAndMotionToPhoton) {
   // The fake tracker's samples are 4 ms older than the latch, and the present follows the render.
   EXPECT_GT(last.motion_to_photon_ms, 4.0);
   EXPECT_GE(last.motion_to_photon_ms, 4.0 + last.controllers_ms + last.lighting_ms + last.raster_ms);
-  // From the first latch to the present's end is inside the frame's timed stages (slack: scheduling).
-  EXPECT_LT(last.motion_to_photon_ms, 4.0 + last.total_ms() + 20.0);
+  // Order, not duration: every stage of the frame was timed, none negative (times belong to the
+  // benchmarks, not to assertions).
+  for (const double stage :
+       {last.pose_ms, last.controllers_ms, last.lighting_ms, last.raster_ms, last.present_ms})
+    EXPECT_GE(stage, 0.0);
+  EXPECT_GE(last.total_ms(), last.raster_ms);
   const std::string summary = engine::frame_report_summary((*loop)->reports().ordered());
   for (const char* stage :
        {"pose", "scene", "controllers", "lighting", "raster", "present", "motion-to-photon"}) {

@@ -25,6 +25,7 @@ void expect_no_allocation(const std::string& scene, int threads, bool all_stolen
     workers.render(t, camera, camera);
   };
   frame(0.0);  // first frame: lighting buffers reach their size
+  ASSERT_TRUE(gazelight::allocation_counting_available()) << "this build does not count allocations";
   const gazelight::AllocationScope scope;
   for (int i = 1; i < 20; ++i) frame(0.5 * i);
   EXPECT_EQ(scope.allocations(), 0u) << scene << ", " << threads << " threads";

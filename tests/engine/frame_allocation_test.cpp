@@ -22,6 +22,7 @@ void expect_no_allocation(const std::string& scene_name) {
     loop->render_eye(camera, target, viewport, &timings);
   };
   frame(0.0);  // first frame: lighting buffers reach their size
+  ASSERT_TRUE(gazelight::allocation_counting_available()) << "this build does not count allocations";
   const gazelight::AllocationScope scope;
   for (int i = 1; i < 20; ++i) frame(0.5 * i);
   EXPECT_EQ(scope.allocations(), 0u) << scene_name;
@@ -50,6 +51,7 @@ TEST(FrameLoopAllocation, FoveatedCityAllocatesNothing) {
     (*foveated)->render(*loop, camera, target, eye.viewport());
   };
   frame(0.0);
+  ASSERT_TRUE(gazelight::allocation_counting_available()) << "this build does not count allocations";
   const gazelight::AllocationScope scope;
   for (int i = 1; i < 20; ++i) frame(0.5 * i);
   EXPECT_EQ(scope.allocations(), 0u);

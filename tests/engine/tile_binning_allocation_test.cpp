@@ -24,6 +24,7 @@ void expect_loop_allocates_nothing(const std::string& scene, int threads) {
     loop->render_eye(camera, target, eye.viewport(), nullptr, &stats);
   };
   frame(0.0);  // first frame: lighting buffers reach their size
+  ASSERT_TRUE(gazelight::allocation_counting_available()) << "this build does not count allocations";
   const gazelight::AllocationScope scope;
   for (int i = 1; i < 12; ++i) frame(0.5 * i);
   EXPECT_EQ(scope.allocations(), 0u) << scene << ", " << threads << " render threads";
@@ -51,6 +52,7 @@ TEST(TileBinningAllocation, EyeWorkersOnFourThreads) {
     workers.render(t, camera, camera);
   };
   frame(0.0);
+  ASSERT_TRUE(gazelight::allocation_counting_available()) << "this build does not count allocations";
   const gazelight::AllocationScope scope;
   for (int i = 1; i < 12; ++i) frame(0.5 * i);
   EXPECT_EQ(scope.allocations(), 0u);

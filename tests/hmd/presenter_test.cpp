@@ -173,6 +173,7 @@ TEST(FrameSequentialPresenter, AlternatesEyesWithSyncCode) {
   const std::vector<Eye> asked = run_frames(**presenter, display, 6);
   EXPECT_EQ(asked,
             (std::vector<Eye>{Eye::kLeft, Eye::kRight, Eye::kLeft, Eye::kRight, Eye::kLeft, Eye::kRight}));
+  ASSERT_EQ(display.frames.size(), asked.size()) << "one presented frame per refresh";
   for (size_t i = 0; i < display.frames.size(); ++i) {
     const raster::ColorBuffer& frame = display.frames[i];
     EXPECT_EQ(read_sync_code(const_cast<raster::ColorBuffer&>(frame).view()), asked[i]) << "frame " << i;

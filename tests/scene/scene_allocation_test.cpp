@@ -20,6 +20,7 @@ void expect_steady_state_allocates_nothing(const std::string& scene_file) {
   raster::DrawStats stats;
   renderer.render(camera, {color.view(), depth.view()}, &stats);
 
+  ASSERT_TRUE(allocation_counting_available()) << "this build does not count allocations";
   const AllocationScope scope;
   for (int frame = 0; frame < 3; ++frame) {
     camera.position.x += 0.5f;

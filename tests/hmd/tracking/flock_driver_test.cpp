@@ -204,6 +204,8 @@ TEST(FlockDriver, GroupModeWithTwoBirds) {
   const auto bytes = emulator->received_bytes();
   EXPECT_NE(std::find(bytes.begin(), bytes.end(), 0xF1), bytes.end());
   EXPECT_NE(std::find(bytes.begin(), bytes.end(), 0xF2), bytes.end());
+  // Every record from the second bird on was sent in group mode, each scaled to 72 inches.
+  EXPECT_GE(std::count_if(sent.begin(), sent.end(), [](const SentRecord& r) { return r.group_mode; }), 40);
   for (const SentRecord& r : sent) {
     if (r.group_mode) {
       EXPECT_EQ(r.full_scale_inches, 72.0) << "bird " << r.address << " not scaled";
