@@ -71,7 +71,8 @@ void expect_gazelight_measured(const CliRun& run, const nlohmann::json& report, 
                               "present (side-by-side copy)", "stereo frame (wall)"}) {
       ASSERT_TRUE(stages.contains(stage)) << stage;
       EXPECT_EQ(stages[stage]["frames"], 4) << stage;
-      EXPECT_LE(stages[stage]["p50_ms"].get<double>(), stages[stage]["max_ms"].get<double>()) << stage;
+      EXPECT_LE(stages[stage]["p50_ms"].get<double>(), stages[stage]["p99_ms"].get<double>()) << stage;
+      EXPECT_LE(stages[stage]["p99_ms"].get<double>(), stages[stage]["max_ms"].get<double>()) << stage;
     }
     EXPECT_GT(stages["raster"]["p50_ms"].get<double>(), 0.0);
   }
@@ -112,6 +113,18 @@ TEST(BenchCli, MeasuresGazelightAndEveryMesaRowAndWritesJsonAndChart) {
   EXPECT_EQ(renderers[2]["compared_with"], "gazelight, 1 thread");
   EXPECT_EQ(renderers[3]["compared_with"], "gazelight, 2 threads");
   EXPECT_EQ(renderers[4]["compared_with"], "gazelight, 1 thread");
+  // Each ratio is the ratio of the two medians it names (the table rounds it; the JSON does not).
+  for (int i = 2; i < 5; ++i) {
+    const double gazelight_p50 =
+        renderers[renderers[i]["compared_with"] == "gazelight, 2 threads" ? 1 : 0]["frame"]["p50_ms"]
+            .get<double>();
+    const double mesa_p50 = renderers[i]["frame"]["p50_ms"].get<double>();
+    EXPECT_NEAR(renderers[i]["gazelight_over_mesa"].get<double>(), gazelight_p50 / mesa_p50,
+                1e-9 + 1e-6 * gazelight_p50 / mesa_p50)
+        << renderers[i]["name"];
+    EXPECT_LE(renderers[i]["frame"]["p50_ms"].get<double>(), renderers[i]["frame"]["p99_ms"].get<double>());
+    EXPECT_LE(renderers[i]["frame"]["p99_ms"].get<double>(), renderers[i]["frame"]["max_ms"].get<double>());
+  }
   // The table on stdout.
   EXPECT_NE(run.out.find("gazelight/Mesa"), std::string::npos) << run.out;
 }
