@@ -20,7 +20,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def _head_path_helpers():
-    # The quaternion helpers of the office head path's generator (its folder name is not a module).
+    # The office head path's generator: its quaternions and keyframe easing (its folder name is not
+    # a module name).
     path = os.path.join(HERE, "head-paths", "generate_office_lookaround.py")
     spec = importlib.util.spec_from_file_location("generate_office_lookaround", path)
     module = importlib.util.module_from_spec(spec)
@@ -211,21 +212,13 @@ KEYFRAMES = [(0.0, 0.0, 2.0), (1.5, -40.0, 5.0), (2.5, -40.0, 8.0), (4.0, 35.0, 
              (6.5, 5.0, 30.0), (7.5, 10.0, 32.0), (9.0, -10.0, 0.0), (10.0, 0.0, 2.0)]
 
 
-def head_angles(t):
-    for (t0, a0, e0), (t1, a1, e1) in zip(KEYFRAMES, KEYFRAMES[1:]):
-        if t0 <= t <= t1:
-            u = 0.5 - 0.5 * math.cos(math.pi * (t - t0) / (t1 - t0))
-            return a0 + (a1 - a0) * u, e0 + (e1 - e0) * u
-    return KEYFRAMES[-1][1], KEYFRAMES[-1][2]
-
-
 def head_path_lines():
     yield "# gazelight head trace: city_walk (scripted; see scenes/generate_city.py)."
     yield "# Walking down the left pavement of city.json at 1 m/s, looking left, right and up; 10 s at 100 Hz."
     yield "t,x,y,z,qw,qx,qy,qz"
     for i in range(int(DURATION_S * RATE_HZ) + 1):
         t = i / RATE_HZ
-        azimuth, elevation = head_angles(t)
+        azimuth, elevation = _HELPERS.head_angles(t, KEYFRAMES)
         q = qmul(axis_angle((0.0, 1.0, 0.0), -azimuth), axis_angle((1.0, 0.0, 0.0), elevation))
         x = -(STREET_HALF_WIDTH + 1.5) + 0.03 * math.sin(2.0 * math.pi * 0.9 * t)
         y = 1.70 + 0.02 * math.sin(2.0 * math.pi * 1.8 * t)

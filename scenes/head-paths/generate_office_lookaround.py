@@ -42,12 +42,12 @@ def rotate(q, v):
     return (x, y, z)
 
 
-def head_angles(t):
-    for (t0, a0, e0), (t1, a1, e1) in zip(KEYFRAMES, KEYFRAMES[1:]):
+def head_angles(t, keyframes=KEYFRAMES):
+    for (t0, a0, e0), (t1, a1, e1) in zip(keyframes, keyframes[1:]):
         if t0 <= t <= t1:
             u = 0.5 - 0.5 * math.cos(math.pi * (t - t0) / (t1 - t0))
             return a0 + (a1 - a0) * u, e0 + (e1 - e0) * u
-    return KEYFRAMES[-1][1], KEYFRAMES[-1][2]
+    return keyframes[-1][1], keyframes[-1][2]
 
 
 def main():
