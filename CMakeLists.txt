@@ -28,10 +28,11 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 if(GAZELIGHT_FUZZ)
   add_library(gazelight_stb_instrumented STATIC fuzz/stb_image_instrumented.cpp)
   target_include_directories(gazelight_stb_instrumented SYSTEM PUBLIC ${STB_INCLUDE_DIRS})
-  # stb_image 2.27's JPEG bit reader shifts by 32 or more on corrupt entropy-coded data (UB that
-  # gives garbage pixels, nothing worse; github.com/nothings/stb/issues/1293, fixed upstream after
-  # 2.27): the shift check is off for this one source, every other check on.
-  target_compile_options(gazelight_stb_instrumented PRIVATE -fno-sanitize=shift)
+  # Two kinds of UB inside stb_image 2.27 that do no harm, so their checks are off for this one
+  # source (every other check on): its JPEG bit reader shifts by 32 or more on corrupt
+  # entropy-coded data (garbage pixels; github.com/nothings/stb/issues/1293, fixed upstream after
+  # 2.27), and an empty first PNG IDAT chunk makes it memcpy 0 bytes to a null buffer.
+  target_compile_options(gazelight_stb_instrumented PRIVATE -fno-sanitize=shift,nonnull-attribute)
   # In the export set only because the platform library links it; a fuzz build is not installed.
   install(TARGETS gazelight_stb_instrumented EXPORT gazelightTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   set(GAZELIGHT_STB gazelight_stb_instrumented)

@@ -83,6 +83,12 @@ Result<ImageInfo> image_info_from_memory(std::string_view bytes, const std::stri
     return Error{name + " is " + std::to_string(info.width) + "x" + std::to_string(info.height) +
                  "; the largest side accepted is " + std::to_string(kMaxImageSize)};
   }
+  if (int64_t{info.width} * info.height > kMaxImagePixels) {
+    return Error{name + " is " + std::to_string(info.width) + "x" + std::to_string(info.height) + " (" +
+                 std::to_string(int64_t{info.width} * info.height / 1000000) +
+                 " megapixels); the most accepted is " + std::to_string(kMaxImagePixels / 1000000) +
+                 " megapixels"};
+  }
   return info;
 }
 

@@ -242,6 +242,13 @@ TEST_F(FileIoTest, ChecksImageSizeFromTheHeaderBeforeDecoding) {
   Result<ImageInfo> info = read_image_info(path);
   ASSERT_FALSE(info.ok());
   EXPECT_EQ(info.error().message, image.error().message);
+  // Within the side limit but too many pixels: a TGA header claiming 13876x14391 (19 bytes).
+  const std::string tga("\x00\x00\x02\x00\x00\x25\x26\x27\x28\x29\x2a\x35\x34\x36\x37\x38\x08\x0b\x03", 19);
+  const std::string tga_path = write("huge.tga", tga);
+  Result<RgbaImage> huge = load_image(tga_path);
+  ASSERT_FALSE(huge.ok());
+  EXPECT_EQ(huge.error().message,
+            tga_path + " is 13876x14391 (199 megapixels); the most accepted is 67 megapixels");
   Result<RgbaImage> zero = load_image("/dev/zero");
   ASSERT_FALSE(zero.ok());
   EXPECT_THAT(zero.error().message, HasSubstr("/dev/zero: cannot open image: it is a character device"));

@@ -20,6 +20,9 @@ struct RgbaImage {
 
 /// Largest width or height accepted when decoding (larger files are refused, not allocated).
 inline constexpr int kMaxImageSize = 16384;
+/// Largest pixel count accepted (8192 × 8192): decoding one takes about three times its RGBA
+/// size at the peak (the decoder's buffer, its conversion and the copy returned), so 768 MB.
+inline constexpr int64_t kMaxImagePixels = int64_t{8192} * 8192;
 
 /// Width and height from an image file's header.
 struct ImageInfo {
@@ -27,8 +30,9 @@ struct ImageInfo {
   int height = 0;
 };
 
-/// The size an image file's header gives (PNG, JPEG, BMP, TGA), checked against kMaxImageSize:
-/// "<name> is 100000x100000; the largest side accepted is 16384". Nothing is decoded.
+/// The size an image file's header gives (PNG, JPEG, BMP, TGA), checked against kMaxImageSize
+/// ("<name> is 100000x100000; the largest side accepted is 16384") and kMaxImagePixels. Nothing is
+/// decoded.
 Result<ImageInfo> image_info_from_memory(std::string_view bytes, const std::string& name);
 
 /// image_info_from_memory() of file `path` (read with the image limit of file_input.hpp).
