@@ -10,6 +10,7 @@
 
 #include "cmd_figure.hpp"
 #include "figure_lod.hpp"
+#include "figure_strip.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/engine/frame_stats.hpp"
 #include "gazelight/platform/file_output.hpp"
@@ -54,8 +55,7 @@ int write_panels(engine::FrameLoop& loop, const std::vector<Panel>& panels, cons
                  const std::string& prefix) {
   raster::ColorBuffer color(kPanelWidth, kPanelHeight, raster::PixelFormat::kRgba8888);
   raster::DepthBuffer depth(kPanelWidth, kPanelHeight);
-  const int strip_width = kPanelWidth * static_cast<int>(panels.size());
-  std::vector<uint8_t> strip(static_cast<size_t>(strip_width) * kPanelHeight * 4);
+  FigureStrip strip(kPanelWidth, kPanelHeight, static_cast<int>(panels.size()));
   for (size_t p = 0; p < panels.size(); ++p) {
     const Panel& panel = panels[p];
     loop.set_view_dependent(panel.view_dependent);
@@ -71,15 +71,10 @@ int write_panels(engine::FrameLoop& loop, const std::vector<Panel>& panels, cons
                 panel.view_dependent ? "view-dependent" : "standard GL",
                 loop.scene().lighting.lights.empty() ? 0.0f : loop.light_intensity(0),
                 loop.head_lamp_intensity());
-    for (int y = 0; y < kPanelHeight; ++y) {
-      std::copy_n(rgba.begin() + static_cast<std::ptrdiff_t>(y) * kPanelWidth * 4, kPanelWidth * 4,
-                  strip.begin() + (static_cast<std::ptrdiff_t>(y) * strip_width +
-                                   static_cast<std::ptrdiff_t>(p) * kPanelWidth) *
-                                      4);
-    }
+    strip.put(static_cast<int>(p), rgba);
   }
   const std::string path = (dir / (prefix + ".png")).string();
-  if (Status s = platform::write_png(path, strip_width, kPanelHeight, strip); !s.ok()) {
+  if (Status s = strip.write(path); !s.ok()) {
     std::fprintf(stderr, "gazelight figure: %s\n", s.error().message.c_str());
     return kExitFailure;
   }

@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "exit_codes.hpp"
+#include "figure_strip.hpp"
 #include "gazelight/engine/foveated_eye.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/engine/frame_stats.hpp"
@@ -21,25 +22,6 @@ namespace {
 constexpr int kWidth = 320;
 constexpr int kHeight = 240;
 constexpr double kTime = 2.0;  // the helicopter over the street, its lamp on the facades
-
-/// Side-by-side strip of RGBA panels of kWidth × kHeight.
-class Strip {
- public:
-  explicit Strip(int panels) : width_(kWidth * panels), rgba_(static_cast<size_t>(width_) * kHeight * 4) {}
-  void put(int panel, const std::vector<uint8_t>& rgba) {
-    for (int y = 0; y < kHeight; ++y) {
-      std::copy_n(
-          rgba.begin() + static_cast<std::ptrdiff_t>(y) * kWidth * 4, kWidth * 4,
-          rgba_.begin() +
-              (static_cast<std::ptrdiff_t>(y) * width_ + static_cast<std::ptrdiff_t>(panel) * kWidth) * 4);
-    }
-  }
-  Status write(const std::string& path) const { return platform::write_png(path, width_, kHeight, rgba_); }
-
- private:
-  int width_;
-  std::vector<uint8_t> rgba_;
-};
 
 /// A one-pixel white frame just inside `rect` of an RGBA image kWidth wide.
 void outline(std::vector<uint8_t>& rgba, const raster::PixelRect& rect) {
@@ -82,7 +64,7 @@ int write_lod_figures(const std::string& scene_path, const std::string& out_dir)
 
   // The gaze sweeps from left to right; each object in its level's colour.
   const float sweep_deg[] = {40.0f, 15.0f, -15.0f, -40.0f};
-  Strip levels(4);
+  FigureStrip levels(kWidth, kHeight, 4);
   loop.set_level_colours(true);
   for (int p = 0; p < 4; ++p) {
     loop.render_eye(turned(base, sweep_deg[p]), target, viewport);
@@ -99,7 +81,7 @@ int write_lod_figures(const std::string& scene_path, const std::string& out_dir)
               levels_path.c_str());
 
   // Full resolution, then foveated with its inset outlined.
-  Strip foveation(2);
+  FigureStrip foveation(kWidth, kHeight, 2);
   loop.render_eye(base, target, viewport);
   foveation.put(0, engine::displayed_rgba(color));
   Result<std::unique_ptr<engine::FoveatedEye>> foveated = engine::FoveatedEye::create(
