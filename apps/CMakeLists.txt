@@ -34,6 +34,8 @@ target_sources(gazelight PRIVATE bench_soak.cpp)
 target_sources(gazelight PRIVATE bench_latency.cpp)
 # --video DEVICE: the live video texture section, through gazelight_run_loop's RunVideoSources.
 target_sources(gazelight PRIVATE bench_video.cpp)
+# --foveation: the foveated eyes against full-resolution renders of the same frames.
+target_sources(gazelight PRIVATE bench_foveation.cpp)
 target_link_libraries(gazelight PRIVATE gazelight_bird_emulator)
 target_link_libraries(gazelight PRIVATE gazelight_allocation_counter)
 target_link_libraries(gazelight PRIVATE gazelight_scene_lookup)

@@ -134,6 +134,40 @@ nlohmann::json video_json(const VideoTextureRow& row) {
   return e;
 }
 
+std::string format_work(const BenchReport& r) {
+  const FrameWorkRow& w = r.work;
+  std::string out = "\nwork per stereo frame (mean), levels of detail " + w.level_of_detail + ", " +
+                    (w.foveation.empty() ? std::string("full resolution") : "foveation " + w.foveation) +
+                    "\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "  objects outside the view %5.0f of %.0f\n", w.objects_outside_view,
+                w.objects);
+  out += line;
+  std::snprintf(
+      line, sizeof line,
+      "  triangles submitted %12.0f\n    facing away %19.0f\n    no area once snapped %10.0f\n"
+      "    outside the clip volume %7.0f\n    covering no pixel centre %6.0f\n    rasterized %20.0f\n"
+      "  fragments written %14.0f\n",
+      w.triangles_submitted, w.triangles_culled, w.triangles_degenerate, w.triangles_clipped_away,
+      w.triangles_empty, w.triangles_rasterized, w.fragments_written);
+  out += line;
+  if (w.level_of_detail == "on") {
+    std::snprintf(line, sizeof line, "  objects at level 0 / 1 / 2 / 3: %.1f / %.1f / %.1f / %.1f\n",
+                  w.objects_at_level[0], w.objects_at_level[1], w.objects_at_level[2], w.objects_at_level[3]);
+    out += line;
+  }
+  if (r.foveation_check) {
+    const FoveationCheckRow& c = *r.foveation_check;
+    std::snprintf(line, sizeof line,
+                  "  against full resolution (%d frames, both eyes): %llu of %llu inset pixels differ, "
+                  "periphery PSNR %.1f dB\n",
+                  c.frames, static_cast<unsigned long long>(c.inset_differing),
+                  static_cast<unsigned long long>(c.inset_pixels), c.periphery_psnr_db);
+    out += line;
+  }
+  return out;
+}
+
 }  // namespace
 
 Percentiles percentiles(std::vector<double> values) {
@@ -201,6 +235,7 @@ std::string format_report(const BenchReport& r) {
       "stereo frame (wall time: pose to present) is shorter than their sum. Mesa rows time GL from the "
       "first\n"
       "call of the frame to glFinish, with the frame's lights computed beforehand.\n";
+  out += format_work(r);
   if (!r.tracker_latency.empty()) out += format_tracker_latency(r);
   if (!r.video.empty()) out += format_video(r);
   return out;
@@ -241,6 +276,25 @@ std::string report_json(const BenchReport& r) {
     renderers.push_back(e);
   }
   j["renderers"] = renderers;
+  nlohmann::json work = {{"level_of_detail", r.work.level_of_detail},
+                         {"objects", r.work.objects},
+                         {"objects_outside_view", r.work.objects_outside_view},
+                         {"foveation", r.work.foveation},
+                         {"triangles_submitted", r.work.triangles_submitted},
+                         {"triangles_culled", r.work.triangles_culled},
+                         {"triangles_degenerate", r.work.triangles_degenerate},
+                         {"triangles_clipped_away", r.work.triangles_clipped_away},
+                         {"triangles_empty", r.work.triangles_empty},
+                         {"triangles_rasterized", r.work.triangles_rasterized},
+                         {"fragments_written", r.work.fragments_written},
+                         {"objects_at_level", r.work.objects_at_level}};
+  if (r.foveation_check) {
+    work["against_full_resolution"] = {{"frames", r.foveation_check->frames},
+                                       {"inset_pixels", r.foveation_check->inset_pixels},
+                                       {"inset_differing", r.foveation_check->inset_differing},
+                                       {"periphery_psnr_db", r.foveation_check->periphery_psnr_db}};
+  }
+  j["work_per_stereo_frame"] = work;
   if (!r.tracker_latency.empty()) {
     nlohmann::json latency = nlohmann::json::array();
     for (const TrackerLatencyRow& row : r.tracker_latency) {

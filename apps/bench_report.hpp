@@ -2,7 +2,9 @@
 // its JSON form and a bar chart of it.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -95,6 +97,39 @@ Row failed_row(Row row, const std::string& why) {
   return row;
 }
 
+/// What gazelight's stereo frames drew (the one-thread series), means per stereo frame.
+struct FrameWorkRow {
+  /// "on", "off" (--lod off) or "none" (the scene has no levels).
+  std::string level_of_detail;
+  /// The --foveation settings as "INSET:DIVISOR:SEAM", or empty (full resolution).
+  std::string foveation;
+  /// Scene objects of both eyes, and of them those wholly outside the eye's view (not drawn).
+  double objects = 0.0;
+  double objects_outside_view = 0.0;
+  double triangles_submitted = 0.0;
+  /// Of the triangles submitted: facing away (culled), of no area once snapped to the subpixel
+  /// grid (degenerate), outside the clip volume (clipped away), covering no pixel centre of the
+  /// viewport and scissor (empty); the rest are rasterized.
+  double triangles_culled = 0.0;
+  double triangles_empty = 0.0;
+  double triangles_degenerate = 0.0;
+  double triangles_clipped_away = 0.0;
+  double triangles_rasterized = 0.0;
+  double fragments_written = 0.0;
+  /// Objects at each level in the full-resolution selection, both eyes.
+  std::array<double, 4> objects_at_level{};
+};
+
+/// With --foveation: the foveated eyes against full-resolution renders of the same frames.
+struct FoveationCheckRow {
+  int frames = 0;
+  /// Both eyes of every checked frame: the inset's interior pixels and how many differ.
+  uint64_t inset_pixels = 0;
+  uint64_t inset_differing = 0;
+  /// Over the pixels outside the insets.
+  double periphery_psnr_db = 0.0;
+};
+
 struct BenchReport {
   std::string scene;
   std::string hmd;
@@ -117,6 +152,8 @@ struct BenchReport {
   double refresh_hz = 60.0;
   /// Empty unless the video section ran (one row per --video device).
   std::vector<VideoTextureRow> video;
+  FrameWorkRow work;
+  std::optional<FoveationCheckRow> foveation_check;
 };
 
 std::string format_report(const BenchReport& report);

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_foveation.hpp"
 #include "bench_frames.hpp"
 #include "bench_latency.hpp"
 #include "bench_mesa.hpp"
@@ -77,6 +79,10 @@ struct GazelightSeries {
   std::unique_ptr<engine::EyeWorkers> workers;
   std::vector<double> pose, controllers, lighting, raster, present, frame;
   uint64_t allocations = 0;
+  /// Summed over both eyes and the measured frames.
+  raster::DrawStats draws;
+  std::array<uint64_t, 4> objects_at_level{};
+  uint64_t objects_outside_view = 0;
 
   void reserve(size_t frames) {
     for (std::vector<double>* v : {&pose, &controllers, &lighting, &raster, &present, &frame})
@@ -108,6 +114,21 @@ void run_gazelight_frames(GazelightSeries& series, const hmd::HmdProfile& profil
     series.raster.push_back(left.frame.raster_ms + right.frame.raster_ms);
     series.present.push_back(ms_between(rendered, presented));
     series.frame.push_back(ms_between(start, presented));
+    for (const engine::EyeTimings* eye : {&left, &right}) {
+      series.draws.triangles_submitted += eye->draws.triangles_submitted;
+      series.draws.triangles_rasterized += eye->draws.triangles_rasterized;
+      series.draws.triangles_culled += eye->draws.triangles_culled;
+      series.draws.triangles_degenerate += eye->draws.triangles_degenerate;
+      series.draws.triangles_clipped_away += eye->draws.triangles_clipped_away;
+      series.draws.triangles_empty += eye->draws.triangles_empty;
+      series.draws.fragments_written += eye->draws.fragments_written;
+    }
+    for (int eye = 0; eye < 2; ++eye) {
+      const engine::LodCounts& levels = workers.loop(eye).last_lod_counts(0);
+      for (size_t k = 0; k < series.objects_at_level.size(); ++k)
+        series.objects_at_level[k] += levels.at_level[k];
+      series.objects_outside_view += levels.outside_view;
+    }
   }
   if (record) series.allocations += allocations_so_far() - allocations_before;
 }
@@ -401,6 +422,17 @@ int run_bench(const BenchOptions& options) {
           measure_tracker_latency(request, *series.back().workers, hmd, latency_scanout.view()));
     }
   }
+  std::optional<FoveationCheckRow> foveation_check;
+  if (foveation) {
+    if (progress) std::fprintf(stderr, "\rfoveation against full resolution%30s", "");
+    Result<FoveationCheckRow> checked = check_foveation(
+        scene.value(), hmd, *foveation, options.level_of_detail, options.warmup, options.frames);
+    if (!checked) {
+      std::fprintf(stderr, "gazelight bench: --foveation check: %s\n", checked.error().message.c_str());
+      return kExitFailure;
+    }
+    foveation_check = *checked;
+  }
   if (progress) std::fprintf(stderr, "\r%60s\r", "");
 
   BenchReport report;
@@ -417,6 +449,26 @@ int run_bench(const BenchOptions& options) {
   report.tracker_latency = latency;
   report.refresh_hz = hmd.input_refresh_hz > 0.0 ? hmd.input_refresh_hz : 60.0;
   report.video = video;
+  report.foveation_check = foveation_check;
+  {
+    const GazelightSeries& one = series.front();  // one thread: the same draws as any other count
+    const double frames = std::max<double>(1.0, static_cast<double>(one.frame.size()));
+    bool has_levels = false;
+    for (const scene::Mesh& mesh : one.workers->loop(0).scene().meshes) has_levels |= !mesh.levels.empty();
+    report.work.level_of_detail = !has_levels ? "none" : options.level_of_detail ? "on" : "off";
+    if (foveation) report.work.foveation = engine::format_foveation(*foveation);
+    report.work.objects = static_cast<double>(2 * one.workers->loop(0).scene().objects.size());
+    report.work.objects_outside_view = static_cast<double>(one.objects_outside_view) / frames;
+    report.work.triangles_submitted = static_cast<double>(one.draws.triangles_submitted) / frames;
+    report.work.triangles_rasterized = static_cast<double>(one.draws.triangles_rasterized) / frames;
+    report.work.fragments_written = static_cast<double>(one.draws.fragments_written) / frames;
+    report.work.triangles_culled = static_cast<double>(one.draws.triangles_culled) / frames;
+    report.work.triangles_degenerate = static_cast<double>(one.draws.triangles_degenerate) / frames;
+    report.work.triangles_clipped_away = static_cast<double>(one.draws.triangles_clipped_away) / frames;
+    report.work.triangles_empty = static_cast<double>(one.draws.triangles_empty) / frames;
+    for (size_t k = 0; k < one.objects_at_level.size(); ++k)
+      report.work.objects_at_level[k] = static_cast<double>(one.objects_at_level[k]) / frames;
+  }
   uint64_t measured_frames = 0;
   for (size_t i = 0; i < series.size(); ++i) {
     report.stage_titles.push_back("gazelight, " + std::to_string(thread_counts[i]) + " thread" +
@@ -480,6 +532,12 @@ int run_bench(const BenchOptions& options) {
   for (const TrackerLatencyRow& row : report.tracker_latency) {
     if (row.failure.empty()) continue;
     std::fprintf(stderr, "gazelight bench: tracker latency not measured: %s\n", row.failure.c_str());
+    code = kExitFailure;
+  }
+  if (report.foveation_check && report.foveation_check->inset_differing != 0) {
+    std::fprintf(stderr,
+                 "gazelight bench: %llu foveated inset pixels differ from the full-resolution render\n",
+                 static_cast<unsigned long long>(report.foveation_check->inset_differing));
     code = kExitFailure;
   }
   if (report.allocations_counted && report.allocations_total != 0) {

@@ -7,4 +7,5 @@ gazelight_add_module(engine
           src/video_texture.cpp  # live V4L2 frames into a scene texture
           src/lod_selection.cpp  # view-dependent level of detail per eye
           src/foveated_eye.cpp  # a full-resolution inset in a low-resolution periphery
+          src/foveation_check.cpp  # a foveated eye against the full-resolution render
   PUBLIC_DEPS gazelight::scene gazelight::lighting gazelight::raster gazelight::hmd Threads::Threads)

@@ -134,9 +134,10 @@ void EyeWorkers::render_one(Eye& eye) {
   eye.timings.update_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   if (eye.foveated) {
     eye.foveated->render(*eye.loop, eye.camera, eye.buffers->target(), eye.buffers->viewport(),
-                         &eye.timings.frame);
+                         &eye.timings.frame, &eye.timings.draws);
   } else {
-    eye.loop->render_eye(eye.camera, eye.buffers->target(), eye.buffers->viewport(), &eye.timings.frame);
+    eye.loop->render_eye(eye.camera, eye.buffers->target(), eye.buffers->viewport(), &eye.timings.frame,
+                         &eye.timings.draws);
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -64,6 +65,13 @@ Result<FoveationSettings> parse_foveation(const std::string& text) {
   return settings;
 }
 
+std::string format_foveation(const FoveationSettings& settings) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%g:%d:%d", static_cast<double>(settings.inset_deg),
+                settings.periphery_divisor, settings.seam_px);
+  return text;
+}
+
 FoveatedEye::FoveatedEye(const FoveationSettings& settings, int eye_width, int eye_height,
                          raster::ColorBuffer color, raster::DepthBuffer depth)
     : settings_(settings),
@@ -73,6 +81,7 @@ FoveatedEye::FoveatedEye(const FoveationSettings& settings, int eye_width, int e
       periphery_depth_(std::move(depth)) {
   bilinear_taps(eye_width, periphery_color_.width(), column_first_, column_weight_);
   bilinear_taps(eye_height, periphery_color_.height(), row_first_, row_weight_);
+  row_mix_.resize(static_cast<size_t>(periphery_color_.width()) + 1);
 }
 
 Result<std::unique_ptr<FoveatedEye>> FoveatedEye::create(int eye_width, int eye_height,
@@ -131,6 +140,7 @@ void FoveatedEye::render(FrameLoop& loop, const hmd::Camera& camera, const raste
 namespace {
 
 constexpr uint32_t kEvenBytes = 0x00FF00FFu;
+constexpr uint64_t kLaneBytes = 0x00FF00FF00FF00FFull;
 
 /// a + (b − a)·w/256 on the four bytes of two pixels at once, two bytes per 32-bit half (SWAR).
 uint32_t lerp_pixel(uint32_t a, uint32_t b, uint32_t w) {
@@ -147,12 +157,25 @@ uint32_t load_pixel(const uint8_t* p) {
   return v;
 }
 
+/// The four bytes of a pixel in the four 16-bit lanes of a 64-bit word, so that one multiply
+/// weighs all of them (a byte × a weight ≤ 256 stays within its lane).
+uint64_t spread_pixel(uint32_t p) {
+  uint64_t v = p;
+  v = (v | (v << 16)) & 0x0000FFFF0000FFFFull;
+  return (v | (v << 8)) & kLaneBytes;
+}
+
+uint32_t pack_pixel(uint64_t lanes) {
+  lanes = (lanes | (lanes >> 8)) & 0x0000FFFF0000FFFFull;
+  return static_cast<uint32_t>(lanes | (lanes >> 16));
+}
+
 }  // namespace
 
-void FoveatedEye::composite(const raster::ColorView& eye, const raster::PixelRect& viewport) const {
+void FoveatedEye::composite(const raster::ColorView& eye, const raster::PixelRect& viewport) {
   const uint8_t* small = periphery_color_.bytes().data();
-  const auto small_stride = static_cast<size_t>(periphery_color_.width()) * 4;
-  const size_t small_last_column = static_cast<size_t>(periphery_color_.width()) - 1;
+  const int small_width = periphery_color_.width();
+  const auto small_stride = static_cast<size_t>(small_width) * 4;
   const size_t small_last_row = static_cast<size_t>(periphery_color_.height()) - 1;
   const int seam = settings_.seam_px;
   const int inset_x0 = inset_.x - viewport.x;
@@ -161,12 +184,20 @@ void FoveatedEye::composite(const raster::ColorView& eye, const raster::PixelRec
   const int inset_y1 = inset_y0 + inset_.height;
   const int width = std::min(viewport.width, eye_width_);
   const int height = std::min(viewport.height, eye_height_);
+  uint64_t* mixed = row_mix_.data();
   for (int y = 0; y < height; ++y) {
     uint8_t* row = eye.row(viewport.y + y) + static_cast<size_t>(viewport.x) * 4;
+    // The small image's two rows weighed for this output row once, then two taps per pixel.
     const size_t y0 = row_first_[static_cast<size_t>(y)];
-    const uint32_t wy = row_weight_[static_cast<size_t>(y)];
+    const uint64_t wy = row_weight_[static_cast<size_t>(y)];
     const uint8_t* top = small + y0 * small_stride;
     const uint8_t* bottom = small + std::min(y0 + 1, small_last_row) * small_stride;
+    for (int x = 0; x < small_width; ++x) {
+      const uint64_t upper = spread_pixel(load_pixel(top + static_cast<size_t>(x) * 4));
+      const uint64_t lower = spread_pixel(load_pixel(bottom + static_cast<size_t>(x) * 4));
+      mixed[x] = ((upper * (256 - wy) + lower * wy) >> 8) & kLaneBytes;
+    }
+    mixed[small_width] = mixed[small_width - 1];  // the last column's second tap (weight 0)
     const bool row_in_inset = y >= inset_y0 && y < inset_y1;
     const int dy = row_in_inset ? std::min(y - inset_y0, inset_y1 - 1 - y) : -1;
     for (int x = 0; x < width; ++x) {
@@ -179,11 +210,8 @@ void FoveatedEye::composite(const raster::ColorView& eye, const raster::PixelRec
         }
       }
       const size_t x0 = column_first_[static_cast<size_t>(x)];
-      const size_t x1 = std::min(x0 + 1, small_last_column);
-      const uint32_t wx = column_weight_[static_cast<size_t>(x)];
-      const uint32_t upper = lerp_pixel(load_pixel(top + x0 * 4), load_pixel(top + x1 * 4), wx);
-      const uint32_t lower = lerp_pixel(load_pixel(bottom + x0 * 4), load_pixel(bottom + x1 * 4), wx);
-      uint32_t out = lerp_pixel(upper, lower, wy);
+      const uint64_t wx = column_weight_[static_cast<size_t>(x)];
+      uint32_t out = pack_pixel(((mixed[x0] * (256 - wx) + mixed[x0 + 1] * wx) >> 8) & kLaneBytes);
       uint8_t* pixel = row + static_cast<size_t>(x) * 4;
       if (depth_in >= 0) {
         // The seam blends from the small image at the inset's border to the inset `seam` pixels in.

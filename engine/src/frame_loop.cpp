@@ -300,6 +300,7 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
   const auto selection = static_cast<size_t>(std::clamp(pass.lod_selection, 0, 1));
   lod_counts_[selection] = lod_[selection].select(
       view, projection[1][1] * static_cast<float>(viewport.height) * 0.5f, object_worlds);
+  if (cull_outside_view_) lod_[selection].cull_outside_view(projection, lod_counts_[selection]);
   lod_pass_ = selection;
   const raster::PixelRect area =
       pass.scissor != nullptr ? raster::intersect(*pass.scissor, viewport) : viewport;
@@ -319,6 +320,7 @@ void FrameLoop::render_eye(const hmd::Camera& camera, const raster::RenderTarget
   const std::span<const scene::DrawItem> order = draw_order_.sort(camera.position, object_worlds);
   t.raster_ms += elapsed_ms(start);
   for (const scene::DrawItem& item : order) {
+    if (cull_outside_view_ && lod_[selection].outside_view(item.object)) continue;
     if (pass.draw_within_tan_squared > 0.0f &&
         lod_[selection].beyond(item.object, pass.draw_within_tan_squared)) {
       continue;

@@ -37,6 +37,7 @@ LodSelector::LodSelector(const scene::Scene& scene) : enabled_(scene.lod.enabled
   z_.assign(n, 0.0f);
   radius_.assign(n, 0.0f);
   eccentricity_tan_squared_.assign(n, 0.0f);
+  outside_view_.assign(n, 0);
   const float h = settings_.hysteresis;
   for (size_t k = 0; k < 3; ++k) {
     const float angle = glm::radians(settings_.eccentricity_deg[k]);
@@ -111,6 +112,32 @@ LodCounts LodSelector::select(const glm::mat4& view, float focal_px,
   }
   primed_ = enabled_;  // turned off, the next select() on starts afresh
   return counts;
+}
+
+void LodSelector::cull_outside_view(const glm::mat4& projection, LodCounts& counts) {
+  // The frustum's six planes in camera space, from the rows of the projection (a point is inside
+  // where −w ≤ x, y, z ≤ w): w ± x, w ± y, w ± z, each as (normal, offset) with a unit normal.
+  const auto row = [&](int r) {
+    return glm::vec4(projection[0][r], projection[1][r], projection[2][r], projection[3][r]);
+  };
+  const glm::vec4 w = row(3);
+  glm::vec4 planes[6] = {w + row(0), w - row(0), w + row(1), w - row(1), w + row(2), w - row(2)};
+  for (glm::vec4& plane : planes) {
+    const float length = glm::length(glm::vec3(plane));
+    plane = length > 0.0f ? plane / length : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  }
+  const size_t n = level_.size();
+  uint32_t outside = 0;
+  for (size_t i = 0; i < n; ++i) {
+    bool beyond_a_plane = false;
+    for (const glm::vec4& p : planes) {
+      // NaN compares false: an object with a broken transform is drawn (and dropped by the clipper).
+      beyond_a_plane |= p.x * x_[i] + p.y * y_[i] + p.z * z_[i] + p.w < -radius_[i];
+    }
+    outside_view_[i] = beyond_a_plane ? 1 : 0;
+    outside += beyond_a_plane ? 1 : 0;
+  }
+  counts.outside_view += outside;
 }
 
 }  // namespace gazelight::engine

@@ -93,6 +93,7 @@ class TriangleStream {
         ++stats_.triangles_degenerate;
         return true;
       case SetupResult::kEmpty:
+        ++stats_.triangles_empty;
         return true;
       case SetupResult::kReady:
         ++stats_.triangles_rasterized;

@@ -63,7 +63,9 @@ void expect_gazelight_measured(const CliRun& run, const nlohmann::json& report, 
   EXPECT_EQ(report["rounds"], 2);
   // The steady-state frame loop allocates nothing: counted in every build but the sanitizer ones.
   ASSERT_EQ(report["allocations_counted"].get<bool>(), GAZELIGHT_BENCH_COUNTS_ALLOCATIONS != 0);
-  if (GAZELIGHT_BENCH_COUNTS_ALLOCATIONS != 0) EXPECT_EQ(report["allocations_per_frame"].get<double>(), 0.0);
+  if (GAZELIGHT_BENCH_COUNTS_ALLOCATIONS != 0) {
+    EXPECT_EQ(report["allocations_per_frame"].get<double>(), 0.0);
+  }
   ASSERT_EQ(report["gazelight_stages"].size(), 2u);
   for (const nlohmann::json& configuration : report["gazelight_stages"]) {
     const nlohmann::json& stages = configuration["stages"];
@@ -160,6 +162,43 @@ TEST(BenchCli, SceneByNameWithoutMesaRows) {
   EXPECT_EQ(report["scene"], "tv-room.json");
   ASSERT_EQ(report["renderers"].size(), 1u);
   EXPECT_EQ(report["renderers"][0]["frame"]["frames"], 3);
+}
+
+// The work section: what the frames drew, its parts adding up; with --foveation, the foveated eyes
+// against full-resolution renders of the same frames (the inset's interior identical).
+TEST(BenchCli, ReportsTheWorkPerFrameAndChecksTheFoveatedInset) {
+  const std::string dir = test_dir();
+  const std::string full_path = dir + "/full.json";
+  const std::string foveated_path = dir + "/foveated.json";
+  const std::string common =
+      "--scene city --hmd " + small_hmd(dir) + " --frames 2 --warmup 1 --no-mesa --json ";
+  const CliRun full = run_bench(dir, common + full_path);
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  const CliRun foveated = run_bench(dir, common + foveated_path + " --foveation 20:4:2");
+  ASSERT_EQ(foveated.exit_code, 0) << foveated.err;
+  EXPECT_NE(foveated.out.find("against full resolution (3 frames, both eyes): 0 of"), std::string::npos)
+      << foveated.out;
+  const nlohmann::json a = nlohmann::json::parse(std::ifstream(full_path))["work_per_stereo_frame"];
+  const nlohmann::json b = nlohmann::json::parse(std::ifstream(foveated_path))["work_per_stereo_frame"];
+  EXPECT_EQ(a["level_of_detail"], "on");
+  EXPECT_EQ(a["foveation"], "");
+  EXPECT_EQ(b["foveation"], "20:4:2");
+  EXPECT_EQ(a["objects"].get<double>(), 2.0 * 334);
+  EXPECT_GT(a["objects_outside_view"].get<double>(), 0.0);
+  const double submitted = a["triangles_submitted"].get<double>();
+  const double dropped = a["triangles_culled"].get<double>() + a["triangles_degenerate"].get<double>() +
+                         a["triangles_clipped_away"].get<double>() + a["triangles_empty"].get<double>();
+  EXPECT_GT(a["triangles_rasterized"].get<double>(), 0.0);
+  EXPECT_LE(dropped, submitted);
+  EXPECT_GT(a["fragments_written"].get<double>(), 0.0);
+  // The periphery at a quarter of the resolution writes far fewer fragments.
+  EXPECT_LT(b["fragments_written"].get<double>(), 0.5 * a["fragments_written"].get<double>());
+  const nlohmann::json& check = b["against_full_resolution"];
+  EXPECT_EQ(check["frames"], 3);
+  EXPECT_GT(check["inset_pixels"].get<double>(), 100.0);
+  EXPECT_EQ(check["inset_differing"], 0);
+  EXPECT_GT(check["periphery_psnr_db"].get<double>(), 15.0);
+  EXPECT_FALSE(a.contains("against_full_resolution"));
 }
 
 // A short soak: the report's rows are there, and open files, threads and heap allocations stay put.

@@ -1,9 +1,11 @@
 // View-dependent level of detail (engine/lod_selection.hpp): levels follow the eccentricity of an
 // object's nearest edge and its size on the image, with hysteresis at every bound; a still head
 // with tracker jitter changes no level over 300 frames; in the city scene the frame loop draws
-// fewer triangles with levels on than off.
+// fewer triangles with levels on than off, and objects outside the view are skipped without
+// changing the image.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -149,8 +151,35 @@ TEST(LodSelection, TheCityDrawsFewerTrianglesWithLevelsOn) {
   loop->set_level_of_detail(false);
   const uint64_t without = frame_triangles();
   EXPECT_EQ(loop->last_lod_counts().at_level[0], loop->scene().objects.size());
-  EXPECT_LT(with_levels * 2, without) << with_levels << " vs " << without;
+  // Objects outside the view are not drawn either way: this is the objects in view.
+  EXPECT_LT(with_levels * 5, without * 4) << with_levels << " vs " << without;
   EXPECT_GT(counts.at_level[1] + counts.at_level[2] + counts.at_level[3], 50u);
+}
+
+TEST(LodSelection, ObjectsOutsideTheViewAreSkippedWithTheSameImage) {
+  auto loop = load_shipped("city.json");
+  ASSERT_NE(loop, nullptr);
+  EyeTarget culled(160, 120);
+  EyeTarget drawn(160, 120);
+  const auto frame = [&](EyeTarget& eye, bool cull) {
+    raster::DrawStats stats;
+    loop->set_cull_outside_view(cull);
+    loop->update(2.0);
+    const hmd::Camera camera = head_camera(loop->head_path().pose(2.0), loop->scene().camera, 4.0f / 3.0f);
+    loop->render_eye(camera, eye.target(), eye.viewport(), nullptr, &stats);
+    return stats;
+  };
+  const raster::DrawStats with_culling = frame(culled, true);
+  const uint32_t outside = loop->last_lod_counts().outside_view;
+  const raster::DrawStats without_culling = frame(drawn, false);
+  EXPECT_EQ(loop->last_lod_counts().outside_view, 0u);
+  // The street behind the viewer: dozens of objects, and their triangles, never reach a pixel.
+  EXPECT_GT(outside, 20u);
+  EXPECT_LT(with_culling.triangles_submitted, without_culling.triangles_submitted);
+  EXPECT_EQ(with_culling.triangles_rasterized, without_culling.triangles_rasterized);
+  EXPECT_EQ(with_culling.fragments_written, without_culling.fragments_written);
+  EXPECT_GT(with_culling.fragments_written, 0u);
+  EXPECT_TRUE(std::ranges::equal(culled.color.bytes(), drawn.color.bytes()));
 }
 
 }  // namespace

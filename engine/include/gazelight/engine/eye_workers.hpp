@@ -33,6 +33,7 @@
 #include "gazelight/engine/foveated_eye.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/hmd/camera.hpp"
+#include "gazelight/raster/rasterizer.hpp"
 #include "gazelight/raster/render_target.hpp"
 
 namespace gazelight::engine {
@@ -42,6 +43,8 @@ struct EyeTimings {
   /// The scene-graph update at the frame's time (the eye's part of "pose").
   double update_ms = 0.0;
   FrameTimings frame;
+  /// What the eye's passes drew: triangles submitted, rasterized, fragments written.
+  raster::DrawStats draws;
 };
 
 /// The pixel format the eyes render in for a display (or sink) of `display_format`: XRGB8888 for

@@ -12,7 +12,9 @@
 // from the small image to the inset. Allocation-free after create().
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "gazelight/core/result.hpp"
@@ -33,6 +35,8 @@ struct FoveationSettings {
 
 /// Parses "INSET_DEG[:DIVISOR[:SEAM_PX]]" (e.g. "20", "24:4", "20:2:6"); errors say what is allowed.
 Result<FoveationSettings> parse_foveation(const std::string& text);
+/// The settings as parse_foveation() reads them, all three numbers given ("20:2:4").
+std::string format_foveation(const FoveationSettings& settings);
 
 class FoveatedEye {
  public:
@@ -54,7 +58,7 @@ class FoveatedEye {
  private:
   FoveatedEye(const FoveationSettings& settings, int eye_width, int eye_height, raster::ColorBuffer color,
               raster::DepthBuffer depth);
-  void composite(const raster::ColorView& eye, const raster::PixelRect& viewport) const;
+  void composite(const raster::ColorView& eye, const raster::PixelRect& viewport);
 
   FoveationSettings settings_;
   int eye_width_ = 0;
@@ -62,6 +66,9 @@ class FoveatedEye {
   // Per output column and row: the small image's first tap and the second's weight (1/256).
   std::vector<uint32_t> column_first_, row_first_;
   std::vector<uint16_t> column_weight_, row_weight_;
+  // One output row's small-image row, weighed vertically: a pixel per 64-bit word, a byte per
+  // 16-bit lane; one extra entry repeats the last column.
+  std::vector<uint64_t> row_mix_;
   raster::ColorBuffer periphery_color_;
   raster::DepthBuffer periphery_depth_;
   raster::PixelRect inset_;

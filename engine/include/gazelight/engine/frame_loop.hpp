@@ -102,6 +102,10 @@ class FrameLoop {
     for (LodSelector& selector : lod_) selector.set_enabled(enabled);
   }
   bool level_of_detail() const { return lod_[0].enabled(); }
+  /// On (the default): objects whose bounding sphere lies wholly outside the eye's view frustum
+  /// are not lit, transformed or drawn (LodSelector::cull_outside_view(); the image is the same).
+  void set_cull_outside_view(bool enabled) { cull_outside_view_ = enabled; }
+  bool cull_outside_view() const { return cull_outside_view_; }
   /// On: every object is drawn unlit in the colour of its level of detail (level_colour()), to see
   /// the levels; off (the default): as the scene says.
   void set_level_colours(bool enabled) { level_colours_ = enabled; }
@@ -181,6 +185,7 @@ class FrameLoop {
   double duration_s_ = 10.0;
   bool view_dependent_ = true;
   bool tile_binning_ = true;
+  bool cull_outside_view_ = true;
   std::unique_ptr<raster::TileRenderer> tiles_;
 
   // Per scene light: attachment, controller slot (index into its set, −1 none).

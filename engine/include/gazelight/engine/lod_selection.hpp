@@ -25,6 +25,8 @@ struct LodCounts {
   uint32_t at_level[4] = {0, 0, 0, 0};
   /// Objects whose level differs from the previous select().
   uint32_t changed = 0;
+  /// Objects whose bounding sphere lay wholly outside the view frustum (cull_outside_view()).
+  uint32_t outside_view = 0;
 };
 
 class LodSelector {
@@ -42,6 +44,14 @@ class LodSelector {
   /// `focal_px` (pixels per unit of tangent on the eye's image: projection[1][1] × height / 2),
   /// objects placed by `object_worlds` (indexed by object). Allocates nothing.
   LodCounts select(const glm::mat4& view, float focal_px, std::span<const glm::mat4> object_worlds);
+
+  /// Marks the objects whose bounding sphere, as placed by the last select(), lies wholly outside
+  /// one plane of the frustum of `projection` (camera → clip): no triangle of theirs can reach a
+  /// pixel, so they need not be lit, transformed or set up. Adds their number to `counts`. The
+  /// image is the same with or without it. Allocates nothing.
+  void cull_outside_view(const glm::mat4& projection, LodCounts& counts);
+  /// Whether `object` was outside the view in the last cull_outside_view() (false before the first).
+  bool outside_view(uint32_t object) const { return outside_view_[object] != 0; }
 
   /// The level of `object` from the last select() (0 before the first).
   int level(uint32_t object) const { return level_[object]; }
@@ -63,6 +73,7 @@ class LodSelector {
   std::vector<float> x_, y_, z_, radius_;
   // Per frame: tan² of the eccentricity of the sphere's nearest edge (0 when the eye is inside).
   std::vector<float> eccentricity_tan_squared_;
+  std::vector<uint8_t> outside_view_;
   // tan² of the eccentricity bounds and the radius bounds, each shifted by ± the hysteresis: the
   // bounds to go coarser ([0]) and to come back finer ([1]).
   float coarser_tan_[3] = {}, finer_tan_[3] = {};

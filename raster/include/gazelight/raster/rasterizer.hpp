@@ -40,6 +40,8 @@ struct DrawStats {
   uint64_t triangles_culled = 0;
   /// Zero area after snapping.
   uint64_t triangles_degenerate = 0;
+  /// Covering no pixel centre inside the viewport and scissor.
+  uint64_t triangles_empty = 0;
   /// Triangles that reached the fill stage (clipped polygons count once per fan triangle).
   uint64_t triangles_rasterized = 0;
   /// Fragments that passed the depth test and were written.
