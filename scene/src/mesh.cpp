@@ -11,13 +11,14 @@ namespace gazelight::scene {
 
 Bounds compute_bounds(const Mesh& mesh) {
   Bounds bounds;
-  if (mesh.positions.empty()) {
+  const size_t own = mesh.own_vertex_count();
+  if (own == 0) {
     return bounds;
   }
   bounds.min = bounds.max = mesh.positions.front();
-  for (const glm::vec3& p : mesh.positions) {
-    bounds.min = glm::min(bounds.min, p);
-    bounds.max = glm::max(bounds.max, p);
+  for (size_t i = 1; i < own; ++i) {
+    bounds.min = glm::min(bounds.min, mesh.positions[i]);
+    bounds.max = glm::max(bounds.max, mesh.positions[i]);
   }
   return bounds;
 }
@@ -55,11 +56,12 @@ void compute_smooth_normals(Mesh& mesh) {
 bool is_consistent(const Mesh& mesh) {
   const size_t n = mesh.positions.size();
   if (mesh.normals.size() != n || mesh.uvs.size() != n || mesh.indices.size() % 3 != 0 ||
-      (!mesh.colors.empty() && mesh.colors.size() != n)) {
+      (!mesh.colors.empty() && mesh.colors.size() != n) || mesh.level_only_vertex_count > n) {
     return false;
   }
+  const size_t own = mesh.own_vertex_count();
   for (const uint32_t index : mesh.indices) {
-    if (index >= n) {
+    if (index >= own) {
       return false;
     }
   }
@@ -71,14 +73,15 @@ bool is_consistent(const Mesh& mesh) {
     }
     next_vertex += part.vertex_count;
     next_index += part.index_count;
-    if (next_vertex > n || next_index > mesh.indices.size()) return false;
+    if (next_vertex > own || next_index > mesh.indices.size()) return false;
     for (size_t i = part.first_index; i < next_index; ++i) {
       if (mesh.indices[i] < part.first_vertex || mesh.indices[i] >= next_vertex) return false;
     }
   }
-  if (!mesh.parts.empty() && (next_vertex != n || next_index != mesh.indices.size())) return false;
-  // Each level: one range per part, each inside its part's vertices and using only its prefix.
-  const MeshPart whole{0, static_cast<uint32_t>(n), 0, static_cast<uint32_t>(mesh.indices.size()), -1};
+  if (!mesh.parts.empty() && (next_vertex != own || next_index != mesh.indices.size())) return false;
+  // Each level: one range per part, either a prefix of its part's vertices (generated) or a run of
+  // the level-only vertices (authored).
+  const MeshPart whole{0, static_cast<uint32_t>(own), 0, static_cast<uint32_t>(mesh.indices.size()), -1};
   const std::span<const MeshPart> base =
       mesh.parts.empty() ? std::span<const MeshPart>(&whole, 1) : std::span<const MeshPart>(mesh.parts);
   for (const MeshLevel& level : mesh.levels) {
@@ -86,8 +89,11 @@ bool is_consistent(const Mesh& mesh) {
     size_t next = 0;
     for (size_t p = 0; p < base.size(); ++p) {
       const MeshPart& range = level.parts[p];
-      if (range.first_vertex != base[p].first_vertex || range.vertex_count > base[p].vertex_count ||
-          range.first_index != next || range.index_count % 3 != 0) {
+      const bool prefix =
+          range.first_vertex == base[p].first_vertex && range.vertex_count <= base[p].vertex_count;
+      const bool level_only = range.first_vertex >= own && range.first_vertex <= n &&
+                              range.vertex_count <= n - range.first_vertex;
+      if (!(prefix || level_only) || range.first_index != next || range.index_count % 3 != 0) {
         return false;
       }
       next += range.index_count;

@@ -50,6 +50,7 @@ bool simplify_step(const Mesh& mesh, const std::vector<std::vector<uint32_t>>& f
 }  // namespace
 
 std::vector<uint32_t> build_mesh_levels(Mesh& mesh, const MeshLevelOptions& options) {
+  if (mesh.level_only_vertex_count > 0) return {};
   mesh.levels.clear();
   if (mesh.triangle_count() < options.min_triangles || options.max_levels <= 0) return {};
   const std::vector<MeshPart> ranges = base_ranges(mesh);

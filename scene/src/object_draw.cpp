@@ -88,8 +88,9 @@ LevelView level_view(const Mesh& mesh, int level) {
 template <typename Visit>
 void for_each_look(const SceneObject& object, const Mesh& mesh, const LevelView& level, Visit&& visit) {
   if (object.parts.empty()) {
-    const MeshPart whole = level.ranges.empty() ? MeshPart{0, static_cast<uint32_t>(mesh.vertex_count()), 0,
-                                                           static_cast<uint32_t>(mesh.indices.size()), -1}
+    // Level 0 is the mesh's own vertices: an authored level's appended ones are not its to light.
+    const MeshPart whole = level.ranges.empty() ? MeshPart{0, static_cast<uint32_t>(mesh.own_vertex_count()),
+                                                           0, static_cast<uint32_t>(mesh.indices.size()), -1}
                                                 : level.ranges[0];
     visit(0, Look{whole, &object.material, &object.texture});
     return;

@@ -12,6 +12,7 @@
 
 #include "gazelight/platform/file_input.hpp"
 #include "gazelight/platform/image_io.hpp"
+#include "gazelight/scene/authored_levels.hpp"
 #include "gazelight/scene/lighting_json.hpp"
 #include "gazelight/scene/obj_loader.hpp"
 #include "gazelight/scene/primitives.hpp"
@@ -31,6 +32,9 @@ using detail::ObjectReader;
 /// Capture size of a video texture unless it names its own, and the largest side it may ask for.
 constexpr glm::ivec2 kDefaultVideoSize{640, 480};
 constexpr int kMaxVideoSide = 8192;
+
+/// An object's "lod" lists at most as many levels as a frame can choose (engine/lod_selection.hpp).
+constexpr size_t kMaxAuthoredLevels = 3;
 
 /// Angles may be any finite number of degrees within the general coordinate bound.
 constexpr NumberRange kFieldOfView{0.0, 180.0, true, true};
@@ -89,6 +93,11 @@ class SceneParser {
       scene_.lod = parse_lod(*lod, top.path_of("lod"));
       build_levels();
     }
+    // Levels an object lists are chosen per frame whether or not the file sets how ("lod" above).
+    if (std::any_of(scene_.meshes.begin(), scene_.meshes.end(),
+                    [](const Mesh& mesh) { return mesh.level_only_vertex_count > 0; })) {
+      scene_.lod.enabled = true;
+    }
     return std::move(scene_);
   }
 
@@ -104,12 +113,16 @@ class SceneParser {
       if (const auto primitive = object.find("primitive"); primitive != object.end()) {
         estimated_bytes_ += primitive_bytes(*primitive);
       }
-      if (const auto mesh = object.find("mesh");
-          mesh != object.end() && mesh->is_string() && !mesh->get_ref<const std::string&>().empty()) {
-        const std::string file = resolve_path(mesh->get<std::string>());
+      auto add_obj_file = [&](const json& name) {
+        if (!name.is_string() || name.get_ref<const std::string&>().empty()) return;
+        const std::string file = resolve_path(name.get<std::string>());
         std::error_code ec;
         const std::uintmax_t size = std::filesystem::file_size(file, ec);
         if (!ec && files.insert(file).second) estimated_bytes_ += size * kMemoryPerObjByte;
+      };
+      if (const auto mesh = object.find("mesh"); mesh != object.end()) add_obj_file(*mesh);
+      if (const auto lod = object.find("lod"); lod != object.end() && lod->is_array()) {
+        for (const json& level : *lod) add_obj_file(level);
       }
       if (const auto texture = object.find("texture"); texture != object.end() && texture->is_object()) {
         if (const auto image = texture->find("image");
@@ -227,8 +240,8 @@ class SceneParser {
     return settings;
   }
 
-  /// Every mesh that some object draws gets its levels; the objects' per-vertex colours follow the
-  /// vertices' new order.
+  /// Every mesh that some object draws gets its levels (unless it has authored ones, which
+  /// build_mesh_levels() keeps); the objects' per-vertex colours follow the vertices' new order.
   void build_levels() {
     std::vector<uint8_t> drawn(scene_.meshes.size(), 0);
     for (const SceneObject& object : scene_.objects) drawn[object.mesh] = 1;
@@ -270,8 +283,8 @@ class SceneParser {
 
   void parse_object(const json& value, const std::string& path) {
     const ObjectReader object(reader_, value, path,
-                              {"name", "mesh", "primitive", "transform", "color", "vertex_colors", "texture",
-                               "render", "material", "color_material"});
+                              {"name", "mesh", "lod", "primitive", "transform", "color", "vertex_colors",
+                               "texture", "render", "material", "color_material"});
     SceneObject result;
     result.json_path = path;
     if (const json* name = object.find("name")) {
@@ -290,8 +303,17 @@ class SceneParser {
       reader_.fail(path, mesh == nullptr ? "needs either \"mesh\" (an OBJ file) or \"primitive\""
                                          : "has both \"mesh\" and \"primitive\"; give one");
     }
-    result.mesh = mesh != nullptr ? load_mesh_file(*mesh, object.path_of("mesh"))
-                                  : parse_primitive(*primitive, object.path_of("primitive"));
+    if (mesh != nullptr) {
+      result.mesh = load_mesh_file(*mesh, object.path_of("mesh"));
+      use_authored_levels(result.mesh, resolve(*mesh, object.path_of("mesh")), object.find("lod"),
+                          object.path_of("lod"), path);
+    } else {
+      if (object.has("lod")) {
+        reader_.fail(object.path_of("lod"),
+                     "lists coarser forms of a \"mesh\" (OBJ file); a primitive object has no \"mesh\"");
+      }
+      result.mesh = parse_primitive(*primitive, object.path_of("primitive"));
+    }
     if (const json* transform = object.find("transform")) {
       result.transform = parse_transform(*transform, object.path_of("transform"));
     }
@@ -299,8 +321,8 @@ class SceneParser {
       result.color = reader_.color(*color, object.path_of("color"));
     }
     if (const json* gradient = object.find("vertex_colors")) {
-      result.vertex_colors = parse_vertex_colors(*gradient, object.path_of("vertex_colors"),
-                                                 scene_.meshes[result.mesh], result.color);
+      result.vertex_colors =
+          parse_vertex_colors(*gradient, object.path_of("vertex_colors"), result.mesh, result.color);
     }
     if (const json* texture = object.find("texture")) {
       result.texture = parse_texture(*texture, object.path_of("texture"));
@@ -464,6 +486,97 @@ class SceneParser {
     return index;
   }
 
+  /// The levels an object lists for its mesh (`lod`, null when absent) at `lod_path`: loaded and
+  /// appended to the mesh (from OBJ file `mesh_file`) for its first object, compared with what that
+  /// object listed for every later one (levels belong to the mesh, so objects sharing it agree).
+  void use_authored_levels(uint32_t mesh, const std::string& mesh_file, const json* lod,
+                           const std::string& lod_path, const std::string& object_path) {
+    std::vector<std::string> files;
+    if (lod != nullptr) {
+      if (!lod->is_array() || lod->empty() || lod->size() > kMaxAuthoredLevels) {
+        reader_.fail(lod_path, "expected an array of 1 to " + std::to_string(kMaxAuthoredLevels) +
+                                   " OBJ files (coarser levels, finest first), got " +
+                                   detail::describe(*lod));
+      }
+      for (size_t k = 0; k < lod->size(); ++k)
+        files.push_back(resolve((*lod)[k], detail::child_path(lod_path, k)));
+    }
+    const auto [it, first] = level_files_.try_emplace(mesh);
+    AuthoredLevelFiles& listed = it->second;
+    if (!first) {
+      if (files == listed.files) return;
+      const std::string rule = "; objects sharing a mesh file list the same \"lod\"";
+      if (files.empty()) {
+        reader_.fail(object_path, "has no \"lod\", but " + listed.listed_at + " lists levels of detail for " +
+                                      listed.mesh_file + rule);
+      }
+      reader_.fail(lod_path,
+                   listed.files.empty()
+                       ? listed.mesh_file + " is drawn without levels of detail by " + listed.listed_at + rule
+                       : "differs from the levels of detail " + listed.listed_at + " lists for " +
+                             listed.mesh_file + rule);
+    }
+    listed.files = files;
+    listed.listed_at = lod != nullptr ? lod_path : object_path;
+    listed.mesh_file = mesh_file;
+    if (files.empty()) return;
+
+    std::vector<Mesh> levels;
+    size_t previous = scene_.meshes[mesh].triangle_count();
+    for (size_t k = 0; k < files.size(); ++k) {
+      const std::string path = detail::child_path(lod_path, k);
+      Result<ObjModel> model = load_obj_model(files[k]);
+      if (!model) reader_.fail(path, model.error().message);
+      check_level_parts(mesh, mesh_file, *model, files[k], path);
+      const size_t triangles = model->mesh.triangle_count();
+      if (triangles > previous) {
+        reader_.fail(path, files[k] + ": has " + std::to_string(triangles) + " triangles, more than the " +
+                               std::to_string(previous) + " of " +
+                               (k == 0 ? "the mesh itself" : detail::child_path(lod_path, k - 1)) +
+                               "; levels go from fine to coarse");
+      }
+      previous = triangles;
+      levels.push_back(std::move(model->mesh));
+    }
+    listed.nearest_own_vertex = append_authored_levels(scene_.meshes[mesh], levels);
+  }
+
+  /// The material name of each part of an OBJ file (one entry for a file without parts), "" for
+  /// faces before any `usemtl`.
+  static std::vector<std::string> part_material_names(const Mesh& mesh,
+                                                      const std::vector<ObjMaterial>& materials,
+                                                      int single_material) {
+    auto name = [&](int material) {
+      return material < 0 ? std::string() : materials[static_cast<size_t>(material)].name;
+    };
+    if (mesh.parts.empty()) return {name(single_material)};
+    std::vector<std::string> names;
+    for (const MeshPart& part : mesh.parts) names.push_back(name(part.material));
+    return names;
+  }
+
+  /// Fails unless `level` has the parts of `mesh` (its OBJ file's materials, in the same order): a
+  /// level is drawn with the mesh's materials and textures, part by part.
+  void check_level_parts(uint32_t mesh, const std::string& mesh_file, const ObjModel& level,
+                         const std::string& file, const std::string& path) const {
+    const FileLooks& looks = file_looks_.at(mesh);
+    const std::vector<std::string> wanted =
+        part_material_names(scene_.meshes[mesh], looks.materials, looks.single_material);
+    const std::vector<std::string> given =
+        part_material_names(level.mesh, level.materials, level.single_material);
+    if (given == wanted) return;
+    auto listed = [](const std::vector<std::string>& names) {
+      std::string text;
+      for (const std::string& name : names) {
+        text += (text.empty() ? "" : ", ") + (name.empty() ? std::string("no material") : "\"" + name + "\"");
+      }
+      return text;
+    };
+    reader_.fail(path, file + ": is incompatible with " + mesh_file + ": its material parts are " +
+                           listed(given) + ", the mesh's " + listed(wanted) +
+                           " (a level has the mesh's parts, in the same order)");
+  }
+
   /// What an OBJ file gives an object the scene file leaves open: its vertex colours (times the
   /// object colour), and its MTL materials and diffuse textures, per part when it has several.
   void apply_file_looks(SceneObject& object, bool scene_vertex_colors, const std::string& mesh_path) {
@@ -514,18 +627,23 @@ class SceneParser {
     return result;
   }
 
-  std::vector<glm::vec4> parse_vertex_colors(const json& value, const std::string& path, const Mesh& mesh,
+  std::vector<glm::vec4> parse_vertex_colors(const json& value, const std::string& path, uint32_t mesh_index,
                                              const glm::vec4& object_color) {
-    // One colour per vertex of the mesh, in its order.
+    const Mesh& mesh = scene_.meshes[mesh_index];
+    // One colour per vertex of the mesh itself, in its order; an authored level's vertices take
+    // the colours of their nearest own vertices.
     if (value.is_array()) {
-      if (value.size() != mesh.vertex_count()) {
-        reader_.fail(path, "expected " + std::to_string(mesh.vertex_count()) +
+      if (value.size() != mesh.own_vertex_count()) {
+        reader_.fail(path, "expected " + std::to_string(mesh.own_vertex_count()) +
                                " colours (one per vertex of the mesh), got " + std::to_string(value.size()));
       }
       std::vector<glm::vec4> colors;
-      colors.reserve(value.size());
+      colors.reserve(mesh.vertex_count());
       for (size_t i = 0; i < value.size(); ++i)
         colors.push_back(object_color * reader_.color(value[i], detail::child_path(path, i)));
+      if (const auto levels = level_files_.find(mesh_index); levels != level_files_.end()) {
+        extend_to_level_vertices(colors, levels->second.nearest_own_vertex);
+      }
       return colors;
     }
     if (!value.is_object()) {
@@ -543,8 +661,10 @@ class SceneParser {
     const float extent = bounds.max[axis] - bounds.min[axis];
     std::vector<glm::vec4> colors;
     colors.reserve(mesh.vertex_count());
+    // Over every vertex: the bounds are the mesh's own, so an authored level's vertex beyond them
+    // takes the colour at the nearer end.
     for (const glm::vec3& p : mesh.positions) {
-      const float t = extent > 0.0f ? (p[axis] - bounds.min[axis]) / extent : 0.0f;
+      const float t = extent > 0.0f ? std::clamp((p[axis] - bounds.min[axis]) / extent, 0.0f, 1.0f) : 0.0f;
       colors.push_back(object_color * glm::mix(from, to, t));
     }
     return colors;
@@ -726,6 +846,17 @@ class SceneParser {
     int single_material = -1;
   };
   std::map<uint32_t, FileLooks> file_looks_;
+  /// What the first object drawing each OBJ mesh listed as its "lod", by mesh index.
+  struct AuthoredLevelFiles {
+    /// The level files, resolved; empty: the mesh has no authored levels.
+    std::vector<std::string> files;
+    /// The object's "lod" (or the object, when it has none), for messages.
+    std::string listed_at;
+    std::string mesh_file;
+    /// Per level-only vertex of the mesh, its nearest own vertex (append_authored_levels()).
+    std::vector<uint32_t> nearest_own_vertex;
+  };
+  std::map<uint32_t, AuthoredLevelFiles> level_files_;
   std::map<std::string, std::string> object_of_name_;
 };
 

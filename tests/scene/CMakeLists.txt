@@ -4,7 +4,7 @@
 gazelight_add_test(scene_loader_test SOURCES scene_loader_test.cpp
                    LIBS gazelight::scene gazelight::platform GTest::gmock LABELS scene)
 gazelight_add_test(scene_geometry_test SOURCES primitives_test.cpp obj_loader_test.cpp obj_materials_test.cpp
-                                               transform_test.cpp mesh_levels_test.cpp
+                                               transform_test.cpp mesh_levels_test.cpp authored_levels_test.cpp
                    LIBS gazelight::scene gazelight::platform GTest::gmock LABELS scene)
 gazelight_add_test(scene_renderer_test SOURCES scene_renderer_test.cpp
                    LIBS gazelight::scene gazelight::platform LABELS scene)

@@ -34,7 +34,8 @@ class LodSelector {
   /// at level 0.
   explicit LodSelector(const scene::Scene& scene);
 
-  /// Off: every object at level 0 (select() still counts). On when the scene has "lod".
+  /// Off: every object at level 0 (select() still counts). On when the scene's levels are chosen
+  /// per frame (scene::LodSettings::enabled: a top-level "lod", or an object listing its own).
   void set_enabled(bool enabled) { enabled_ = enabled; }
   bool enabled() const { return enabled_; }
 

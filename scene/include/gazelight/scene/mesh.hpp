@@ -23,17 +23,20 @@ struct MeshPart {
   int32_t material = -1;
 };
 
-/// A coarser level of detail of a mesh (mesh_levels.hpp): triangles of its own over the first
-/// vertices of each of the mesh's parts. The mesh's vertices are ordered so that a coarser level
-/// uses a shorter prefix of every part, so a level lights and transforms only what it draws.
+/// A coarser level of detail of a mesh: triangles of its own over a run of vertices per part of
+/// the mesh, so a level lights and transforms only what it draws. A generated level
+/// (mesh_levels.hpp) uses the first vertices of each of the mesh's parts (the vertices are ordered
+/// so that a coarser level uses a shorter prefix); an authored level (authored_levels.hpp) uses
+/// vertices of its own, appended after the mesh's.
 struct MeshLevel {
   /// Three indices per triangle, into the mesh's vertices.
   std::vector<uint32_t> indices;
-  /// One per part of the mesh (one for a mesh without parts): the part's first vertex, the length
-  /// of the prefix this level uses, and its index range in `indices`.
+  /// One per part of the mesh (one for a mesh without parts): the first vertex and the count of
+  /// the run this level uses, and its index range in `indices`.
   std::vector<MeshPart> parts;
-  /// The simplifier's deviation from the full mesh, relative to the mesh's extent (its bounding
-  /// box diagonal): 0.01 is 1 %.
+  /// How far the level deviates from the full mesh, relative to the mesh's extent (its bounding
+  /// box diagonal): 0.01 is 1 %. A generated level has the simplifier's error; an authored one the
+  /// largest distance from one of its vertices to the nearest vertex of the mesh itself.
   float relative_error = 0.0f;
 
   size_t triangle_count() const { return indices.size() / 3; }
@@ -57,8 +60,14 @@ struct Mesh {
   std::vector<MeshPart> parts;
   /// Coarser levels of detail, finest first (level k + 1 is levels[k]); empty: the mesh only.
   std::vector<MeshLevel> levels;
+  /// Vertices at the end of the attribute arrays that only authored levels use; 0 for a mesh
+  /// without them. `indices` and `parts` never reach these.
+  uint32_t level_only_vertex_count = 0;
 
+  /// Every vertex, the level-only ones included: the size of the attribute arrays.
   size_t vertex_count() const { return positions.size(); }
+  /// The vertices the mesh itself (level 0) uses: all but the level-only ones at the end.
+  size_t own_vertex_count() const { return positions.size() - level_only_vertex_count; }
   size_t triangle_count() const { return indices.size() / 3; }
 };
 
@@ -69,7 +78,7 @@ struct Bounds {
   glm::vec3 centre() const { return (min + max) * 0.5f; }
 };
 
-/// Bounds of the mesh's positions (all zero for an empty mesh).
+/// Bounds of the positions of the mesh's own vertices (level 0's; all zero for an empty mesh).
 Bounds compute_bounds(const Mesh& mesh);
 
 /// Replaces the mesh's normals with area-weighted averages of the normals of the triangles around
@@ -78,7 +87,9 @@ Bounds compute_bounds(const Mesh& mesh);
 void compute_smooth_normals(Mesh& mesh);
 
 /// True when every attribute array matches the position count (colours may be empty), every index
-/// is in range, and the parts cover the vertices and indices in order, each index inside its part.
+/// is in range, the parts cover the mesh's own vertices and indices in order, each index inside its
+/// part, and every level has one run per part, either a prefix of the part or within the level-only
+/// vertices, each of its indices inside its run.
 bool is_consistent(const Mesh& mesh);
 
 }  // namespace gazelight::scene

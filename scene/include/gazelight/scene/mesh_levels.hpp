@@ -26,8 +26,9 @@ struct MeshLevelOptions {
 
 /// Builds `mesh.levels` (replacing any) and reorders its vertices as above. Returns the vertex
 /// order applied, new index → old index, for arrays kept beside the mesh (an object's vertex
-/// colours); empty when the mesh got no levels and nothing moved. Deterministic: the same mesh
-/// always gives the same levels.
+/// colours); empty when the mesh got no levels and nothing moved. A mesh with authored levels
+/// (Mesh::level_only_vertex_count > 0) keeps them and is left as it is. Deterministic: the same
+/// mesh always gives the same levels.
 std::vector<uint32_t> build_mesh_levels(Mesh& mesh, const MeshLevelOptions& options = {});
 
 /// `values` (one per vertex, in the mesh's old order) in the order build_mesh_levels() returned.

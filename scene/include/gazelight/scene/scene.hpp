@@ -95,7 +95,8 @@ struct SceneObject {
   Transform transform;
   /// Colour of every vertex (RGBA in [0, 1]) when vertex_colors is empty.
   glm::vec4 color{1.0f};
-  /// Per-vertex colours, one per mesh vertex (the object colour already multiplied in), or empty.
+  /// Per-vertex colours, one per mesh vertex, authored levels' vertices included (the object colour
+  /// already multiplied in), or empty.
   std::vector<glm::vec4> vertex_colors;
   TextureBinding texture;
   ObjectRenderState render;
@@ -121,7 +122,10 @@ struct SceneLighting {
 /// Levels of detail ("lod", docs/scene-format.md): how meshes get their levels when the scene
 /// loads, and how a frame picks one per object and eye (engine/lod_selection.hpp).
 struct LodSettings {
-  /// The file asks for levels: every mesh of at least `generation.min_triangles` gets them.
+  /// Frames choose a level per object: the file has a top-level "lod" (every mesh of at least
+  /// `generation.min_triangles` without authored levels gets generated ones) or an object lists
+  /// its own levels (its "lod"; the selection settings then keep their defaults when the top-level
+  /// "lod" is absent).
   bool enabled = false;
   MeshLevelOptions generation;
   /// Level k + 1 is used beyond eccentricity_deg[k]: the angle between the gaze and the object's
