@@ -36,6 +36,8 @@ target_sources(gazelight PRIVATE bench_latency.cpp)
 target_sources(gazelight PRIVATE bench_video.cpp)
 # --foveation: the foveated eyes against full-resolution renders of the same frames.
 target_sources(gazelight PRIVATE bench_foveation.cpp)
+# One view, foveated or display-in-display per eye, from the HMD profile (run and bench).
+target_sources(gazelight PRIVATE eye_rendering.cpp)
 target_link_libraries(gazelight PRIVATE gazelight_bird_emulator)
 target_link_libraries(gazelight PRIVATE gazelight_allocation_counter)
 target_link_libraries(gazelight PRIVATE gazelight_scene_lookup)

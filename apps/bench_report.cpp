@@ -137,7 +137,9 @@ nlohmann::json video_json(const VideoTextureRow& row) {
 std::string format_work(const BenchReport& r) {
   const FrameWorkRow& w = r.work;
   std::string out = "\nwork per stereo frame (mean), levels of detail " + w.level_of_detail + ", " +
-                    (w.foveation.empty() ? std::string("full resolution") : "foveation " + w.foveation) +
+                    (w.display_in_display  ? std::string("an inset and a wide view per eye")
+                     : w.foveation.empty() ? std::string("full resolution")
+                                           : "foveation " + w.foveation) +
                     "\n";
   char line[256];
   std::snprintf(line, sizeof line, "  objects outside the view %5.0f of %.0f\n", w.objects_outside_view,
@@ -280,6 +282,7 @@ std::string report_json(const BenchReport& r) {
                          {"objects", r.work.objects},
                          {"objects_outside_view", r.work.objects_outside_view},
                          {"foveation", r.work.foveation},
+                         {"display_in_display", r.work.display_in_display},
                          {"triangles_submitted", r.work.triangles_submitted},
                          {"triangles_culled", r.work.triangles_culled},
                          {"triangles_degenerate", r.work.triangles_degenerate},

@@ -103,6 +103,8 @@ struct FrameWorkRow {
   std::string level_of_detail;
   /// The --foveation settings as "INSET:DIVISOR:SEAM", or empty (full resolution).
   std::string foveation;
+  /// Each eye two views (a display-in-display HMD): the inset's and the wide one.
+  bool display_in_display = false;
   /// Scene objects of both eyes, and of them those wholly outside the eye's view (not drawn).
   double objects = 0.0;
   double objects_outside_view = 0.0;

@@ -268,7 +268,8 @@ void register_run_command(CLI::App& app, int& exit_code) {
   add_level_of_detail_option(run, options->level_of_detail);
   run->add_option("--foveation", options->foveation,
                   "Foveated eyes: INSET_DEG[:DIVISOR[:SEAM_PX]], a full-resolution inset of that field "
-                  "round the view axis in a periphery at 1/DIVISOR (2 or 4) per axis, e.g. 20 or 24:4");
+                  "round the view axis in a periphery at 1/DIVISOR (2 or 4) per axis, e.g. 20 or 24:4; "
+                  "default: the HMD profile's \"foveation\", if any; off: full resolution");
   add_scene_memory_option(run);
   run->callback([options, &exit_code] { exit_code = run_scene(*options); });
 }
@@ -354,7 +355,7 @@ void register_bench_command(CLI::App& app, int& exit_code) {
   add_level_of_detail_option(bench, options->level_of_detail);
   bench->add_option(
       "--foveation", options->foveation,
-      "gazelight's eyes foveated: INSET_DEG[:DIVISOR[:SEAM_PX]] as for run (Mesa renders in full)");
+      "gazelight's eyes foveated: INSET_DEG[:DIVISOR[:SEAM_PX]] or off, as for run (Mesa renders in full)");
   bench->add_flag("--latency", options->latency,
                   "Tracker latency section: the scene's head path replayed and the bird emulator on a pty");
   bench->add_option(

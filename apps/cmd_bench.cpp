@@ -28,6 +28,7 @@
 #include "bench_soak.hpp"
 #include "bench_video.hpp"
 #include "cmd_bench.hpp"
+#include "eye_rendering.hpp"
 #include "gazelight/core/allocation_counter.hpp"
 #include "gazelight/engine/eye_workers.hpp"
 #include "gazelight/engine/frame_stats.hpp"
@@ -322,15 +323,12 @@ int run_bench(const BenchOptions& options) {
     video.push_back(video_bench.value()->measure(request));
   }
 
-  std::optional<engine::FoveationSettings> foveation;
-  if (!options.foveation.empty()) {
-    Result<engine::FoveationSettings> parsed = engine::parse_foveation(options.foveation);
-    if (!parsed) {
-      std::fprintf(stderr, "gazelight bench: %s\n", parsed.error().message.c_str());
-      return kExitBadInput;
-    }
-    foveation = *parsed;
+  const Result<EyeRendering> rendering = eye_rendering_for(hmd, options.foveation);
+  if (!rendering) {
+    std::fprintf(stderr, "gazelight bench: %s\n", rendering.error().message.c_str());
+    return kExitBadInput;
   }
+  const std::optional<engine::FoveationSettings>& foveation = rendering->foveation;
   // gazelight with one thread, and with two when asked.
   std::vector<int> thread_counts{1};
   if (options.threads > 1) thread_counts.push_back(options.threads);
@@ -346,12 +344,9 @@ int run_bench(const BenchOptions& options) {
     if (!options.level_of_detail) {
       for (int eye = 0; eye < 2; ++eye) series[i].workers->loop(eye).set_level_of_detail(false);
     }
-    if (foveation) {
-      if (Status s = series[i].workers->set_foveation(foveation); !s) {
-        std::fprintf(stderr, "gazelight bench: --foveation %s: %s\n", options.foveation.c_str(),
-                     s.error().message.c_str());
-        return kExitBadInput;
-      }
+    if (Status s = apply_eye_rendering(*series[i].workers, *rendering); !s) {
+      std::fprintf(stderr, "gazelight bench: --hmd %s: %s\n", options.hmd.c_str(), s.error().message.c_str());
+      return kExitBadInput;
     }
     series[i].reserve(static_cast<size_t>(options.frames));
   }
@@ -457,6 +452,7 @@ int run_bench(const BenchOptions& options) {
     for (const scene::Mesh& mesh : one.workers->loop(0).scene().meshes) has_levels |= !mesh.levels.empty();
     report.work.level_of_detail = !has_levels ? "none" : options.level_of_detail ? "on" : "off";
     if (foveation) report.work.foveation = engine::format_foveation(*foveation);
+    report.work.display_in_display = rendering->display_in_display.has_value();
     report.work.objects = static_cast<double>(2 * one.workers->loop(0).scene().objects.size());
     report.work.objects_outside_view = static_cast<double>(one.objects_outside_view) / frames;
     report.work.triangles_submitted = static_cast<double>(one.draws.triangles_submitted) / frames;

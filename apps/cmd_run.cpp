@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cmd_run.hpp"
+#include "eye_rendering.hpp"
 #include "gazelight/engine/eye_workers.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/engine/frame_stats.hpp"
@@ -74,11 +75,9 @@ int run_scene(const RunOptions& options) {
 
   // One loop per eye over one parsed scene (engine/eye_workers.hpp: a loop keeps per-frame scratch,
   // and the eyes may render at once); the left one also gives the head path and the scene camera.
-  std::optional<engine::FoveationSettings> foveation;
-  if (!options.foveation.empty()) {
-    Result<engine::FoveationSettings> parsed = engine::parse_foveation(options.foveation);
-    if (!parsed) return fail(kExitBadInput, parsed.error().message);
-    foveation = *parsed;
+  if (!options.foveation.empty() && options.foveation != "off") {
+    if (Result<engine::FoveationSettings> parsed = engine::parse_foveation(options.foveation); !parsed)
+      return fail(kExitBadInput, parsed.error().message);
   }
   const Result<std::string> scene_file = resolve_scene(options.scene_path);
   if (!scene_file) return fail(kExitBadInput, scene_file.error().message);
@@ -102,8 +101,14 @@ int run_scene(const RunOptions& options) {
       return fail(kExitBadInput,
                   "--stereo '" + options.stereo + "': expected side-by-side, frame-sequential or mono");
     }
+    if (profile->display_in_display && *mode != hmd::StereoMode::kSideBySide) {
+      return fail(kExitBadInput, "--stereo " + options.stereo + ": HMD '" + profile->name +
+                                     "' is display-in-display, which takes side-by-side input only");
+    }
     profile->stereo = *mode;
   }
+  const Result<EyeRendering> rendering = eye_rendering_for(*profile, options.foveation);
+  if (!rendering) return fail(kExitBadInput, rendering.error().message);
 
   // Mouse-look needs the window opened below; every other source opens now, before the display
   // takes over the screen, so its errors reach a visible terminal.
@@ -171,8 +176,8 @@ int run_scene(const RunOptions& options) {
   if (!workers)
     return fail(kExitBadInput,
                 "--threads " + std::to_string(options.threads) + ": " + workers.error().message);
-  if (Status s = workers.value()->set_foveation(foveation); !s) {
-    return fail(kExitBadInput, "--foveation " + options.foveation + ": " + s.error().message);
+  if (Status s = apply_eye_rendering(*workers.value(), *rendering); !s) {
+    return fail(kExitBadInput, "--hmd " + options.hmd + ": " + s.error().message);
   }
   Result<std::unique_ptr<StereoRunLoop>> created = StereoRunLoop::create(
       *workers.value(), *profile, *display, *poses,

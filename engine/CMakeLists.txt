@@ -8,4 +8,5 @@ gazelight_add_module(engine
           src/lod_selection.cpp  # view-dependent level of detail per eye
           src/foveated_eye.cpp  # a full-resolution inset in a low-resolution periphery
           src/foveation_check.cpp  # a foveated eye against the full-resolution render
+          src/display_in_display_eye.cpp  # a wide view and an inset view per eye (Wide5)
   PUBLIC_DEPS gazelight::scene gazelight::lighting gazelight::raster gazelight::hmd Threads::Threads)

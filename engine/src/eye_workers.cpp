@@ -132,7 +132,10 @@ void EyeWorkers::render_one(Eye& eye) {
   const Clock::time_point start = Clock::now();
   eye.loop->update(t_);
   eye.timings.update_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  if (eye.foveated) {
+  if (eye.display_in_display) {
+    eye.display_in_display->render(*eye.loop, eye.camera, eye.buffers->target(), eye.buffers->viewport(),
+                                   &eye.timings.frame, &eye.timings.draws);
+  } else if (eye.foveated) {
     eye.foveated->render(*eye.loop, eye.camera, eye.buffers->target(), eye.buffers->viewport(),
                          &eye.timings.frame, &eye.timings.draws);
   } else {
@@ -141,8 +144,19 @@ void EyeWorkers::render_one(Eye& eye) {
   }
 }
 
+Status EyeWorkers::set_display_in_display(const std::optional<DisplayInDisplaySettings>& settings) {
+  if (settings && eyes_[0].foveated) return Error{"display-in-display eyes are not foveated as well"};
+  for (Eye& eye : eyes_) {
+    eye.display_in_display = settings ? std::make_unique<DisplayInDisplayEye>(*settings) : nullptr;
+  }
+  return {};
+}
+
 Status EyeWorkers::set_foveation(const std::optional<FoveationSettings>& settings) {
   std::array<std::unique_ptr<FoveatedEye>, 2> foveated;
+  if (settings && eyes_[0].display_in_display) {
+    return Error{"a display-in-display HMD has its inset display instead of a foveated one"};
+  }
   if (settings) {
     for (size_t i = 0; i < eyes_.size(); ++i) {
       const raster::ColorView& color = eyes_[i].buffers->color();

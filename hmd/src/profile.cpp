@@ -1,6 +1,8 @@
 // Built-in HMD profiles and the user-profile JSON reader.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <utility>
 
@@ -29,6 +31,10 @@ constexpr platform::DisplayTiming kDmt640x480at60 =
     dmt(25175, 640, 656, 752, 800, 480, 490, 492, 525, false, false);
 constexpr platform::DisplayTiming kDmt1280x1024at60 =
     dmt(108000, 1280, 1328, 1440, 1688, 1024, 1025, 1028, 1066, true, true);
+// One eye's half of DMT 1600x1200@60 (162 MHz, 1600 1664 1856 2160, 1200 1201 1204 1250 +h +v):
+// side-by-side doubles it back to the Wide5's single 1600x1200 input.
+constexpr platform::DisplayTiming kDmt1600x1200at60Half =
+    dmt(81000, 800, 832, 928, 1080, 1200, 1201, 1204, 1250, true, true);
 constexpr platform::DisplayTiming kDmt800x600at120Rb =
     dmt(73250, 800, 848, 880, 960, 600, 603, 607, 636, true, false);
 
@@ -47,6 +53,26 @@ HmdProfile make_builtin(std::string name, std::string description, int width, in
   return p;
 }
 
+// Fakespace Wide5: one 1600x1200 input of four 800x600 views, a narrow (about 90 deg) and a wide
+// one per eye; the HMD resamples them for its optics and shows the narrow views in the centre of
+// the wide ones (150 deg horizontal field in all). Layout and fields as described on the MTBS3D
+// forum's Wide5 review thread (2012): narrow left | narrow right above wide left | wide right.
+HmdProfile make_wide5() {
+  HmdProfile p;
+  p.name = "wide5";
+  p.description =
+      "Fakespace Wide5: display-in-display, per eye an 800x600 wide view (150 x 130 deg) below an 800x600 "
+      "inset view (90 x 74 deg), all four in one 1600x1200 input";
+  p.eye_width = 800;
+  p.eye_height = 1200;
+  p.fov = {150.0, 130.0};
+  p.stereo = StereoMode::kSideBySide;
+  p.input_timing = kDmt1600x1200at60Half;
+  p.input_refresh_hz = kDmt1600x1200at60Half.refresh_hz();
+  p.display_in_display = DisplayInDisplay{{90.0, 2.0 * degrees(std::atan(0.75))}};  // 4:3, square pixels
+  return p;
+}
+
 std::vector<HmdProfile> make_builtins() {
   return {
       make_builtin("v8", "Virtual Research V8: two VGA inputs (one per eye), 640x480 LCDs, 60 deg diagonal",
@@ -62,6 +88,7 @@ std::vector<HmdProfile> make_builtins() {
                    "eMagin Z800 3DVisor: one input, frame-sequential stereo, 800x600 OLEDs, 40 deg diagonal; "
                    "driven like the 5DT at 120 Hz (DMT 800x600@120 reduced blanking)",
                    800, 600, 40.0, StereoMode::kFrameSequential, kDmt800x600at120Rb),
+      make_wide5(),
   };
 }
 
@@ -77,31 +104,37 @@ constexpr const char* kKnownKeys[] = {"name",
                                       "stereo",
                                       "refresh_hz",
                                       "modeline",
-                                      "ipd_mm"};
+                                      "ipd_mm",
+                                      "foveation",
+                                      "display_in_display"};
 
 Status fail(const std::string& source, const std::string& key, const std::string& what) {
   return Error{source + ": " + (key.empty() ? "" : "/" + key + ": ") + what};
 }
 
+/// `root[key]` as a number in [low, high]; `parent` (e.g. "foveation") prefixes the key in errors.
 Result<double> number_in(const Json& root, const std::string& source, const char* key, double low,
-                         double high) {
+                         double high, const std::string& parent = "") {
+  const std::string where = parent.empty() ? std::string(key) : parent + "/" + key;
   const Json& value = root.at(key);
-  if (!value.is_number()) return fail(source, key, "must be a number").error();
+  if (!value.is_number()) return fail(source, where, "must be a number").error();
   const double x = value.get<double>();
   if (!(x >= low && x <= high)) {
     char range[96];
     std::snprintf(range, sizeof range, "%g is outside [%g, %g]", x, low, high);
-    return fail(source, key, range).error();
+    return fail(source, where, range).error();
   }
   return x;
 }
 
-Result<int> integer_in(const Json& root, const std::string& source, const char* key, int low, int high) {
+Result<int> integer_in(const Json& root, const std::string& source, const char* key, int low, int high,
+                       const std::string& parent = "") {
+  const std::string where = parent.empty() ? std::string(key) : parent + "/" + key;
   const Json& value = root.at(key);
-  if (!value.is_number_integer()) return fail(source, key, "must be an integer").error();
+  if (!value.is_number_integer()) return fail(source, where, "must be an integer").error();
   const int64_t x = value.get<int64_t>();
   if (x < low || x > high) {
-    return fail(source, key,
+    return fail(source, where,
                 std::to_string(x) + " is outside [" + std::to_string(low) + ", " + std::to_string(high) + "]")
         .error();
   }
@@ -114,7 +147,93 @@ Result<std::string> string_at(const Json& root, const std::string& source, const
   return value.get<std::string>();
 }
 
+/// The keys of an object-valued profile entry: each known, `required` present.
+Status check_keys(const Json& object, const std::string& source, const std::string& key,
+                  std::initializer_list<const char*> known, std::initializer_list<const char*> required) {
+  if (!object.is_object()) return fail(source, key, "must be an object");
+  for (const auto& item : object.items()) {
+    bool found = false;
+    for (const char* name : known) found = found || item.key() == name;
+    if (!found) return fail(source, key + "/" + platform::shorten_for_message(item.key()), "unknown key");
+  }
+  for (const char* name : required) {
+    if (!object.contains(name)) return fail(source, key + "/" + name, "missing (required)");
+  }
+  return {};
+}
+
+Status parse_display_in_display(const Json& value, const std::string& source, HmdProfile& p) {
+  const std::string key = "display_in_display";
+  if (Status s = check_keys(value, source, key, {"inset_fov_horizontal_deg", "inset_fov_vertical_deg"},
+                            {"inset_fov_horizontal_deg", "inset_fov_vertical_deg"});
+      !s) {
+    return s;
+  }
+  if (p.stereo != StereoMode::kSideBySide) {
+    return fail(source, key, "needs side-by-side stereo (each eye's two views in its half of the input)");
+  }
+  if (p.eye_height % 2 != 0) {
+    return fail(source, "eye_height",
+                std::to_string(p.eye_height) + " is odd: a display-in-display eye is two views stacked");
+  }
+  Result<double> h = number_in(value, source, "inset_fov_horizontal_deg", 1.0, 170.0, key);
+  if (!h) return h.error();
+  Result<double> v = number_in(value, source, "inset_fov_vertical_deg", 1.0, 170.0, key);
+  if (!v) return v.error();
+  if (!(*h < p.fov.horizontal_deg && *v < p.fov.vertical_deg)) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "the inset's %g x %g deg must be narrower than the wide view's %.1f x %.1f deg", *h, *v,
+                  p.fov.horizontal_deg, p.fov.vertical_deg);
+    return fail(source, key, text);
+  }
+  p.display_in_display = DisplayInDisplay{{*h, *v}};
+  return {};
+}
+
+Status parse_foveation(const Json& value, const std::string& source, HmdProfile& p) {
+  const std::string key = "foveation";
+  if (Status s = check_keys(value, source, key, {"inset_deg", "periphery_divisor", "seam_px"}, {"inset_deg"});
+      !s) {
+    return s;
+  }
+  if (p.display_in_display) {
+    return fail(source, key, "a display-in-display profile has its inset display instead");
+  }
+  ProfileFoveation f;
+  Result<double> inset = number_in(value, source, "inset_deg", 1.0, 170.0, key);
+  if (!inset) return inset.error();
+  f.inset_deg = *inset;
+  const double narrowest = std::min(p.fov.horizontal_deg, p.fov.vertical_deg);
+  if (!(f.inset_deg < narrowest)) {
+    char text[128];
+    std::snprintf(text, sizeof text, "an inset of %g deg is not smaller than the eye's %.1f deg field",
+                  f.inset_deg, narrowest);
+    return fail(source, key + "/inset_deg", text);
+  }
+  if (value.contains("periphery_divisor")) {
+    Result<int> divisor = integer_in(value, source, "periphery_divisor", 2, 4, key);
+    if (!divisor) return divisor.error();
+    if (*divisor == 3) return fail(source, key + "/periphery_divisor", "must be 2 or 4");
+    f.periphery_divisor = *divisor;
+  }
+  if (value.contains("seam_px")) {
+    Result<int> seam = integer_in(value, source, "seam_px", 0, 32, key);
+    if (!seam) return seam.error();
+    f.seam_px = *seam;
+  }
+  p.foveation = f;
+  return {};
+}
+
 }  // namespace
+
+int view_width(const HmdProfile& profile) {
+  return profile.eye_width;
+}
+int view_height(const HmdProfile& profile) {
+  return profile.display_in_display ? profile.eye_height / 2 : profile.eye_height;
+}
 
 std::string_view stereo_mode_name(StereoMode mode) {
   switch (mode) {
@@ -300,6 +419,14 @@ Result<HmdProfile> parse_profile_json(std::string_view json_text, const std::str
     if (!ipd) return ipd.error();
     p.ipd_m = *ipd / 1000.0;
   }
+  if (root.contains("display_in_display")) {
+    Status read = parse_display_in_display(root.at("display_in_display"), source_name, p);
+    if (!read) return read.error();
+  }
+  if (root.contains("foveation")) {
+    Status read = parse_foveation(root.at("foveation"), source_name, p);
+    if (!read) return read.error();
+  }
   return p;
 }
 
@@ -332,6 +459,21 @@ std::string describe_profile(const HmdProfile& p) {
   }
   std::snprintf(line, sizeof line, "interpupillary distance: %.1f mm\n", p.ipd_m * 1000.0);
   text += line;
+  if (p.display_in_display) {
+    std::snprintf(line, sizeof line,
+                  "display in display: per eye a %dx%d inset view (%.1f x %.1f deg) above a %dx%d wide view "
+                  "(%.1f x %.1f deg)\n",
+                  view_width(p), view_height(p), p.display_in_display->inset_fov.horizontal_deg,
+                  p.display_in_display->inset_fov.vertical_deg, view_width(p), view_height(p),
+                  p.fov.horizontal_deg, p.fov.vertical_deg);
+    text += line;
+  }
+  if (p.foveation) {
+    std::snprintf(line, sizeof line,
+                  "foveation: %g deg inset at full resolution, periphery 1/%d, %d px seam\n",
+                  p.foveation->inset_deg, p.foveation->periphery_divisor, p.foveation->seam_px);
+    text += line;
+  }
   return text;
 }
 

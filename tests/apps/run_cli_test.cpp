@@ -124,6 +124,58 @@ TEST_F(RunCli, OneAndTwoThreadsWriteIdenticalFrames) {
   }
 }
 
+// The Wide5's single input: per eye an inset view above a wide view, the eyes side by side.
+TEST_F(RunCli, Wide5WritesFourViewsInOne1600x1200Input) {
+  const ProcessResult r = run("helicopter --hmd wide5 --frames 1 --out '" + path("out") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Result<platform::RgbaImage> frame = platform::load_image(path("out/frame-000000.png"));
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  ASSERT_EQ(frame->width, 1600);
+  ASSERT_EQ(frame->height, 1200);
+  // The inset view magnifies the centre: the left eye's two views differ, and so do the two eyes.
+  long views_differ = 0;
+  long eyes_differ = 0;
+  for (int y = 0; y < 600; y += 3) {
+    for (int x = 0; x < 800; x += 3) {
+      const auto at = [&](int px, int py) {
+        return frame->rgba[(static_cast<size_t>(py) * 1600 + px) * 4 + 1];
+      };
+      views_differ += at(x, y) != at(x, y + 600) ? 1 : 0;
+      eyes_differ += at(x, y) != at(x + 800, y) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(views_differ, 2000);
+  EXPECT_GT(eyes_differ, 100);
+}
+
+TEST_F(RunCli, FoveationOnADisplayInDisplayHmdIsBadInput) {
+  const ProcessResult r = run("helicopter --hmd wide5 --frames 1 --foveation 20 --out '" + path("out") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--foveation 20: HMD 'wide5' is display-in-display"));
+  EXPECT_FALSE(std::filesystem::exists(path("out")));
+}
+
+// A profile's "foveation" is used unless --foveation says otherwise; "off" is the plain render.
+TEST_F(RunCli, AProfilesFoveationIsUsedUnlessTurnedOff) {
+  const std::string plain = R"({"name": "small", "eye_width": 160, "eye_height": 120,
+                                "fov_diagonal_deg": 40, "stereo": "side-by-side")";
+  std::ofstream(path("plain.json")) << plain << "}";
+  std::ofstream(path("foveated.json"))
+      << plain << R"(, "foveation": {"inset_deg": 10, "periphery_divisor": 4}})";
+  const std::pair<const char*, std::string> runs[] = {
+      {"plain", "plain.json"}, {"profile", "foveated.json"}, {"off", "foveated.json' --foveation 'off"}};
+  for (const auto& [name, hmd] : runs) {
+    const ProcessResult r = run("helicopter --frames 1 --hmd '" + path(hmd) + "' --out '" + path(name) + "'");
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
+  }
+  Result<platform::RgbaImage> plain_frame = platform::load_image(path("plain/frame-000000.png"));
+  Result<platform::RgbaImage> profile_frame = platform::load_image(path("profile/frame-000000.png"));
+  Result<platform::RgbaImage> off_frame = platform::load_image(path("off/frame-000000.png"));
+  ASSERT_TRUE(plain_frame && profile_frame && off_frame);
+  EXPECT_TRUE(plain_frame->rgba == off_frame->rgba) << "--foveation off renders at full resolution";
+  EXPECT_FALSE(plain_frame->rgba == profile_frame->rgba) << "the profile's foveation was not used";
+}
+
 // A name, not a file: the built binary finds the shipped scene through the scenes/ link beside it
 // (the current directory, the source tree here, is not searched).
 TEST_F(RunCli, ASceneNameFindsTheShippedScene) {

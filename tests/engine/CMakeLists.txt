@@ -1,6 +1,6 @@
 gazelight_add_test(engine_test SOURCES scene_graph_test.cpp frame_loop_test.cpp lamp_flare_test.cpp
                    video_texture_test.cpp tile_binning_test.cpp effective_lights_test.cpp lod_selection_test.cpp
-                   foveated_eye_test.cpp
+                   foveated_eye_test.cpp display_in_display_eye_test.cpp
                    LIBS gazelight::engine LABELS engine)
 gazelight_add_test(eye_workers_test SOURCES eye_workers_test.cpp LIBS gazelight::engine LABELS engine)
 if(NOT GAZELIGHT_SANITIZE)

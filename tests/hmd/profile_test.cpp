@@ -17,7 +17,58 @@ double half_tan(double deg) {
 TEST(HmdProfile, BuiltinsAreTheDocumentedHmds) {
   std::vector<std::string> names;
   for (const HmdProfile& p : builtin_profiles()) names.push_back(p.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"v8", "v8-1280", "5dt-800", "z800"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"v8", "v8-1280", "5dt-800", "z800", "wide5"}));
+}
+
+// The Wide5: one 1600x1200 input of four 800x600 views, each eye an inset view above a wide one.
+TEST(HmdProfile, Wide5IsTwoViewsPerEyeInOneInput) {
+  Result<HmdProfile> p = find_profile("wide5");
+  ASSERT_TRUE(p.ok()) << p.error().message;
+  ASSERT_TRUE(p->display_in_display.has_value());
+  EXPECT_EQ(view_width(*p), 800);
+  EXPECT_EQ(view_height(*p), 600);
+  EXPECT_EQ(scanout_width(*p), 1600);
+  EXPECT_EQ(scanout_height(*p), 1200);
+  EXPECT_DOUBLE_EQ(p->fov.horizontal_deg, 150.0);
+  EXPECT_DOUBLE_EQ(p->display_in_display->inset_fov.horizontal_deg, 90.0);
+  // Square pixels in the 4:3 inset view: tan(v/2) = 3/4 tan(h/2).
+  EXPECT_NEAR(half_tan(p->display_in_display->inset_fov.vertical_deg), 0.75 * half_tan(90.0), 1e-9);
+  const std::optional<platform::DisplayTiming> t = scanout_timing(*p);
+  ASSERT_TRUE(t.has_value());
+  EXPECT_EQ(t->hdisplay, 1600);
+  EXPECT_EQ(t->vdisplay, 1200);
+  EXPECT_EQ(t->pixel_clock_khz, 162000);  // DMT 1600x1200@60
+  EXPECT_NEAR(t->refresh_hz(), 60.0, 0.01);
+  EXPECT_NE(describe_profile(*p).find("display in display: per eye a 800x600 inset view"), std::string::npos);
+  EXPECT_FALSE(p->foveation.has_value());
+}
+
+TEST(HmdProfile, UserProfilesMayAskForFoveationOrTwoViewsPerEye) {
+  Result<HmdProfile> foveated = parse_profile_json(
+      R"({"name": "f", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60, "stereo": "side-by-side",
+          "foveation": {"inset_deg": 24, "periphery_divisor": 4, "seam_px": 6}})",
+      "f.json");
+  ASSERT_TRUE(foveated.ok()) << foveated.error().message;
+  ASSERT_TRUE(foveated->foveation.has_value());
+  EXPECT_DOUBLE_EQ(foveated->foveation->inset_deg, 24.0);
+  EXPECT_EQ(foveated->foveation->periphery_divisor, 4);
+  EXPECT_EQ(foveated->foveation->seam_px, 6);
+  EXPECT_NE(describe_profile(*foveated).find("foveation: 24 deg inset"), std::string::npos);
+  Result<HmdProfile> defaults = parse_profile_json(
+      R"({"name": "d", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60, "stereo": "side-by-side",
+          "foveation": {"inset_deg": 20}})",
+      "d.json");
+  ASSERT_TRUE(defaults.ok()) << defaults.error().message;
+  EXPECT_EQ(defaults->foveation->periphery_divisor, 2);
+  EXPECT_EQ(defaults->foveation->seam_px, 4);
+  Result<HmdProfile> two_views = parse_profile_json(
+      R"({"name": "w", "eye_width": 400, "eye_height": 600, "fov_horizontal_deg": 120, "fov_vertical_deg": 100,
+          "stereo": "side-by-side",
+          "display_in_display": {"inset_fov_horizontal_deg": 60, "inset_fov_vertical_deg": 46}})",
+      "w.json");
+  ASSERT_TRUE(two_views.ok()) << two_views.error().message;
+  EXPECT_EQ(view_height(*two_views), 300);
+  EXPECT_DOUBLE_EQ(two_views->display_in_display->inset_fov.vertical_deg, 46.0);
 }
 
 // The H×V values quoted in the HMD facts (derived there from the diagonal and 4:3 panels).
@@ -146,6 +197,48 @@ INSTANTIATE_TEST_SUITE_P(
             R"({"name": "x", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60, "stereo": "mono",
                        "modeline": "25.175 640 656 752 800 480 490 492 525", "refresh_hz": 75})",
             "disagrees"},
+        BadProfile{
+            R"({"name": "x", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60, "stereo": "mono",
+                       "foveation": {"inset_deg": 50}})",
+            "/foveation/inset_deg: an inset of 50 deg is not smaller than the eye's 38.2 deg field"},
+        BadProfile{
+            R"({"name": "x", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60, "stereo": "mono",
+                       "foveation": {"inset_deg": 20, "periphery_divisor": 3}})",
+            "/foveation/periphery_divisor: must be 2 or 4"},
+        BadProfile{
+            R"({"name": "x", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60, "stereo": "mono",
+                       "foveation": {"inset_deg": 20, "seam": 3}})",
+            "/foveation/seam: unknown key"},
+        BadProfile{
+            R"({"name": "x", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60, "stereo": "mono",
+                       "foveation": {"seam_px": 3}})",
+            "/foveation/inset_deg: missing"},
+        BadProfile{
+            R"({"name": "x", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60, "stereo": "mono",
+                       "foveation": 20})",
+            "/foveation: must be an object"},
+        BadProfile{
+            R"({"name": "x", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60,
+                "stereo": "frame-sequential",
+                "display_in_display": {"inset_fov_horizontal_deg": 20, "inset_fov_vertical_deg": 15}})",
+            "/display_in_display: needs side-by-side stereo"},
+        BadProfile{
+            R"({"name": "x", "eye_width": 640, "eye_height": 481, "fov_diagonal_deg": 60, "stereo": "side-by-side",
+                "display_in_display": {"inset_fov_horizontal_deg": 20, "inset_fov_vertical_deg": 15}})",
+            "/eye_height: 481 is odd"},
+        BadProfile{
+            R"({"name": "x", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60, "stereo": "side-by-side",
+                "display_in_display": {"inset_fov_horizontal_deg": 70, "inset_fov_vertical_deg": 15}})",
+            "/display_in_display: the inset's 70 x 15 deg must be narrower than the wide view's"},
+        BadProfile{
+            R"({"name": "x", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60, "stereo": "side-by-side",
+                "display_in_display": {"inset_fov_horizontal_deg": 20, "inset_fov_vertical_deg": 15},
+                "foveation": {"inset_deg": 10}})",
+            "/foveation: a display-in-display profile has its inset display instead"},
+        BadProfile{
+            R"({"name": "x", "eye_width": 640, "eye_height": 480, "fov_diagonal_deg": 60, "stereo": "side-by-side",
+                "display_in_display": {"inset_fov_horizontal_deg": 20}})",
+            "/display_in_display/inset_fov_vertical_deg: missing"},
         BadProfile{R"({"name": "x", )", "bad.json:1:15: malformed JSON"},
         BadProfile{R"([1, 2])", "must be a JSON object"}));
 

@@ -30,6 +30,7 @@
 #include <thread>
 
 #include "gazelight/core/result.hpp"
+#include "gazelight/engine/display_in_display_eye.hpp"
 #include "gazelight/engine/foveated_eye.hpp"
 #include "gazelight/engine/frame_loop.hpp"
 #include "gazelight/hmd/camera.hpp"
@@ -110,6 +111,9 @@ class EyeWorkers {
   /// Foveated rendering of both eyes (foveated_eye.hpp) with these settings; empty: full resolution.
   /// Allocates: not for the frame loop. Fails for eye formats it cannot blend.
   Status set_foveation(const std::optional<FoveationSettings>& settings);
+  /// Display-in-display eyes (display_in_display_eye.hpp: an inset view above a wide one in each
+  /// eye's buffer) with these fields; empty: one view per eye. Not with foveation.
+  Status set_display_in_display(const std::optional<DisplayInDisplaySettings>& settings);
   /// Eye `eye`'s foveated renderer, or null.
   const FoveatedEye* foveated(int eye) const { return eyes_[static_cast<size_t>(eye)].foveated.get(); }
 
@@ -131,7 +135,8 @@ class EyeWorkers {
   struct Eye {
     std::unique_ptr<FrameLoop> loop;
     std::unique_ptr<EyeBuffers> buffers;
-    std::unique_ptr<FoveatedEye> foveated;  // set: foveated rendering
+    std::unique_ptr<FoveatedEye> foveated;                    // set: foveated rendering
+    std::unique_ptr<DisplayInDisplayEye> display_in_display;  // set: two views per eye
     hmd::Camera camera;
     EyeTimings timings;
   };

@@ -39,6 +39,22 @@ struct FieldOfView {
 /// whose diagonal subtends `diagonal_deg`: tan(h/2) = tan(d/2)·W/√(W²+H²), likewise for v.
 FieldOfView fov_from_diagonal(double diagonal_deg, int width, int height);
 
+/// Foveated rendering asked for by a profile ("foveation"): per eye, the central `inset_deg` (on
+/// both axes, centred on the view axis) at full resolution, the rest at 1/`periphery_divisor` per
+/// axis, blended across `seam_px` pixels (engine/foveated_eye.hpp).
+struct ProfileFoveation {
+  double inset_deg = 20.0;
+  int periphery_divisor = 2;
+  int seam_px = 4;
+};
+
+/// A display-in-display HMD ("display_in_display"): each eye's part of the input carries two views
+/// of eye_width × eye_height / 2, stacked — the inset display's narrow view on top, the wide
+/// display's view (the profile's `fov`) below — both rendered at full resolution from the eye's pose.
+struct DisplayInDisplay {
+  FieldOfView inset_fov;
+};
+
 struct HmdProfile {
   std::string name;
   std::string description;
@@ -55,6 +71,10 @@ struct HmdProfile {
   std::optional<platform::DisplayTiming> input_timing;
   /// Interpupillary distance in metres.
   double ipd_m = 0.064;
+  /// Set: the eyes are rendered foveated unless `--foveation` says otherwise.
+  std::optional<ProfileFoveation> foveation;
+  /// Set: each eye is two views (wide and inset); `fov` is the wide view's.
+  std::optional<DisplayInDisplay> display_in_display;
   /// Where the profile came from: "built-in" or the JSON file's path.
   std::string source = "built-in";
 };
@@ -72,7 +92,11 @@ double per_eye_refresh_hz(const HmdProfile& profile);
 /// Pixels per degree across the horizontal FOV.
 double pixels_per_degree(const HmdProfile& profile);
 
-/// The built-in profiles: v8, v8-1280, 5dt-800, z800.
+/// Pixels of one view: the eye, or for a display-in-display profile each of its two views.
+int view_width(const HmdProfile& profile);
+int view_height(const HmdProfile& profile);
+
+/// The built-in profiles: v8, v8-1280, 5dt-800, z800, wide5.
 const std::vector<HmdProfile>& builtin_profiles();
 /// A built-in by name, or a user profile when `name_or_path` ends in ".json". Errors list the
 /// built-in names.
