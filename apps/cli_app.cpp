@@ -237,7 +237,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
       "Exit codes: 0 ok, 1 runtime failure (output, device), 2 bad input (scene, --hmd, --display, "
       "--tracker).");
   run->add_option("scene", options->scene_path, "Scene name or file (docs/scene-format.md)")->required();
-  run->add_option("--hmd", options->hmd, "HMD profile: v8, v8-1280, 5dt-800, z800 or FILE.json")
+  run->add_option("--hmd", options->hmd, "HMD profile: v8, v8-1280, 5dt-800, z800, wide5 or FILE.json")
       ->capture_default_str();
   run->add_option(
       "--display", options->display,

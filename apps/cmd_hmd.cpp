@@ -15,13 +15,13 @@
 namespace gazelight::apps {
 
 int run_hmd_list() {
-  std::printf("%-10s %-11s %-15s %-17s %s\n", "name", "eye pixels", "FOV H x V", "stereo", "input refresh");
+  std::printf("%-10s %-11s %-17s %-17s %s\n", "name", "eye pixels", "FOV H x V", "stereo", "input refresh");
   for (const hmd::HmdProfile& p : hmd::builtin_profiles()) {
     char pixels[24];
     char fov[32];
     std::snprintf(pixels, sizeof pixels, "%dx%d", p.eye_width, p.eye_height);
     std::snprintf(fov, sizeof fov, "%.1f x %.1f deg", p.fov.horizontal_deg, p.fov.vertical_deg);
-    std::printf("%-10s %-11s %-15s %-17s %.2f Hz\n", p.name.c_str(), pixels, fov,
+    std::printf("%-10s %-11s %-17s %-17s %.2f Hz\n", p.name.c_str(), pixels, fov,
                 std::string(hmd::stereo_mode_name(p.stereo)).c_str(), p.input_refresh_hz);
   }
   std::printf("(a user profile is a JSON file: gazelight hmd show FILE.json; see docs/hmd-setup.md)\n");

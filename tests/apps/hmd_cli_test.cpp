@@ -29,7 +29,8 @@ struct BuiltIn {
 constexpr BuiltIn kBuiltIns[] = {{"v8", "640x480", "side-by-side", "1280x480"},
                                  {"v8-1280", "1280x1024", "side-by-side", "2560x1024"},
                                  {"5dt-800", "800x600", "frame-sequential", "800x600"},
-                                 {"z800", "800x600", "frame-sequential", "800x600"}};
+                                 {"z800", "800x600", "frame-sequential", "800x600"},
+                                 {"wide5", "800x1200", "side-by-side", "1600x1200"}};
 
 TEST(HmdCli, ListAndShowAgreeOnEveryBuiltInProfile) {
   const CliRun list = hmd("list");
