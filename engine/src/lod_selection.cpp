@@ -57,13 +57,15 @@ LodCounts LodSelector::select(const glm::mat4& view, float focal_px,
                               std::span<const glm::mat4> object_worlds) {
   LodCounts counts;
   const size_t n = level_.size();
-  // Pass 1: bounding spheres into camera space (the radius grows with the largest axis scale).
+  // Pass 1: bounding spheres into camera space (the radius grows with the largest axis scale). The
+  // centre goes through the world matrix and then the view, two matrix-vector products instead of a
+  // matrix product; the view is rigid, so the scale is the world matrix's.
   for (size_t i = 0; i < n; ++i) {
-    const glm::mat4 model_view = view * object_worlds[i];
-    const glm::vec4 c = model_view * glm::vec4(local_x_[i], local_y_[i], local_z_[i], 1.0f);
-    const float scale_squared = std::max({glm::dot(glm::vec3(model_view[0]), glm::vec3(model_view[0])),
-                                          glm::dot(glm::vec3(model_view[1]), glm::vec3(model_view[1])),
-                                          glm::dot(glm::vec3(model_view[2]), glm::vec3(model_view[2]))});
+    const glm::mat4& world = object_worlds[i];
+    const glm::vec4 c = view * (world * glm::vec4(local_x_[i], local_y_[i], local_z_[i], 1.0f));
+    const float scale_squared = std::max({glm::dot(glm::vec3(world[0]), glm::vec3(world[0])),
+                                          glm::dot(glm::vec3(world[1]), glm::vec3(world[1])),
+                                          glm::dot(glm::vec3(world[2]), glm::vec3(world[2]))});
     x_[i] = c.x;
     y_[i] = c.y;
     z_[i] = c.z;
@@ -129,11 +131,14 @@ void LodSelector::cull_outside_view(const glm::mat4& projection, LodCounts& coun
   const size_t n = level_.size();
   uint32_t outside = 0;
   for (size_t i = 0; i < n; ++i) {
-    bool beyond_a_plane = false;
-    for (const glm::vec4& p : planes) {
-      // NaN compares false: an object with a broken transform is drawn (and dropped by the clipper).
-      beyond_a_plane |= p.x * x_[i] + p.y * y_[i] + p.z * z_[i] + p.w < -radius_[i];
-    }
+    // The sphere's nearest signed distance to the six planes, branch-free so that it vectorises.
+    float nearest = 1e30f;
+    for (const glm::vec4& p : planes)
+      nearest = std::min(nearest, p.x * x_[i] + p.y * y_[i] + p.z * z_[i] + p.w);
+    // NaN compares false: an object with a broken transform is drawn (and dropped by the clipper).
+    // A margin of 1e-4 of the radius keeps rounding in the centre's transform from dropping an
+    // object that touches the frustum.
+    const bool beyond_a_plane = nearest < -1.0001f * radius_[i];
     outside_view_[i] = beyond_a_plane ? 1 : 0;
     outside += beyond_a_plane ? 1 : 0;
   }

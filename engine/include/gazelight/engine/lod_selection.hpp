@@ -41,9 +41,9 @@ class LodSelector {
   void set_enabled(bool enabled) { enabled_ = enabled; }
   bool enabled() const { return enabled_; }
 
-  /// Chooses every object's level for an eye with world → camera matrix `view` and
-  /// `focal_px` (pixels per unit of tangent on the eye's image: projection[1][1] × height / 2),
-  /// objects placed by `object_worlds` (indexed by object). Allocates nothing.
+  /// Chooses every object's level for an eye with world → camera matrix `view` (rigid: rotation and
+  /// translation) and `focal_px` (pixels per unit of tangent on the eye's image: projection[1][1] ×
+  /// height / 2), objects placed by `object_worlds` (indexed by object). Allocates nothing.
   LodCounts select(const glm::mat4& view, float focal_px, std::span<const glm::mat4> object_worlds);
 
   /// Marks the objects whose bounding sphere, as placed by the last select(), lies wholly outside
