@@ -8,6 +8,8 @@ packages=(
   libmeshoptimizer-dev      # levels of detail: mesh simplification at scene load (scene/src/mesh_levels.cpp)
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev            # Mesa's software GL: the reference for coverage and lighting tests
+  libgles-dev libegl-dev    # the Khronos GL ES 1.1 and EGL headers libGLESv1_CM and libEGL implement
+  libgles1 libegl-mesa0     # Mesa's own GL ES 1.1 and EGL: the conformance reference (tests/gles1_conformance)
   clang-format clang-tidy
   clang-14 libclang-rt-14-dev   # the fuzz preset: libFuzzer, ASan and UBSan runtimes (tools/fuzz.sh)
   libdrm-dev                # the DRM/KMS display backend

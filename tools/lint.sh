@@ -38,7 +38,7 @@ case "$mode" in
     # once per source). The batches live in a temporary directory, so the configuration is named.
     batches=$(mktemp -d)
     mapfile -t sources < <(git ls-files -co --exclude-standard '*.cpp' |
-      grep -E '^(raster|lighting|platform|hmd|scene|engine|apps)/' | while read -r f; do [ -f "$f" ] && echo "$f"; done)
+      grep -E '^(raster|lighting|platform|hmd|scene|engine|gles1|apps)/' | while read -r f; do [ -f "$f" ] && echo "$f"; done)
     command -v clang-tidy >/dev/null || { echo "clang-tidy is not installed (tools/install-deps.sh)" >&2; exit 2; }
     # Every step's failure is a lint failure: a missing or crashing clang-tidy, or no batch list,
     # must never read as "clean".

@@ -1,0 +1,221 @@
+#include "vertex_pipeline.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+
+#include "gazelight/lighting/transform.hpp"
+#include "gazelight/raster/rasterizer.hpp"
+
+namespace gazelight::gles1 {
+namespace {
+
+/// Scratch reused by every draw of the thread (sized by the largest draw so far).
+struct DrawScratch {
+  std::vector<float> x, y, z, nx, ny, nz, r, g, b, a;
+  std::vector<float> out_r, out_g, out_b, out_a, back_r, back_g, back_b, back_a;
+  std::vector<uint8_t> back_facing;
+  std::vector<raster::ClipVertex> vertices, flat_vertices;
+  std::vector<uint32_t> triangles;
+  std::vector<lighting::Light> eye_lights;
+};
+thread_local DrawScratch t_scratch;
+
+raster::DepthFunc depth_func(GLenum f) {
+  return static_cast<raster::DepthFunc>(f - GL_NEVER);  // GL_NEVER … GL_ALWAYS are in GL's order
+}
+
+/// Triangles of `mode` over positions 0 … count − 1 of the index list, each as (a, b, provoking).
+void assemble(GLenum mode, size_t count, std::vector<uint32_t>& out) {
+  out.clear();
+  const auto add = [&](size_t a, size_t b, size_t c) {
+    out.push_back(static_cast<uint32_t>(a));
+    out.push_back(static_cast<uint32_t>(b));
+    out.push_back(static_cast<uint32_t>(c));
+  };
+  if (mode == GL_TRIANGLES) {
+    for (size_t i = 0; i + 2 < count; i += 3) add(i, i + 1, i + 2);
+  } else if (mode == GL_TRIANGLE_STRIP) {
+    for (size_t i = 0; i + 2 < count; ++i) {
+      if (i % 2 == 0) {
+        add(i, i + 1, i + 2);
+      } else {
+        add(i + 1, i, i + 2);  // keeps the strip's winding
+      }
+    }
+  } else if (mode == GL_TRIANGLE_FAN) {
+    for (size_t i = 1; i + 1 < count; ++i) add(0, i, i + 1);
+  }
+}
+
+bool texture_complete(const TextureObject& t) {
+  if (t.format == 0 || t.image.empty()) return false;
+  const bool mipmapped = t.min_filter != GL_NEAREST && t.min_filter != GL_LINEAR;
+  return !mipmapped || t.generate_mipmap || (t.image.width() == 1 && t.image.height() == 1);
+}
+
+/// The rasterizer's environment giving GL's result for a texture of base format `format`
+/// (GL ES 1.1 table 3.15, with texels stored as gl_texture.cpp says).
+raster::TexEnv tex_env(GLenum mode, GLenum format) {
+  if (mode == GL_MODULATE) return raster::TexEnv::kModulate;
+  if (mode == GL_DECAL) return raster::TexEnv::kDecal;
+  // REPLACE: RGB and LUMINANCE keep the fragment's alpha — DECAL with an opaque texel does that.
+  if (format == GL_RGB || format == GL_LUMINANCE) return raster::TexEnv::kDecal;
+  if (format == GL_ALPHA) return raster::TexEnv::kModulate;  // C = Cf: exact for colour, A = Af·At
+  return raster::TexEnv::kReplace;
+}
+
+}  // namespace
+
+void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices) {
+  if (c.draw == nullptr || mode < GL_TRIANGLES) return;  // points and lines are not drawn
+  if (c.cull_face && c.cull_mode == GL_FRONT_AND_BACK) return;
+  DrawScratch& s = t_scratch;
+  const uint32_t lowest = *std::min_element(indices.begin(), indices.end());
+  const uint32_t highest = *std::max_element(indices.begin(), indices.end());
+  const size_t n = static_cast<size_t>(highest - lowest) + 1;
+  for (std::vector<float>* v : {&s.x, &s.y, &s.z, &s.nx, &s.ny, &s.nz, &s.r, &s.g, &s.b, &s.a, &s.out_r,
+                                &s.out_g, &s.out_b, &s.out_a, &s.back_r, &s.back_g, &s.back_b, &s.back_a}) {
+    v->resize(n);
+  }
+  s.vertices.resize(n);
+
+  const glm::mat4& modelview = c.modelview.back();
+  const glm::mat4 clip_matrix = c.projection.back() * modelview;
+  const TextureObject* texture = nullptr;
+  if (c.texture_2d) {
+    const auto found = c.textures.find(c.bound_texture);
+    if (found != c.textures.end() && texture_complete(found->second)) texture = &found->second;
+  }
+  const glm::mat4& texture_matrix = c.texture_matrix.back();
+  for (size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<uint32_t>(lowest + k);
+    const glm::vec4 object(array_component(c, c.vertex_array, i, 0, 0.0f, false),
+                           array_component(c, c.vertex_array, i, 1, 0.0f, false),
+                           array_component(c, c.vertex_array, i, 2, 0.0f, false),
+                           array_component(c, c.vertex_array, i, 3, 1.0f, false));
+    raster::ClipVertex& v = s.vertices[k];
+    v.clip = clip_matrix * object;
+    const glm::vec4 eye = modelview * object;
+    const float w = eye.w != 0.0f ? eye.w : 1.0f;
+    s.x[k] = eye.x / w, s.y[k] = eye.y / w, s.z[k] = eye.z / w;
+    glm::vec4 color = c.color;
+    if (c.color_array.enabled) {
+      for (int ch = 0; ch < 4; ++ch) color[ch] = array_component(c, c.color_array, i, ch, 1.0f, true);
+    }
+    s.r[k] = color.r, s.g[k] = color.g, s.b[k] = color.b, s.a[k] = color.a;
+    glm::vec3 normal = c.normal;
+    if (c.normal_array.enabled) {
+      for (int ch = 0; ch < 3; ++ch) normal[ch] = array_component(c, c.normal_array, i, ch, 0.0f, true);
+    }
+    s.nx[k] = normal.x, s.ny[k] = normal.y, s.nz[k] = normal.z;
+    v.color = glm::clamp(color, 0.0f, 1.0f);
+    v.back_color = v.color;
+    if (texture != nullptr) {
+      glm::vec4 st = c.tex_coord;
+      if (c.tex_coord_array.enabled) {
+        st = glm::vec4(array_component(c, c.tex_coord_array, i, 0, 0.0f, false),
+                       array_component(c, c.tex_coord_array, i, 1, 0.0f, false),
+                       array_component(c, c.tex_coord_array, i, 2, 0.0f, false),
+                       array_component(c, c.tex_coord_array, i, 3, 1.0f, false));
+      }
+      st = texture_matrix * st;
+      const float q = st.w != 0.0f ? st.w : 1.0f;
+      v.uv = glm::vec2(st.x / q, st.y / q);
+    }
+  }
+
+  if (c.lighting) {
+    s.eye_lights.clear();
+    for (const LightState& light : c.lights) {
+      if (light.enabled) s.eye_lights.push_back(light.light);
+    }
+    lighting::SurfaceState surface;
+    surface.model = c.light_model;
+    surface.material = c.material;
+    surface.color_material.enabled = c.color_material;  // ES 1.1: front and back, ambient and diffuse
+    if (c.prepared.prepare(surface, s.eye_lights)) {
+      const lighting::NormalMode normal_mode = c.normalize        ? lighting::NormalMode::kNormalize
+                                               : c.rescale_normal ? lighting::NormalMode::kRescale
+                                                                  : lighting::NormalMode::kAsIs;
+      const lighting::NormalTransform normals =
+          lighting::NormalTransform::from_modelview(modelview, normal_mode);
+      const lighting::VertexBatch in{s.x, s.y, s.z, s.nx, s.ny, s.nz, s.r, s.g, s.b, s.a};
+      if (lighting::light_vertices(c.prepared, lighting::Path::kFloat, normals, in,
+                                   {s.out_r, s.out_g, s.out_b, s.out_a})) {
+        for (size_t k = 0; k < n; ++k) {
+          s.vertices[k].color = glm::vec4(s.out_r[k], s.out_g[k], s.out_b[k], s.out_a[k]);
+          s.vertices[k].back_color = s.vertices[k].color;
+        }
+      }
+      if (c.light_model.two_side) {
+        s.back_facing.assign(n, 1);
+        lighting::VertexBatch back = in;
+        back.back_facing = s.back_facing;
+        if (lighting::light_vertices(c.prepared, lighting::Path::kFloat, normals, back,
+                                     {s.back_r, s.back_g, s.back_b, s.back_a})) {
+          for (size_t k = 0; k < n; ++k) {
+            s.vertices[k].back_color = glm::vec4(s.back_r[k], s.back_g[k], s.back_b[k], s.back_a[k]);
+          }
+        }
+      }
+    }
+  }
+
+  // Triangles: positions in the index list, then vertices relative to `lowest`.
+  assemble(mode, indices.size(), s.triangles);
+  for (uint32_t& position : s.triangles) position = indices[position] - lowest;
+  std::span<const raster::ClipVertex> vertices = s.vertices;
+  if (c.shade_model == GL_FLAT) {
+    // Every vertex of a triangle takes the colour of its provoking (last) vertex.
+    s.flat_vertices.resize(s.triangles.size());
+    for (size_t t = 0; t < s.triangles.size(); t += 3) {
+      const raster::ClipVertex& provoking = s.vertices[s.triangles[t + 2]];
+      for (size_t j = 0; j < 3; ++j) {
+        raster::ClipVertex v = s.vertices[s.triangles[t + j]];
+        v.color = provoking.color;
+        v.back_color = provoking.back_color;
+        s.flat_vertices[t + j] = v;
+        s.triangles[t + j] = static_cast<uint32_t>(t + j);
+      }
+    }
+    vertices = s.flat_vertices;
+  }
+  if (c.front_face == GL_CW) {
+    // The rasterizer's front faces are counter-clockwise: reverse every triangle's winding.
+    for (size_t t = 0; t < s.triangles.size(); t += 3) std::swap(s.triangles[t], s.triangles[t + 1]);
+  }
+
+  raster::RenderState state;
+  const GLint* vp = c.viewport;
+  state.viewport = surface_rect(c, vp[0], vp[1], vp[2], vp[3]);
+  state.depth_near = c.depth_near;
+  state.depth_far = c.depth_far;
+  state.scissor_enabled = c.scissor_test;
+  state.scissor = surface_rect(c, c.scissor[0], c.scissor[1], c.scissor[2], c.scissor[3]);
+  state.cull = !c.cull_face              ? raster::CullMode::kNone
+               : c.cull_mode == GL_FRONT ? raster::CullMode::kFront
+                                         : raster::CullMode::kBack;
+  state.depth_test = c.depth_test;
+  state.depth_func = depth_func(c.depth_func);
+  state.depth_write = c.depth_test && c.depth_mask;  // GL writes depth only when testing it
+  state.blend = !c.blend || c.blend_dst == GL_ZERO ? raster::BlendMode::kOff
+                : c.blend_dst == GL_ONE            ? raster::BlendMode::kAdditive
+                                                   : raster::BlendMode::kAlpha;
+  if (texture != nullptr) {
+    state.texture = &texture->image;
+    state.sampler.filter =
+        texture->mag_filter == GL_LINEAR ? raster::TextureFilter::kBilinear : raster::TextureFilter::kNearest;
+    state.sampler.wrap_s =
+        texture->wrap_s == GL_REPEAT ? raster::TextureWrap::kRepeat : raster::TextureWrap::kClampToEdge;
+    state.sampler.wrap_t =
+        texture->wrap_t == GL_REPEAT ? raster::TextureWrap::kRepeat : raster::TextureWrap::kClampToEdge;
+    state.tex_env = tex_env(c.tex_env_mode, texture->format);
+  }
+  state.two_sided = c.lighting && c.light_model.two_side;
+  const raster::RenderTarget target{c.draw->color.view(), c.draw->depth.view()};
+  raster::draw_triangles(state, vertices, s.triangles, target);
+}
+
+}  // namespace gazelight::gles1

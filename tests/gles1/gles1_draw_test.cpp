@@ -1,0 +1,191 @@
+// Drawing through libGLESv1_CM: clears, GL's window coordinates (origin at the bottom left),
+// depth, blending, culling with either front face, flat shading, textures of every base format
+// with GL's environment results, and draws that reach beyond their arrays refused without a read
+// out of bounds.
+#include <array>
+#include <cstdlib>
+
+#include "gles1_test_support.hpp"
+
+namespace gazelight::gles1::test {
+namespace {
+
+constexpr int kSize = 32;
+
+void ortho_unit() {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrthof(-1, 1, -1, 1, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+}
+
+/// A quad over x, y in [x0, x1] × [y0, y1] at depth z, counter-clockwise, as two triangles.
+void quad(float x0, float y0, float x1, float y1, float z = 0.0f) {
+  const GLfloat v[] = {x0, y0, z, x1, y0, z, x1, y1, z, x0, y0, z, x1, y1, z, x0, y1, z};
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, v);
+  glDrawArrays(GL_TRIANGLES, 0, 6);
+}
+
+bool near(const std::array<uint8_t, 4>& p, int r, int g, int b, int tolerance = 1) {
+  return std::abs(p[0] - r) <= tolerance && std::abs(p[1] - g) <= tolerance &&
+         std::abs(p[2] - b) <= tolerance;
+}
+
+TEST(Gles1Draw, ClearsAndDrawsInGlWindowCoordinates) {
+  PbufferContext gl(kSize, kSize);
+  ASSERT_TRUE(gl.ready());
+  glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  EXPECT_TRUE(near(gl.pixel(5, 5), 0, 0, 255));
+  ortho_unit();
+  glColor4f(1.0f, 0.0f, 0.0f, 1.0f);
+  // The bottom half of the window: GL's y grows upwards.
+  quad(-1.0f, -1.0f, 1.0f, -0.01f);
+  EXPECT_TRUE(near(gl.pixel(16, 4), 255, 0, 0));
+  EXPECT_TRUE(near(gl.pixel(16, 28), 0, 0, 255));
+  // A viewport of the left half.
+  glViewport(0, 0, kSize / 2, kSize);
+  glColor4f(0.0f, 1.0f, 0.0f, 1.0f);
+  quad(-1.0f, -1.0f, 1.0f, 1.0f);
+  EXPECT_TRUE(near(gl.pixel(4, 28), 0, 255, 0));
+  EXPECT_TRUE(near(gl.pixel(28, 28), 0, 0, 255));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST(Gles1Draw, DepthBlendCullAndFlatShading) {
+  PbufferContext gl(kSize, kSize);
+  ASSERT_TRUE(gl.ready());
+  glClearColor(0, 0, 0, 1);
+  glClearDepthf(1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  ortho_unit();
+  glEnable(GL_DEPTH_TEST);
+  glColor4f(1, 0, 0, 1);
+  quad(-1, -1, 1, 1, 0.5f);  // nearer: the eye looks down −z
+  glColor4f(0, 1, 0, 1);
+  quad(-1, -1, 1, 1, -0.5f);  // farther: hidden
+  EXPECT_TRUE(near(gl.pixel(16, 16), 255, 0, 0));
+  glDepthFunc(GL_ALWAYS);
+  quad(-1, -1, 0, 1, -0.5f);
+  EXPECT_TRUE(near(gl.pixel(8, 16), 0, 255, 0));
+  glDisable(GL_DEPTH_TEST);
+  // Alpha blending over red: half green.
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glColor4f(0, 0, 1, 0.5f);
+  quad(0, -1, 1, 1);
+  const std::array<uint8_t, 4> blended = gl.pixel(24, 16);
+  EXPECT_NEAR(blended[0], 128, 2);
+  EXPECT_NEAR(blended[2], 128, 2);
+  glDisable(GL_BLEND);
+  // Culling: a clockwise quad is a back face with the default front face, a front face with GL_CW.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_CULL_FACE);
+  const GLfloat clockwise[] = {-1, -1, 0, -1, 1, 0, 1, 1, 0};
+  glVertexPointer(3, GL_FLOAT, 0, clockwise);
+  glColor4f(1, 1, 0, 1);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  EXPECT_TRUE(near(gl.pixel(4, 20), 0, 0, 0)) << "culled";
+  glFrontFace(GL_CW);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  EXPECT_TRUE(near(gl.pixel(4, 20), 255, 255, 0)) << "a front face once GL_CW";
+  glDisable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
+  // Flat shading takes the last vertex's colour for the whole triangle.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glShadeModel(GL_FLAT);
+  const GLfloat triangle[] = {-1, -1, 0, 1, -1, 0, -1, 1, 0};
+  const GLfloat colors[] = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1};
+  glEnableClientState(GL_COLOR_ARRAY);
+  glColorPointer(4, GL_FLOAT, 0, colors);
+  glVertexPointer(3, GL_FLOAT, 0, triangle);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  EXPECT_TRUE(near(gl.pixel(3, 3), 0, 0, 255));
+  EXPECT_TRUE(near(gl.pixel(20, 3), 0, 0, 255));
+  glDisableClientState(GL_COLOR_ARRAY);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// GL ES 1.1 table 3.15: REPLACE and MODULATE for each base format, over a fragment colour of
+// (0.5, 1, 0.5, 0.5) blended onto black, so that the resulting alpha shows in the colour.
+TEST(Gles1Draw, TextureEnvironmentsFollowGlForEveryBaseFormat) {
+  PbufferContext gl(kSize, kSize);
+  ASSERT_TRUE(gl.ready());
+  ortho_unit();
+  GLuint name = 0;
+  glGenTextures(1, &name);
+  glBindTexture(GL_TEXTURE_2D, name);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glEnable(GL_TEXTURE_2D);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  const GLfloat uv[] = {0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1};
+  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  glTexCoordPointer(2, GL_FLOAT, 0, uv);
+  struct Case {
+    GLenum format;
+    std::array<uint8_t, 4> texel;  // only the format's components are uploaded
+    GLenum mode;
+    // Expected colour after blending onto black: C·A.
+    int r, g, b;
+  };
+  // Fragment (0.5, 1, 0.5, 0.5). Texel values 0.8 (204) and alpha 0.6 (153).
+  const Case cases[] = {
+      {GL_RGBA, {204, 0, 102, 153}, GL_REPLACE, 122, 0, 61},              // C = Ct, A = At
+      {GL_RGBA, {204, 0, 102, 153}, GL_MODULATE, 31, 0, 15},              // C = CfCt, A = AfAt
+      {GL_RGB, {204, 0, 102, 0}, GL_REPLACE, 102, 0, 51},                 // C = Ct, A = Af
+      {GL_LUMINANCE, {204, 0, 0, 0}, GL_REPLACE, 102, 102, 102},          // C = Lt, A = Af
+      {GL_LUMINANCE, {204, 0, 0, 0}, GL_MODULATE, 51, 102, 51},           // C = CfLt, A = Af
+      {GL_LUMINANCE_ALPHA, {204, 153, 0, 0}, GL_REPLACE, 122, 122, 122},  // C = Lt, A = At
+      {GL_ALPHA, {153, 0, 0, 0}, GL_MODULATE, 38, 77, 38},                // C = Cf, A = AfAt
+  };
+  for (const Case& c : cases) {
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(c.format), 1, 1, 0, c.format, GL_UNSIGNED_BYTE,
+                 c.texel.data());
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, static_cast<GLint>(c.mode));
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor4f(0.5f, 1.0f, 0.5f, 0.5f);
+    quad(-1, -1, 1, 1);
+    const std::array<uint8_t, 4> p = gl.pixel(16, 16);
+    EXPECT_TRUE(near(p, c.r, c.g, c.b, 3))
+        << "format 0x" << std::hex << c.format << " mode 0x" << c.mode << std::dec << ": got " << int(p[0])
+        << " " << int(p[1]) << " " << int(p[2]);
+  }
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  glDeleteTextures(1, &name);
+}
+
+TEST(Gles1Draw, DrawsBeyondTheirArraysAreRefusedWithoutReadingOutOfBounds) {
+  PbufferContext gl(kSize, kSize);
+  ASSERT_TRUE(gl.ready());
+  ortho_unit();
+  const GLfloat v[] = {-1, -1, 0, 1, -1, 0, -1, 1, 0};
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, sizeof v, v, GL_STATIC_DRAW);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, nullptr);  // offset 0 in the buffer
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  const GLushort beyond[] = {0, 1, 60000};
+  glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_SHORT, beyond);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glDrawArrays(GL_TRIANGLES, 1, 3);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glColor4f(1, 1, 1, 1);
+  glDrawArrays(GL_TRIANGLES, 0, 3);  // within the buffer
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_TRUE(near(gl.pixel(4, 4), 255, 255, 255));
+  glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_SHORT, nullptr);  // no element buffer, no indices
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glDeleteBuffers(1, &buffer);
+  glDrawArrays(GL_TRIANGLES, 0, 3);  // the array's buffer is gone
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+}
+
+}  // namespace
+}  // namespace gazelight::gles1::test
