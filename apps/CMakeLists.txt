@@ -62,3 +62,6 @@ install(TARGETS gazelight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # scene names: <prefix>/share/gazelight/scenes (the Python generator scripts stay in the source tree).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gazelight/scenes
         PATTERN "*.py" EXCLUDE PATTERN "__pycache__" EXCLUDE)
+
+# A GL ES 1.1 demo program on the gles1 libraries (apps/gles1_gears).
+add_subdirectory(gles1_gears)

@@ -22,13 +22,26 @@ set_target_properties(gazelight_gles1 PROPERTIES OUTPUT_NAME GLESv1_CM SOVERSION
 target_include_directories(gazelight_gles1 PUBLIC ${GAZELIGHT_GLES_INCLUDE_DIR} ${GAZELIGHT_EGL_INCLUDE_DIR})
 target_link_libraries(gazelight_gles1 PRIVATE gazelight::raster gazelight::lighting glm::glm)
 gazelight_configure_target(gazelight_gles1)
+# Only the GL ES API (and the hooks EGL uses) is exported: the static libraries inside stay local,
+# so a program that links them too gets its own copy rather than two interposed ones.
+target_link_options(gazelight_gles1 PRIVATE -Wl,--exclude-libs,ALL)
 
 add_library(gazelight_egl SHARED src/egl.cpp)
 add_library(gazelight::egl ALIAS gazelight_egl)
 set_target_properties(gazelight_egl PROPERTIES OUTPUT_NAME EGL SOVERSION 1 VERSION 1.4.0)
-target_include_directories(gazelight_egl PUBLIC ${GAZELIGHT_EGL_INCLUDE_DIR})
+target_include_directories(gazelight_egl PUBLIC ${GAZELIGHT_EGL_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The contexts and surfaces live in libGLESv1_CM (its thread's current context is GL's); EGL only
 # names and binds them.
-target_link_libraries(gazelight_egl PUBLIC gazelight_gles1 PRIVATE gazelight::raster gazelight::lighting glm::glm)
+target_link_libraries(gazelight_egl PUBLIC gazelight_gles1 PRIVATE gazelight::platform gazelight::raster gazelight::lighting glm::glm)
 gazelight_configure_target(gazelight_egl)
+target_link_options(gazelight_egl PRIVATE -Wl,--exclude-libs,ALL)
 install(TARGETS gazelight_gles1 gazelight_egl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/gazelight)
+
+# Both HMD eyes from one GL ES program (gazelight/gles1/stereo.h): a static library of its own, so
+# that a program built against another GL ES (Mesa, for comparisons) can use it too.
+add_library(gazelight_gles1_stereo STATIC src/stereo.cpp)
+add_library(gazelight::gles1_stereo ALIAS gazelight_gles1_stereo)
+target_include_directories(gazelight_gles1_stereo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(gazelight_gles1_stereo PRIVATE gazelight::hmd glm::glm)
+gazelight_configure_target(gazelight_gles1_stereo)
+install(FILES include/gazelight/gles1/egl_window.h include/gazelight/gles1/stereo.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gazelight/gles1)

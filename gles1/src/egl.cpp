@@ -1,15 +1,21 @@
 // An EGL 1.4 subset over gazelight's GL ES 1.1 contexts: one display, one configuration (RGBA8888
-// with a 24-bit depth buffer, pbuffer surfaces, OpenGL ES 1.x), pbuffer surfaces in memory,
+// with a 24-bit depth buffer, pbuffer and window surfaces, OpenGL ES 1.x), pbuffer surfaces in
+// memory, window surfaces on gazelight's display backends (gazelight/gles1/egl_window.h),
 // contexts, eglMakeCurrent and eglSwapBuffers. Errors follow EGL: every call sets the thread's
 // error (EGL_SUCCESS when it succeeds), read by eglGetError().
 #include <EGL/egl.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <mutex>
+#include <type_traits>
 #include <vector>
 
 #include "context.hpp"
+#include "gazelight/gles1/egl_window.h"
+#include "gazelight/platform/display.hpp"
+#include "gazelight/platform/display_convert.hpp"
 
 namespace gazelight::gles1::egl {
 namespace {
@@ -20,6 +26,8 @@ constexpr EGLint kMaxPbufferSize = 4096;
 struct SurfaceRecord {
   std::unique_ptr<Surface> surface;
   EGLint width = 0, height = 0;
+  /// Set for a window surface: where eglSwapBuffers presents.
+  std::unique_ptr<platform::DisplayBackend> display;
 };
 
 struct ContextRecord {
@@ -63,6 +71,17 @@ Display* ready_display(EGLDisplay dpy) {
   if (d == nullptr) return fail<Display*>(EGL_BAD_DISPLAY, nullptr);
   if (!d->initialized) return fail<Display*>(EGL_NOT_INITIALIZED, nullptr);
   return d;
+}
+
+/// The window gazelight_egl_native_window() made (EGLNativeWindowType is an integer or a pointer,
+/// as the platform header decides).
+template <typename Native>
+const gazelight_egl_window* window_of(Native native) {
+  if constexpr (std::is_pointer_v<Native>) {
+    return static_cast<const gazelight_egl_window*>(native);
+  } else {
+    return reinterpret_cast<const gazelight_egl_window*>(static_cast<uintptr_t>(native));
+  }
 }
 
 bool is_config(EGLConfig config) {
@@ -126,12 +145,12 @@ bool config_attribute(EGLint attribute, EGLint& value) {
     case EGL_CONFIG_ID:
       value = kConfigId;
       return true;
-    case EGL_CONFORMANT:  // NOLINT(bugprone-branch-clone): EGL_OPENGL_ES_BIT and EGL_PBUFFER_BIT are both 1
+    case EGL_CONFORMANT:
     case EGL_RENDERABLE_TYPE:
       value = EGL_OPENGL_ES_BIT;
       return true;
     case EGL_SURFACE_TYPE:
-      value = EGL_PBUFFER_BIT;
+      value = EGL_PBUFFER_BIT | EGL_WINDOW_BIT;
       return true;
     case EGL_MAX_PBUFFER_WIDTH:
     case EGL_MAX_PBUFFER_HEIGHT:
@@ -324,11 +343,39 @@ EGLAPI EGLSurface EGLAPIENTRY eglCreatePbufferSurface(EGLDisplay dpy, EGLConfig 
 }
 
 EGLAPI EGLSurface EGLAPIENTRY eglCreateWindowSurface(EGLDisplay dpy, EGLConfig config,
-                                                     EGLNativeWindowType /*win*/,
-                                                     const EGLint* /*attrib_list*/) {
-  if (egl::ready_display(dpy) == nullptr) return EGL_NO_SURFACE;
+                                                     EGLNativeWindowType win, const EGLint* attrib_list) {
+  egl::Display* d = egl::ready_display(dpy);
+  if (d == nullptr) return EGL_NO_SURFACE;
   if (!egl::is_config(config)) return egl::fail(EGL_BAD_CONFIG, EGL_NO_SURFACE);
-  return egl::fail(EGL_BAD_MATCH, EGL_NO_SURFACE);  // the configuration has no window surfaces
+  for (const EGLint* a = attrib_list; a != nullptr && a[0] != EGL_NONE; a += 2) {
+    if (a[0] != EGL_RENDER_BUFFER) return egl::fail(EGL_BAD_ATTRIBUTE, EGL_NO_SURFACE);
+  }
+  const gazelight_egl_window* window = egl::window_of(win);
+  if (window == nullptr || window->display == nullptr || window->width < 16 || window->height < 16 ||
+      window->width > egl::kMaxPbufferSize || window->height > egl::kMaxPbufferSize) {
+    std::fprintf(stderr,
+                 "gazelight EGL: eglCreateWindowSurface needs a struct gazelight_egl_window with a "
+                 "display spec and a size of 16 to 4096 pixels each\n");
+    return egl::fail(EGL_BAD_NATIVE_WINDOW, EGL_NO_SURFACE);
+  }
+  gazelight::platform::DisplayRequest request;
+  request.width = window->width;
+  request.height = window->height;
+  gazelight::Result<std::unique_ptr<gazelight::platform::DisplayBackend>> opened =
+      gazelight::platform::open_display(window->display, request);
+  if (!opened) {
+    std::fprintf(stderr, "gazelight EGL: %s\n", opened.error().message.c_str());
+    return egl::fail(EGL_BAD_NATIVE_WINDOW, EGL_NO_SURFACE);
+  }
+  auto record = std::make_unique<egl::SurfaceRecord>();
+  record->surface = gazelight::gles1::create_surface(window->width, window->height);
+  record->width = window->width;
+  record->height = window->height;
+  record->display = std::move(opened.value());
+  const std::lock_guard<std::mutex> guard(d->lock);
+  d->surfaces.push_back(std::move(record));
+  egl::ok();
+  return static_cast<EGLSurface>(d->surfaces.back().get());
 }
 
 EGLAPI EGLSurface EGLAPIENTRY eglCreatePixmapSurface(EGLDisplay dpy, EGLConfig config,
@@ -548,7 +595,14 @@ EGLAPI EGLBoolean EGLAPIENTRY eglSwapBuffers(EGLDisplay dpy, EGLSurface surface)
   egl::SurfaceRecord* record = egl::surface_of(*d, surface);
   if (record == nullptr) return egl::fail(EGL_BAD_SURFACE, EGL_FALSE);
   if (record != egl::t_draw) return egl::fail(EGL_BAD_SURFACE, EGL_FALSE);
-  return egl::ok() ? EGL_TRUE : EGL_FALSE;  // a pbuffer has one buffer: nothing to exchange
+  if (!record->display) return egl::ok() ? EGL_TRUE : EGL_FALSE;  // a pbuffer: nothing to exchange
+  gazelight::platform::blit(record->surface->color.view(), record->display->back_buffer(), 0, 0);
+  const gazelight::Result<gazelight::platform::PresentResult> shown = record->display->present();
+  if (!shown) {
+    std::fprintf(stderr, "gazelight EGL: %s\n", shown.error().message.c_str());
+    return egl::fail(EGL_BAD_NATIVE_WINDOW, EGL_FALSE);  // the display went away
+  }
+  return egl::ok() ? EGL_TRUE : EGL_FALSE;
 }
 
 EGLAPI EGLBoolean EGLAPIENTRY eglCopyBuffers(EGLDisplay dpy, EGLSurface surface,

@@ -1,0 +1,268 @@
+// Three meshing gears, lit by one light, drawn in stereo through plain OpenGL ES 1.1 and EGL: a
+// classic fixed-function program, built once against gazelight's libGLESv1_CM/libEGL (window
+// surfaces on its displays) and once against Mesa's (pbuffer only) for comparisons.
+//
+//   gazelight-gears [--hmd NAME|FILE] [--display SPEC] [--frames N] [--pbuffer] [--times]
+//
+// --display: "png:DIR" (default png:out/gears), "fbdev[...]", "kms[...]" (gazelight only);
+// --pbuffer: draw off-screen (no display); --times: print the frames' p50/p99/max in ms.
+#include <EGL/egl.h>
+#include <GLES/gl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "gazelight/gles1/stereo.h"
+#ifdef GEARS_GAZELIGHT_WINDOW
+#include "gazelight/gles1/egl_window.h"
+#endif
+
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+/// One gear as triangles with per-vertex normals (flat per face), built once.
+struct GearMesh {
+  std::vector<GLfloat> positions;
+  std::vector<GLfloat> normals;
+
+  void vertex(float x, float y, float z, float nx, float ny, float nz) {
+    positions.insert(positions.end(), {x, y, z});
+    normals.insert(normals.end(), {nx, ny, nz});
+  }
+  /// Quad a b c d (counter-clockwise seen from where `n` points) as two triangles.
+  void quad(const float* a, const float* b, const float* c, const float* d, const float* n) {
+    for (const float* p : {a, b, c, a, c, d}) vertex(p[0], p[1], p[2], n[0], n[1], n[2]);
+  }
+  GLsizei count() const { return static_cast<GLsizei>(positions.size() / 3); }
+};
+
+GearMesh make_gear(float inner_radius, float outer_radius, float width, int teeth, float tooth_depth) {
+  GearMesh g;
+  const float r0 = inner_radius;
+  const float r1 = outer_radius - tooth_depth / 2.0f;
+  const float r2 = outer_radius + tooth_depth / 2.0f;
+  const float da = 2.0f * kPi / static_cast<float>(teeth) / 4.0f;
+  const float hw = width * 0.5f;
+  const auto at = [](float r, float angle, float z, float* out) {
+    out[0] = r * std::cos(angle), out[1] = r * std::sin(angle), out[2] = z;
+  };
+  for (int i = 0; i < teeth; ++i) {
+    const float a = static_cast<float>(i) * 2.0f * kPi / static_cast<float>(teeth);
+    float p[16][3];
+    // Front (z = +hw) and back ring between the hole and the tooth roots, and the tooth faces.
+    for (int side = 0; side < 2; ++side) {
+      const float z = side == 0 ? hw : -hw;
+      const float n[3] = {0.0f, 0.0f, side == 0 ? 1.0f : -1.0f};
+      at(r0, a, z, p[0]), at(r1, a, z, p[1]), at(r1, a + 4 * da, z, p[2]), at(r0, a + 4 * da, z, p[3]);
+      at(r1, a, z, p[4]), at(r2, a + da, z, p[5]), at(r2, a + 2 * da, z, p[6]), at(r1, a + 3 * da, z, p[7]);
+      if (side == 0) {
+        g.quad(p[0], p[1], p[2], p[3], n);
+        g.quad(p[4], p[5], p[6], p[7], n);
+      } else {
+        g.quad(p[3], p[2], p[1], p[0], n);
+        g.quad(p[7], p[6], p[5], p[4], n);
+      }
+    }
+    // The outside: four segments per tooth, each extruded across the width, normals outwards.
+    const float angles[5] = {a, a + da, a + 2 * da, a + 3 * da, a + 4 * da};
+    const float radii[5] = {r1, r2, r2, r1, r1};
+    for (int s = 0; s < 4; ++s) {
+      float f0[3], f1[3], b0[3], b1[3];
+      at(radii[s], angles[s], hw, f0), at(radii[s + 1], angles[s + 1], hw, f1);
+      at(radii[s], angles[s], -hw, b0), at(radii[s + 1], angles[s + 1], -hw, b1);
+      const float ux = f1[0] - f0[0], uy = f1[1] - f0[1];
+      const float len = std::sqrt(ux * ux + uy * uy);
+      const float n[3] = {uy / len, -ux / len, 0.0f};
+      g.quad(b0, b1, f1, f0, n);
+    }
+    // The hole, normals inwards.
+    float h0[3], h1[3], k0[3], k1[3];
+    at(r0, a, hw, h0), at(r0, a + 4 * da, hw, h1), at(r0, a, -hw, k0), at(r0, a + 4 * da, -hw, k1);
+    const float mid = a + 2 * da;
+    const float n[3] = {-std::cos(mid), -std::sin(mid), 0.0f};
+    g.quad(h0, h1, k1, k0, n);
+  }
+  return g;
+}
+
+struct Options {
+  std::string hmd = "v8";
+  std::string display = "png:out/gears";
+  int frames = 120;
+  bool pbuffer = false;
+  bool times = false;
+};
+
+bool parse(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (arg == "--hmd" && has_value) {
+      o.hmd = argv[++i];
+    } else if (arg == "--display" && has_value) {
+      o.display = argv[++i];
+    } else if (arg == "--frames" && has_value) {
+      char* end = nullptr;
+      const long n = std::strtol(argv[++i], &end, 10);
+      if (*end != '\0' || n < 1 || n > 1000000) {
+        std::fprintf(stderr, "gazelight-gears: --frames takes 1 to 1000000\n");
+        return false;
+      }
+      o.frames = static_cast<int>(n);
+    } else if (arg == "--pbuffer") {
+      o.pbuffer = true;
+    } else if (arg == "--times") {
+      o.times = true;
+    } else {
+      std::fprintf(
+          stderr,
+          "usage: gazelight-gears [--hmd NAME|FILE] [--display SPEC] [--frames N] [--pbuffer] [--times]\n");
+      return false;
+    }
+  }
+  return true;
+}
+
+void draw_gear(const GearMesh& mesh, const GLfloat* color, float x, float y, float angle) {
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, color);
+  glPushMatrix();
+  glTranslatef(x, y, 0.0f);
+  glRotatef(angle, 0.0f, 0.0f, 1.0f);
+  glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+  glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
+  glDrawArrays(GL_TRIANGLES, 0, mesh.count());
+  glPopMatrix();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  if (!parse(argc, argv, options)) return 2;
+  gazelight_stereo stereo{};
+  if (gazelight_stereo_for_hmd(options.hmd.c_str(), 1.0f, 60.0f, &stereo) != 0) return 2;
+
+  EGLDisplay display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+  if (display == EGL_NO_DISPLAY || eglInitialize(display, nullptr, nullptr) != EGL_TRUE) {
+    std::fprintf(stderr, "gazelight-gears: eglInitialize failed (0x%04x)\n", eglGetError());
+    return 1;
+  }
+  const EGLint surface_type = options.pbuffer ? EGL_PBUFFER_BIT : EGL_WINDOW_BIT;
+  const EGLint wanted[] = {EGL_RED_SIZE,
+                           8,
+                           EGL_GREEN_SIZE,
+                           8,
+                           EGL_BLUE_SIZE,
+                           8,
+                           EGL_DEPTH_SIZE,
+                           16,
+                           EGL_SURFACE_TYPE,
+                           surface_type,
+                           EGL_RENDERABLE_TYPE,
+                           EGL_OPENGL_ES_BIT,
+                           EGL_NONE};
+  EGLConfig config = nullptr;
+  EGLint configs = 0;
+  if (eglChooseConfig(display, wanted, &config, 1, &configs) != EGL_TRUE || configs < 1) {
+    std::fprintf(stderr, "gazelight-gears: no RGBA8 + depth GL ES 1 configuration\n");
+    return 1;
+  }
+  EGLSurface surface = EGL_NO_SURFACE;
+#ifdef GEARS_GAZELIGHT_WINDOW
+  gazelight_egl_window window{options.display.c_str(), stereo.frame_width, stereo.frame_height};
+  if (!options.pbuffer)
+    surface = eglCreateWindowSurface(display, config, gazelight_egl_native_window(&window), nullptr);
+#else
+  if (!options.pbuffer) {
+    std::fprintf(stderr, "gazelight-gears: this build draws to a pbuffer only (--pbuffer)\n");
+    return 2;
+  }
+#endif
+  if (options.pbuffer) {
+    const EGLint size[] = {EGL_WIDTH, stereo.frame_width, EGL_HEIGHT, stereo.frame_height, EGL_NONE};
+    surface = eglCreatePbufferSurface(display, config, size);
+  }
+  if (surface == EGL_NO_SURFACE) {
+    std::fprintf(stderr, "gazelight-gears: no surface (0x%04x)\n", eglGetError());
+    return 2;
+  }
+  eglBindAPI(EGL_OPENGL_ES_API);
+  const EGLint version[] = {EGL_CONTEXT_CLIENT_VERSION, 1, EGL_NONE};
+  EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, version);
+  if (context == EGL_NO_CONTEXT || eglMakeCurrent(display, surface, surface, context) != EGL_TRUE) {
+    std::fprintf(stderr, "gazelight-gears: no GL ES 1 context (0x%04x)\n", eglGetError());
+    return 1;
+  }
+
+  const GearMesh gear1 = make_gear(1.0f, 4.0f, 1.0f, 20, 0.7f);
+  const GearMesh gear2 = make_gear(0.5f, 2.0f, 2.0f, 10, 0.7f);
+  const GearMesh gear3 = make_gear(1.3f, 2.0f, 0.5f, 10, 0.7f);
+  const GLfloat red[] = {0.8f, 0.1f, 0.0f, 1.0f}, green[] = {0.0f, 0.8f, 0.2f, 1.0f},
+                blue[] = {0.2f, 0.2f, 1.0f, 1.0f};
+  const GLfloat light_position[] = {5.0f, 5.0f, 10.0f, 0.0f};
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_NORMALIZE);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glClearColor(0.05f, 0.05f, 0.08f, 1.0f);
+
+  std::vector<double> frame_ms;
+  frame_ms.reserve(static_cast<size_t>(options.frames));
+  const bool progress = isatty(2) != 0 && options.frames > 60;
+  for (int frame = 0; frame < options.frames; ++frame) {
+    const auto start = std::chrono::steady_clock::now();
+    const float angle = 2.0f * static_cast<float>(frame);  // degrees: 120 degrees per second at 60 Hz
+    const int eyes_this_frame = stereo.frame_sequential != 0 ? 1 : 2;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (int k = 0; k < eyes_this_frame; ++k) {
+      const gazelight_stereo_eye& eye = stereo.eyes[stereo.frame_sequential != 0 ? frame % 2 : k];
+      glViewport(eye.viewport[0], eye.viewport[1], eye.viewport[2], eye.viewport[3]);
+      glMatrixMode(GL_PROJECTION);
+      glLoadMatrixf(eye.projection);
+      glMatrixMode(GL_MODELVIEW);
+      glLoadMatrixf(eye.head_to_eye);
+      glLightfv(GL_LIGHT0, GL_POSITION, light_position);  // fixed to the head
+      glTranslatef(2.0f, 0.0f, -28.0f);
+      glRotatef(20.0f, 1.0f, 0.0f, 0.0f);
+      glRotatef(30.0f, 0.0f, 1.0f, 0.0f);
+      draw_gear(gear1, red, -3.0f, -2.0f, angle);
+      draw_gear(gear2, green, 3.1f, -2.0f, -2.0f * angle - 9.0f);
+      draw_gear(gear3, blue, -3.1f, 4.2f, -2.0f * angle - 25.0f);
+    }
+    if (eglSwapBuffers(display, surface) != EGL_TRUE) {
+      std::fprintf(stderr, "gazelight-gears: eglSwapBuffers failed (0x%04x) at frame %d\n", eglGetError(),
+                   frame);
+      return 1;
+    }
+    glFinish();
+    frame_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (progress && frame % 30 == 0) std::fprintf(stderr, "\rframe %d/%d", frame, options.frames);
+  }
+  if (progress) std::fprintf(stderr, "\r%30s\r", "");
+  const GLenum error = glGetError();
+  std::sort(frame_ms.begin(), frame_ms.end());
+  const auto rank = [&](size_t percent) {
+    return frame_ms[std::min(frame_ms.size() - 1, percent * frame_ms.size() / 100)];
+  };
+  std::printf("gazelight-gears: %d frames of %dx%d (%s), GL error 0x%04x\n", options.frames,
+              stereo.frame_width, stereo.frame_height, options.hmd.c_str(), error);
+  if (options.times)
+    std::printf("frame ms: p50 %.3f p99 %.3f max %.3f\n", rank(50), rank(99), frame_ms.back());
+  eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  eglDestroyContext(display, context);
+  eglDestroySurface(display, surface);
+  eglTerminate(display);
+  return error == GL_NO_ERROR ? 0 : 1;
+}
