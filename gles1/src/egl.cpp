@@ -80,7 +80,9 @@ const gazelight_egl_window* window_of(Native native) {
   if constexpr (std::is_pointer_v<Native>) {
     return static_cast<const gazelight_egl_window*>(native);
   } else {
-    return reinterpret_cast<const gazelight_egl_window*>(static_cast<uintptr_t>(native));
+    // The platform's native window type is an integer here: the pointer travels in it.
+    return reinterpret_cast<const gazelight_egl_window*>(  // NOLINT(performance-no-int-to-ptr)
+        static_cast<uintptr_t>(native));
   }
 }
 

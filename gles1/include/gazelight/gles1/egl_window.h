@@ -20,7 +20,7 @@
 extern "C" {
 #endif
 
-struct gazelight_egl_window {
+struct gazelight_egl_window { /* NOLINT(readability-identifier-naming): a C API's name */
   /** A display spec: "png:DIR", "fbdev..." or "kms...". */
   const char* display;
   /** The frame's size in pixels (16 … 4096 each). */

@@ -16,7 +16,7 @@
 extern "C" {
 #endif
 
-struct gazelight_stereo_eye {
+struct gazelight_stereo_eye { /* NOLINT(readability-identifier-naming): a C API's name */
   /** x, y, width, height in GL window coordinates (origin bottom left). */
   int viewport[4];
   /** Column-major, as glLoadMatrixf takes it. */
@@ -25,7 +25,7 @@ struct gazelight_stereo_eye {
   float head_to_eye[16];
 };
 
-struct gazelight_stereo {
+struct gazelight_stereo { /* NOLINT(readability-identifier-naming): a C API's name */
   /** The frame eglCreateWindowSurface should be given. */
   int frame_width;
   int frame_height;
@@ -36,7 +36,8 @@ struct gazelight_stereo {
 
 /** Fills `stereo` for profile `hmd` with the depth range [near_plane, far_plane] (0 < near < far).
  * Returns 0, or -1 after printing why on stderr ("gazelight stereo: unknown HMD profile ..."). */
-int gazelight_stereo_for_hmd(const char* hmd, float near_plane, float far_plane, struct gazelight_stereo* stereo);
+int gazelight_stereo_for_hmd(const char* hmd, float near_plane, float far_plane,
+                             struct gazelight_stereo* stereo);
 
 #ifdef __cplusplus
 }
