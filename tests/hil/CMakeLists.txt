@@ -58,17 +58,21 @@ endfunction()
 pkg_check_modules(DRM REQUIRED IMPORTED_TARGET libdrm)
 gazelight_add_hil_guest(hil_display_guest
   SOURCES guest/display_guest_test.cpp guest/run_guest_test.cpp guest/guest_display_state.cpp
+          guest/gles1_guest_test.cpp
   LIBS PkgConfig::DRM
   MODULES bochs vfb
-  SUITES FbdevBochs FbdevVfb KmsBochs PresentersKms KmsTwoHeads RunCliKms RunCliKmsSigterm RunCliFbdev
+  SUITES FbdevBochs FbdevVfb KmsBochs PresentersKms KmsTwoHeads RunCliKms RunCliKmsSigterm RunCliFbdev GearsFbdev
   KERNEL_ARGS video=Virtual-1:1600x600)
 # The display guest's run tests start the real CLI on its own scene: both go into the initramfs.
 # The CLI's OSMesa bench rows and SDL2 window are never used there; their libraries (libOSMesa
 # pulls in libLLVM, 117 MB) are replaced by an empty stand-in. A second bochs card (QEMU id eye2,
 # /dev/dri/card1) is the other eye's output for the two-head tests.
 add_library(hil_stub_library SHARED common/hil_stub_library.cpp)
-add_dependencies(hil_display_guest gazelight hil_stub_library)
+# GearsFbdev runs the GL ES demo (with gazelight's libEGL and libGLESv1_CM, found through its
+# RUNPATH like every build-tree library the harness copies).
+add_dependencies(hil_display_guest gazelight hil_stub_library gazelight-gears)
 set(HIL_EXTRA_ARGS --file hil/bin/gazelight=$<TARGET_FILE:gazelight>
+    --file hil/bin/gazelight-gears=$<TARGET_FILE:gazelight-gears>
     --file hil/scenes/run_guest_scene.json=${CMAKE_CURRENT_SOURCE_DIR}/guest/run_guest_scene.json
     --stub-library libOSMesa --stub-library libSDL2 --stub-file $<TARGET_FILE:hil_stub_library>
     --device bochs-display,id=eye2)
