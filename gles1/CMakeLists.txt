@@ -37,11 +37,14 @@ gazelight_configure_target(gazelight_egl)
 target_link_options(gazelight_egl PRIVATE -Wl,--exclude-libs,ALL)
 install(TARGETS gazelight_gles1 gazelight_egl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/gazelight)
 
-# Both HMD eyes from one GL ES program (gazelight/gles1/stereo.h): a static library of its own, so
+# Both HMD eyes from one GL ES program (gazelight/gles1/stereo.h) and the view-dependent light
+# controllers for its GL lights (view_dependent.h): a static library of its own, so
 # that a program built against another GL ES (Mesa, for comparisons) can use it too.
-add_library(gazelight_gles1_stereo STATIC src/stereo.cpp)
+add_library(gazelight_gles1_stereo STATIC src/stereo.cpp
+            src/view_dependent_lights.cpp)  # the light controllers for GL lights (view_dependent.h)
 add_library(gazelight::gles1_stereo ALIAS gazelight_gles1_stereo)
 target_include_directories(gazelight_gles1_stereo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(gazelight_gles1_stereo PRIVATE gazelight::hmd glm::glm)
+target_link_libraries(gazelight_gles1_stereo PRIVATE gazelight::hmd gazelight::lighting glm::glm)
 gazelight_configure_target(gazelight_gles1_stereo)
-install(FILES include/gazelight/gles1/egl_window.h include/gazelight/gles1/stereo.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gazelight/gles1)
+install(FILES include/gazelight/gles1/egl_window.h include/gazelight/gles1/stereo.h
+              include/gazelight/gles1/view_dependent.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gazelight/gles1)
