@@ -28,3 +28,6 @@ target_compile_definitions(frame_bench PRIVATE GAZELIGHT_SOURCE_DIR="${PROJECT_S
 gazelight_add_bench(video_bench SOURCES video_bench.cpp LIBS gazelight::platform gazelight::engine ${GAZELIGHT_STB})
 gazelight_add_bench(lod_selection_bench SOURCES lod_selection_bench.cpp LIBS gazelight::engine)
 target_compile_definitions(lod_selection_bench PRIVATE GAZELIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gazelight_add_bench(gles1_bench SOURCES gles1_bench.cpp
+                    LIBS gazelight::egl gazelight::gles1 gazelight::gles1_stereo gazelight::lighting gazelight::raster)
+target_include_directories(gles1_bench PRIVATE ${PROJECT_SOURCE_DIR}/apps/gles1_gears)

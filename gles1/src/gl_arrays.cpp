@@ -60,15 +60,15 @@ uint64_t readable_vertices(const Context& c, const ArrayPointer& array) {
 }
 
 /// Checks the draw against the arrays, then draws.
-void checked_draw(Context& c, GLenum mode, std::span<const uint32_t> indices) {
+void checked_draw(Context& c, GLenum mode, std::span<const uint32_t> indices, bool sequential) {
   if (!c.vertex_array.enabled || indices.empty()) return;  // nothing to draw (GL: no error)
-  const uint32_t highest = *std::max_element(indices.begin(), indices.end());
+  const uint32_t highest = sequential ? indices.back() : *std::max_element(indices.begin(), indices.end());
   for (const ArrayPointer* array : {&c.vertex_array, &c.normal_array, &c.color_array, &c.tex_coord_array}) {
     if (array->enabled && highest >= readable_vertices(c, *array)) return set_error(c, GL_INVALID_OPERATION);
     if (array->enabled && array->buffer == 0 && array->pointer == nullptr)
       return set_error(c, GL_INVALID_OPERATION);
   }
-  draw_primitives(c, mode, indices);
+  draw_primitives(c, mode, indices, sequential);
 }
 
 thread_local std::vector<uint32_t> t_indices;
@@ -91,43 +91,44 @@ int type_bytes(GLenum type) {
   }
 }
 
-float array_component(const Context& c, const ArrayPointer& array, uint32_t i, int k, float fallback,
-                      bool normalized) {
-  if (k >= array.size) return fallback;
+ArrayReader::ArrayReader(const Context& c, const ArrayPointer& array) : type(array.type), size(array.size) {
   const int bytes = type_bytes(array.type);
-  const size_t stride =
-      array.stride != 0 ? static_cast<size_t>(array.stride) : static_cast<size_t>(array.size) * bytes;
-  const uint8_t* base = nullptr;
+  stride = array.stride != 0 ? static_cast<size_t>(array.stride) : static_cast<size_t>(array.size) * bytes;
   if (array.buffer != 0) {
     const auto found = c.buffers.find(array.buffer);
-    if (found == c.buffers.end()) return fallback;
-    base = found->second.data.data() + reinterpret_cast<uintptr_t>(array.pointer);
+    if (found != c.buffers.end())
+      base = found->second.data.data() + reinterpret_cast<uintptr_t>(array.pointer);
   } else {
     base = static_cast<const uint8_t*>(array.pointer);
   }
-  const uint8_t* p = base + i * stride + static_cast<size_t>(k) * bytes;
-  switch (array.type) {
+  if (base == nullptr) size = 0;  // nothing to read: every component takes its fallback
+}
+
+float ArrayReader::read(uint32_t i, int k, float fallback, bool normalized) const {
+  if (k >= size) return fallback;
+  const uint8_t* p = base + i * stride;
+  switch (type) {
+    case GL_FLOAT: {
+      float v = 0.0f;
+      std::memcpy(&v, p + static_cast<size_t>(k) * 4, 4);
+      return v;
+    }
     case GL_BYTE: {
       int8_t v = 0;
-      std::memcpy(&v, p, 1);
+      std::memcpy(&v, p + k, 1);
       return normalized ? std::max(-1.0f, v / 127.0f) : static_cast<float>(v);
     }
     case GL_UNSIGNED_BYTE:
-      return normalized ? *p / 255.0f : static_cast<float>(*p);
+      return normalized ? p[k] / 255.0f : static_cast<float>(p[k]);
     case GL_SHORT: {
       int16_t v = 0;
-      std::memcpy(&v, p, 2);
+      std::memcpy(&v, p + static_cast<size_t>(k) * 2, 2);
       return normalized ? std::max(-1.0f, v / 32767.0f) : static_cast<float>(v);
     }
-    case GL_FIXED: {
+    default: {  // GL_FIXED
       int32_t v = 0;
-      std::memcpy(&v, p, 4);
+      std::memcpy(&v, p + static_cast<size_t>(k) * 4, 4);
       return static_cast<float>(v) / 65536.0f;
-    }
-    default: {
-      float v = 0.0f;
-      std::memcpy(&v, p, 4);
-      return v;
     }
   }
 }
@@ -314,7 +315,7 @@ GL_API void GL_APIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   std::vector<uint32_t>& indices = gazelight::gles1::t_indices;
   indices.resize(static_cast<size_t>(count));
   for (GLsizei i = 0; i < count; ++i) indices[static_cast<size_t>(i)] = static_cast<uint32_t>(first + i);
-  gazelight::gles1::checked_draw(*c, mode, indices);
+  gazelight::gles1::checked_draw(*c, mode, indices, true);
 }
 
 GL_API void GL_APIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
@@ -342,7 +343,7 @@ GL_API void GL_APIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, 
     std::memcpy(&v, source + static_cast<size_t>(i) * bytes, bytes);  // little-endian hosts
     list[static_cast<size_t>(i)] = bytes == 1 ? source[i] : v;
   }
-  gazelight::gles1::checked_draw(*c, mode, list);
+  gazelight::gles1::checked_draw(*c, mode, list, false);
 }
 
 }  // extern "C"

@@ -68,12 +68,12 @@ raster::TexEnv tex_env(GLenum mode, GLenum format) {
 
 }  // namespace
 
-void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices) {
+void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices, bool sequential) {
   if (c.draw == nullptr || mode < GL_TRIANGLES) return;  // points and lines are not drawn
   if (c.cull_face && c.cull_mode == GL_FRONT_AND_BACK) return;
   DrawScratch& s = t_scratch;
-  const uint32_t lowest = *std::min_element(indices.begin(), indices.end());
-  const uint32_t highest = *std::max_element(indices.begin(), indices.end());
+  const uint32_t lowest = sequential ? indices.front() : *std::min_element(indices.begin(), indices.end());
+  const uint32_t highest = sequential ? indices.back() : *std::max_element(indices.begin(), indices.end());
   const size_t n = static_cast<size_t>(highest - lowest) + 1;
   for (std::vector<float>* v : {&s.x, &s.y, &s.z, &s.nx, &s.ny, &s.nz, &s.r, &s.g, &s.b, &s.a, &s.out_r,
                                 &s.out_g, &s.out_b, &s.out_a, &s.back_r, &s.back_g, &s.back_b, &s.back_a}) {
@@ -89,12 +89,14 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices)
     if (found != c.textures.end() && texture_complete(found->second)) texture = &found->second;
   }
   const glm::mat4& texture_matrix = c.texture_matrix.back();
+  const ArrayReader positions(c, c.vertex_array);
+  const ArrayReader colors(c, c.color_array);
+  const ArrayReader normals_in(c, c.normal_array);
+  const ArrayReader tex_coords(c, c.tex_coord_array);
   for (size_t k = 0; k < n; ++k) {
     const auto i = static_cast<uint32_t>(lowest + k);
-    const glm::vec4 object(array_component(c, c.vertex_array, i, 0, 0.0f, false),
-                           array_component(c, c.vertex_array, i, 1, 0.0f, false),
-                           array_component(c, c.vertex_array, i, 2, 0.0f, false),
-                           array_component(c, c.vertex_array, i, 3, 1.0f, false));
+    const glm::vec4 object(positions.read(i, 0, 0.0f, false), positions.read(i, 1, 0.0f, false),
+                           positions.read(i, 2, 0.0f, false), positions.read(i, 3, 1.0f, false));
     raster::ClipVertex& v = s.vertices[k];
     v.clip = clip_matrix * object;
     const glm::vec4 eye = modelview * object;
@@ -102,12 +104,12 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices)
     s.x[k] = eye.x / w, s.y[k] = eye.y / w, s.z[k] = eye.z / w;
     glm::vec4 color = c.color;
     if (c.color_array.enabled) {
-      for (int ch = 0; ch < 4; ++ch) color[ch] = array_component(c, c.color_array, i, ch, 1.0f, true);
+      for (int ch = 0; ch < 4; ++ch) color[ch] = colors.read(i, ch, 1.0f, true);
     }
     s.r[k] = color.r, s.g[k] = color.g, s.b[k] = color.b, s.a[k] = color.a;
     glm::vec3 normal = c.normal;
     if (c.normal_array.enabled) {
-      for (int ch = 0; ch < 3; ++ch) normal[ch] = array_component(c, c.normal_array, i, ch, 0.0f, true);
+      for (int ch = 0; ch < 3; ++ch) normal[ch] = normals_in.read(i, ch, 0.0f, true);
     }
     s.nx[k] = normal.x, s.ny[k] = normal.y, s.nz[k] = normal.z;
     v.color = glm::clamp(color, 0.0f, 1.0f);
@@ -115,10 +117,8 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices)
     if (texture != nullptr) {
       glm::vec4 st = c.tex_coord;
       if (c.tex_coord_array.enabled) {
-        st = glm::vec4(array_component(c, c.tex_coord_array, i, 0, 0.0f, false),
-                       array_component(c, c.tex_coord_array, i, 1, 0.0f, false),
-                       array_component(c, c.tex_coord_array, i, 2, 0.0f, false),
-                       array_component(c, c.tex_coord_array, i, 3, 1.0f, false));
+        st = glm::vec4(tex_coords.read(i, 0, 0.0f, false), tex_coords.read(i, 1, 0.0f, false),
+                       tex_coords.read(i, 2, 0.0f, false), tex_coords.read(i, 3, 1.0f, false));
       }
       st = texture_matrix * st;
       const float q = st.w != 0.0f ? st.w : 1.0f;
@@ -163,8 +163,13 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices)
     }
   }
 
-  // Triangles: positions in the index list, then vertices relative to `lowest`.
-  assemble(mode, indices.size(), s.triangles);
+  // glDrawArrays(GL_TRIANGLES) drawn smooth with the default front face: the vertices are the
+  // triangles, in order, with no index list.
+  const bool in_order =
+      sequential && mode == GL_TRIANGLES && c.shade_model == GL_SMOOTH && c.front_face == GL_CCW;
+  // Otherwise triangles: positions in the index list, then vertices relative to `lowest`.
+  s.triangles.clear();
+  if (!in_order) assemble(mode, indices.size(), s.triangles);
   for (uint32_t& position : s.triangles) position = indices[position] - lowest;
   std::span<const raster::ClipVertex> vertices = s.vertices;
   if (c.shade_model == GL_FLAT) {
@@ -215,7 +220,11 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices)
   }
   state.two_sided = c.lighting && c.light_model.two_side;
   const raster::RenderTarget target{c.draw->color.view(), c.draw->depth.view()};
-  raster::draw_triangles(state, vertices, s.triangles, target);
+  if (in_order) {
+    raster::draw_triangles(state, vertices.first(indices.size() / 3 * 3), target);
+  } else {
+    raster::draw_triangles(state, vertices, s.triangles, target);
+  }
 }
 
 }  // namespace gazelight::gles1

@@ -10,13 +10,23 @@
 
 namespace gazelight::gles1 {
 
-/// Draws `mode` primitives over the vertices `indices` name (already checked against the arrays).
-void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices);
+/// Draws `mode` primitives over the vertices `indices` name (already checked against the arrays);
+/// `sequential`: they are first, first + 1, … (glDrawArrays).
+void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices, bool sequential);
 
-/// Reads component `k` of vertex `i` of `array` as a float (GL's conversion for its type; normalised
-/// types map to [0, 1] or [−1, 1] when `normalized`), `fallback` when the array has fewer.
-float array_component(const Context& c, const ArrayPointer& array, uint32_t i, int k, float fallback,
-                      bool normalized);
+/// One enabled array's memory for a draw, found once (its buffer object looked up, its stride
+/// worked out) so that reading a component is a multiply and a load.
+struct ArrayReader {
+  const uint8_t* base = nullptr;
+  size_t stride = 0;
+  GLenum type = GL_FLOAT;
+  int size = 0;
+
+  ArrayReader(const Context& c, const ArrayPointer& array);
+  /// Component `k` of vertex `i` as a float (GL's conversion for the type; the integer types map
+  /// to [0, 1] or [−1, 1] when `normalized`), `fallback` when the array has fewer components.
+  float read(uint32_t i, int k, float fallback, bool normalized) const;
+};
 
 /// Bytes one element of `type` takes (0 for a type GL does not take in arrays).
 int type_bytes(GLenum type);
