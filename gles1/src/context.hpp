@@ -18,6 +18,7 @@
 #include "gazelight/raster/render_state.hpp"
 #include "gazelight/raster/render_target.hpp"
 #include "gazelight/raster/texture.hpp"
+#include "gazelight/raster/vertex.hpp"
 
 namespace gazelight::gles1 {
 
@@ -64,6 +65,19 @@ struct ArrayPointer {
 struct LightState {
   bool enabled = false;
   lighting::Light light;  // position and spot direction in eye space, as glLight stores them
+};
+
+/// What a draw call works in, sized by the context's largest draw so far (a context is current on
+/// one thread at a time, so its draws never share it).
+struct DrawScratch {
+  std::vector<float> x, y, z, nx, ny, nz, r, g, b, a;
+  std::vector<float> out_r, out_g, out_b, out_a, back_r, back_g, back_b, back_a;
+  std::vector<uint8_t> back_facing;
+  std::vector<raster::ClipVertex> vertices, flat_vertices;
+  std::vector<uint32_t> triangles;
+  std::vector<lighting::Light> eye_lights;
+  /// The index list glDrawArrays and glDrawElements hand to the pipeline.
+  std::vector<uint32_t> indices;
 };
 
 struct Context {
@@ -135,6 +149,7 @@ struct Context {
 
   // Per draw scratch, kept so that a steady stream of draws reuses its memory.
   lighting::PreparedLighting prepared;
+  DrawScratch scratch;
 
   Context();
   /// The matrix stack glMatrixMode selected.

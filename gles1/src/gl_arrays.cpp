@@ -71,8 +71,6 @@ void checked_draw(Context& c, GLenum mode, std::span<const uint32_t> indices, bo
   draw_primitives(c, mode, indices, sequential);
 }
 
-thread_local std::vector<uint32_t> t_indices;
-
 }  // namespace
 
 int type_bytes(GLenum type) {
@@ -312,7 +310,7 @@ GL_API void GL_APIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   if (c == nullptr) return;
   if (!gazelight::gles1::valid_mode(mode)) return set_error(*c, GL_INVALID_ENUM);
   if (first < 0 || count < 0) return set_error(*c, GL_INVALID_VALUE);
-  std::vector<uint32_t>& indices = gazelight::gles1::t_indices;
+  std::vector<uint32_t>& indices = c->scratch.indices;
   indices.resize(static_cast<size_t>(count));
   for (GLsizei i = 0; i < count; ++i) indices[static_cast<size_t>(i)] = static_cast<uint32_t>(first + i);
   gazelight::gles1::checked_draw(*c, mode, indices, true);
@@ -336,7 +334,7 @@ GL_API void GL_APIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, 
     if (indices == nullptr && count > 0) return set_error(*c, GL_INVALID_OPERATION);
     source = static_cast<const uint8_t*>(indices);
   }
-  std::vector<uint32_t>& list = gazelight::gles1::t_indices;
+  std::vector<uint32_t>& list = c->scratch.indices;
   list.resize(static_cast<size_t>(count));
   for (GLsizei i = 0; i < count; ++i) {
     uint16_t v = 0;

@@ -11,17 +11,6 @@
 namespace gazelight::gles1 {
 namespace {
 
-/// Scratch reused by every draw of the thread (sized by the largest draw so far).
-struct DrawScratch {
-  std::vector<float> x, y, z, nx, ny, nz, r, g, b, a;
-  std::vector<float> out_r, out_g, out_b, out_a, back_r, back_g, back_b, back_a;
-  std::vector<uint8_t> back_facing;
-  std::vector<raster::ClipVertex> vertices, flat_vertices;
-  std::vector<uint32_t> triangles;
-  std::vector<lighting::Light> eye_lights;
-};
-thread_local DrawScratch t_scratch;
-
 raster::DepthFunc depth_func(GLenum f) {
   return static_cast<raster::DepthFunc>(f - GL_NEVER);  // GL_NEVER … GL_ALWAYS are in GL's order
 }
@@ -71,7 +60,7 @@ raster::TexEnv tex_env(GLenum mode, GLenum format) {
 void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices, bool sequential) {
   if (c.draw == nullptr || mode < GL_TRIANGLES) return;  // points and lines are not drawn
   if (c.cull_face && c.cull_mode == GL_FRONT_AND_BACK) return;
-  DrawScratch& s = t_scratch;
+  DrawScratch& s = c.scratch;
   const uint32_t lowest = sequential ? indices.front() : *std::min_element(indices.begin(), indices.end());
   const uint32_t highest = sequential ? indices.back() : *std::max_element(indices.begin(), indices.end());
   const size_t n = static_cast<size_t>(highest - lowest) + 1;
@@ -95,30 +84,27 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices,
   const ArrayReader tex_coords(c, c.tex_coord_array);
   for (size_t k = 0; k < n; ++k) {
     const auto i = static_cast<uint32_t>(lowest + k);
-    const glm::vec4 object(positions.read(i, 0, 0.0f, false), positions.read(i, 1, 0.0f, false),
-                           positions.read(i, 2, 0.0f, false), positions.read(i, 3, 1.0f, false));
+    const glm::vec4 object = positions.read_vec4(i, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), false);
     raster::ClipVertex& v = s.vertices[k];
     v.clip = clip_matrix * object;
     const glm::vec4 eye = modelview * object;
-    const float w = eye.w != 0.0f ? eye.w : 1.0f;
-    s.x[k] = eye.x / w, s.y[k] = eye.y / w, s.z[k] = eye.z / w;
-    glm::vec4 color = c.color;
-    if (c.color_array.enabled) {
-      for (int ch = 0; ch < 4; ++ch) color[ch] = colors.read(i, ch, 1.0f, true);
+    if (eye.w == 1.0f || eye.w == 0.0f) {
+      s.x[k] = eye.x, s.y[k] = eye.y, s.z[k] = eye.z;
+    } else {
+      s.x[k] = eye.x / eye.w, s.y[k] = eye.y / eye.w, s.z[k] = eye.z / eye.w;
     }
+    const glm::vec4 color = c.color_array.enabled ? colors.read_vec4(i, glm::vec4(1.0f), true) : c.color;
     s.r[k] = color.r, s.g[k] = color.g, s.b[k] = color.b, s.a[k] = color.a;
-    glm::vec3 normal = c.normal;
-    if (c.normal_array.enabled) {
-      for (int ch = 0; ch < 3; ++ch) normal[ch] = normals_in.read(i, ch, 0.0f, true);
-    }
+    const glm::vec3 normal = c.normal_array.enabled
+                                 ? glm::vec3(normals_in.read_vec4(i, glm::vec4(c.normal, 0.0f), true))
+                                 : c.normal;
     s.nx[k] = normal.x, s.ny[k] = normal.y, s.nz[k] = normal.z;
-    v.color = glm::clamp(color, 0.0f, 1.0f);
+    v.color = glm::clamp(color, 0.0f, 1.0f);  // lighting, when on, replaces it
     v.back_color = v.color;
     if (texture != nullptr) {
       glm::vec4 st = c.tex_coord;
       if (c.tex_coord_array.enabled) {
-        st = glm::vec4(tex_coords.read(i, 0, 0.0f, false), tex_coords.read(i, 1, 0.0f, false),
-                       tex_coords.read(i, 2, 0.0f, false), tex_coords.read(i, 3, 1.0f, false));
+        st = tex_coords.read_vec4(i, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), false);
       }
       st = texture_matrix * st;
       const float q = st.w != 0.0f ? st.w : 1.0f;

@@ -4,7 +4,10 @@
 // render state. Points and lines are not drawn.
 #pragma once
 
+#include <cstring>
 #include <span>
+
+#include <glm/vec4.hpp>
 
 #include "context.hpp"
 
@@ -26,6 +29,17 @@ struct ArrayReader {
   /// Component `k` of vertex `i` as a float (GL's conversion for the type; the integer types map
   /// to [0, 1] or [−1, 1] when `normalized`), `fallback` when the array has fewer components.
   float read(uint32_t i, int k, float fallback, bool normalized) const;
+  /// Every component of vertex `i`, the rest from `fallback` (float arrays read at once).
+  glm::vec4 read_vec4(uint32_t i, const glm::vec4& fallback, bool normalized) const {
+    if (type == GL_FLOAT && size > 0) {
+      glm::vec4 v = fallback;
+      std::memcpy(&v[0], base + i * stride, static_cast<size_t>(size) * sizeof(float));
+      return v;
+    }
+    glm::vec4 v = fallback;
+    for (int k = 0; k < size && k < 4; ++k) v[k] = read(i, k, fallback[k], normalized);
+    return v;
+  }
 };
 
 /// Bytes one element of `type` takes (0 for a type GL does not take in arrays).
