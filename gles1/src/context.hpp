@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <set>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -138,6 +139,9 @@ struct Context {
   GLenum tex_env_mode = GL_MODULATE;
   glm::vec4 tex_env_color{0.0f};
   std::map<GLuint, TextureObject> textures;
+  /// Names glGenTextures / glGenBuffers gave out that are not objects yet (GL: a name becomes one
+  /// when first bound).
+  std::set<GLuint> reserved_textures, reserved_buffers;
   GLuint bound_texture = 0;
   GLuint next_texture_name = 1;
 

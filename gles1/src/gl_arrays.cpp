@@ -223,9 +223,12 @@ GL_API void GL_APIENTRY glGenBuffers(GLsizei n, GLuint* buffers) {
   if (n < 0) return set_error(*c, GL_INVALID_VALUE);
   if (buffers == nullptr) return;
   for (GLsizei i = 0; i < n; ++i) {
-    while (c->buffers.count(c->next_buffer_name) != 0) ++c->next_buffer_name;
+    while (c->buffers.count(c->next_buffer_name) != 0 ||
+           c->reserved_buffers.count(c->next_buffer_name) != 0) {
+      ++c->next_buffer_name;
+    }
     buffers[i] = c->next_buffer_name;
-    c->buffers[c->next_buffer_name++];
+    c->reserved_buffers.insert(c->next_buffer_name++);
   }
 }
 
@@ -238,6 +241,7 @@ GL_API void GL_APIENTRY glDeleteBuffers(GLsizei n, const GLuint* buffers) {
     const GLuint name = buffers[i];
     if (name == 0) continue;
     c->buffers.erase(name);
+    c->reserved_buffers.erase(name);
     if (c->array_buffer == name) c->array_buffer = 0;
     if (c->element_array_buffer == name) c->element_array_buffer = 0;
     for (gazelight::gles1::ArrayPointer* a :
@@ -251,7 +255,10 @@ GL_API void GL_APIENTRY glBindBuffer(GLenum target, GLuint buffer) {
   Context* c = current();
   if (c == nullptr) return;
   if (target != GL_ARRAY_BUFFER && target != GL_ELEMENT_ARRAY_BUFFER) return set_error(*c, GL_INVALID_ENUM);
-  if (buffer != 0) c->buffers[buffer];
+  if (buffer != 0) {
+    c->buffers[buffer];  // a name becomes a buffer object when first bound
+    c->reserved_buffers.erase(buffer);
+  }
   (target == GL_ARRAY_BUFFER ? c->array_buffer : c->element_array_buffer) = buffer;
 }
 

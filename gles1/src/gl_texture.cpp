@@ -111,9 +111,12 @@ GL_API void GL_APIENTRY glGenTextures(GLsizei n, GLuint* textures) {
   if (n < 0) return set_error(*c, GL_INVALID_VALUE);
   if (textures == nullptr) return;
   for (GLsizei i = 0; i < n; ++i) {
-    while (c->textures.count(c->next_texture_name) != 0) ++c->next_texture_name;
+    while (c->textures.count(c->next_texture_name) != 0 ||
+           c->reserved_textures.count(c->next_texture_name) != 0) {
+      ++c->next_texture_name;
+    }
     textures[i] = c->next_texture_name;
-    c->textures[c->next_texture_name++];
+    c->reserved_textures.insert(c->next_texture_name++);
   }
 }
 
@@ -125,6 +128,7 @@ GL_API void GL_APIENTRY glDeleteTextures(GLsizei n, const GLuint* textures) {
   for (GLsizei i = 0; i < n; ++i) {
     if (textures[i] == 0) continue;
     c->textures.erase(textures[i]);
+    c->reserved_textures.erase(textures[i]);
     if (c->bound_texture == textures[i]) c->bound_texture = 0;
   }
 }
@@ -133,6 +137,7 @@ GL_API void GL_APIENTRY glBindTexture(GLenum target, GLuint texture) {
   Context* c = current();
   if (c == nullptr || !gazelight::gles1::texture_target(*c, target)) return;
   c->textures[texture];  // a new name becomes a texture object when first bound
+  c->reserved_textures.erase(texture);
   c->bound_texture = texture;
 }
 

@@ -12,7 +12,24 @@ namespace gazelight::gles1 {
 namespace {
 
 raster::DepthFunc depth_func(GLenum f) {
-  return static_cast<raster::DepthFunc>(f - GL_NEVER);  // GL_NEVER … GL_ALWAYS are in GL's order
+  switch (f) {  // GL's order (NEVER, LESS, EQUAL, LEQUAL, …) is not the rasterizer's
+    case GL_NEVER:
+      return raster::DepthFunc::kNever;
+    case GL_LESS:
+      return raster::DepthFunc::kLess;
+    case GL_EQUAL:
+      return raster::DepthFunc::kEqual;
+    case GL_LEQUAL:
+      return raster::DepthFunc::kLequal;
+    case GL_GREATER:
+      return raster::DepthFunc::kGreater;
+    case GL_NOTEQUAL:
+      return raster::DepthFunc::kNotequal;
+    case GL_GEQUAL:
+      return raster::DepthFunc::kGequal;
+    default:
+      return raster::DepthFunc::kAlways;
+  }
 }
 
 /// Triangles of `mode` over positions 0 … count − 1 of the index list, each as (a, b, provoking).

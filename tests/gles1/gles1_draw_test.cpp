@@ -70,7 +70,34 @@ TEST(Gles1Draw, DepthBlendCullAndFlatShading) {
   glDepthFunc(GL_ALWAYS);
   quad(-1, -1, 0, 1, -0.5f);
   EXPECT_TRUE(near(gl.pixel(8, 16), 0, 255, 0));
+  // Each depth function against a stored depth of 0.5 (z = 0): the pixel turns white where it passes.
+  struct DepthCase {
+    GLenum func;
+    float z;  // window depth (1 − z) / 2: z 0.5 is nearer than the stored 0.5, z −0.5 farther
+    bool passes;
+  };
+  const DepthCase depth_cases[] = {
+      {GL_NEVER, 0.0f, false},    {GL_LESS, 0.0f, false},    {GL_LESS, 0.5f, true},
+      {GL_EQUAL, 0.0f, true},     {GL_EQUAL, 0.5f, false},   {GL_LEQUAL, 0.0f, true},
+      {GL_LEQUAL, -0.5f, false},  {GL_GREATER, -0.5f, true}, {GL_GREATER, 0.0f, false},
+      {GL_NOTEQUAL, 0.0f, false}, {GL_NOTEQUAL, 0.5f, true}, {GL_GEQUAL, 0.0f, true},
+      {GL_GEQUAL, 0.5f, false},   {GL_ALWAYS, -0.5f, true}};
+  for (const DepthCase& d : depth_cases) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDepthFunc(GL_ALWAYS);
+    glColor4f(0, 0, 0, 1);
+    quad(-1, -1, 1, 1, 0.0f);  // depth 0.5 everywhere
+    glDepthMask(GL_FALSE);
+    glDepthFunc(d.func);
+    glColor4f(1, 1, 1, 1);
+    quad(-1, -1, 1, 1, d.z);
+    glDepthMask(GL_TRUE);
+    EXPECT_EQ(near(gl.pixel(16, 16), 255, 255, 255), d.passes) << "depth function 0x" << std::hex << d.func;
+  }
+  glDepthFunc(GL_LESS);
   glDisable(GL_DEPTH_TEST);
+  glColor4f(1, 0, 0, 1);
+  quad(-1, -1, 1, 1);
   // Alpha blending over red: half green.
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

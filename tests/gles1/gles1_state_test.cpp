@@ -159,6 +159,21 @@ TEST(Gles1State, QueriesAnswerWhatProgramsAsk) {
   EXPECT_FLOAT_EQ(stored[2], -5.0f);
   glGetIntegerv(0x7777, color.data());
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  // A generated name is not an object until it is bound.
+  GLuint texture = 0, buffer = 0;
+  glGenTextures(1, &texture);
+  glGenBuffers(1, &buffer);
+  EXPECT_EQ(glIsTexture(texture), GL_FALSE);
+  EXPECT_EQ(glIsBuffer(buffer), GL_FALSE);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  EXPECT_EQ(glIsTexture(texture), GL_TRUE);
+  EXPECT_EQ(glIsBuffer(buffer), GL_TRUE);
+  GLuint second = 0;
+  glGenTextures(1, &second);
+  EXPECT_NE(second, texture);
+  glDeleteTextures(1, &texture);
+  EXPECT_EQ(glIsTexture(texture), GL_FALSE);
 }
 
 TEST(Gles1State, FixedPointEntryPointsAgreeWithTheFloatOnes) {

@@ -12,6 +12,7 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "gazelight/platform/image_io.hpp"
 #include "image_compare.hpp"
 #include "raster_test_support.hpp"
 
@@ -241,6 +242,26 @@ TEST(Golden, GouraudTrianglesRgb565) {
 
 TEST(Golden, TwoEyesSideBySideXrgb8888) {
   expect_golden("two_eyes_xrgb8888", PixelFormat::kXrgb8888, two_eye_scene);
+}
+
+// The blended golden holds the alpha the render wrote (not all 255), and a render whose alpha
+// alone differs from it differs in the comparison golden checks use.
+TEST(Golden, AlphaIsPartOfTheComparison) {
+  Frame frame(kWidth, kHeight, PixelFormat::kRgba8888);
+  blended_scene(frame, FillPath::kScalar);
+  std::vector<uint8_t> image = test::to_rgba(frame.color);
+  ASSERT_TRUE(test::check_golden("blended_triangles", image, kWidth, kHeight).empty());
+  size_t translucent = 0;
+  for (size_t i = 3; i < image.size(); i += 4) translucent += image[i] != 255 ? 1 : 0;
+  EXPECT_GT(translucent, 100u) << "the scene writes alpha below 1";
+  image[(static_cast<size_t>(kHeight / 2) * kWidth + kWidth / 2) * 4 + 3] ^= 0x10;
+  const Result<platform::RgbaImage> golden =
+      platform::load_image(std::string(GAZELIGHT_SOURCE_DIR) + "/tests/golden/blended_triangles.png");
+  ASSERT_TRUE(golden) << golden.error().message;
+  const test::ImageDifference with_alpha = test::compare_rgba(image, golden->rgba, kWidth, kHeight, 0, true);
+  EXPECT_EQ(with_alpha.differing_pixels, 1);
+  EXPECT_EQ(with_alpha.max_alpha_difference, 16);
+  EXPECT_EQ(test::compare_rgba(image, golden->rgba, kWidth, kHeight).differing_pixels, 0) << "RGB alone";
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 namespace gazelight::test {
 
 ImageDifference compare_rgba(std::span<const uint8_t> a, std::span<const uint8_t> b, int width, int height,
-                             int tolerance) {
+                             int tolerance, bool with_alpha) {
   ImageDifference d;
   d.width = width;
   d.height = height;
@@ -23,6 +23,11 @@ ImageDifference compare_rgba(std::span<const uint8_t> a, std::span<const uint8_t
       const int delta = std::abs(int{a[i * 4 + c]} - int{b[i * 4 + c]});
       worst = std::max(worst, delta);
       squared_error += static_cast<double>(delta) * delta;
+    }
+    if (with_alpha) {
+      const int delta = std::abs(int{a[i * 4 + 3]} - int{b[i * 4 + 3]});
+      d.max_alpha_difference = std::max(d.max_alpha_difference, delta);
+      worst = std::max(worst, delta);
     }
     if (worst > 0) {
       if (d.differing_pixels == 0) {
@@ -103,15 +108,16 @@ std::string check_golden(const std::string& name, std::span<const uint8_t> rgba,
     return path + ": golden is " + std::to_string(golden->width) + "x" + std::to_string(golden->height) +
            ", render is " + std::to_string(width) + "x" + std::to_string(height);
   }
-  const ImageDifference d = compare_rgba(rgba, golden->rgba, width, height);
+  // Alpha too: an RGBA8888 golden pins the alpha the render wrote (XRGB8888 renders read back as 255).
+  const ImageDifference d = compare_rgba(rgba, golden->rgba, width, height, 0, /*with_alpha=*/true);
   if (d.differing_pixels == 0) {
     return {};
   }
   const std::string diff = write_diff_png(name, rgba, golden->rgba, width, height);
   return name + ": " + std::to_string(d.differing_pixels) + " pixels differ from " + path +
-         " (max channel difference " + std::to_string(d.max_channel_difference) + ", first at " +
-         std::to_string(d.first_differing_x) + "," + std::to_string(d.first_differing_y) +
-         "); diff image: " + diff;
+         " (max channel difference " + std::to_string(d.max_channel_difference) + ", alpha " +
+         std::to_string(d.max_alpha_difference) + ", first at " + std::to_string(d.first_differing_x) + "," +
+         std::to_string(d.first_differing_y) + "); diff image: " + diff;
 }
 
 }  // namespace gazelight::test

@@ -15,8 +15,10 @@ struct ImageDifference {
   int height = 0;
   /// Pixels whose RGB differ at all.
   int64_t differing_pixels = 0;
-  /// Largest per-channel RGB difference.
+  /// Largest per-channel difference (RGB, and alpha when compared).
   int max_channel_difference = 0;
+  /// Largest alpha difference (0 unless alpha was compared).
+  int max_alpha_difference = 0;
   /// Pixels whose channels all lie within `tolerance` (the argument of compare_rgba()).
   int64_t pixels_within_tolerance = 0;
   /// Peak signal-to-noise ratio over RGB in dB (infinity when identical).
@@ -29,9 +31,10 @@ struct ImageDifference {
   }
 };
 
-/// Compares two RGBA images of the same size (alpha ignored).
+/// Compares two RGBA images of the same size: RGB, and alpha too with `with_alpha` (a pixel then
+/// differs when any of its four channels does). PSNR is over RGB.
 ImageDifference compare_rgba(std::span<const uint8_t> a, std::span<const uint8_t> b, int width, int height,
-                             int tolerance = 0);
+                             int tolerance = 0, bool with_alpha = false);
 
 /// Writes a PNG showing where two images differ: identical pixels dimmed grey, differing ones red
 /// scaled by the difference. Returns the path written.
