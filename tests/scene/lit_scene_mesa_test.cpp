@@ -1,7 +1,8 @@
 // The lit demo scene (scenes/lit-demo.json) rendered by gazelight and by Mesa's fixed-function GL
 // (OSMesa) at 640×480, with the same geometry, camera, lights, materials (MTL ones per part) and
-// colour material. Requires at
-// least 99% of pixels within 2/255 and PSNR >= 35 dB; prints the measured numbers and writes a diff image.
+// colour material, through both lighting paths: float and fixed point. Each measures one pixel
+// beyond 2/255 of 307,200 (by 26) and 77.6 dB PSNR; the limits (8 pixels, 70 dB)
+// keep a margin over that, the numbers are printed and a diff image is written.
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 
@@ -80,30 +81,42 @@ std::vector<uint8_t> render_with_mesa(const scene::Scene& scene) {
   return (*context)->read_rgba_top_down();
 }
 
+struct PathLimits {
+  lighting::Path path;
+  const char* name;
+  int64_t max_beyond_tolerance;  // pixels beyond 2/255
+  double min_psnr_db;
+};
+
 TEST(LitSceneAgainstMesa, DemoSceneMatchesWithinTolerance) {
   Result<scene::Scene> scene = scene::load_scene(std::string(GAZELIGHT_SOURCE_DIR) + "/scenes/lit-demo.json");
   ASSERT_TRUE(scene.ok()) << scene.error().message;
-
-  raster::ColorBuffer color(kWidth, kHeight, raster::PixelFormat::kRgba8888);
-  raster::DepthBuffer depth(kWidth, kHeight);
-  scene::SceneRenderer renderer(*scene);
-  renderer.render(scene->camera.camera(static_cast<float>(kWidth) / kHeight),
-                  raster::RenderTarget{color.view(), depth.view()});
-  const std::vector<uint8_t> ours = test::to_rgba(color);
   const std::vector<uint8_t> mesa = render_with_mesa(*scene);
-  ASSERT_EQ(mesa.size(), ours.size());
-
-  const test::ImageDifference d = test::compare_rgba(ours, mesa, kWidth, kHeight, 2);
-  const double within = d.fraction_within_tolerance();
-  std::printf(
-      "lit demo vs Mesa: %.4f%% of pixels within 2/255, %lld pixels differ at all, %lld beyond 2/255, "
-      "max difference %d, PSNR %.2f dB\n",
-      100.0 * within, static_cast<long long>(d.differing_pixels),
-      static_cast<long long>(static_cast<int64_t>(kWidth) * kHeight - d.pixels_within_tolerance),
-      d.max_channel_difference, d.psnr_db);
-  const std::string diff = test::write_diff_png("lit-demo-vs-mesa", ours, mesa, kWidth, kHeight);
-  EXPECT_GE(within, 0.99) << "diff image: " << diff;
-  EXPECT_GE(d.psnr_db, 35.0) << "diff image: " << diff;
+  ASSERT_EQ(mesa.size(), static_cast<size_t>(kWidth) * kHeight * 4);
+  for (const PathLimits& limits : {PathLimits{lighting::Path::kFloat, "float", 8, 70.0},
+                                   PathLimits{lighting::Path::kFixed, "fixed point", 8, 70.0}}) {
+    raster::ColorBuffer color(kWidth, kHeight, raster::PixelFormat::kRgba8888);
+    raster::DepthBuffer depth(kWidth, kHeight);
+    scene::SceneRenderer renderer(*scene);
+    renderer.set_lighting_path(limits.path);
+    renderer.render(scene->camera.camera(static_cast<float>(kWidth) / kHeight),
+                    raster::RenderTarget{color.view(), depth.view()});
+    const std::vector<uint8_t> ours = test::to_rgba(color);
+    ASSERT_EQ(mesa.size(), ours.size());
+    const test::ImageDifference d = test::compare_rgba(ours, mesa, kWidth, kHeight, 2);
+    const int64_t beyond = static_cast<int64_t>(kWidth) * kHeight - d.pixels_within_tolerance;
+    std::printf(
+        "lit demo, %s lighting, vs Mesa: %.4f%% of pixels within 2/255, %lld pixels differ at all, %lld "
+        "beyond "
+        "2/255, max difference %d, PSNR %.2f dB\n",
+        limits.name, 100.0 * d.fraction_within_tolerance(), static_cast<long long>(d.differing_pixels),
+        static_cast<long long>(beyond), d.max_channel_difference, d.psnr_db);
+    const std::string diff = test::write_diff_png(
+        std::string("lit-demo-vs-mesa-") + (limits.path == lighting::Path::kFixed ? "fixed" : "float"), ours,
+        mesa, kWidth, kHeight);
+    EXPECT_LE(beyond, limits.max_beyond_tolerance) << limits.name << ", diff image: " << diff;
+    EXPECT_GE(d.psnr_db, limits.min_psnr_db) << limits.name << ", diff image: " << diff;
+  }
 }
 
 }  // namespace
