@@ -80,8 +80,9 @@ gazelight_add_hil_guest(hil_video_guest
   SOURCES guest/video_guest_test.cpp
   LIBS gazelight::engine nlohmann_json::nlohmann_json
   MODULES vivid
-  SUITES VividCapture VividOutput VividLoopback VividFaults VividUnplug VividSceneTexture VividBench)
-# VividBench runs the CLI's `gazelight bench --video` (the --file above puts it into the initramfs).
+  SUITES VividCapture VividOutput VividLoopback VividFaults VividUnplug VividSceneTexture VividProbe VividBench)
+# VividBench and VividProbe run the CLI's `gazelight bench --video` and `gazelight video probe` (the
+# --file above puts it into the initramfs).
 add_dependencies(hil_video_guest gazelight)
 gazelight_add_hil_guest(hil_usb_guest
   SOURCES guest/usb_guest_test.cpp

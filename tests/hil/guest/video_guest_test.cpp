@@ -589,6 +589,55 @@ int run_cli(const std::vector<std::string>& args, const std::string& log, std::c
   return cli.wait_exit(limit);
 }
 
+// `gazelight video probe` against what the driver itself answers: its driver name, card and every
+// capture format's fourcc (read here with VIDIOC_QUERYCAP / VIDIOC_ENUM_FMT), and a clear error for
+// a node that does not exist.
+TEST(VividProbe, GazelightVideoProbeListsWhatTheDriverOffers) {
+  const std::string node = capture_node();
+  ASSERT_FALSE(node.empty()) << "no vivid capture node under /dev/video*";
+  ASSERT_TRUE(std::filesystem::exists(kCli)) << kCli << " is not in the initramfs (hil.py --file)";
+  const int fd = open(node.c_str(), O_RDWR);
+  ASSERT_GE(fd, 0) << node;
+  v4l2_capability caps{};
+  ASSERT_EQ(ioctl(fd, VIDIOC_QUERYCAP, &caps), 0);
+  std::vector<std::string> fourccs;
+  for (uint32_t index = 0;; ++index) {
+    v4l2_fmtdesc format{};
+    format.index = index;
+    format.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+    if (ioctl(fd, VIDIOC_ENUM_FMT, &format) != 0) break;
+    // Printed as its four characters, a byte outside ASCII (the big-endian flag, bit 31) as '.'.
+    std::string name;
+    for (int i = 0; i < 4; ++i) {
+      const auto c = static_cast<char>((format.pixelformat >> (8 * i)) & 0xFF);
+      name += c >= 0x20 && c < 0x7F ? c : '.';
+    }
+    fourccs.push_back(name);
+  }
+  close(fd);
+  ASSERT_FALSE(fourccs.empty());
+  const std::string log = "/tmp/video-probe.log";
+  const int status = run_cli({"video", "probe", node}, log, std::chrono::seconds(60));
+  const std::string output = read_text_file(log);
+  std::cout << output;
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "wait status " << status << ":\n" << output;
+  EXPECT_NE(output.find("device: " + node), std::string::npos);
+  EXPECT_NE(output.find(std::string("driver: ") + reinterpret_cast<const char*>(caps.driver)),
+            std::string::npos);
+  EXPECT_NE(output.find(std::string("card: ") + reinterpret_cast<const char*>(caps.card)), std::string::npos);
+  EXPECT_NE(output.find("capture formats:"), std::string::npos);
+  for (const std::string& fourcc : fourccs) {
+    std::string trimmed = fourcc;
+    while (!trimmed.empty() && trimmed.back() == ' ') trimmed.pop_back();
+    EXPECT_NE(output.find(trimmed), std::string::npos) << "format " << fourcc << " missing";
+  }
+  const int missing =
+      run_cli({"video", "probe", "/dev/video99"}, "/tmp/video-probe-missing.log", std::chrono::seconds(30));
+  const std::string error = read_text_file("/tmp/video-probe-missing.log");
+  EXPECT_TRUE(WIFEXITED(missing) && WEXITSTATUS(missing) == 2) << "wait status " << missing;
+  EXPECT_NE(error.find("/dev/video99"), std::string::npos) << error;
+}
+
 TEST(VividBench, GazelightBenchMeasuresTheLiveVideoTexture) {
   const std::string node = capture_node();
   ASSERT_FALSE(node.empty()) << "no vivid capture node under /dev/video*";
