@@ -154,17 +154,54 @@ TEST(Hostile, NegativeWTrianglesDrawNothing) {
   EXPECT_TRUE(r.guards_intact);
 }
 
-TEST(Hostile, ZeroWDoesNotCrashOrDrawGarbage) {
-  const std::vector<std::vector<ClipVertex>> cases = {
-      {clip_vertex(0, 0, 0, 0), clip_vertex(0, 0, 0, 0), clip_vertex(0, 0, 0, 0)},
-      {clip_vertex(0.5f, 0.5f, 0, 0), clip_vertex(-0.9f, -0.9f, 0, 1), clip_vertex(0.9f, -0.9f, 0, 1)},
-      {clip_vertex(0, 0, 0, 0), clip_vertex(-0.9f, -0.9f, 0, 1), clip_vertex(0.9f, -0.9f, 0, 1)},
-      {clip_vertex(1, 1, -1, 0), clip_vertex(-0.9f, -0.9f, 0, 1), clip_vertex(0.9f, -0.9f, 0, 1)},
+// w = 0 is a point at infinity. All three there (or at the origin): nothing. One at infinity in
+// direction (1, 1) with z = 0 (on the near plane): the triangle reaches to infinity along it, the strip
+// −1.8 ≤ y − x ≤ 0 above y = −0.9 on screen. One with z = −1 (in front of the near plane): the near
+// plane cuts its edges half way, at NDC (0.1, 0.1) and (1.9, 0.1), leaving the same strip up to y = 0.1.
+// Pixels more than one pixel inside the region must be drawn, those more than one outside must not.
+TEST(Hostile, ZeroWDrawsWhatTheClipVolumeHolds) {
+  struct Case {
+    std::vector<ClipVertex> vertices;
+    float top;  // upper bound of the region in NDC y; below −1: nothing is drawn
   };
-  for (const auto& vertices : cases) {
-    const Result r = draw(vertices);
-    EXPECT_TRUE(r.guards_intact);
-    EXPECT_LE(r.pixels_drawn, kSize * kSize);
+  const Case cases[] = {
+      {{clip_vertex(0, 0, 0, 0), clip_vertex(0, 0, 0, 0), clip_vertex(0, 0, 0, 0)}, -2.0f},
+      {{clip_vertex(0.5f, 0.5f, 0, 0), clip_vertex(-0.9f, -0.9f, 0, 1), clip_vertex(0.9f, -0.9f, 0, 1)},
+       1e9f},
+      {{clip_vertex(0, 0, 0, 0), clip_vertex(-0.9f, -0.9f, 0, 1), clip_vertex(0.9f, -0.9f, 0, 1)}, -2.0f},
+      {{clip_vertex(1, 1, -1, 0), clip_vertex(-0.9f, -0.9f, 0, 1), clip_vertex(0.9f, -0.9f, 0, 1)}, 0.1f},
+  };
+  const float margin = 2.0f / kSize;  // one pixel in NDC
+  for (size_t k = 0; k < std::size(cases); ++k) {
+    Canvas canvas(kSize, kSize, PixelFormat::kRgba8888, true, 4);
+    RenderState state = plain_state(kSize, kSize);
+    DrawStats stats;
+    draw_triangles(state, cases[k].vertices, canvas.target(), &stats);
+    EXPECT_TRUE(canvas.guards_intact()) << "case " << k;
+    int inside = 0, missing = 0, stray = 0;
+    for (int py = 0; py < kSize; ++py) {
+      for (int px = 0; px < kSize; ++px) {
+        const float x = (static_cast<float>(px) + 0.5f) * 2.0f / kSize - 1.0f;
+        const float y = 1.0f - (static_cast<float>(py) + 0.5f) * 2.0f / kSize;
+        const float diagonal = y - x;  // the strip between the edges from (−0.9, −0.9) and (0.9, −0.9)
+        const bool well_inside = cases[k].top > -1.0f && diagonal > -1.8f + margin && diagonal < -margin &&
+                                 y > -0.9f + margin && y < cases[k].top - margin;
+        const bool well_outside = cases[k].top <= -1.0f || diagonal < -1.8f - margin || diagonal > margin ||
+                                  y < -0.9f - margin || y > cases[k].top + margin;
+        const Rgba8 p = canvas.pixel(px, py);
+        const bool drawn = p.r != 0 || p.g != 0 || p.b != 0;
+        inside += well_inside ? 1 : 0;
+        missing += well_inside && !drawn ? 1 : 0;
+        stray += well_outside && drawn ? 1 : 0;
+      }
+    }
+    EXPECT_EQ(missing, 0) << "case " << k << ": of " << inside << " pixels well inside";
+    EXPECT_EQ(stray, 0) << "case " << k;
+    if (cases[k].top > -1.0f) {
+      EXPECT_GT(inside, 100) << "case " << k;
+    } else {
+      EXPECT_EQ(stats.fragments_written, 0u) << "case " << k;
+    }
   }
 }
 
