@@ -17,48 +17,14 @@
 #include "gazelight/lighting/transform.hpp"
 #include "gazelight/raster/rasterizer.hpp"
 #include "gazelight/raster/render_target.hpp"
-#include "gear_mesh.hpp"
+#include "gears_frame.hpp"
 
 namespace {
 
-using gazelight::gears::GearMesh;
-
-struct Gear {
-  GearMesh mesh;
-  std::array<float, 4> color;
-  float x, y, speed, phase;
-};
-
-std::vector<Gear> make_gears() {
-  return {{gazelight::gears::make_gear(1.0f, 4.0f, 1.0f, 20, 0.7f),
-           {0.8f, 0.1f, 0.0f, 1.0f},
-           -3.0f,
-           -2.0f,
-           1.0f,
-           0.0f},
-          {gazelight::gears::make_gear(0.5f, 2.0f, 2.0f, 10, 0.7f),
-           {0.0f, 0.8f, 0.2f, 1.0f},
-           3.1f,
-           -2.0f,
-           -2.0f,
-           -9.0f},
-          {gazelight::gears::make_gear(1.3f, 2.0f, 0.5f, 10, 0.7f),
-           {0.2f, 0.2f, 1.0f, 1.0f},
-           -3.1f,
-           4.2f,
-           -2.0f,
-           -25.0f}};
-}
-
-glm::mat4 gear_model(const Gear& g, float angle) {
-  glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(2.0f, 0.0f, -28.0f));
-  m = glm::rotate(m, glm::radians(20.0f), glm::vec3(1, 0, 0));
-  m = glm::rotate(m, glm::radians(30.0f), glm::vec3(0, 1, 0));
-  m = glm::translate(m, glm::vec3(g.x, g.y, 0.0f));
-  return glm::rotate(m, glm::radians(g.speed * angle + g.phase), glm::vec3(0, 0, 1));
-}
-
-constexpr std::array<float, 4> kLight = {5.0f, 5.0f, 10.0f, 0.0f};
+using gazelight::gears::Gear;
+using gazelight::gears::gear_model;
+using gazelight::gears::kLightPosition;
+using gazelight::gears::make_gears;
 
 void BM_GearsThroughGles(benchmark::State& state) {
   gazelight_stereo stereo{};
@@ -77,33 +43,11 @@ void BM_GearsThroughGles(benchmark::State& state) {
   if (eglMakeCurrent(display, surface, surface, context) != EGL_TRUE)
     return state.SkipWithError("no context");
   const std::vector<Gear> gears = make_gears();
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);
-  glEnable(GL_LIGHTING);
-  glEnable(GL_LIGHT0);
-  glEnable(GL_NORMALIZE);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_NORMAL_ARRAY);
+  gazelight::gears::set_up_gl_state();
   float angle = 0.0f;
   for (auto _ : state) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    for (const gazelight_stereo_eye& eye : stereo.eyes) {
-      glViewport(eye.viewport[0], eye.viewport[1], eye.viewport[2], eye.viewport[3]);
-      glMatrixMode(GL_PROJECTION);
-      glLoadMatrixf(eye.projection);
-      glMatrixMode(GL_MODELVIEW);
-      glLoadMatrixf(eye.head_to_eye);
-      glLightfv(GL_LIGHT0, GL_POSITION, kLight.data());
-      for (const Gear& g : gears) {
-        glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, g.color.data());
-        glPushMatrix();
-        glMultMatrixf(glm::value_ptr(gear_model(g, angle)));
-        glVertexPointer(3, GL_FLOAT, 0, g.mesh.positions.data());
-        glNormalPointer(GL_FLOAT, 0, g.mesh.normals.data());
-        glDrawArrays(GL_TRIANGLES, 0, g.mesh.count());
-        glPopMatrix();
-      }
-    }
+    for (const gazelight_stereo_eye& eye : stereo.eyes) gazelight::gears::draw_eye(gears, eye, angle);
     glFinish();
     angle += 2.0f;
   }
@@ -137,7 +81,7 @@ void BM_GearsThroughTheNativeApi(benchmark::State& state) {
       const glm::mat4 projection = glm::make_mat4(eye.projection);
       const glm::mat4 head_to_eye = glm::make_mat4(eye.head_to_eye);
       lighting::Light light = lighting::Light::gl_default(true);
-      light.position = head_to_eye * glm::vec4(kLight[0], kLight[1], kLight[2], kLight[3]);
+      light.position = head_to_eye * glm::make_vec4(kLightPosition.data());
       for (const Gear& g : gears) {
         lighting::SurfaceState surface;
         surface.material.front.ambient = surface.material.front.diffuse = glm::make_vec4(g.color.data());

@@ -2,8 +2,12 @@
 // by the demo and the benchmark that draws the same frames through gazelight's own API.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
 
 namespace gazelight::gears {
 
@@ -73,5 +77,31 @@ inline GearMesh make_gear(float inner_radius, float outer_radius, float width, i
   }
   return g;
 }
+
+/// A gear of the scene: its mesh, colour and place, turning at `speed` times the frame's angle.
+struct Gear {
+  GearMesh mesh;
+  std::array<float, 4> color;
+  float x, y, speed, phase_deg;
+};
+
+/// The three meshing gears.
+inline std::vector<Gear> make_gears() {
+  return {{make_gear(1.0f, 4.0f, 1.0f, 20, 0.7f), {0.8f, 0.1f, 0.0f, 1.0f}, -3.0f, -2.0f, 1.0f, 0.0f},
+          {make_gear(0.5f, 2.0f, 2.0f, 10, 0.7f), {0.0f, 0.8f, 0.2f, 1.0f}, 3.1f, -2.0f, -2.0f, -9.0f},
+          {make_gear(1.3f, 2.0f, 0.5f, 10, 0.7f), {0.2f, 0.2f, 1.0f, 1.0f}, -3.1f, 4.2f, -2.0f, -25.0f}};
+}
+
+/// Head → gear: the scene 28 units ahead, tilted, and the gear turned by `angle_deg` × its speed.
+inline glm::mat4 gear_model(const Gear& gear, float angle_deg) {
+  glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(2.0f, 0.0f, -28.0f));
+  m = glm::rotate(m, glm::radians(20.0f), glm::vec3(1.0f, 0.0f, 0.0f));
+  m = glm::rotate(m, glm::radians(30.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+  m = glm::translate(m, glm::vec3(gear.x, gear.y, 0.0f));
+  return glm::rotate(m, glm::radians(gear.speed * angle_deg + gear.phase_deg), glm::vec3(0.0f, 0.0f, 1.0f));
+}
+
+/// The light, fixed to the head: directional from up, right and behind.
+inline constexpr std::array<float, 4> kLightPosition = {5.0f, 5.0f, 10.0f, 0.0f};
 
 }  // namespace gazelight::gears

@@ -20,15 +20,12 @@
 #include <vector>
 
 #include "gazelight/gles1/stereo.h"
-#include "gear_mesh.hpp"
+#include "gears_frame.hpp"
 #ifdef GEARS_GAZELIGHT_WINDOW
 #include "gazelight/gles1/egl_window.h"
 #endif
 
 namespace {
-
-using gazelight::gears::GearMesh;
-using gazelight::gears::make_gear;
 
 struct Options {
   std::string hmd = "v8";
@@ -66,17 +63,6 @@ bool parse(int argc, char** argv, Options& o) {
     }
   }
   return true;
-}
-
-void draw_gear(const GearMesh& mesh, const GLfloat* color, float x, float y, float angle) {
-  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, color);
-  glPushMatrix();
-  glTranslatef(x, y, 0.0f);
-  glRotatef(angle, 0.0f, 0.0f, 1.0f);
-  glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
-  glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
-  glDrawArrays(GL_TRIANGLES, 0, mesh.count());
-  glPopMatrix();
 }
 
 }  // namespace
@@ -139,20 +125,8 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  const GearMesh gear1 = make_gear(1.0f, 4.0f, 1.0f, 20, 0.7f);
-  const GearMesh gear2 = make_gear(0.5f, 2.0f, 2.0f, 10, 0.7f);
-  const GearMesh gear3 = make_gear(1.3f, 2.0f, 0.5f, 10, 0.7f);
-  const GLfloat red[] = {0.8f, 0.1f, 0.0f, 1.0f}, green[] = {0.0f, 0.8f, 0.2f, 1.0f},
-                blue[] = {0.2f, 0.2f, 1.0f, 1.0f};
-  const GLfloat light_position[] = {5.0f, 5.0f, 10.0f, 0.0f};
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);
-  glEnable(GL_LIGHTING);
-  glEnable(GL_LIGHT0);
-  glEnable(GL_NORMALIZE);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_NORMAL_ARRAY);
-  glClearColor(0.05f, 0.05f, 0.08f, 1.0f);
+  const std::vector<gazelight::gears::Gear> gears = gazelight::gears::make_gears();
+  gazelight::gears::set_up_gl_state();
 
   std::vector<double> frame_ms;
   frame_ms.reserve(static_cast<size_t>(options.frames));
@@ -164,18 +138,7 @@ int main(int argc, char** argv) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     for (int k = 0; k < eyes_this_frame; ++k) {
       const gazelight_stereo_eye& eye = stereo.eyes[stereo.frame_sequential != 0 ? frame % 2 : k];
-      glViewport(eye.viewport[0], eye.viewport[1], eye.viewport[2], eye.viewport[3]);
-      glMatrixMode(GL_PROJECTION);
-      glLoadMatrixf(eye.projection);
-      glMatrixMode(GL_MODELVIEW);
-      glLoadMatrixf(eye.head_to_eye);
-      glLightfv(GL_LIGHT0, GL_POSITION, light_position);  // fixed to the head
-      glTranslatef(2.0f, 0.0f, -28.0f);
-      glRotatef(20.0f, 1.0f, 0.0f, 0.0f);
-      glRotatef(30.0f, 0.0f, 1.0f, 0.0f);
-      draw_gear(gear1, red, -3.0f, -2.0f, angle);
-      draw_gear(gear2, green, 3.1f, -2.0f, -2.0f * angle - 9.0f);
-      draw_gear(gear3, blue, -3.1f, 4.2f, -2.0f * angle - 25.0f);
+      gazelight::gears::draw_eye(gears, eye, angle);
     }
     if (eglSwapBuffers(display, surface) != EGL_TRUE) {
       std::fprintf(stderr, "gazelight-gears: eglSwapBuffers failed (0x%04x) at frame %d\n", eglGetError(),
