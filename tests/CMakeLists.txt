@@ -51,6 +51,7 @@ add_subdirectory(scene)
 add_subdirectory(engine)
 add_subdirectory(gles1)
 add_subdirectory(apps)
+add_subdirectory(gles1_conformance)  # OpenGL ES 1.1 programs run on Mesa and on gazelight's library
 add_subdirectory(hil)
 add_subdirectory(fuzz)  # the fuzz targets' corpora and regression inputs (fuzz/)
 

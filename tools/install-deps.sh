@@ -10,6 +10,7 @@ packages=(
   libosmesa6-dev            # Mesa's software GL: the reference for coverage and lighting tests
   libgles-dev libegl-dev    # the Khronos GL ES 1.1 and EGL headers libGLESv1_CM and libEGL implement
   libgles1 libegl-mesa0     # Mesa's own GL ES 1.1 and EGL: the conformance reference (tests/gles1_conformance)
+  libgl1-mesa-dri           # llvmpipe (swrast_dri.so), which Mesa's EGL renders with; libegl-mesa0 lacks it without recommends
   clang-format clang-tidy
   clang-14 libclang-rt-14-dev   # the fuzz preset: libFuzzer, ASan and UBSan runtimes (tools/fuzz.sh)
   libdrm-dev                # the DRM/KMS display backend

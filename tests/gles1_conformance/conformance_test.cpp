@@ -1,0 +1,418 @@
+// OpenGL ES 1.1 conformance: each program of this directory (conformance_program.hpp) built against
+// Mesa (<name>_mesa, llvmpipe without a window system) and, once gazelight's GLES 1.1 library is
+// built, against it (<name>_gazelight). Both run as separate processes; their exit codes, their
+// glGetError lines and their images must agree: identical stdout, and at least 99 % of pixels within
+// 2/255 in every channel, alpha included. Without the gazelight build, the Mesa build is compared
+// with a second run of itself. Either way, every run must make sense on its own: the GL errors the
+// spec requires (the errors program), no error from a valid call, and an image that is not just the
+// clear colour. Both images are written as PNG into build/test-output/gles1-conformance/<test>/.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cli_run.hpp"
+#include "gazelight/platform/image_io.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kTolerance = 2;                // per channel, of 255
+constexpr double kMinFractionWithin = 0.99;  // of all pixels
+constexpr double kMinFractionDrawn = 0.05;   // pixels away from the clear colour, drawing programs
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgba;  // top row first
+};
+
+struct Run {
+  std::string label;  // "mesa", "mesa-again", "gazelight": the PNG's name and the messages'
+  gazelight::test::CliRun process;
+  std::optional<Image> image;
+  std::string image_error;
+};
+
+/// `text` in single quotes for the shell (no quote inside: the paths and options used here).
+std::string shell_quoted(const std::string& text) {
+  std::string out;
+  out += '\'';
+  out += text;
+  out += '\'';
+  return out;
+}
+
+/// Reads the PAM file a program writes (conformance_program.hpp): RGB_ALPHA, MAXVAL 255.
+std::optional<Image> read_pam(const fs::path& path, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = "no image file " + path.string();
+    return std::nullopt;
+  }
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string end_marker = "ENDHDR\n";
+  const size_t end = bytes.find(end_marker);
+  if (bytes.rfind("P7\n", 0) != 0 || end == std::string::npos) {
+    error = path.string() + " is not a PAM file";
+    return std::nullopt;
+  }
+  Image image;
+  int depth = 0;
+  int maxval = 0;
+  std::istringstream header(bytes.substr(3, end - 3));
+  for (std::string key; header >> key;) {
+    if (key == "WIDTH") header >> image.width;
+    if (key == "HEIGHT") header >> image.height;
+    if (key == "DEPTH") header >> depth;
+    if (key == "MAXVAL") header >> maxval;
+  }
+  const size_t size = static_cast<size_t>(std::max(image.width, 0)) * std::max(image.height, 0) * 4;
+  const size_t data = end + end_marker.size();
+  if (image.width <= 0 || image.height <= 0 || depth != 4 || maxval != 255 || bytes.size() - data != size) {
+    error = path.string() + ": not a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+            " RGBA image of 8-bit channels";
+    return std::nullopt;
+  }
+  image.rgba.assign(bytes.begin() + static_cast<std::ptrdiff_t>(data), bytes.end());
+  return image;
+}
+
+/// Runs `program` headless and reads its image. The environment is empty but for what Mesa needs
+/// to render without a window system: EGL's surfaceless platform (EGL_PLATFORM; without it Mesa
+/// 22.3 tries X11 and eglInitialize fails with EGL_NOT_INITIALIZED), the software rasterizer
+/// llvmpipe even where a GPU render node exists (LIBGL_ALWAYS_SOFTWARE), and no shader cache
+/// written into the home directory. The sanitizer build's options are passed on, with leak checks
+/// off for Mesa's programs: Mesa 22.3 leaves allocations of its DRI driver at exit, which
+/// LeakSanitizer reports from "<unknown module>" (the driver is unloaded by then), so no
+/// suppression by library name can match them.
+Run run_program(const fs::path& program, const std::string& label, const fs::path& dir, bool check_leaks) {
+  std::string command =
+      "env -i PATH=/usr/bin:/bin EGL_PLATFORM=surfaceless LIBGL_ALWAYS_SOFTWARE=1 "
+      "MESA_SHADER_CACHE_DISABLE=true";
+  for (const char* name : {"ASAN_OPTIONS", "UBSAN_OPTIONS", "LSAN_OPTIONS"}) {
+    const char* inherited = std::getenv(name);
+    std::string value = inherited != nullptr ? inherited : "";
+    if (!check_leaks && std::string_view(name) == "ASAN_OPTIONS")
+      value += value.empty() ? "detect_leaks=0" : ":detect_leaks=0";
+    if (!value.empty()) command += std::string(" ") + name + "=" + shell_quoted(value);
+  }
+  const fs::path image_path = dir / (label + ".pam");
+  fs::remove(image_path);
+  command += " " + shell_quoted(program.string()) + " " + shell_quoted(image_path.string());
+  const fs::path run_dir = dir / label;
+  fs::create_directories(run_dir);
+  Run run;
+  run.label = label;
+  run.process = gazelight::test::run_shell(command, run_dir);
+  run.image = read_pam(image_path, run.image_error);
+  return run;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+/// Stdout without what may legitimately differ between implementations: the `extension` lines and
+/// the checks whose result depends on one (`(valid with NAME)`, checked against the spec per run).
+std::string comparable_stdout(const std::string& out) {
+  std::string kept;
+  for (const std::string& line : lines_of(out)) {
+    if (line.rfind("extension ", 0) == 0 || line.find("(valid with ") != std::string::npos) continue;
+    kept += line + "\n";
+  }
+  return kept;
+}
+
+/// The glGetError lines and facts the errors program must print by the OpenGL ES 1.1
+/// specification: GL_INVALID_ENUM 0x0500, GL_INVALID_VALUE 0x0501, GL_INVALID_OPERATION 0x0502,
+/// GL_STACK_OVERFLOW 0x0503, GL_STACK_UNDERFLOW 0x0504. GL_UNSIGNED_INT indices are valid only with
+/// GL_OES_element_index_uint.
+std::string spec_errors_output(bool element_index_uint) {
+  struct Check {
+    const char* what;
+    unsigned code;
+  };
+  const Check before[] = {
+      {"glClear", 0x0000},
+      {"glEnable GL_LINE_STIPPLE", 0x0500},
+      {"glDisable GL_TEXTURE_1D", 0x0500},
+      {"glEnableClientState GL_LIGHTING", 0x0500},
+      {"glMatrixMode GL_COLOR", 0x0500},
+      {"glTexEnvf GL_TEXTURE_ENV_MODE GL_LINEAR", 0x0500},
+      {"glTexEnvf target GL_TEXTURE_2D", 0x0500},
+      {"glTexEnvf pname GL_FOG_DENSITY", 0x0500},
+      {"glTexParameteri GL_TEXTURE_MIN_FILTER GL_CLAMP_TO_EDGE", 0x0500},
+      {"glTexParameteri GL_TEXTURE_MAG_FILTER GL_LINEAR_MIPMAP_LINEAR", 0x0500},
+      {"glLightModelf GL_LIGHT_MODEL_LOCAL_VIEWER", 0x0500},
+      {"glGetIntegerv GL_MAX_LIGHTS", 0x0000},
+      {"glLightfv GL_LIGHT0 + GL_MAX_LIGHTS", 0x0500},
+      {"glLightf pname GL_SHININESS", 0x0500},
+      {"glMaterialf GL_COLOR_INDEXES", 0x0500},
+      {"glMaterialfv face GL_FRONT", 0x0500},
+      {"glDrawArrays GL_QUADS", 0x0500},
+      {"glDepthFunc GL_FRONT", 0x0500},
+      {"glCullFace GL_LESS", 0x0500},
+      {"glFrontFace GL_FRONT", 0x0500},
+      {"glBlendFunc dfactor GL_LESS", 0x0500},
+      {"glAlphaFunc GL_ONE", 0x0500},
+      {"glShadeModel GL_FLAT + 2", 0x0500},
+      {"glHint mode GL_FRONT", 0x0500},
+      {"glHint target GL_FRONT_LEFT", 0x0500},
+      {"glFogf GL_FOG_MODE GL_NEAREST", 0x0500},
+      {"glGetIntegerv GL_STEREO", 0x0500},
+      {"glVertexPointer type GL_UNSIGNED_BYTE", 0x0500},
+      {"glNormalPointer type GL_UNSIGNED_BYTE", 0x0500},
+      {"glColorPointer type GL_SHORT", 0x0500},
+      {"glTexCoordPointer type GL_UNSIGNED_BYTE", 0x0500},
+      {"glVertexPointer and glEnableClientState GL_VERTEX_ARRAY", 0x0000},
+  };
+  const Check after[] = {
+      {"glDrawElements type GL_FLOAT", 0x0500},
+      {"glDrawArrays count -1", 0x0501},
+      {"glDrawElements count -3", 0x0501},
+      {"glVertexPointer size 1", 0x0501},
+      {"glVertexPointer stride -4", 0x0501},
+      {"glColorPointer size 3", 0x0501},
+      {"glTexCoordPointer size 1", 0x0501},
+      {"glTexImage2D width -1", 0x0501},
+      {"glTexImage2D level -1", 0x0501},
+      {"glTexImage2D border 1", 0x0501},
+      {"glViewport width -1", 0x0501},
+      {"glScissor height -1", 0x0501},
+      {"glPointSize -1", 0x0501},
+      {"glLineWidth 0", 0x0501},
+      {"glLightf GL_SPOT_CUTOFF 120", 0x0501},
+      {"glLightf GL_SPOT_EXPONENT 129", 0x0501},
+      {"glLightf GL_CONSTANT_ATTENUATION -1", 0x0501},
+      {"glMaterialf GL_SHININESS 200", 0x0501},
+      {"glFogf GL_FOG_DENSITY -1", 0x0501},
+      {"glFrustumf near 0", 0x0501},
+      {"glFrustumf left == right", 0x0501},
+      {"glOrthof bottom == top", 0x0501},
+      {"glGenTextures n -1", 0x0501},
+      {"glDeleteTextures n -1", 0x0501},
+      {"glClear bit 0x1", 0x0501},
+      {"glTexImage2D internalformat GL_RGB format GL_RGBA", 0x0502},
+      {"glTexImage2D 4x4 GL_RGBA", 0x0000},
+      {"glTexSubImage2D past the edge", 0x0501},
+      {"glPopMatrix on the modelview stack of depth 1", 0x0504},
+      {"glPopMatrix on the projection stack of depth 1", 0x0504},
+      {"glGetIntegerv GL_MAX_PROJECTION_STACK_DEPTH", 0x0000},
+      {"glPushMatrix up to GL_MAX_PROJECTION_STACK_DEPTH", 0x0000},
+      {"glPushMatrix past GL_MAX_PROJECTION_STACK_DEPTH", 0x0503},
+  };
+  const Check last[] = {
+      {"glPopMatrix back to depth 1", 0x0000},
+      {"glEnable GL_LINE_STIPPLE twice", 0x0500},
+      {"nothing after the first glGetError", 0x0000},
+      {"glClear with an extra bit 0x1", 0x0501},
+      {"glScissor width -5", 0x0501},
+      {"glClear in the unchanged scissor box", 0x0000},
+      {"glReadPixels", 0x0000},
+  };
+  std::string out;
+  const auto add = [&out](const Check& check) {
+    char code[8];
+    std::snprintf(code, sizeof code, "0x%04X", check.code);
+    out += std::string("error after ") + check.what + ": " + code + "\n";
+  };
+  for (const Check& check : before) add(check);
+  out += std::string("extension GL_OES_element_index_uint: ") + (element_index_uint ? "yes" : "no") + "\n";
+  add({"glDrawElements GL_UNSIGNED_INT (valid with GL_OES_element_index_uint)",
+       element_index_uint ? 0x0000u : 0x0500u});
+  for (const Check& check : after) add(check);
+  out += "projection stack full: yes\n";  // the overflowing glPushMatrix was ignored
+  for (const Check& check : last) add(check);
+  return out;
+}
+
+/// What the test knows of each program beyond its output: the colour it clears to, and whether it
+/// draws (an image mostly of other colours) or is the errors program (the clear colour only).
+struct Program {
+  const char* name;
+  std::array<double, 4> clear;  // as given to glClearColor
+  bool draws;
+};
+
+/// How many pixels are within one rounding step of `colour` (0..1 per channel) in every channel.
+int64_t pixels_near(const Image& image, const std::array<double, 4>& colour, int tolerance) {
+  int64_t count = 0;
+  for (size_t i = 0; i < image.rgba.size(); i += 4) {
+    bool near = true;
+    for (size_t c = 0; c < 4; ++c) {
+      near = near && std::abs(image.rgba[i + c] - std::lround(colour[c] * 255.0)) <= tolerance;
+    }
+    count += near ? 1 : 0;
+  }
+  return count;
+}
+
+/// The checks that one run must pass by itself.
+void check_run_alone(const Program& program, const Run& run) {
+  SCOPED_TRACE(run.label);
+  ASSERT_EQ(run.process.exit_code, 0) << program.name << " (" << run.label << ") failed; stderr:\n"
+                                      << run.process.err;
+  ASSERT_TRUE(run.image.has_value()) << run.image_error;
+  const std::vector<std::string> lines = lines_of(run.process.out);
+  ASSERT_FALSE(lines.empty()) << "no glGetError lines on stdout";
+  if (program.draws) {
+    for (const std::string& line : lines) {
+      EXPECT_TRUE(line.rfind("error after ", 0) == 0 && line.ends_with(": 0x0000"))
+          << "a valid call raised a GL error, or an unexpected line: " << line;
+    }
+    const int64_t total = static_cast<int64_t>(run.image->width) * run.image->height;
+    const int64_t drawn = total - pixels_near(*run.image, program.clear, 1);
+    EXPECT_GE(static_cast<double>(drawn), kMinFractionDrawn * static_cast<double>(total))
+        << "only " << drawn << " of " << total << " pixels differ from the clear colour: nothing drawn?";
+  } else {
+    const bool element_index_uint =
+        run.process.out.find("extension GL_OES_element_index_uint: yes\n") != std::string::npos;
+    EXPECT_EQ(run.process.out, spec_errors_output(element_index_uint));
+    const int64_t total = static_cast<int64_t>(run.image->width) * run.image->height;
+    EXPECT_EQ(pixels_near(*run.image, program.clear, 1), total)
+        << "the image is not the last clear colour everywhere (an invalid call changed state?)";
+  }
+}
+
+struct Difference {
+  int64_t differing = 0;  // pixels with any channel different
+  int64_t within = 0;     // pixels with every channel within kTolerance
+  int max = 0;            // largest channel difference
+  int first_x = -1;       // the first pixel beyond kTolerance, in reading order
+  int first_y = -1;       // from the top
+};
+
+Difference compare(const Image& a, const Image& b) {
+  Difference d;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      const size_t i = (static_cast<size_t>(y) * a.width + x) * 4;
+      int pixel_max = 0;
+      for (size_t c = 0; c < 4; ++c) pixel_max = std::max(pixel_max, std::abs(a.rgba[i + c] - b.rgba[i + c]));
+      d.differing += pixel_max > 0 ? 1 : 0;
+      if (pixel_max > kTolerance && d.first_x < 0) {
+        d.first_x = x;
+        d.first_y = y;
+      }
+      d.within += pixel_max <= kTolerance ? 1 : 0;
+      d.max = std::max(d.max, pixel_max);
+    }
+  }
+  return d;
+}
+
+/// Red where the images differ by more than the tolerance, orange within it, grey (dimmed) where
+/// they are equal.
+std::vector<uint8_t> difference_image(const Image& a, const Image& b) {
+  std::vector<uint8_t> out(a.rgba.size());
+  for (size_t i = 0; i < a.rgba.size(); i += 4) {
+    int pixel_max = 0;
+    for (size_t c = 0; c < 4; ++c) pixel_max = std::max(pixel_max, std::abs(a.rgba[i + c] - b.rgba[i + c]));
+    const auto grey = static_cast<uint8_t>((a.rgba[i] + a.rgba[i + 1] + a.rgba[i + 2]) / 12);
+    const uint8_t r = pixel_max == 0 ? grey : 255;
+    const uint8_t g = pixel_max == 0 ? grey : (pixel_max <= kTolerance ? 140 : 0);
+    out[i] = r;
+    out[i + 1] = g;
+    out[i + 2] = pixel_max == 0 ? grey : 0;
+    out[i + 3] = 255;
+  }
+  return out;
+}
+
+void write_png(const fs::path& path, const Image& image, const std::vector<uint8_t>& rgba) {
+  const gazelight::Status status =
+      gazelight::platform::write_png(path.string(), image.width, image.height, rgba);
+  EXPECT_TRUE(status.ok()) << status.error().message;
+}
+
+fs::path program_path(const std::string& name, const char* variant) {
+  return fs::path(GLES1_CONFORMANCE_BIN_DIR) / (name + "_" + variant);
+}
+
+void check_program(const Program& program) {
+  const fs::path dir = gazelight::test::per_test_dir("gles1-conformance");
+  const Run reference = run_program(program_path(program.name, "mesa"), "mesa", dir, false);
+  const Run other = GLES1_CONFORMANCE_HAVE_GAZELIGHT
+                        ? run_program(program_path(program.name, "gazelight"), "gazelight", dir, true)
+                        : run_program(program_path(program.name, "mesa"), "mesa-again", dir, false);
+  for (const Run* run : {&reference, &other}) {
+    if (run->image)
+      write_png(dir / (std::string(program.name) + "_" + run->label + ".png"), *run->image, run->image->rgba);
+  }
+  // The reference must be Mesa's software rasterizer, not a GPU driver or a library of the same
+  // name from the build tree.
+  EXPECT_NE(reference.process.err.find("Mesa"), std::string::npos) << reference.process.err;
+  EXPECT_NE(reference.process.err.find("llvmpipe"), std::string::npos) << reference.process.err;
+  check_run_alone(program, reference);
+  check_run_alone(program, other);
+  if (!reference.image || !other.image || reference.process.exit_code != 0 || other.process.exit_code != 0)
+    return;
+
+  EXPECT_EQ(comparable_stdout(other.process.out), comparable_stdout(reference.process.out))
+      << "the glGetError lines of " << other.label << " differ from Mesa's";
+  ASSERT_EQ(other.image->width, reference.image->width);
+  ASSERT_EQ(other.image->height, reference.image->height);
+  const Difference d = compare(reference.image.value(), other.image.value());
+  const int64_t total = static_cast<int64_t>(reference.image->width) * reference.image->height;
+  std::cout << program.name << ": " << other.label << " vs mesa: " << d.differing << " of " << total
+            << " pixels differ, " << total - d.within << " by more than " << kTolerance
+            << "/255, largest difference " << d.max << "/255\n";
+  const bool close = static_cast<double>(d.within) >= kMinFractionWithin * static_cast<double>(total);
+  std::string diff_note;
+  if (!close || d.max > kTolerance) {
+    const fs::path diff_path = dir / (std::string(program.name) + "_diff.png");
+    write_png(diff_path, *reference.image, difference_image(*reference.image, *other.image));
+    diff_note = "; difference image " + diff_path.string();
+  }
+  EXPECT_TRUE(close) << other.label << " vs mesa: " << total - d.within << " of " << total
+                     << " pixels differ by more than " << kTolerance << "/255 in some channel (at most "
+                     << std::lround((1.0 - kMinFractionWithin) * 100.0) << " % may); " << d.differing
+                     << " differ at all, the largest channel difference is " << d.max
+                     << "/255, the first pixel beyond the tolerance is (" << d.first_x << ", " << d.first_y
+                     << ") from the top left" << diff_note << "; images in " << dir.string();
+}
+
+TEST(Gles1Conformance, LitSpheres) {
+  check_program({"lit_spheres", {0.05, 0.07, 0.12, 1.0}, true});
+}
+
+TEST(Gles1Conformance, ColorMaterial) {
+  check_program({"color_material", {0.3, 0.3, 0.32, 1.0}, true});
+}
+
+TEST(Gles1Conformance, TexturedQuads) {
+  check_program({"textured_quads", {0.1, 0.1, 0.15, 1.0}, true});
+}
+
+TEST(Gles1Conformance, BlendDepth) {
+  check_program({"blend_depth", {0.15, 0.15, 0.2, 1.0}, true});
+}
+
+TEST(Gles1Conformance, FixedPoint) {
+  check_program({"fixed_point", {0.08, 0.1, 0.09, 1.0}, true});
+}
+
+// The last glClearColor of the errors program, after the calls that must change no state.
+TEST(Gles1Conformance, Errors) {
+  check_program({"errors", {0.6, 0.5, 0.1, 1.0}, false});
+}
+
+}  // namespace
