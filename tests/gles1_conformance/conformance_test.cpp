@@ -410,6 +410,14 @@ TEST(Gles1Conformance, FixedPoint) {
   check_program({"fixed_point", {0.08, 0.1, 0.09, 1.0}, true});
 }
 
+TEST(Gles1Conformance, FogAlphaFlat) {
+  check_program({"fog_alpha_flat", {0.12, 0.14, 0.25, 1.0}, true});
+}
+
+TEST(Gles1Conformance, MultitextureCombine) {
+  check_program({"multitexture_combine", {0.2, 0.2, 0.2, 1.0}, true});
+}
+
 // The last glClearColor of the errors program, after the calls that must change no state.
 TEST(Gles1Conformance, Errors) {
   check_program({"errors", {0.6, 0.5, 0.1, 1.0}, false});
