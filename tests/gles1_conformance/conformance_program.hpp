@@ -5,8 +5,9 @@
 // A program is run as `<program> OUTPUT.pam`:
 //   - stdout: one line per glGetError() it checks, `error after <what>: 0x0500` (four hex digits,
 //     0x0000 for GL_NO_ERROR), lines `extension <name>: yes|no` for the extensions whose presence
-//     changes what the spec says a check must return, and a few `<fact>: yes|no` lines for state a
-//     check must leave unchanged (the test reads them all, conformance_test.cpp);
+//     changes what the spec says a check must return, a few `<fact>: yes|no` lines for state a
+//     check must leave unchanged, and state_queries' `get <what>: <values>` lines (the test reads
+//     them all, conformance_test.cpp);
 //   - stderr: `renderer: <GL_VERSION> | <GL_RENDERER>`, and a message when EGL setup fails;
 //   - exit code 0, 1 when EGL setup or writing the image fails, 2 without exactly one argument;
 //   - OUTPUT.pam: the colour buffer read with glReadPixels(GL_RGBA, GL_UNSIGNED_BYTE), written as a

@@ -4,8 +4,9 @@
 // glGetError lines and their images must agree: identical stdout, and at least 99 % of pixels within
 // 2/255 in every channel, alpha included. Without the gazelight build, the Mesa build is compared
 // with a second run of itself. Either way, every run must make sense on its own: the GL errors the
-// spec requires (the errors program), no error from a valid call, and an image that is not just the
-// clear colour. Both images are written as PNG into build/test-output/gles1-conformance/<test>/.
+// spec requires (the errors program), the state values it gives (state_queries), no error from a
+// valid call, and an image that is not just the clear colour. Both images are written as PNG into
+// build/test-output/gles1-conformance/<test>/.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -244,12 +245,111 @@ std::string spec_errors_output(bool element_index_uint) {
   return out;
 }
 
-/// What the test knows of each program beyond its output: the colour it clears to, and whether it
-/// draws (an image mostly of other colours) or is the errors program (the clear colour only).
+/// What the state_queries program must print by the OpenGL ES 1.1 specification: the initial
+/// values of its state tables, values set and read back (light positions, spot directions and clip
+/// planes in eye coordinates), and its minimum limits. Checked line by line against the spec.
+const char* const kSpecStateQueries = R"spec(error after glClear: 0x0000
+get GL_VERSION starts with "OpenGL ES-CM 1.1": yes
+get GL_VENDOR, GL_RENDERER and GL_EXTENSIONS are strings: yes
+get GL_MAX_LIGHTS: at least 8
+get GL_MAX_CLIP_PLANES: at least 1
+get GL_MAX_TEXTURE_UNITS: at least 2
+get GL_MAX_MODELVIEW_STACK_DEPTH: at least 16
+get GL_MAX_PROJECTION_STACK_DEPTH: at least 2
+get GL_MAX_TEXTURE_STACK_DEPTH: at least 2
+get GL_MAX_TEXTURE_SIZE: at least 64
+get GL_DEPTH_BITS: at least 16
+get GL_RED_BITS: 8
+get GL_GREEN_BITS: 8
+get GL_BLUE_BITS: 8
+get GL_ALPHA_BITS: 8
+get GL_ALIASED_POINT_SIZE_RANGE includes 1: yes
+get GL_ALIASED_LINE_WIDTH_RANGE includes 1: yes
+error after the limits: 0x0000
+get GL_MATRIX_MODE: 0x1700
+get GL_VIEWPORT: 0 0 128 96
+get GL_SCISSOR_BOX: 0 0 128 96
+get GL_DEPTH_RANGE: 0.0000 1.0000
+get GL_MODELVIEW_MATRIX: 1.0000 0.0000 0.0000 0.0000 0.0000 1.0000 0.0000 0.0000 0.0000 0.0000 1.0000 0.0000 0.0000 0.0000 0.0000 1.0000
+get GL_DEPTH_FUNC: 0x0201
+get GL_CULL_FACE_MODE: 0x0405
+get GL_FRONT_FACE: 0x0901
+get GL_SHADE_MODEL: 0x1D01
+get GL_BLEND_SRC: 0x0001
+get GL_BLEND_DST: 0x0000
+get GL_ALPHA_TEST_FUNC: 0x0207
+get GL_FOG_MODE: 0x0800
+get GL_FOG_DENSITY: 1.0000
+get GL_FOG_END: 1.0000
+get GL_LIGHT_MODEL_AMBIENT: 0.2000 0.2000 0.2000 1.0000
+get GL_CURRENT_COLOR: 1.0000 1.0000 1.0000 1.0000
+get GL_CURRENT_NORMAL: 0.0000 0.0000 1.0000
+get GL_CURRENT_TEXTURE_COORDS: 0.0000 0.0000 0.0000 1.0000
+get GL_POINT_SIZE: 1.0000
+get GL_LINE_WIDTH: 1.0000
+get GL_ACTIVE_TEXTURE: 0x84C0
+get GL_CLIENT_ACTIVE_TEXTURE: 0x84C0
+get glIsEnabled GL_DITHER: yes
+get glIsEnabled GL_MULTISAMPLE: yes
+get glIsEnabled GL_DEPTH_TEST: no
+get glIsEnabled GL_LIGHTING: no
+get glIsEnabled GL_VERTEX_ARRAY: no
+get GL_DEPTH_WRITEMASK: yes
+get GL_LIGHT0 GL_DIFFUSE: 1.0000 1.0000 1.0000 1.0000
+get GL_LIGHT1 GL_DIFFUSE: 0.0000 0.0000 0.0000 1.0000
+get GL_LIGHT1 GL_POSITION: 0.0000 0.0000 1.0000 0.0000
+get GL_LIGHT1 GL_SPOT_CUTOFF: 180.0000
+get GL_FRONT GL_AMBIENT: 0.2000 0.2000 0.2000 1.0000
+get GL_BACK GL_DIFFUSE: 0.8000 0.8000 0.8000 1.0000
+get GL_TEXTURE_ENV_MODE: 0x2100
+get GL_TEXTURE_MIN_FILTER: 0x2702
+get GL_TEXTURE_WRAP_T: 0x2901
+error after the initial state: 0x0000
+get GL_COLOR_CLEAR_VALUE after glClearColor(0.1, 0.9, 0.5, 0.25): 0.1000 0.9000 0.5000 0.2500
+get GL_DEPTH_CLEAR_VALUE: 0.2500
+get GL_DEPTH_RANGE after glDepthRangef(0.25, 0.75): 0.2500 0.7500
+get GL_CURRENT_COLOR as fixed point: 32768 16384 65536 49152
+get GL_COLOR_WRITEMASK: 1 0 1 0
+get GL_BLEND_SRC after glBlendFunc: 0x0302
+get GL_BLEND_DST after glBlendFunc: 0x0303
+get glIsEnabled GL_DEPTH_TEST after glEnable: yes
+get glIsEnabled GL_DITHER after glDisable: no
+get GL_POINT_SIZE after glPointSize(3.5): 3.5000
+get GL_FOG_MODE after glFogf: 0x2601
+get GL_ACTIVE_TEXTURE after glActiveTexture(GL_TEXTURE1): 0x84C1
+error after values set and read back: 0x0000
+get GL_MODELVIEW_MATRIX after glTranslatef(1, 2, 3) and glScalef(2, 0.5, 4): 2.0000 0.0000 0.0000 0.0000 0.0000 0.5000 0.0000 0.0000 0.0000 0.0000 4.0000 0.0000 1.0000 2.0000 3.0000 1.0000
+get GL_MODELVIEW_STACK_DEPTH after glPushMatrix: 2
+get GL_LIGHT1 GL_POSITION set at the origin: 1.0000 2.0000 3.0000 1.0000
+get GL_LIGHT1 GL_SPOT_DIRECTION set to (0, -1, 0): 0.0000 -0.5000 0.0000
+get GL_CLIP_PLANE0 set to (1, 0, 0, -1): 0.5000 0.0000 0.0000 -1.5000
+get GL_PROJECTION_MATRIX after glOrthof(0, 128, 0, 96, -1, 1): 0.0156 0.0000 0.0000 0.0000 0.0000 0.0208 0.0000 0.0000 0.0000 0.0000 -1.0000 0.0000 -1.0000 -1.0000 0.0000 1.0000
+error after matrices: 0x0000
+get GL_VERTEX_ARRAY_SIZE: 3
+get GL_VERTEX_ARRAY_TYPE: 0x1402
+get GL_VERTEX_ARRAY_STRIDE: 8
+get GL_VERTEX_ARRAY_POINTER is the pointer given: yes
+get glIsTexture before glBindTexture: no
+get glIsTexture after glBindTexture: yes
+get GL_TEXTURE_BINDING_2D is the name bound: yes
+get GL_TEXTURE_WRAP_S after glTexParameteri: 0x812F
+get GL_TEXTURE_BINDING_2D after glDeleteTextures: 0
+error after arrays and textures: 0x0000
+error after glReadPixels: 0x0000
+)spec";
+
+/// What a program's run is checked against by itself.
+enum class Kind {
+  kDraws,    // no GL error from any call; an image mostly of other colours than the clear colour
+  kErrors,   // spec_errors_output(); the clear colour only
+  kQueries,  // kSpecStateQueries; the clear colour only
+};
+
+/// What the test knows of each program beyond its output.
 struct Program {
   const char* name;
-  std::array<double, 4> clear;  // as given to glClearColor
-  bool draws;
+  std::array<double, 4> clear;  // as given to glClearColor (the last call for kErrors)
+  Kind kind;
 };
 
 /// How many pixels are within one rounding step of `colour` (0..1 per channel) in every channel.
@@ -273,23 +373,26 @@ void check_run_alone(const Program& program, const Run& run) {
   ASSERT_TRUE(run.image.has_value()) << run.image_error;
   const std::vector<std::string> lines = lines_of(run.process.out);
   ASSERT_FALSE(lines.empty()) << "no glGetError lines on stdout";
-  if (program.draws) {
+  const int64_t total = static_cast<int64_t>(run.image->width) * run.image->height;
+  if (program.kind == Kind::kDraws) {
     for (const std::string& line : lines) {
       EXPECT_TRUE(line.rfind("error after ", 0) == 0 && line.ends_with(": 0x0000"))
           << "a valid call raised a GL error, or an unexpected line: " << line;
     }
-    const int64_t total = static_cast<int64_t>(run.image->width) * run.image->height;
     const int64_t drawn = total - pixels_near(*run.image, program.clear, 1);
     EXPECT_GE(static_cast<double>(drawn), kMinFractionDrawn * static_cast<double>(total))
         << "only " << drawn << " of " << total << " pixels differ from the clear colour: nothing drawn?";
-  } else {
+    return;
+  }
+  if (program.kind == Kind::kErrors) {
     const bool element_index_uint =
         run.process.out.find("extension GL_OES_element_index_uint: yes\n") != std::string::npos;
     EXPECT_EQ(run.process.out, spec_errors_output(element_index_uint));
-    const int64_t total = static_cast<int64_t>(run.image->width) * run.image->height;
-    EXPECT_EQ(pixels_near(*run.image, program.clear, 1), total)
-        << "the image is not the last clear colour everywhere (an invalid call changed state?)";
+  } else {
+    EXPECT_EQ(run.process.out, kSpecStateQueries);
   }
+  EXPECT_EQ(pixels_near(*run.image, program.clear, 1), total)
+      << "the image is not the last clear colour everywhere (an invalid call changed state?)";
 }
 
 struct Difference {
@@ -391,36 +494,40 @@ void check_program(const Program& program) {
 }
 
 TEST(Gles1Conformance, LitSpheres) {
-  check_program({"lit_spheres", {0.05, 0.07, 0.12, 1.0}, true});
+  check_program({"lit_spheres", {0.05, 0.07, 0.12, 1.0}, Kind::kDraws});
 }
 
 TEST(Gles1Conformance, ColorMaterial) {
-  check_program({"color_material", {0.3, 0.3, 0.32, 1.0}, true});
+  check_program({"color_material", {0.3, 0.3, 0.32, 1.0}, Kind::kDraws});
 }
 
 TEST(Gles1Conformance, TexturedQuads) {
-  check_program({"textured_quads", {0.1, 0.1, 0.15, 1.0}, true});
+  check_program({"textured_quads", {0.1, 0.1, 0.15, 1.0}, Kind::kDraws});
 }
 
 TEST(Gles1Conformance, BlendDepth) {
-  check_program({"blend_depth", {0.15, 0.15, 0.2, 1.0}, true});
+  check_program({"blend_depth", {0.15, 0.15, 0.2, 1.0}, Kind::kDraws});
 }
 
 TEST(Gles1Conformance, FixedPoint) {
-  check_program({"fixed_point", {0.08, 0.1, 0.09, 1.0}, true});
+  check_program({"fixed_point", {0.08, 0.1, 0.09, 1.0}, Kind::kDraws});
 }
 
 TEST(Gles1Conformance, FogAlphaFlat) {
-  check_program({"fog_alpha_flat", {0.12, 0.14, 0.25, 1.0}, true});
+  check_program({"fog_alpha_flat", {0.12, 0.14, 0.25, 1.0}, Kind::kDraws});
 }
 
 TEST(Gles1Conformance, MultitextureCombine) {
-  check_program({"multitexture_combine", {0.2, 0.2, 0.2, 1.0}, true});
+  check_program({"multitexture_combine", {0.2, 0.2, 0.2, 1.0}, Kind::kDraws});
+}
+
+TEST(Gles1Conformance, StateQueries) {
+  check_program({"state_queries", {0.25, 0.3, 0.35, 1.0}, Kind::kQueries});
 }
 
 // The last glClearColor of the errors program, after the calls that must change no state.
 TEST(Gles1Conformance, Errors) {
-  check_program({"errors", {0.6, 0.5, 0.1, 1.0}, false});
+  check_program({"errors", {0.6, 0.5, 0.1, 1.0}, Kind::kErrors});
 }
 
 }  // namespace
