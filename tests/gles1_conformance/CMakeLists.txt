@@ -45,7 +45,7 @@ foreach(library ${GAZELIGHT_MESA_GLESV1_CM_LIBRARY} ${GAZELIGHT_MESA_EGL_LIBRARY
 endforeach()
 
 set(gles1_programs lit_spheres color_material textured_quads blend_depth fixed_point errors fog_alpha_flat
-                   multitexture_combine state_queries)
+                   multitexture_combine state_queries points_lines)
 
 if(TARGET gazelight::gles1)
   if(NOT TARGET gazelight::egl)

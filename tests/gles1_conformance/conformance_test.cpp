@@ -3,10 +3,11 @@
 // built, against it (<name>_gazelight). Both run as separate processes; their exit codes, their
 // glGetError lines and their images must agree: identical stdout, and at least 99 % of pixels within
 // 2/255 in every channel, alpha included. Without the gazelight build, the Mesa build is compared
-// with a second run of itself. Either way, every run must make sense on its own: the GL errors the
-// spec requires (the errors program), the state values it gives (state_queries), no error from a
-// valid call, and an image that is not just the clear colour. Both images are written as PNG into
-// build/test-output/gles1-conformance/<test>/.
+// with a second run of itself. Mesa's softpipe rasterizer must pass the same comparison, as a
+// calibration of the programs (check_program()). Every run must also make sense on its own: the GL
+// errors the spec requires (the errors program), the state values it gives (state_queries), no
+// error from a valid call, and an image that is not just the clear colour. The images are written
+// as PNG into build/test-output/gles1-conformance/<test>/.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -97,11 +98,13 @@ std::optional<Image> read_pam(const fs::path& path, std::string& error) {
 /// to render without a window system: EGL's surfaceless platform (EGL_PLATFORM; without it Mesa
 /// 22.3 tries X11 and eglInitialize fails with EGL_NOT_INITIALIZED), the software rasterizer
 /// llvmpipe even where a GPU render node exists (LIBGL_ALWAYS_SOFTWARE), and no shader cache
-/// written into the home directory. The sanitizer build's options are passed on, with leak checks
+/// written into the home directory; `extra_environment` ("NAME=value ...") after that. The
+/// sanitizer build's options are passed on, with leak checks
 /// off for Mesa's programs: Mesa 22.3 leaves allocations of its DRI driver at exit, which
 /// LeakSanitizer reports from "<unknown module>" (the driver is unloaded by then), so no
 /// suppression by library name can match them.
-Run run_program(const fs::path& program, const std::string& label, const fs::path& dir, bool check_leaks) {
+Run run_program(const fs::path& program, const std::string& label, const fs::path& dir,
+                const std::string& extra_environment, bool check_leaks) {
   std::string command =
       "env -i PATH=/usr/bin:/bin EGL_PLATFORM=surfaceless LIBGL_ALWAYS_SOFTWARE=1 "
       "MESA_SHADER_CACHE_DISABLE=true";
@@ -112,6 +115,7 @@ Run run_program(const fs::path& program, const std::string& label, const fs::pat
       value += value.empty() ? "detect_leaks=0" : ":detect_leaks=0";
     if (!value.empty()) command += std::string(" ") + name + "=" + shell_quoted(value);
   }
+  if (!extra_environment.empty()) command += " " + extra_environment;
   const fs::path image_path = dir / (label + ".pam");
   fs::remove(image_path);
   command += " " + shell_quoted(program.string()) + " " + shell_quoted(image_path.string());
@@ -450,25 +454,12 @@ fs::path program_path(const std::string& name, const char* variant) {
   return fs::path(GLES1_CONFORMANCE_BIN_DIR) / (name + "_" + variant);
 }
 
-void check_program(const Program& program) {
-  const fs::path dir = gazelight::test::per_test_dir("gles1-conformance");
-  const Run reference = run_program(program_path(program.name, "mesa"), "mesa", dir, false);
-  const Run other = GLES1_CONFORMANCE_HAVE_GAZELIGHT
-                        ? run_program(program_path(program.name, "gazelight"), "gazelight", dir, true)
-                        : run_program(program_path(program.name, "mesa"), "mesa-again", dir, false);
-  for (const Run* run : {&reference, &other}) {
-    if (run->image)
-      write_png(dir / (std::string(program.name) + "_" + run->label + ".png"), *run->image, run->image->rgba);
-  }
-  // The reference must be Mesa's software rasterizer, not a GPU driver or a library of the same
-  // name from the build tree.
-  EXPECT_NE(reference.process.err.find("Mesa"), std::string::npos) << reference.process.err;
-  EXPECT_NE(reference.process.err.find("llvmpipe"), std::string::npos) << reference.process.err;
-  check_run_alone(program, reference);
-  check_run_alone(program, other);
+/// Asserts that `other` agrees with the Mesa reference: the same stdout (but for what depends on
+/// extensions) and the same image within the tolerance.
+void expect_agreement(const Program& program, const Run& reference, const Run& other, const fs::path& dir) {
+  SCOPED_TRACE(other.label + " vs mesa");
   if (!reference.image || !other.image || reference.process.exit_code != 0 || other.process.exit_code != 0)
-    return;
-
+    return;  // reported by check_run_alone()
   EXPECT_EQ(comparable_stdout(other.process.out), comparable_stdout(reference.process.out))
       << "the glGetError lines of " << other.label << " differ from Mesa's";
   ASSERT_EQ(other.image->width, reference.image->width);
@@ -481,7 +472,7 @@ void check_program(const Program& program) {
   const bool close = static_cast<double>(d.within) >= kMinFractionWithin * static_cast<double>(total);
   std::string diff_note;
   if (!close || d.max > kTolerance) {
-    const fs::path diff_path = dir / (std::string(program.name) + "_diff.png");
+    const fs::path diff_path = dir / (std::string(program.name) + "_" + other.label + "_diff.png");
     write_png(diff_path, *reference.image, difference_image(*reference.image, *other.image));
     diff_note = "; difference image " + diff_path.string();
   }
@@ -491,6 +482,33 @@ void check_program(const Program& program) {
                      << " differ at all, the largest channel difference is " << d.max
                      << "/255, the first pixel beyond the tolerance is (" << d.first_x << ", " << d.first_y
                      << ") from the top left" << diff_note << "; images in " << dir.string();
+}
+
+/// Runs the program's Mesa build (llvmpipe, the reference), its gazelight build or else the Mesa
+/// build again, and the Mesa build on softpipe, Mesa's other software rasterizer. Softpipe is a
+/// calibration: an independent implementation that must pass the same comparison, which keeps the
+/// programs clear of what rasterizers may legitimately do differently (llvmpipe and softpipe
+/// differ by more than 2/255 on at most 4 of a program's 12,288 pixels in Mesa 22.3).
+void check_program(const Program& program) {
+  const fs::path dir = gazelight::test::per_test_dir("gles1-conformance");
+  const fs::path mesa_program = program_path(program.name, "mesa");
+  const Run reference = run_program(mesa_program, "mesa", dir, "", false);
+  const Run other = GLES1_CONFORMANCE_HAVE_GAZELIGHT
+                        ? run_program(program_path(program.name, "gazelight"), "gazelight", dir, "", true)
+                        : run_program(mesa_program, "mesa-again", dir, "", false);
+  const Run softpipe = run_program(mesa_program, "softpipe", dir, "GALLIUM_DRIVER=softpipe", false);
+  for (const Run* run : {&reference, &other, &softpipe}) {
+    if (run->image)
+      write_png(dir / (std::string(program.name) + "_" + run->label + ".png"), *run->image, run->image->rgba);
+  }
+  // The reference must be Mesa's llvmpipe, not a GPU driver or a library of the same name from the
+  // build tree; the calibration must be softpipe.
+  EXPECT_NE(reference.process.err.find("Mesa"), std::string::npos) << reference.process.err;
+  EXPECT_NE(reference.process.err.find("llvmpipe"), std::string::npos) << reference.process.err;
+  EXPECT_NE(softpipe.process.err.find("softpipe"), std::string::npos) << softpipe.process.err;
+  for (const Run* run : {&reference, &other, &softpipe}) check_run_alone(program, *run);
+  expect_agreement(program, reference, other, dir);
+  expect_agreement(program, reference, softpipe, dir);
 }
 
 TEST(Gles1Conformance, LitSpheres) {
@@ -519,6 +537,10 @@ TEST(Gles1Conformance, FogAlphaFlat) {
 
 TEST(Gles1Conformance, MultitextureCombine) {
   check_program({"multitexture_combine", {0.2, 0.2, 0.2, 1.0}, Kind::kDraws});
+}
+
+TEST(Gles1Conformance, PointsLines) {
+  check_program({"points_lines", {0.05, 0.05, 0.08, 1.0}, Kind::kDraws});
 }
 
 TEST(Gles1Conformance, StateQueries) {
