@@ -26,7 +26,7 @@ find_path(GAZELIGHT_MESA_GLES_INCLUDE_DIR NAMES GLES/gl.h EGL/egl.h PATHS /usr/i
 set(gles1_missing "")
 foreach(var GAZELIGHT_MESA_GLESV1_CM_LIBRARY GAZELIGHT_MESA_EGL_LIBRARY GAZELIGHT_MESA_EGL_VENDOR_LIBRARY
             GAZELIGHT_MESA_SWRAST_DRIVER GAZELIGHT_MESA_GLES_INCLUDE_DIR)
-  if(NOT ${var})
+  if(NOT ${var} OR NOT EXISTS "${${var}}")  # also a cached path whose package was removed since
     list(APPEND gles1_missing ${var})
   endif()
 endforeach()
