@@ -3,6 +3,12 @@
 // and a uniform glScalef with GL_NORMALIZE off, where the spec lights with the lengthened normals as
 // they are. Also two-sided lighting on a sphere with its front half cut away by culling, so the
 // inside shows back faces lit with the back material.
+//
+// No lit vertex colour reaches 1 in any channel: emission, ambient, diffuse and specular terms of
+// every vertex sum to at most 0.88 (computed from the light, the colours and the geometry below).
+// The spec clamps each lit vertex colour before interpolation (section 2.12.6); Mesa interpolates
+// it unclamped and clamps per fragment, so a saturated vertex would make the two differ along the
+// edge of every saturated region rather than test the lighting.
 #include "conformance_program.hpp"
 
 #include <vector>
@@ -16,9 +22,9 @@ std::vector<GLubyte> vertex_colours(const conformance::Sphere& sphere) {
     const GLfloat x = sphere.positions[i];
     const GLfloat y = sphere.positions[i + 1];
     const GLfloat z = sphere.positions[i + 2];
-    colours.push_back(static_cast<GLubyte>(std::lround(127.5 + 120.0 * x)));
-    colours.push_back(static_cast<GLubyte>(std::lround(127.5 + 120.0 * y)));
-    colours.push_back(static_cast<GLubyte>(std::lround(127.5 - 120.0 * z * 0.5 - 60.0 * x)));
+    colours.push_back(static_cast<GLubyte>(std::lround(120.0 + 100.0 * x)));
+    colours.push_back(static_cast<GLubyte>(std::lround(120.0 + 100.0 * y)));
+    colours.push_back(static_cast<GLubyte>(std::lround(120.0 - 100.0 * z * 0.5 - 50.0 * x)));
     colours.push_back(255);
   }
   return colours;
@@ -42,14 +48,14 @@ void draw() {
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT0);
   const GLfloat light_position[] = {0.35f, 0.55f, 0.76f, 0.0f};
-  const GLfloat light_diffuse[] = {0.85f, 0.85f, 0.85f, 1.0f};
-  const GLfloat light_ambient[] = {0.2f, 0.2f, 0.2f, 1.0f};
-  const GLfloat light_specular[] = {0.6f, 0.6f, 0.6f, 1.0f};
+  const GLfloat light_diffuse[] = {0.65f, 0.65f, 0.65f, 1.0f};
+  const GLfloat light_ambient[] = {0.1f, 0.1f, 0.1f, 1.0f};
+  const GLfloat light_specular[] = {0.5f, 0.5f, 0.5f, 1.0f};
   glLightfv(GL_LIGHT0, GL_POSITION, light_position);
   glLightfv(GL_LIGHT0, GL_DIFFUSE, light_diffuse);
   glLightfv(GL_LIGHT0, GL_AMBIENT, light_ambient);
   glLightfv(GL_LIGHT0, GL_SPECULAR, light_specular);
-  const GLfloat material_specular[] = {0.4f, 0.4f, 0.4f, 1.0f};
+  const GLfloat material_specular[] = {0.3f, 0.3f, 0.3f, 1.0f};
   glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, material_specular);
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0f);
   conformance::check_error("light and material");
@@ -76,20 +82,24 @@ void draw() {
   glPopMatrix();
   conformance::check_error("ellipsoid with GL_NORMALIZE");
 
-  // Upper right: the same sphere scaled by 0.6 with no normalization. Normals transform by the
-  // inverse transpose, so they are 1/0.6 long in eye space and the sphere comes out brighter, its
-  // highlight wider and saturated, than a unit-normal sphere.
+  // Upper right: the same sphere scaled by 0.75 with no normalization. Normals transform by the
+  // inverse transpose, so they are 1/0.75 long in eye space and the sphere comes out brighter than
+  // a unit-normal sphere. It has no specular term: (n · h)^shininess of so long a normal exceeds 1
+  // by far, and the colour would saturate.
+  const GLfloat no_specular[] = {0.0f, 0.0f, 0.0f, 1.0f};
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, no_specular);
   glPushMatrix();
   glTranslatef(1.35f, 0.72f, 0.0f);
-  glScalef(0.6f, 0.6f, 0.6f);
+  glScalef(0.75f, 0.75f, 0.75f);
   glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_SHORT, sphere.indices.data());
   glPopMatrix();
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, material_specular);
   conformance::check_error("scaled sphere without GL_NORMALIZE");
 
   // Lower left: a fixed colour per vertex with glColor4f while the colour array is off: the
   // current colour feeds COLOR_MATERIAL too.
   glDisableClientState(GL_COLOR_ARRAY);
-  glColor4f(0.9f, 0.35f, 0.3f, 1.0f);
+  glColor4f(0.75f, 0.3f, 0.25f, 1.0f);
   glPushMatrix();
   glTranslatef(-1.3f, -0.85f, 0.0f);
   glScalef(0.7f, 0.7f, 0.7f);
@@ -103,9 +113,9 @@ void draw() {
   // shows; its back faces are lit with the reversed normal and the back material. COLOR_MATERIAL
   // sets both faces' ambient and diffuse, so it is turned off for this one.
   glDisable(GL_COLOR_MATERIAL);
-  const GLfloat front_diffuse[] = {0.9f, 0.9f, 0.2f, 1.0f};
-  const GLfloat back_ambient[] = {0.1f, 0.25f, 0.1f, 1.0f};
-  const GLfloat back_diffuse[] = {0.2f, 0.95f, 0.4f, 1.0f};
+  const GLfloat front_diffuse[] = {0.7f, 0.7f, 0.15f, 1.0f};
+  const GLfloat back_ambient[] = {0.08f, 0.2f, 0.08f, 1.0f};
+  const GLfloat back_diffuse[] = {0.15f, 0.75f, 0.3f, 1.0f};
   glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, back_ambient);
   glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, back_diffuse);
   glLightModelf(GL_LIGHT_MODEL_TWO_SIDE, 1.0f);

@@ -3,6 +3,12 @@
 // glTranslatex, glRotatex, glScalex, glLightxv, glLightx, glLightModelxv, glMaterialxv,
 // glMaterialx, glColor4x, glNormal3x, GL_FIXED position, normal and colour arrays, GL_SHORT positions
 // with GL_BYTE normals, and GL_BYTE positions.
+//
+// No lit vertex colour reaches 1 in any channel: emission, ambient, diffuse and specular terms of
+// every vertex sum to at most 0.92 (computed from the lights, materials and geometry below). The
+// spec clamps each lit vertex colour before interpolation (section 2.12.6); Mesa interpolates it
+// unclamped and clamps per fragment, so a saturated vertex would make the two differ along the
+// edge of every saturated region rather than test the lighting.
 #include "conformance_program.hpp"
 
 #include <vector>
@@ -66,7 +72,7 @@ void draw() {
   glEnable(GL_LIGHT2);
   light(GL_LIGHT2, GL_POSITION, 1.5, 2.5, -4.0, 1.0);
   light(GL_LIGHT2, GL_SPOT_DIRECTION, -0.3, -1.0, -0.4, 0.0);  // the fourth value is not read
-  light(GL_LIGHT2, GL_DIFFUSE, 0.9, 0.5, 0.2, 1.0);
+  light(GL_LIGHT2, GL_DIFFUSE, 0.6, 0.35, 0.15, 1.0);
   glLightx(GL_LIGHT2, GL_SPOT_CUTOFF, to_fixed(28.0));
   glLightx(GL_LIGHT2, GL_SPOT_EXPONENT, to_fixed(4.0));
   conformance::check_error("glLightModelxv, glLightxv and glLightx");
@@ -79,9 +85,9 @@ void draw() {
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_FIXED, 0, positions.data());
   glNormalPointer(GL_FIXED, 0, normals.data());
-  material(GL_AMBIENT, 0.25, 0.15, 0.15, 1.0);
-  material(GL_DIFFUSE, 0.85, 0.3, 0.3, 1.0);
-  material(GL_SPECULAR, 0.9, 0.9, 0.9, 1.0);
+  material(GL_AMBIENT, 0.18, 0.1, 0.1, 1.0);
+  material(GL_DIFFUSE, 0.6, 0.22, 0.22, 1.0);
+  material(GL_SPECULAR, 0.45, 0.45, 0.45, 1.0);
   material(GL_EMISSION, 0.05, 0.0, 0.02, 1.0);
   glMaterialx(GL_FRONT_AND_BACK, GL_SHININESS, to_fixed(40.0));
   glPushMatrix();
@@ -95,14 +101,14 @@ void draw() {
   // array, GL_NORMALIZE for the non-uniform scale.
   std::vector<GLfixed> colours;
   for (size_t i = 0; i < sphere.positions.size(); i += 3) {
-    colours.insert(colours.end(), {to_fixed(0.55 + 0.4 * sphere.positions[i + 1]), to_fixed(0.75),
-                                   to_fixed(0.5 - 0.4 * sphere.positions[i]), to_fixed(1.0)});
+    colours.insert(colours.end(), {to_fixed(0.4 + 0.24 * sphere.positions[i + 1]), to_fixed(0.5),
+                                   to_fixed(0.36 - 0.26 * sphere.positions[i]), to_fixed(1.0)});
   }
   glEnableClientState(GL_COLOR_ARRAY);
   glColorPointer(4, GL_FIXED, 0, colours.data());
   glEnable(GL_COLOR_MATERIAL);
   glEnable(GL_NORMALIZE);
-  material(GL_SPECULAR, 0.3, 0.3, 0.3, 1.0);
+  material(GL_SPECULAR, 0.2, 0.2, 0.2, 1.0);
   glMaterialx(GL_FRONT_AND_BACK, GL_SHININESS, to_fixed(12.0));
   // Column-major: x scaled by 0.8, y by 1.1, z by 0.9, then moved by (1.2, 0.15, -0.3).
   const GLfixed scale_move[16] = {to_fixed(0.8),
@@ -146,14 +152,15 @@ void draw() {
   glPopMatrix();
   conformance::check_error("GL_SHORT positions and GL_BYTE normals");
 
-  // A constant normal from glNormal3x (the normal array off) on a GL_BYTE triangle.
+  // A constant normal from glNormal3x (the normal array off) on a GL_BYTE triangle, scaled in x and
+  // y only, so that the normal stays unit length with GL_NORMALIZE off.
   glDisableClientState(GL_NORMAL_ARRAY);
   glNormal3x(0, 0, to_fixed(1.0));
   material(GL_DIFFUSE, 0.2, 0.8, 0.4, 1.0);
   const GLbyte triangle_positions[] = {-1, 1, 0, 1, 1, 0, 0, 3, 0};
   glPushMatrix();
   glTranslatex(to_fixed(0.05), to_fixed(-0.2), to_fixed(0.6));
-  glScalex(to_fixed(0.45), to_fixed(0.45), to_fixed(0.45));
+  glScalex(to_fixed(0.45), to_fixed(0.45), to_fixed(1.0));
   glVertexPointer(3, GL_BYTE, 0, triangle_positions);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glPopMatrix();

@@ -2,6 +2,12 @@
 // directional light, a positional light with constant, linear and quadratic attenuation, a spot
 // light, the light model ambient, materials with specular highlights, shininess and emission, and
 // the depth test where the spheres overlap. Per-vertex (Gouraud) lighting, as the spec has it.
+//
+// No lit vertex colour reaches 1 in any channel: emission, ambient, diffuse and specular terms of
+// every vertex sum to at most 0.89 (computed from the lights, materials and geometry below). The
+// spec clamps each lit vertex colour before interpolation (section 2.12.6); Mesa interpolates it
+// unclamped and clamps per fragment, so a saturated vertex would make the two differ along the
+// edge of every saturated region rather than test the lighting.
 #include "conformance_program.hpp"
 
 namespace {
@@ -55,8 +61,8 @@ void draw() {
   // LIGHT1: a reddish point light to the right, attenuated.
   glEnable(GL_LIGHT1);
   const GLfloat light1_position[] = {2.6f, -0.4f, -3.2f, 1.0f};
-  const GLfloat light1_diffuse[] = {1.0f, 0.35f, 0.25f, 1.0f};
-  const GLfloat light1_specular[] = {1.0f, 0.6f, 0.5f, 1.0f};
+  const GLfloat light1_diffuse[] = {0.75f, 0.28f, 0.2f, 1.0f};
+  const GLfloat light1_specular[] = {0.7f, 0.42f, 0.35f, 1.0f};
   glLightfv(GL_LIGHT1, GL_POSITION, light1_position);
   glLightfv(GL_LIGHT1, GL_DIFFUSE, light1_diffuse);
   glLightfv(GL_LIGHT1, GL_SPECULAR, light1_specular);
@@ -94,9 +100,9 @@ void draw() {
   glPushMatrix();
   glTranslatef(-1.25f, 0.15f, 0.3f);
   glRotatef(35.0f, 0.3f, 1.0f, 0.2f);
-  const GLfloat blue_ambient[] = {0.15f, 0.2f, 0.45f, 1.0f};
-  const GLfloat blue_diffuse[] = {0.25f, 0.35f, 0.85f, 1.0f};
-  const GLfloat blue_specular[] = {0.5f, 0.5f, 0.5f, 1.0f};
+  const GLfloat blue_ambient[] = {0.12f, 0.16f, 0.34f, 1.0f};
+  const GLfloat blue_diffuse[] = {0.22f, 0.3f, 0.62f, 1.0f};
+  const GLfloat blue_specular[] = {0.3f, 0.3f, 0.3f, 1.0f};
   const GLfloat no_emission[] = {0.0f, 0.0f, 0.0f, 1.0f};
   set_material(blue_ambient, blue_diffuse, blue_specular, no_emission, 12.0f);
   glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_SHORT, sphere.indices.data());
@@ -108,9 +114,9 @@ void draw() {
   glTranslatef(0.05f, -0.05f, 0.9f);
   glScalef(0.8f, 0.8f, 0.8f);
   glEnable(GL_RESCALE_NORMAL);  // the uniform scale would otherwise shorten the normals
-  const GLfloat white_ambient[] = {0.2f, 0.2f, 0.2f, 1.0f};
-  const GLfloat white_diffuse[] = {0.75f, 0.75f, 0.72f, 1.0f};
-  const GLfloat white_specular[] = {1.0f, 1.0f, 1.0f, 1.0f};
+  const GLfloat white_ambient[] = {0.15f, 0.15f, 0.15f, 1.0f};
+  const GLfloat white_diffuse[] = {0.55f, 0.55f, 0.52f, 1.0f};
+  const GLfloat white_specular[] = {0.5f, 0.5f, 0.5f, 1.0f};
   set_material(white_ambient, white_diffuse, white_specular, no_emission, 64.0f);
   glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_SHORT, sphere.indices.data());
   glDisable(GL_RESCALE_NORMAL);
@@ -121,10 +127,10 @@ void draw() {
   glPushMatrix();
   glTranslatef(1.3f, 0.3f, -0.4f);
   glRotatef(-50.0f, 0.0f, 1.0f, 0.0f);
-  const GLfloat warm_ambient[] = {0.3f, 0.2f, 0.1f, 1.0f};
-  const GLfloat warm_diffuse[] = {0.8f, 0.55f, 0.2f, 1.0f};
-  const GLfloat warm_specular[] = {0.6f, 0.5f, 0.3f, 1.0f};
-  const GLfloat warm_emission[] = {0.12f, 0.04f, 0.0f, 1.0f};
+  const GLfloat warm_ambient[] = {0.22f, 0.15f, 0.08f, 1.0f};
+  const GLfloat warm_diffuse[] = {0.55f, 0.4f, 0.15f, 1.0f};
+  const GLfloat warm_specular[] = {0.35f, 0.3f, 0.2f, 1.0f};
+  const GLfloat warm_emission[] = {0.08f, 0.03f, 0.0f, 1.0f};
   set_material(warm_ambient, warm_diffuse, warm_specular, warm_emission, 24.0f);
   glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_SHORT, sphere.indices.data());
   glPopMatrix();
