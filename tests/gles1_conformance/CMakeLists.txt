@@ -2,7 +2,9 @@
 # GLES 1.1 C API (conformance_program.hpp), each built twice: <name>_mesa against Mesa's system
 # libraries, the reference, and <name>_gazelight against gazelight's own (the targets
 # gazelight::gles1 and gazelight::egl, built before tests/). conformance_test runs both and compares
-# their glGetError lines and images; until the gazelight libraries exist it runs the Mesa build twice.
+# their glGetError lines and images (where gazelight refuses a call by design, with the error it
+# gives and with Mesa's image without that call); until the gazelight libraries exist it runs the
+# Mesa build twice.
 if(CMAKE_CROSSCOMPILING)
   message(STATUS "gazelight: GLES 1.1 conformance tests (label gles1) off in this cross build: Mesa's "
                  "llvmpipe under qemu-user is too slow; the x86 build runs them")
@@ -45,7 +47,7 @@ foreach(library ${GAZELIGHT_MESA_GLESV1_CM_LIBRARY} ${GAZELIGHT_MESA_EGL_LIBRARY
 endforeach()
 
 set(gles1_programs lit_spheres color_material textured_quads blend_depth fixed_point errors fog_alpha_flat
-                   multitexture_combine state_queries points_lines)
+                   multitexture_combine state_queries points_lines refused_features mipmaps)
 
 if(TARGET gazelight::gles1)
   if(NOT TARGET gazelight::egl)

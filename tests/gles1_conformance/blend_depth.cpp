@@ -1,9 +1,10 @@
 // Per-fragment operations in pixel coordinates (glOrthof): glClearColor and glClearDepthf, a clear
 // limited by glScissor, glDepthFunc GL_LESS, GL_LEQUAL and GL_ALWAYS, glDepthMask, face culling
 // with glCullFace and glFrontFace, blending with GL_SRC_ALPHA / GL_ONE_MINUS_SRC_ALPHA, GL_ONE /
-// GL_ONE and GL_ZERO / GL_SRC_COLOR (the alpha channel is read back too), glColorMask, and a draw
-// clipped by the scissor box. Quads are flat in z, so equal depths are equal exactly; corners sit a
-// quarter pixel off the pixel grid.
+// GL_ONE and GL_ONE / GL_ZERO (the alpha channel is read back too), alpha blending of a colour per
+// vertex over a destination alpha below 1, and a draw clipped by the scissor box. Quads are flat in
+// z, so equal depths are equal exactly; corners sit a quarter pixel off the pixel grid. (The other
+// blend functions and a partial glColorMask are in refused_features.)
 #include "conformance_program.hpp"
 
 namespace {
@@ -107,18 +108,24 @@ void draw() {
   quad(44.25f, 74.25f, 64.25f, 90.25f, 0.0f);
   quad(54.25f, 78.25f, 76.25f, 86.25f, 0.0f);
   conformance::check_error("GL_ONE GL_ONE");
-  glBlendFunc(GL_ZERO, GL_SRC_COLOR);
+  // GL_ONE / GL_ZERO with blending on replaces, alpha included.
+  glBlendFunc(GL_ONE, GL_ZERO);
   glColor4f(0.5f, 1.0f, 0.25f, 0.8f);
   quad(36.25f, 64.75f, 58.25f, 94.25f, 0.0f);  // over both blended groups and the background
-  glDisable(GL_BLEND);
-  conformance::check_error("GL_ZERO GL_SRC_COLOR");
+  conformance::check_error("GL_ONE GL_ZERO");
 
-  // glColorMask: only green and alpha written.
-  glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE);
-  glColor4f(1.0f, 0.75f, 1.0f, 0.3f);
-  quad(88.25f, 56.25f, 100.25f, 88.25f, 0.0f);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  conformance::check_error("glColorMask");
+  // Alpha falling along the quad, blended over the scissored box, whose alpha is 0.5 (1 under the
+  // green band): the destination alpha becomes As² + Ad (1 - As).
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  const GLfloat ramp[] = {88.25f, 56.25f, 100.25f, 56.25f, 88.25f, 88.25f, 100.25f, 88.25f};
+  const GLubyte ramp_colours[] = {255, 190, 40, 255, 255, 190, 40, 255, 60, 230, 255, 30, 60, 230, 255, 30};
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(2, GL_FLOAT, 0, ramp);
+  glColorPointer(4, GL_UNSIGNED_BYTE, 0, ramp_colours);
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisable(GL_BLEND);
+  conformance::check_error("GL_SRC_ALPHA GL_ONE_MINUS_SRC_ALPHA of a colour array over alpha 0.5");
 
   // A quad larger than the scissor box, drawn inside it only.
   glEnable(GL_SCISSOR_TEST);

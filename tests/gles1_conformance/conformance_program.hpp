@@ -10,6 +10,9 @@
 //     them all, conformance_test.cpp);
 //   - stderr: `renderer: <GL_VERSION> | <GL_RENDERER>`, and a message when EGL setup fails;
 //   - exit code 0, 1 when EGL setup or writing the image fails, 2 without exactly one argument;
+//   - with GLES1_CONFORMANCE_WITHOUT_REFUSED=1 in the environment, the calls a program makes
+//     through refused() are left out (their error lines are still printed): Mesa run so draws what
+//     gazelight must draw, since gazelight refuses those calls and a refused call changes nothing;
 //   - OUTPUT.pam: the colour buffer read with glReadPixels(GL_RGBA, GL_UNSIGNED_BYTE), written as a
 //     netpbm PAM file: the header "P7\nWIDTH w\nHEIGHT h\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\n
 //     ENDHDR\n", then w × h × 4 bytes, R G B A per pixel, rows top to bottom (the reverse of GL's
@@ -22,6 +25,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <numbers>
 #include <vector>
@@ -107,6 +111,21 @@ inline bool setup(Context& c, int width = kWidth, int height = kHeight) {
 /// Prints `error after <what>: 0x....` with what glGetError() returns now.
 inline void check_error(const char* what) {
   std::printf("error after %s: 0x%04X\n", what, static_cast<unsigned>(glGetError()));
+}
+
+/// Whether this run leaves out the calls made through refused() (GLES1_CONFORMANCE_WITHOUT_REFUSED=1).
+inline bool without_refused() {
+  const char* value = std::getenv("GLES1_CONFORMANCE_WITHOUT_REFUSED");
+  return value != nullptr && std::strcmp(value, "1") == 0;
+}
+
+/// Makes `call`, valid OpenGL ES 1.1 that gazelight refuses (docs/gles1.md, "What is implemented"),
+/// unless without_refused(); then prints `error after <what>: ...` either way. Mesa must print
+/// 0x0000; the test holds gazelight to the error it lists for the call.
+template <typename Call>
+void refused(const char* what, Call call) {
+  if (!without_refused()) call();
+  check_error(what);
 }
 
 /// Whether GL_EXTENSIONS lists `name` as a whole word.

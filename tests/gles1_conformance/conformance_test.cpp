@@ -6,8 +6,15 @@
 // with a second run of itself. Mesa's softpipe rasterizer must pass the same comparison, as a
 // calibration of the programs (check_program()). Every run must also make sense on its own: the GL
 // errors the spec requires (the errors program), the state values it gives (state_queries), no
-// error from a valid call, and an image that is not just the clear colour. The images are written
-// as PNG into build/test-output/gles1-conformance/<test>/.
+// error from a valid call, and an image that is not just the clear colour.
+//
+// What gazelight refuses by design (docs/gles1.md, "What is implemented") is held to exactly that
+// (Kind): each refused call's error line is listed with the error gazelight gives, next to Mesa's
+// GL_NO_ERROR, and gazelight's image must be Mesa's without the refused calls; points and lines are
+// accepted and not drawn; the state queries that differ by design are listed with the reason. What
+// gazelight does differently and does not document is listed as a known bug, held to what it does,
+// so that a change shows. The images are written as PNG into
+// build/test-output/gles1-conformance/<test>/.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -251,7 +258,8 @@ std::string spec_errors_output(bool element_index_uint) {
 
 /// What the state_queries program must print by the OpenGL ES 1.1 specification: the initial
 /// values of its state tables, values set and read back (light positions, spot directions and clip
-/// planes in eye coordinates), and its minimum limits. Checked line by line against the spec.
+/// planes in eye coordinates, and the state of what gazelight refuses to enable), and its minimum
+/// limits. Checked line by line against the spec.
 const char* const kSpecStateQueries = R"spec(error after glClear: 0x0000
 get GL_VERSION starts with "OpenGL ES-CM 1.1": yes
 get GL_VENDOR, GL_RENDERER and GL_EXTENSIONS are strings: yes
@@ -313,6 +321,7 @@ get GL_COLOR_CLEAR_VALUE after glClearColor(0.1, 0.9, 0.5, 0.25): 0.1000 0.9000 
 get GL_DEPTH_CLEAR_VALUE: 0.2500
 get GL_DEPTH_RANGE after glDepthRangef(0.25, 0.75): 0.2500 0.7500
 get GL_CURRENT_COLOR as fixed point: 32768 16384 65536 49152
+error after glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE): 0x0000
 get GL_COLOR_WRITEMASK: 1 0 1 0
 get GL_BLEND_SRC after glBlendFunc: 0x0302
 get GL_BLEND_DST after glBlendFunc: 0x0303
@@ -320,6 +329,7 @@ get glIsEnabled GL_DEPTH_TEST after glEnable: yes
 get glIsEnabled GL_DITHER after glDisable: no
 get GL_POINT_SIZE after glPointSize(3.5): 3.5000
 get GL_FOG_MODE after glFogf: 0x2601
+error after glActiveTexture(GL_TEXTURE1): 0x0000
 get GL_ACTIVE_TEXTURE after glActiveTexture(GL_TEXTURE1): 0x84C1
 error after values set and read back: 0x0000
 get GL_MODELVIEW_MATRIX after glTranslatef(1, 2, 3) and glScalef(2, 0.5, 4): 2.0000 0.0000 0.0000 0.0000 0.0000 0.5000 0.0000 0.0000 0.0000 0.0000 4.0000 0.0000 1.0000 2.0000 3.0000 1.0000
@@ -339,14 +349,108 @@ get GL_TEXTURE_BINDING_2D is the name bound: yes
 get GL_TEXTURE_WRAP_S after glTexParameteri: 0x812F
 get GL_TEXTURE_BINDING_2D after glDeleteTextures: 0
 error after arrays and textures: 0x0000
+get glIsEnabled GL_ALPHA_TEST: no
+get glIsEnabled GL_FOG: no
+get glIsEnabled GL_STENCIL_TEST: no
+get glIsEnabled GL_COLOR_LOGIC_OP: no
+get glIsEnabled GL_POLYGON_OFFSET_FILL: no
+get glIsEnabled GL_CLIP_PLANE0: no
+get glIsEnabled GL_POINT_SMOOTH: no
+get glIsEnabled GL_LINE_SMOOTH: no
+get glIsEnabled GL_SAMPLE_COVERAGE: no
+get glIsEnabled GL_SAMPLE_ALPHA_TO_COVERAGE: no
+error after glIsEnabled of the capabilities gazelight refuses: 0x0000
+get GL_ALPHA_TEST_FUNC after glAlphaFunc(GL_GEQUAL, 0.25): 0x0206
+get GL_ALPHA_TEST_REF: 0.2500
+error after the alpha test's state: 0x0000
+get GL_FOG_START after glFogf(GL_FOG_START, 2): 2.0000
+get GL_FOG_END after glFogf(GL_FOG_END, 8): 8.0000
+get GL_FOG_COLOR after glFogfv(GL_FOG_COLOR, (0.25, 0.5, 0.75, 1)): 0.2500 0.5000 0.7500 1.0000
+error after fog's state: 0x0000
+error after glStencilFunc, glStencilOp, glStencilMask and glClearStencil: 0x0000
+get GL_STENCIL_FUNC after glStencilFunc(GL_NOTEQUAL, 0, 0x0F): 0x0205
+get GL_STENCIL_VALUE_MASK: 15
+get GL_STENCIL_FAIL after glStencilOp(GL_KEEP, GL_INCR, GL_ZERO): 0x1E00
+get GL_STENCIL_PASS_DEPTH_FAIL: 0x1E02
+get GL_STENCIL_PASS_DEPTH_PASS: 0x0000
+get GL_STENCIL_WRITEMASK after glStencilMask(0x33): 51
+get GL_STENCIL_CLEAR_VALUE after glClearStencil(5): 5
+error after the stencil state: 0x0000
+error after glLogicOp(GL_XOR): 0x0000
+get GL_LOGIC_OP_MODE after glLogicOp(GL_XOR): 0x1506
+error after the logic op's state: 0x0000
+get GL_POLYGON_OFFSET_FACTOR after glPolygonOffset(1.5, -2): 1.5000
+get GL_POLYGON_OFFSET_UNITS: -2.0000
+error after the polygon offset's state: 0x0000
+error after glSampleCoverage(0.5, GL_TRUE): 0x0000
+get GL_SAMPLE_COVERAGE_VALUE after glSampleCoverage(0.5, GL_TRUE): 0.5000
+get GL_SAMPLE_COVERAGE_INVERT: yes
+error after the sample coverage state: 0x0000
+get GL_TEXTURE_ENV_COLOR after glTexEnvfv(1, 0, 0.5, 0.25): 1.0000 0.0000 0.5000 0.2500
+error after glGetTexEnvfv GL_TEXTURE_ENV_COLOR: 0x0000
+get GL_TEXTURE_ENV_COLOR by glGetTexEnviv, over 2^31 - 1: 1.0000 0.0000 0.5000 0.2500
+error after glGetTexEnviv GL_TEXTURE_ENV_COLOR: 0x0000
 error after glReadPixels: 0x0000
 )spec";
 
-/// What a program's run is checked against by itself.
+constexpr unsigned kNoError = 0x0000;
+constexpr unsigned kInvalidEnum = 0x0500;
+constexpr unsigned kInvalidOperation = 0x0502;
+
+/// `error after <what>: 0x....`, as conformance::check_error() prints it.
+std::string error_line(const std::string& what, unsigned code) {
+  char text[8];
+  std::snprintf(text, sizeof text, "0x%04X", code);
+  return "error after " + what + ": " + text;
+}
+
+/// A whole line of a program's stdout that gazelight prints differently from Mesa and the spec.
+struct LineChange {
+  std::string mesa;       // as the spec has it and Mesa prints it
+  std::string gazelight;  // what gazelight must print instead
+  std::string why;
+};
+
+/// The `error after <what>` line that is GL_NO_ERROR in Mesa and `gazelight_error` in gazelight: a
+/// call made through conformance::refused(), or a query gazelight does not answer.
+LineChange error_change(const std::string& what, unsigned gazelight_error, const std::string& why) {
+  return {error_line(what, kNoError), error_line(what, gazelight_error), why};
+}
+
+/// `text` with each change's line replaced. A change whose line `text` does not hold exactly once
+/// is a failure: the expectation no longer fits the program.
+std::string with_changes(const std::string& text, const std::vector<LineChange>& changes) {
+  std::vector<std::string> lines = lines_of(text);
+  for (const LineChange& change : changes) {
+    EXPECT_EQ(std::count(lines.begin(), lines.end(), change.mesa), 1)
+        << "the expected difference \"" << change.mesa << "\" -> \"" << change.gazelight << "\" ("
+        << change.why << ") does not match one line of the output";
+    std::replace(lines.begin(), lines.end(), change.mesa, change.gazelight);
+  }
+  std::string out;
+  for (const std::string& line : lines) out += line + "\n";
+  return out;
+}
+
+/// What a program's runs are checked against.
 enum class Kind {
-  kDraws,    // no GL error from any call; an image mostly of other colours than the clear colour
-  kErrors,   // spec_errors_output(); the clear colour only
-  kQueries,  // kSpecStateQueries; the clear colour only
+  kDraws,     // no GL error from any call and an image mostly of other colours than the clear
+              // colour; gazelight prints Mesa's lines and draws Mesa's image
+  kRefused,   // Mesa as kDraws; gazelight prints Mesa's lines with the program's changes (its
+              // refusals) and draws what Mesa draws without the refused calls
+  kNotDrawn,  // Mesa as kDraws; gazelight prints Mesa's lines and draws nothing (points and lines)
+  kHalves,    // Mesa as kDraws, each band's left half beyond the tolerance from its right half;
+              // gazelight prints Mesa's lines, draws each band's left half as its right half
+              // exactly, and its right halves as Mesa's (mipmaps)
+  kErrors,    // spec_errors_output() and the clear colour only; gazelight as Mesa
+  kQueries,   // kSpecStateQueries and the clear colour only; gazelight with the program's changes
+};
+
+/// Rows of a kHalves image, from the top: image rows first … last, one case each.
+struct Band {
+  const char* what;
+  int first;
+  int last;
 };
 
 /// What the test knows of each program beyond its output.
@@ -354,6 +458,12 @@ struct Program {
   const char* name;
   std::array<double, 4> clear;  // as given to glClearColor (the last call for kErrors)
   Kind kind;
+  // Lines gazelight prints differently by design (docs/gles1.md, "What is implemented").
+  std::vector<LineChange> by_design = {};
+  // Lines gazelight prints differently that are not in docs/gles1.md's list of what it refuses or
+  // leaves out: gazelight bugs, held to what it prints, so that a change to any shows.
+  std::vector<LineChange> bugs = {};
+  std::vector<Band> bands = {};  // kHalves
 };
 
 /// How many pixels are within one rounding step of `colour` (0..1 per channel) in every channel.
@@ -369,51 +479,73 @@ int64_t pixels_near(const Image& image, const std::array<double, 4>& colour, int
   return count;
 }
 
-/// The checks that one run must pass by itself.
-void check_run_alone(const Program& program, const Run& run) {
-  SCOPED_TRACE(run.label);
-  ASSERT_EQ(run.process.exit_code, 0) << program.name << " (" << run.label << ") failed; stderr:\n"
-                                      << run.process.err;
-  ASSERT_TRUE(run.image.has_value()) << run.image_error;
-  const std::vector<std::string> lines = lines_of(run.process.out);
-  ASSERT_FALSE(lines.empty()) << "no glGetError lines on stdout";
-  const int64_t total = static_cast<int64_t>(run.image->width) * run.image->height;
-  if (program.kind == Kind::kDraws) {
-    for (const std::string& line : lines) {
-      EXPECT_TRUE(line.rfind("error after ", 0) == 0 && line.ends_with(": 0x0000"))
-          << "a valid call raised a GL error, or an unexpected line: " << line;
-    }
-    const int64_t drawn = total - pixels_near(*run.image, program.clear, 1);
-    EXPECT_GE(static_cast<double>(drawn), kMinFractionDrawn * static_cast<double>(total))
-        << "only " << drawn << " of " << total << " pixels differ from the clear colour: nothing drawn?";
-    return;
-  }
-  if (program.kind == Kind::kErrors) {
-    const bool element_index_uint =
-        run.process.out.find("extension GL_OES_element_index_uint: yes\n") != std::string::npos;
-    EXPECT_EQ(run.process.out, spec_errors_output(element_index_uint));
-  } else {
-    EXPECT_EQ(run.process.out, kSpecStateQueries);
-  }
-  EXPECT_EQ(pixels_near(*run.image, program.clear, 1), total)
-      << "the image is not the last clear colour everywhere (an invalid call changed state?)";
+/// Whether the run exited with 0, wrote its image and printed something.
+bool completed(const Run& run) {
+  return run.process.exit_code == 0 && run.image.has_value() && !run.process.out.empty();
 }
 
+/// Reports why a run did not complete; returns completed(run).
+bool expect_completed(const Program& program, const Run& run) {
+  EXPECT_EQ(run.process.exit_code, 0) << program.name << " (" << run.label << ") failed; stderr:\n"
+                                      << run.process.err;
+  EXPECT_TRUE(run.image.has_value()) << run.label << ": " << run.image_error;
+  EXPECT_FALSE(run.process.out.empty()) << run.label << ": no glGetError lines on stdout";
+  return completed(run);
+}
+
+/// The checks that one run of Mesa (or of gazelight, for kDraws and kErrors) must pass by itself.
+void check_run_alone(const Program& program, const Run& run) {
+  SCOPED_TRACE(run.label);
+  if (!expect_completed(program, run)) return;
+  const int64_t total = static_cast<int64_t>(run.image->width) * run.image->height;
+  if (program.kind == Kind::kErrors || program.kind == Kind::kQueries) {
+    if (program.kind == Kind::kErrors) {
+      const bool element_index_uint =
+          run.process.out.find("extension GL_OES_element_index_uint: yes\n") != std::string::npos;
+      EXPECT_EQ(run.process.out, spec_errors_output(element_index_uint));
+    } else {
+      EXPECT_EQ(run.process.out, kSpecStateQueries);
+    }
+    EXPECT_EQ(pixels_near(*run.image, program.clear, 1), total)
+        << "the image is not the last clear colour everywhere (an invalid call changed state?)";
+    return;
+  }
+  for (const std::string& line : lines_of(run.process.out)) {
+    EXPECT_TRUE(line.rfind("error after ", 0) == 0 && line.ends_with(": 0x0000"))
+        << "a valid call raised a GL error, or an unexpected line: " << line;
+  }
+  const int64_t drawn = total - pixels_near(*run.image, program.clear, 1);
+  EXPECT_GE(static_cast<double>(drawn), kMinFractionDrawn * static_cast<double>(total))
+      << "only " << drawn << " of " << total << " pixels differ from the clear colour: nothing drawn?";
+}
+
+/// A rectangle of an image, in pixels from the top left.
+struct Rect {
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+};
+
 struct Difference {
+  int64_t pixels = 0;     // compared
   int64_t differing = 0;  // pixels with any channel different
   int64_t within = 0;     // pixels with every channel within kTolerance
   int max = 0;            // largest channel difference
-  int first_x = -1;       // the first pixel beyond kTolerance, in reading order
+  int first_x = -1;       // the first pixel beyond kTolerance, in reading order, in `a`
   int first_y = -1;       // from the top
 };
 
-Difference compare(const Image& a, const Image& b) {
+/// Compares the pixels of `a` in `rect` with those of `b` `b_dx` pixels to their right.
+Difference compare(const Image& a, const Image& b, Rect rect, int b_dx = 0) {
   Difference d;
-  for (int y = 0; y < a.height; ++y) {
-    for (int x = 0; x < a.width; ++x) {
+  for (int y = rect.y; y < rect.y + rect.height; ++y) {
+    for (int x = rect.x; x < rect.x + rect.width; ++x) {
       const size_t i = (static_cast<size_t>(y) * a.width + x) * 4;
+      const size_t j = (static_cast<size_t>(y) * b.width + x + b_dx) * 4;
       int pixel_max = 0;
-      for (size_t c = 0; c < 4; ++c) pixel_max = std::max(pixel_max, std::abs(a.rgba[i + c] - b.rgba[i + c]));
+      for (size_t c = 0; c < 4; ++c) pixel_max = std::max(pixel_max, std::abs(a.rgba[i + c] - b.rgba[j + c]));
+      ++d.pixels;
       d.differing += pixel_max > 0 ? 1 : 0;
       if (pixel_max > kTolerance && d.first_x < 0) {
         d.first_x = x;
@@ -424,6 +556,18 @@ Difference compare(const Image& a, const Image& b) {
     }
   }
   return d;
+}
+
+Rect whole(const Image& image) {
+  return {0, 0, image.width, image.height};
+}
+
+/// "N of T pixels differ, K by more than 2/255, largest difference M/255".
+std::string describe(const Difference& d) {
+  std::ostringstream out;
+  out << d.differing << " of " << d.pixels << " pixels differ, " << d.pixels - d.within << " by more than "
+      << kTolerance << "/255, largest difference " << d.max << "/255";
+  return out.str();
 }
 
 /// Red where the images differ by more than the tolerance, orange within it, grey (dimmed) where
@@ -454,29 +598,27 @@ fs::path program_path(const std::string& name, const char* variant) {
   return fs::path(GLES1_CONFORMANCE_BIN_DIR) / (name + "_" + variant);
 }
 
-/// Asserts that `other` agrees with the Mesa reference: the same stdout (but for what depends on
-/// extensions) and the same image within the tolerance.
-void expect_agreement(const Program& program, const Run& reference, const Run& other, const fs::path& dir) {
-  SCOPED_TRACE(other.label + " vs mesa");
-  if (!reference.image || !other.image || reference.process.exit_code != 0 || other.process.exit_code != 0)
-    return;  // reported by check_run_alone()
-  EXPECT_EQ(comparable_stdout(other.process.out), comparable_stdout(reference.process.out))
-      << "the glGetError lines of " << other.label << " differ from Mesa's";
+/// Asserts that `other`'s image agrees with `reference`'s in `rect` within the tolerance: at least
+/// 99 % of the pixels within 2/255 in every channel. Prints the difference, and writes a difference
+/// image when some pixel is beyond the tolerance.
+void expect_images_agree(const Program& program, const Run& reference, const Run& other, const fs::path& dir,
+                         std::optional<Rect> region = std::nullopt, const std::string& region_name = "") {
+  const std::string vs = other.label + " vs " + reference.label + region_name;
+  SCOPED_TRACE(vs);
+  if (!reference.image || !other.image) return;  // reported by completed()
   ASSERT_EQ(other.image->width, reference.image->width);
   ASSERT_EQ(other.image->height, reference.image->height);
-  const Difference d = compare(reference.image.value(), other.image.value());
-  const int64_t total = static_cast<int64_t>(reference.image->width) * reference.image->height;
-  std::cout << program.name << ": " << other.label << " vs mesa: " << d.differing << " of " << total
-            << " pixels differ, " << total - d.within << " by more than " << kTolerance
-            << "/255, largest difference " << d.max << "/255\n";
-  const bool close = static_cast<double>(d.within) >= kMinFractionWithin * static_cast<double>(total);
+  const Difference d = compare(*reference.image, *other.image, region.value_or(whole(*reference.image)));
+  std::cout << program.name << ": " << vs << ": " << describe(d) << "\n";
+  const bool close = static_cast<double>(d.within) >= kMinFractionWithin * static_cast<double>(d.pixels);
   std::string diff_note;
   if (!close || d.max > kTolerance) {
-    const fs::path diff_path = dir / (std::string(program.name) + "_" + other.label + "_diff.png");
+    const fs::path diff_path =
+        dir / (std::string(program.name) + "_" + other.label + "_vs_" + reference.label + "_diff.png");
     write_png(diff_path, *reference.image, difference_image(*reference.image, *other.image));
     diff_note = "; difference image " + diff_path.string();
   }
-  EXPECT_TRUE(close) << other.label << " vs mesa: " << total - d.within << " of " << total
+  EXPECT_TRUE(close) << vs << ": " << d.pixels - d.within << " of " << d.pixels
                      << " pixels differ by more than " << kTolerance << "/255 in some channel (at most "
                      << std::lround((1.0 - kMinFractionWithin) * 100.0) << " % may); " << d.differing
                      << " differ at all, the largest channel difference is " << d.max
@@ -484,21 +626,103 @@ void expect_agreement(const Program& program, const Run& reference, const Run& o
                      << ") from the top left" << diff_note << "; images in " << dir.string();
 }
 
+/// Asserts that `other` prints `expected` (but for what depends on extensions).
+void expect_lines(const Run& other, const std::string& expected, const std::string& of_what) {
+  EXPECT_EQ(comparable_stdout(other.process.out), comparable_stdout(expected))
+      << "the lines of " << other.label << " differ from " << of_what;
+}
+
+/// Prints each of gazelight's known bugs that the program holds it to.
+void report_bugs(const Program& program) {
+  for (const LineChange& bug : program.bugs) {
+    std::cout << program.name << ": known gazelight bug, held as it is: " << bug.why << ": \""
+              << bug.gazelight << "\" where Mesa prints \"" << bug.mesa << "\"\n";
+  }
+}
+
+std::vector<LineChange> all_changes(const Program& program) {
+  std::vector<LineChange> changes = program.by_design;
+  changes.insert(changes.end(), program.bugs.begin(), program.bugs.end());
+  return changes;
+}
+
+/// gazelight's run of a kRefused program: Mesa's lines with the refusals, and the image Mesa draws
+/// without the refused calls — which must differ from Mesa's image with them, or the program would
+/// not show what it refuses.
+void check_refused(const Program& program, const Run& mesa, const Run& gazelight, const Run& without,
+                   const fs::path& dir) {
+  check_run_alone(program, without);
+  if (!completed(mesa) || !completed(without) || !expect_completed(program, gazelight)) return;
+  expect_lines(without, mesa.process.out, "Mesa's with the refused calls");
+  report_bugs(program);
+  expect_lines(gazelight, with_changes(mesa.process.out, all_changes(program)),
+               "Mesa's with the refusals gazelight documents");
+  expect_images_agree(program, without, gazelight, dir);
+  const Difference shown = compare(*mesa.image, *without.image, whole(*mesa.image));
+  std::cout << program.name << ": mesa vs mesa-without-refused: " << describe(shown) << "\n";
+  EXPECT_GT(shown.pixels - shown.within, 0) << "the refused calls change nothing Mesa draws";
+}
+
+/// gazelight's run of a kNotDrawn program: Mesa's lines, and the clear colour where Mesa draws.
+void check_not_drawn(const Program& program, const Run& mesa, const Run& gazelight) {
+  if (!completed(mesa) || !expect_completed(program, gazelight)) return;
+  expect_lines(gazelight, mesa.process.out, "Mesa's");
+  const int64_t total = static_cast<int64_t>(gazelight.image->width) * gazelight.image->height;
+  const int64_t clear = pixels_near(*gazelight.image, program.clear, 1);
+  std::cout << program.name << ": gazelight draws nothing: " << total - clear << " of " << total
+            << " pixels away from the clear colour; Mesa draws "
+            << total - pixels_near(*mesa.image, program.clear, 1) << "\n";
+  EXPECT_EQ(clear, total) << "gazelight accepts points and lines and draws none of them";
+}
+
+/// gazelight's run of a kHalves program (mipmaps): each band's left half drawn as its right half,
+/// exactly, and the right halves as Mesa's — while Mesa's left halves differ from its right halves.
+void check_halves(const Program& program, const Run& mesa, const Run& gazelight, const fs::path& dir) {
+  if (!completed(mesa) || !expect_completed(program, gazelight)) return;
+  expect_lines(gazelight, mesa.process.out, "Mesa's");
+  const int half = mesa.image->width / 2;
+  for (const Band& band : program.bands) {
+    SCOPED_TRACE(band.what);
+    const Rect left{0, band.first, half, band.last - band.first + 1};
+    const Difference mesa_halves = compare(*mesa.image, *mesa.image, left, half);
+    const Difference gazelight_halves = compare(*gazelight.image, *gazelight.image, left, half);
+    const Difference bug = compare(*mesa.image, *gazelight.image, left);
+    std::cout << program.name << ": " << band.what << ": mesa's halves: " << describe(mesa_halves)
+              << "; known gazelight bug, gazelight vs mesa on the left half: " << describe(bug) << "\n";
+    EXPECT_GT(mesa_halves.pixels - mesa_halves.within, 0)
+        << "Mesa draws both halves alike: the band tests nothing";
+    EXPECT_EQ(gazelight_halves.differing, 0)
+        << "gazelight no longer draws the left half as the right half (" << describe(gazelight_halves)
+        << "): compare it with Mesa's instead";
+    expect_images_agree(program, mesa, gazelight, dir,
+                        Rect{half, band.first, half, band.last - band.first + 1},
+                        std::string(" (") + band.what + ", right half)");
+  }
+}
+
 /// Runs the program's Mesa build (llvmpipe, the reference), its gazelight build or else the Mesa
-/// build again, and the Mesa build on softpipe, Mesa's other software rasterizer. Softpipe is a
-/// calibration: an independent implementation that must pass the same comparison, which keeps the
-/// programs clear of what rasterizers may legitimately do differently (llvmpipe and softpipe
-/// differ by more than 2/255 on at most 4 of a program's 12,288 pixels in Mesa 22.3).
+/// build again, the Mesa build on softpipe, Mesa's other software rasterizer, and for kRefused the
+/// Mesa build without the refused calls. Softpipe is a calibration: an independent implementation
+/// that must pass the same comparison, which keeps the programs clear of what rasterizers may
+/// legitimately do differently (llvmpipe and softpipe differ by more than 2/255 on at most 1 of a
+/// program's 12,288 pixels in Mesa 22.3).
 void check_program(const Program& program) {
   const fs::path dir = gazelight::test::per_test_dir("gles1-conformance");
   const fs::path mesa_program = program_path(program.name, "mesa");
+  const bool gazelight_built = GLES1_CONFORMANCE_HAVE_GAZELIGHT;
   const Run reference = run_program(mesa_program, "mesa", dir, "", false);
-  const Run other = GLES1_CONFORMANCE_HAVE_GAZELIGHT
+  const Run other = gazelight_built
                         ? run_program(program_path(program.name, "gazelight"), "gazelight", dir, "", true)
                         : run_program(mesa_program, "mesa-again", dir, "", false);
   const Run softpipe = run_program(mesa_program, "softpipe", dir, "GALLIUM_DRIVER=softpipe", false);
-  for (const Run* run : {&reference, &other, &softpipe}) {
-    if (run->image)
+  std::optional<Run> without;
+  if (gazelight_built && program.kind == Kind::kRefused) {
+    without =
+        run_program(mesa_program, "mesa-without-refused", dir, "GLES1_CONFORMANCE_WITHOUT_REFUSED=1", false);
+  }
+  const Run* const wrote[] = {&reference, &other, &softpipe, without ? &*without : nullptr};
+  for (const Run* run : wrote) {
+    if (run != nullptr && run->image)
       write_png(dir / (std::string(program.name) + "_" + run->label + ".png"), *run->image, run->image->rgba);
   }
   // The reference must be Mesa's llvmpipe, not a GPU driver or a library of the same name from the
@@ -506,9 +730,47 @@ void check_program(const Program& program) {
   EXPECT_NE(reference.process.err.find("Mesa"), std::string::npos) << reference.process.err;
   EXPECT_NE(reference.process.err.find("llvmpipe"), std::string::npos) << reference.process.err;
   EXPECT_NE(softpipe.process.err.find("softpipe"), std::string::npos) << softpipe.process.err;
-  for (const Run* run : {&reference, &other, &softpipe}) check_run_alone(program, *run);
-  expect_agreement(program, reference, other, dir);
-  expect_agreement(program, reference, softpipe, dir);
+  for (const Run* run : {&reference, &softpipe}) check_run_alone(program, *run);
+  if (completed(reference) && completed(softpipe)) {
+    expect_lines(softpipe, reference.process.out, "Mesa's on llvmpipe");
+  }
+  expect_images_agree(program, reference, softpipe, dir);
+  if (program.kind == Kind::kHalves && reference.image) {
+    for (const Band& band : program.bands) {  // the calibration of the right halves, too
+      const int half = reference.image->width / 2;
+      expect_images_agree(program, reference, softpipe, dir,
+                          Rect{half, band.first, half, band.last - band.first + 1},
+                          std::string(" (") + band.what + ", right half)");
+    }
+  }
+  if (!gazelight_built || program.kind == Kind::kDraws || program.kind == Kind::kErrors) {
+    check_run_alone(program, other);
+    if (completed(reference) && completed(other)) expect_lines(other, reference.process.out, "Mesa's");
+    expect_images_agree(program, reference, other, dir);
+    return;
+  }
+  SCOPED_TRACE("gazelight");
+  switch (program.kind) {
+    case Kind::kRefused:
+      check_refused(program, reference, other, *without, dir);
+      break;
+    case Kind::kNotDrawn:
+      check_not_drawn(program, reference, other);
+      break;
+    case Kind::kHalves:
+      check_halves(program, reference, other, dir);
+      break;
+    case Kind::kQueries:
+      if (!expect_completed(program, other)) break;
+      report_bugs(program);
+      EXPECT_EQ(other.process.out, with_changes(kSpecStateQueries, all_changes(program)));
+      EXPECT_EQ(pixels_near(*other.image, program.clear, 1),
+                static_cast<int64_t>(other.image->width) * other.image->height)
+          << "the image is not the last clear colour everywhere";
+      break;
+    default:
+      break;
+  }
 }
 
 TEST(Gles1Conformance, LitSpheres) {
@@ -532,19 +794,119 @@ TEST(Gles1Conformance, FixedPoint) {
 }
 
 TEST(Gles1Conformance, FogAlphaFlat) {
-  check_program({"fog_alpha_flat", {0.12, 0.14, 0.25, 1.0}, Kind::kDraws});
+  check_program({"fog_alpha_flat",
+                 {0.12, 0.14, 0.25, 1.0},
+                 Kind::kRefused,
+                 {error_change("glEnable GL_FOG", kInvalidEnum, "no fog"),
+                  error_change("glEnable GL_ALPHA_TEST", kInvalidEnum, "no alpha test")}});
 }
 
 TEST(Gles1Conformance, MultitextureCombine) {
-  check_program({"multitexture_combine", {0.2, 0.2, 0.2, 1.0}, Kind::kDraws});
+  const char* const one_unit = "one texture unit";
+  const char* const no_combine = "no GL_COMBINE environment";
+  check_program(
+      {"multitexture_combine",
+       {0.2, 0.2, 0.2, 1.0},
+       Kind::kRefused,
+       {error_change("glActiveTexture GL_TEXTURE1", kInvalidEnum, one_unit),
+        error_change("glClientActiveTexture GL_TEXTURE1 to give its array", kInvalidEnum, one_unit),
+        error_change("glClientActiveTexture GL_TEXTURE1 to disable its array", kInvalidEnum, one_unit),
+        error_change("GL_COMBINE GL_ADD_SIGNED", kInvalidEnum, no_combine),
+        error_change("glTexEnvf GL_RGB_SCALE 2", kInvalidEnum, no_combine),
+        error_change("glTexEnvf GL_RGB_SCALE 1", kInvalidEnum, no_combine),
+        error_change("GL_COMBINE GL_INTERPOLATE", kInvalidEnum, no_combine),
+        error_change("GL_COMBINE GL_DOT3_RGB", kInvalidEnum, no_combine),
+        error_change("GL_COMBINE GL_SUBTRACT", kInvalidEnum, no_combine),
+        error_change("GL_COMBINE GL_MODULATE", kInvalidEnum, no_combine)}});
+}
+
+TEST(Gles1Conformance, RefusedFeatures) {
+  const char* const blend =
+      "blend functions other than (ONE, ZERO), (SRC_ALPHA, ONE_MINUS_SRC_ALPHA), (ONE, ONE)";
+  const char* const enable = "a capability gazelight does not implement";
+  check_program(
+      {"refused_features",
+       {0.12, 0.12, 0.16, 1.0},
+       Kind::kRefused,
+       {error_change("glBlendFunc GL_ZERO GL_SRC_COLOR", kInvalidEnum, blend),
+        error_change("glBlendFunc GL_DST_COLOR GL_ZERO", kInvalidEnum, blend),
+        error_change("glBlendFunc GL_SRC_ALPHA GL_ONE", kInvalidEnum, blend),
+        error_change("glBlendFunc GL_ONE GL_ONE_MINUS_SRC_ALPHA", kInvalidEnum, blend),
+        error_change("glColorMask GL_FALSE GL_TRUE GL_FALSE GL_TRUE", kInvalidOperation,
+                     "a colour mask other than all-true"),
+        error_change("glTexEnvf GL_TEXTURE_ENV_MODE GL_BLEND", kInvalidEnum, "no GL_BLEND environment"),
+        error_change("glTexEnvf GL_TEXTURE_ENV_MODE GL_ADD", kInvalidEnum, "no GL_ADD environment"),
+        error_change("glCompressedTexImage2D GL_PALETTE4_RGB8_OES", kInvalidEnum, "no compressed textures"),
+        error_change("glEnable GL_COLOR_LOGIC_OP", kInvalidEnum, enable),
+        error_change("glEnable GL_POLYGON_OFFSET_FILL", kInvalidEnum, enable),
+        error_change("glEnable GL_CLIP_PLANE0", kInvalidEnum, enable),
+        error_change("glEnable GL_STENCIL_TEST", kInvalidEnum, enable),
+        error_change("glEnable GL_POINT_SMOOTH", kInvalidEnum, enable),
+        error_change("glEnable GL_LINE_SMOOTH", kInvalidEnum, enable)},
+       {error_change("glEnable GL_SAMPLE_COVERAGE", kInvalidEnum,
+                     "refused like the capabilities docs/gles1.md lists, but not in that list"),
+        error_change("glEnable GL_SAMPLE_ALPHA_TO_COVERAGE", kInvalidEnum,
+                     "refused like the capabilities docs/gles1.md lists, but not in that list")}});
 }
 
 TEST(Gles1Conformance, PointsLines) {
-  check_program({"points_lines", {0.05, 0.05, 0.08, 1.0}, Kind::kDraws});
+  check_program({"points_lines", {0.05, 0.05, 0.08, 1.0}, Kind::kNotDrawn});
+}
+
+// gazelight samples level 0 only (as docs/gles1.md says, though not among what it refuses) and with
+// its magnification filter whatever the minification filter, and takes a texture whose levels are
+// given one by one, under a mipmapped filter, for an incomplete one (drawn untextured). Held to what
+// it draws, so that a change shows.
+TEST(Gles1Conformance, MipmapsKnownGazelightBugs) {
+  check_program({"mipmaps",
+                 {0.2, 0.2, 0.25, 1.0},
+                 Kind::kHalves,
+                 {},
+                 {},
+                 {{"GL_GENERATE_MIPMAP and GL_LINEAR_MIPMAP_LINEAR, as GL_LINEAR on level 0", 0, 32},
+                  {"levels by glTexImage2D and GL_NEAREST_MIPMAP_NEAREST, as untextured", 33, 66},
+                  {"GL_NEAREST minification under GL_LINEAR magnification, as GL_LINEAR", 67, 95}}});
 }
 
 TEST(Gles1Conformance, StateQueries) {
-  check_program({"state_queries", {0.25, 0.3, 0.35, 1.0}, Kind::kQueries});
+  const char* const stencil = "glGet of the stencil state is GL_INVALID_ENUM";
+  check_program(
+      {"state_queries",
+       {0.25, 0.3, 0.35, 1.0},
+       Kind::kQueries,
+       {{"get GL_MAX_TEXTURE_UNITS: at least 2", "get GL_MAX_TEXTURE_UNITS: 1, less than 2",
+         "one texture unit"},
+        error_change("glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE)", kInvalidOperation,
+                     "a colour mask other than all-true is refused"),
+        {"get GL_COLOR_WRITEMASK: 1 0 1 0", "get GL_COLOR_WRITEMASK: 1 1 1 1",
+         "the refused mask leaves it all-true"},
+        error_change("glActiveTexture(GL_TEXTURE1)", kInvalidEnum, "one texture unit"),
+        {"get GL_ACTIVE_TEXTURE after glActiveTexture(GL_TEXTURE1): 0x84C1",
+         "get GL_ACTIVE_TEXTURE after glActiveTexture(GL_TEXTURE1): 0x84C0", "unit 0 stays active"}},
+       {{"get GL_STENCIL_FUNC after glStencilFunc(GL_NOTEQUAL, 0, 0x0F): 0x0205",
+         "get GL_STENCIL_FUNC after glStencilFunc(GL_NOTEQUAL, 0, 0x0F): 0x0000", stencil},
+        {"get GL_STENCIL_VALUE_MASK: 15", "get GL_STENCIL_VALUE_MASK: 0", stencil},
+        {"get GL_STENCIL_FAIL after glStencilOp(GL_KEEP, GL_INCR, GL_ZERO): 0x1E00",
+         "get GL_STENCIL_FAIL after glStencilOp(GL_KEEP, GL_INCR, GL_ZERO): 0x0000", stencil},
+        {"get GL_STENCIL_PASS_DEPTH_FAIL: 0x1E02", "get GL_STENCIL_PASS_DEPTH_FAIL: 0x0000", stencil},
+        {"get GL_STENCIL_WRITEMASK after glStencilMask(0x33): 51",
+         "get GL_STENCIL_WRITEMASK after glStencilMask(0x33): 0", stencil},
+        error_change("the stencil state", kInvalidEnum, stencil),
+        {"get GL_LOGIC_OP_MODE after glLogicOp(GL_XOR): 0x1506",
+         "get GL_LOGIC_OP_MODE after glLogicOp(GL_XOR): 0x0000", "glGet GL_LOGIC_OP_MODE is GL_INVALID_ENUM"},
+        error_change("the logic op's state", kInvalidEnum, "glGet GL_LOGIC_OP_MODE is GL_INVALID_ENUM"),
+        {"get GL_SAMPLE_COVERAGE_VALUE after glSampleCoverage(0.5, GL_TRUE): 0.5000",
+         "get GL_SAMPLE_COVERAGE_VALUE after glSampleCoverage(0.5, GL_TRUE): 0.0000",
+         "glGet of the sample coverage state is GL_INVALID_ENUM"},
+        {"get GL_SAMPLE_COVERAGE_INVERT: yes", "get GL_SAMPLE_COVERAGE_INVERT: no",
+         "glGet of the sample coverage state is GL_INVALID_ENUM"},
+        error_change("the sample coverage state", kInvalidEnum,
+                     "glGet of the sample coverage state is GL_INVALID_ENUM"),
+        {"get GL_TEXTURE_ENV_COLOR by glGetTexEnviv, over 2^31 - 1: 1.0000 0.0000 0.5000 0.2500",
+         "get GL_TEXTURE_ENV_COLOR by glGetTexEnviv, over 2^31 - 1: 0.0000 0.0000 0.0000 0.0000",
+         "glGetTexEnviv GL_TEXTURE_ENV_COLOR is GL_INVALID_ENUM (glGetTexEnvfv answers)"},
+        error_change("glGetTexEnviv GL_TEXTURE_ENV_COLOR", kInvalidEnum,
+                     "glGetTexEnviv GL_TEXTURE_ENV_COLOR is GL_INVALID_ENUM (glGetTexEnvfv answers)")}});
 }
 
 // The last glClearColor of the errors program, after the calls that must change no state.

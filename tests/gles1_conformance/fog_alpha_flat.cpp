@@ -4,6 +4,9 @@
 // which take the colour of each triangle's last vertex. Mesa computes the fog distance from the eye
 // plane (|z| in eye coordinates), one of the two choices the spec allows; the floor's triangles are
 // small so that per-vertex and per-fragment fog agree to well within the tolerance.
+//
+// gazelight refuses enabling fog and the alpha test (GL_INVALID_ENUM, docs/gles1.md); those two
+// calls go through conformance::refused(), so that Mesa without them draws what gazelight must.
 #include "conformance_program.hpp"
 
 #include <vector>
@@ -55,7 +58,8 @@ void draw() {
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   glEnable(GL_DEPTH_TEST);
-  glEnable(GL_FOG);
+  conformance::check_error("the floor's projection and depth test");
+  conformance::refused("glEnable GL_FOG", [] { glEnable(GL_FOG); });
   const GLfloat fog_colour[] = {0.85f, 0.7f, 0.55f, 1.0f};  // not the clear colour, so fog shows
   glFogfv(GL_FOG_COLOR, fog_colour);
   glFogf(GL_FOG_MODE, GL_LINEAR);
@@ -86,7 +90,8 @@ void draw() {
   // The alpha test: alpha falls from 1 to 0 across each quad; GL_GREATER 0.33 keeps the left part
   // of the first, GL_LEQUAL 0.61 the right part of the second. At both cuts the nearest pixel
   // centres' alphas are more than 1/255 from the reference.
-  glEnable(GL_ALPHA_TEST);
+  conformance::check_error("the upper half's projection");
+  conformance::refused("glEnable GL_ALPHA_TEST", [] { glEnable(GL_ALPHA_TEST); });
   const GLfloat alpha_quad[] = {4.25f, 60.25f, 60.25f, 60.25f, 4.25f, 74.25f, 60.25f, 74.25f};
   const GLfloat alpha_colours[] = {0.9f, 0.3f, 0.2f, 1.0f, 0.9f, 0.3f, 0.2f, 0.0f,
                                    0.9f, 0.3f, 0.2f, 1.0f, 0.9f, 0.3f, 0.2f, 0.0f};

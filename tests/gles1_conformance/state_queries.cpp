@@ -2,9 +2,10 @@
 // set by calls and read back (clamped where the spec clamps, transformed into eye coordinates
 // where it says so), the glGet* variants (Integerv, Floatv, Fixedv, Booleanv, glIsEnabled,
 // glGetLightfv, glGetMaterialfv, glGetTexEnviv, glGetTexParameteriv, glGetClipPlanef,
-// glGetPointerv), and implementation limits as "at least the spec's minimum". Each query prints
-// `get <what>: <values>` (enums in hex, floats to four decimals, -0 printed as 0); the image is the clear
-// colour.
+// glGetPointerv), implementation limits as "at least the spec's minimum" (or the value and the
+// minimum when below it), and the state of what gazelight refuses to enable, which can still be set
+// and read. Each query prints `get <what>: <values>` (enums in hex, floats to four decimals, -0
+// printed as 0); the image is the clear colour.
 #include "conformance_program.hpp"
 
 #include <string>
@@ -57,7 +58,8 @@ void get_enum(const char* what, GLenum pname) {
 void get_at_least(const char* what, GLenum pname, GLint minimum) {
   GLint value = 0;
   glGetIntegerv(pname, &value);
-  print(what, (value >= minimum ? "at least " : "less than ") + std::to_string(minimum));
+  print(what, value >= minimum ? "at least " + std::to_string(minimum)
+                               : std::to_string(value) + ", less than " + std::to_string(minimum));
 }
 
 void yes_no(const char* what, bool value) {
@@ -167,6 +169,7 @@ void draw() {
   print("GL_CURRENT_COLOR as fixed point", std::to_string(fixed[0]) + " " + std::to_string(fixed[1]) + " " +
                                                std::to_string(fixed[2]) + " " + std::to_string(fixed[3]));
   glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
+  conformance::check_error("glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE)");
   glGetBooleanv(GL_COLOR_WRITEMASK, mask);
   print("GL_COLOR_WRITEMASK", std::to_string(mask[0]) + " " + std::to_string(mask[1]) + " " +
                                   std::to_string(mask[2]) + " " + std::to_string(mask[3]));
@@ -183,6 +186,7 @@ void draw() {
   glFogf(GL_FOG_MODE, GL_LINEAR);
   get_enum("GL_FOG_MODE after glFogf", GL_FOG_MODE);
   glActiveTexture(GL_TEXTURE1);
+  conformance::check_error("glActiveTexture(GL_TEXTURE1)");
   get_enum("GL_ACTIVE_TEXTURE after glActiveTexture(GL_TEXTURE1)", GL_ACTIVE_TEXTURE);
   glActiveTexture(GL_TEXTURE0);
   conformance::check_error("values set and read back");
@@ -241,6 +245,71 @@ void draw() {
   glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
   print("GL_TEXTURE_BINDING_2D after glDeleteTextures", std::to_string(bound));
   conformance::check_error("arrays and textures");
+
+  // What gazelight refuses to enable (docs/gles1.md) is off, and its state can be set and read.
+  yes_no("glIsEnabled GL_ALPHA_TEST", glIsEnabled(GL_ALPHA_TEST) == GL_TRUE);
+  yes_no("glIsEnabled GL_FOG", glIsEnabled(GL_FOG) == GL_TRUE);
+  yes_no("glIsEnabled GL_STENCIL_TEST", glIsEnabled(GL_STENCIL_TEST) == GL_TRUE);
+  yes_no("glIsEnabled GL_COLOR_LOGIC_OP", glIsEnabled(GL_COLOR_LOGIC_OP) == GL_TRUE);
+  yes_no("glIsEnabled GL_POLYGON_OFFSET_FILL", glIsEnabled(GL_POLYGON_OFFSET_FILL) == GL_TRUE);
+  yes_no("glIsEnabled GL_CLIP_PLANE0", glIsEnabled(GL_CLIP_PLANE0) == GL_TRUE);
+  yes_no("glIsEnabled GL_POINT_SMOOTH", glIsEnabled(GL_POINT_SMOOTH) == GL_TRUE);
+  yes_no("glIsEnabled GL_LINE_SMOOTH", glIsEnabled(GL_LINE_SMOOTH) == GL_TRUE);
+  yes_no("glIsEnabled GL_SAMPLE_COVERAGE", glIsEnabled(GL_SAMPLE_COVERAGE) == GL_TRUE);
+  yes_no("glIsEnabled GL_SAMPLE_ALPHA_TO_COVERAGE", glIsEnabled(GL_SAMPLE_ALPHA_TO_COVERAGE) == GL_TRUE);
+  conformance::check_error("glIsEnabled of the capabilities gazelight refuses");
+  glAlphaFunc(GL_GEQUAL, 0.25f);
+  get_enum("GL_ALPHA_TEST_FUNC after glAlphaFunc(GL_GEQUAL, 0.25)", GL_ALPHA_TEST_FUNC);
+  get_floats("GL_ALPHA_TEST_REF", GL_ALPHA_TEST_REF, 1);
+  conformance::check_error("the alpha test's state");
+  glFogf(GL_FOG_START, 2.0f);
+  glFogf(GL_FOG_END, 8.0f);
+  const GLfloat fog_colour[] = {0.25f, 0.5f, 0.75f, 1.0f};
+  glFogfv(GL_FOG_COLOR, fog_colour);
+  get_floats("GL_FOG_START after glFogf(GL_FOG_START, 2)", GL_FOG_START, 1);
+  get_floats("GL_FOG_END after glFogf(GL_FOG_END, 8)", GL_FOG_END, 1);
+  get_floats("GL_FOG_COLOR after glFogfv(GL_FOG_COLOR, (0.25, 0.5, 0.75, 1))", GL_FOG_COLOR, 4);
+  conformance::check_error("fog's state");
+  // Not queried: GL_STENCIL_REF, which the spec clamps to the stencil buffer's range (none here).
+  glStencilFunc(GL_NOTEQUAL, 0, 0x0F);
+  glStencilOp(GL_KEEP, GL_INCR, GL_ZERO);
+  glStencilMask(0x33);
+  glClearStencil(5);
+  conformance::check_error("glStencilFunc, glStencilOp, glStencilMask and glClearStencil");
+  get_enum("GL_STENCIL_FUNC after glStencilFunc(GL_NOTEQUAL, 0, 0x0F)", GL_STENCIL_FUNC);
+  get_ints("GL_STENCIL_VALUE_MASK", GL_STENCIL_VALUE_MASK, 1);
+  get_enum("GL_STENCIL_FAIL after glStencilOp(GL_KEEP, GL_INCR, GL_ZERO)", GL_STENCIL_FAIL);
+  get_enum("GL_STENCIL_PASS_DEPTH_FAIL", GL_STENCIL_PASS_DEPTH_FAIL);
+  get_enum("GL_STENCIL_PASS_DEPTH_PASS", GL_STENCIL_PASS_DEPTH_PASS);
+  get_ints("GL_STENCIL_WRITEMASK after glStencilMask(0x33)", GL_STENCIL_WRITEMASK, 1);
+  get_ints("GL_STENCIL_CLEAR_VALUE after glClearStencil(5)", GL_STENCIL_CLEAR_VALUE, 1);
+  conformance::check_error("the stencil state");
+  glLogicOp(GL_XOR);
+  conformance::check_error("glLogicOp(GL_XOR)");
+  get_enum("GL_LOGIC_OP_MODE after glLogicOp(GL_XOR)", GL_LOGIC_OP_MODE);
+  conformance::check_error("the logic op's state");
+  glPolygonOffset(1.5f, -2.0f);
+  get_floats("GL_POLYGON_OFFSET_FACTOR after glPolygonOffset(1.5, -2)", GL_POLYGON_OFFSET_FACTOR, 1);
+  get_floats("GL_POLYGON_OFFSET_UNITS", GL_POLYGON_OFFSET_UNITS, 1);
+  conformance::check_error("the polygon offset's state");
+  glSampleCoverage(0.5f, GL_TRUE);
+  conformance::check_error("glSampleCoverage(0.5, GL_TRUE)");
+  get_floats("GL_SAMPLE_COVERAGE_VALUE after glSampleCoverage(0.5, GL_TRUE)", GL_SAMPLE_COVERAGE_VALUE, 1);
+  mask[0] = GL_FALSE;
+  glGetBooleanv(GL_SAMPLE_COVERAGE_INVERT, mask);
+  yes_no("GL_SAMPLE_COVERAGE_INVERT", mask[0] == GL_TRUE);
+  conformance::check_error("the sample coverage state");
+  const GLfloat env_colour[] = {1.0f, 0.0f, 0.5f, 0.25f};
+  glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env_colour);
+  GLfloat env_values[4] = {};
+  glGetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env_values);
+  floats("GL_TEXTURE_ENV_COLOR after glTexEnvfv(1, 0, 0.5, 0.25)", env_values, 4);
+  conformance::check_error("glGetTexEnvfv GL_TEXTURE_ENV_COLOR");
+  GLint env_integers[4] = {};
+  glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env_integers);
+  for (int i = 0; i < 4; ++i) env_values[i] = static_cast<GLfloat>(env_integers[i] / 2147483647.0);
+  floats("GL_TEXTURE_ENV_COLOR by glGetTexEnviv, over 2^31 - 1", env_values, 4);
+  conformance::check_error("glGetTexEnviv GL_TEXTURE_ENV_COLOR");
 }
 
 }  // namespace

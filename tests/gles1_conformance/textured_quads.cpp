@@ -1,5 +1,5 @@
 // Texturing: RGBA, RGB and LUMINANCE 8-bit textures made here, GL_NEAREST and GL_LINEAR
-// magnification, the texture environments GL_REPLACE, GL_MODULATE and GL_BLEND, GL_REPEAT and
+// magnification, the texture environments GL_REPLACE, GL_MODULATE and GL_DECAL, GL_REPEAT and
 // GL_CLAMP_TO_EDGE, glTexCoordPointer with interleaved arrays, and the three triangle modes of
 // glDrawArrays. Six cells of a 3 × 2 grid in pixel coordinates (glOrthof), the last one under a
 // perspective projection. Quad corners sit a quarter pixel off the pixel grid so that no edge and
@@ -140,19 +140,22 @@ void draw() {
   glPopMatrix();
   conformance::check_error("RGBA GL_LINEAR GL_REPEAT GL_MODULATE rotated");
 
-  // Bottom middle: LUMINANCE, GL_LINEAR, GL_CLAMP_TO_EDGE past both ends, GL_BLEND with an
-  // environment colour: C = Cf (1 - Ct) + Cc Ct.
-  glBindTexture(GL_TEXTURE_2D, textures[2]);
+  // Bottom middle: RGBA, GL_LINEAR, GL_CLAMP_TO_EDGE past both ends, GL_DECAL over a colour per
+  // vertex: C = Cf (1 - At) + Ct At, A = Af. (GL_BLEND, the environment colour's mode, is in
+  // refused_features.)
+  glBindTexture(GL_TEXTURE_2D, textures[0]);
   set_filter(GL_LINEAR, GL_CLAMP_TO_EDGE);
-  glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_BLEND);
-  const GLfloat env_colour[] = {0.2f, 0.5f, 1.0f, 1.0f};
-  glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env_colour);
-  glColor4f(0.95f, 0.55f, 0.1f, 1.0f);
+  glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL);
+  const GLubyte e_colours[] = {240, 140, 30, 255, 240, 140, 30,  255, 40, 90,  230, 160,
+                               240, 140, 30, 255, 40,  90,  230, 160, 60, 210, 200, 200};
+  glEnableClientState(GL_COLOR_ARRAY);
+  glColorPointer(4, GL_UNSIGNED_BYTE, 0, e_colours);
   const std::vector<Vertex> e = quad_triangles(46.25f, 6.25f, 82.25f, 42.25f, -0.25f, -0.25f, 1.25f, 1.25f);
   point_arrays(e.data());
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(e.size()));
+  glDisableClientState(GL_COLOR_ARRAY);
   glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  conformance::check_error("LUMINANCE GL_LINEAR GL_CLAMP_TO_EDGE GL_BLEND");
+  conformance::check_error("RGBA GL_LINEAR GL_CLAMP_TO_EDGE GL_DECAL");
 
   // Bottom right: RGB, GL_LINEAR, GL_REPLACE on a quad leaning away under a perspective
   // projection in its own viewport, so texture coordinates need perspective correction.
