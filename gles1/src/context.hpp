@@ -46,6 +46,9 @@ struct TextureObject {
   GLenum wrap_s = GL_REPEAT;
   GLenum wrap_t = GL_REPEAT;
   bool generate_mipmap = false;
+  /// Bit k: level k was given by glTexImage2D with the size level 0 implies (a mipmapped filter
+  /// needs every level down to 1 × 1, or GL_GENERATE_MIPMAP).
+  uint32_t levels_given = 0;
 };
 
 struct BufferObject {

@@ -2,8 +2,10 @@
 // Images are kept as RGBA8 texels of level 0 (a LUMINANCE texel L as (L, L, L, 1), ALPHA A as
 // (1, 1, 1, A)); the environment is mapped per base format to the rasterizer's REPLACE, MODULATE or
 // DECAL so that the result is GL's (vertex_pipeline.cpp). Mipmap levels above 0 are accepted and
-// not sampled: a mipmapped minification filter samples level 0 with its base filter. GL_BLEND,
+// not sampled: a mipmapped minification filter samples level 0 with the magnification filter once
+// the texture is complete (every level given, or GL_GENERATE_MIPMAP). GL_BLEND,
 // GL_ADD and GL_COMBINE environments and compressed textures are GL_INVALID_ENUM here.
+#include <algorithm>
 #include <cstring>
 
 #include "context.hpp"
@@ -164,7 +166,19 @@ GL_API void GL_APIENTRY glTexImage2D(GLenum target, GLint level, GLint internalf
   }
   if (static_cast<GLenum>(internalformat) != format) return set_error(*c, GL_INVALID_OPERATION);
   if (gazelight::gles1::texel_bytes(format, type) == 0) return set_error(*c, GL_INVALID_OPERATION);
-  if (level > 0) return;  // levels above 0 are not sampled
+  if (level > 0) {
+    // Kept only as far as completeness goes: levels above 0 are not sampled.
+    TextureObject& t = c->bound();
+    const bool consistent = level < 31 && t.format == format &&
+                            width == std::max(1, t.image.width() >> level) &&
+                            height == std::max(1, t.image.height() >> level);
+    if (consistent) {
+      t.levels_given |= 1u << level;
+    } else if (level < 31) {
+      t.levels_given &= ~(1u << level);
+    }
+    return;
+  }
   std::vector<gazelight::raster::Rgba8> texels(static_cast<size_t>(width) * height,
                                                gazelight::raster::Rgba8{0, 0, 0, 255});
   if (pixels != nullptr)
@@ -172,6 +186,7 @@ GL_API void GL_APIENTRY glTexImage2D(GLenum target, GLint level, GLint internalf
   TextureObject& t = c->bound();
   t.image = gazelight::raster::Texture(width, height, std::move(texels));
   t.format = format;
+  t.levels_given = 1u;  // a new level 0: the other levels must match it again
 }
 
 GL_API void GL_APIENTRY glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset,

@@ -58,7 +58,12 @@ void assemble(GLenum mode, size_t count, std::vector<uint32_t>& out) {
 bool texture_complete(const TextureObject& t) {
   if (t.format == 0 || t.image.empty()) return false;
   const bool mipmapped = t.min_filter != GL_NEAREST && t.min_filter != GL_LINEAR;
-  return !mipmapped || t.generate_mipmap || (t.image.width() == 1 && t.image.height() == 1);
+  if (!mipmapped || t.generate_mipmap) return true;
+  // Every level from 0 down to 1 × 1 given (GL ES 1.1 section 3.7.10).
+  int levels = 1;
+  for (int size = std::max(t.image.width(), t.image.height()); size > 1; size /= 2) ++levels;
+  const uint32_t all = levels >= 32 ? 0xFFFFFFFFu : (1u << levels) - 1u;
+  return (t.levels_given & all) == all;
 }
 
 /// The rasterizer's environment giving GL's result for a texture of base format `format`

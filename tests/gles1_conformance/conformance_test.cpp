@@ -864,7 +864,7 @@ TEST(Gles1Conformance, MipmapsKnownGazelightBugs) {
                  {},
                  {},
                  {{"GL_GENERATE_MIPMAP and GL_LINEAR_MIPMAP_LINEAR, as GL_LINEAR on level 0", 0, 32},
-                  {"levels by glTexImage2D and GL_NEAREST_MIPMAP_NEAREST, as untextured", 33, 66},
+                  {"levels by glTexImage2D and GL_NEAREST_MIPMAP_NEAREST, as GL_NEAREST on level 0", 33, 66},
                   {"GL_NEAREST minification under GL_LINEAR magnification, as GL_LINEAR", 67, 95}}});
 }
 

@@ -3,8 +3,8 @@
 // colour each) drawn with GL_NEAREST_MIPMAP_NEAREST at levels of detail 0, 1 and 2, and a
 // GL_NEAREST minification filter under a GL_LINEAR magnification filter. Pixel coordinates
 // (glOrthof). Three rows, each drawn twice: in the left half (x < 64) as said, and 64 pixels to the
-// right with the state gazelight implements instead — level 0 with GL_LINEAR, texturing off, and
-// GL_LINEAR minification — so that the test can tell the two apart in Mesa's image and hold
+// right with the state gazelight implements instead — level 0 with GL_LINEAR, level 0 with
+// GL_NEAREST, and GL_LINEAR minification — so that the test can tell the two apart in Mesa's image and hold
 // gazelight's to what it does (conformance_test.cpp, Gles1Conformance.MipmapsKnownGazelightBugs).
 // The rows, from the top: image rows 0-32, 33-66 and 67-95.
 #include "conformance_program.hpp"
@@ -108,9 +108,8 @@ void draw() {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glColor4f(0.9f, 0.85f, 0.8f, 1.0f);
   level_quads(0.0f);
-  glDisable(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   level_quads(kRight);
-  glEnable(GL_TEXTURE_2D);
   glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
   conformance::check_error("levels by glTexImage2D and GL_NEAREST_MIPMAP_NEAREST");
 
