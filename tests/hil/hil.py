@@ -335,8 +335,12 @@ def build_initramfs(path, guests, modules, index, env, files=(), stub_prefixes=(
     for library in sorted(libraries):
         real = os.path.realpath(library)
         cpio.add_file(library, real, 0o755)
+        # A library from a build tree under /tmp would be hidden by the guest's tmpfs there: every
+        # library outside the system's directories is also in /hil/lib, on LD_LIBRARY_PATH.
+        if not library.startswith(("/lib", "/usr/lib")):
+            cpio.add_file("hil/lib/" + os.path.basename(library), real, 0o755)
     lines = ["#!/bin/sh",
-             "export PATH=/bin GTEST_COLOR=no HOME=/tmp",
+             "export PATH=/bin GTEST_COLOR=no HOME=/tmp LD_LIBRARY_PATH=/hil/lib",
              *[f"export {k}={v}" for k, v in env],
              "mount -t proc proc /proc; mount -t sysfs sysfs /sys; mount -t devtmpfs devtmpfs /dev",
              "mount -t tmpfs tmpfs /tmp; mount -t configfs configfs /sys/kernel/config 2>/dev/null",
