@@ -22,6 +22,10 @@ set_target_properties(gazelight_gles1 PROPERTIES OUTPUT_NAME GLESv1_CM SOVERSION
 target_include_directories(gazelight_gles1 PUBLIC ${GAZELIGHT_GLES_INCLUDE_DIR} ${GAZELIGHT_EGL_INCLUDE_DIR})
 target_link_libraries(gazelight_gles1 PRIVATE gazelight::raster gazelight::lighting glm::glm)
 gazelight_configure_target(gazelight_gles1)
+# Each entry-point file brings GL's context functions into scope with the same using-declarations:
+# compiled one by one, never in unity batches (where the presets that batch libraries would see them
+# twice in one translation unit).
+set_target_properties(gazelight_gles1 PROPERTIES UNITY_BUILD OFF)
 # Only the GL ES API (and the hooks EGL uses) is exported: the static libraries inside stay local,
 # so a program that links them too gets its own copy rather than two interposed ones.
 target_link_options(gazelight_gles1 PRIVATE -Wl,--exclude-libs,ALL)
