@@ -23,12 +23,7 @@ void triangle(const GLfloat (&xy)[6]) {
 }
 
 void draw() {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrthof(0.0f, static_cast<GLfloat>(conformance::kWidth), 0.0f, static_cast<GLfloat>(conformance::kHeight),
-           -1.0f, 1.0f);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  conformance::pixel_projection();
   glEnableClientState(GL_VERTEX_ARRAY);
 
   // The whole surface to colour 1 and depth 0.6, then the top right box to colour 2 and depth 1.

@@ -109,6 +109,15 @@ inline bool setup(Context& c, int width = kWidth, int height = kHeight) {
 }
 
 /// Prints `error after <what>: 0x....` with what glGetError() returns now.
+/// Projection and modelview in which a vertex's x, y are the window's pixel coordinates.
+inline void pixel_projection() {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrthof(0.0f, static_cast<GLfloat>(kWidth), 0.0f, static_cast<GLfloat>(kHeight), -1.0f, 1.0f);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+}
+
 inline void check_error(const char* what) {
   std::printf("error after %s: 0x%04X\n", what, static_cast<unsigned>(glGetError()));
 }

@@ -80,12 +80,7 @@ void draw() {
 
   // The upper half, in pixel coordinates.
   glViewport(0, 0, conformance::kWidth, conformance::kHeight);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrthof(0.0f, static_cast<GLfloat>(conformance::kWidth), 0.0f, static_cast<GLfloat>(conformance::kHeight),
-           -1.0f, 1.0f);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  conformance::pixel_projection();
 
   // The alpha test: alpha falls from 1 to 0 across each quad; GL_GREATER 0.33 keeps the left part
   // of the first, GL_LEQUAL 0.61 the right part of the second. At both cuts the nearest pixel

@@ -101,12 +101,7 @@ void draw() {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   conformance::check_error("the textures");
 
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrthof(0.0f, static_cast<GLfloat>(conformance::kWidth), 0.0f, static_cast<GLfloat>(conformance::kHeight),
-           -1.0f, 1.0f);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  conformance::pixel_projection();
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_TEXTURE_COORD_ARRAY);  // client unit 0
   glColor4f(1.0f, 0.9f, 0.8f, 1.0f);

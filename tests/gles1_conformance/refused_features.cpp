@@ -44,12 +44,7 @@ void set_filter(GLint filter, GLint wrap) {
 void draw() {
   glClearColor(0.12f, 0.12f, 0.16f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrthof(0.0f, static_cast<GLfloat>(conformance::kWidth), 0.0f, static_cast<GLfloat>(conformance::kHeight),
-           -1.0f, 1.0f);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  conformance::pixel_projection();
   glEnableClientState(GL_VERTEX_ARRAY);
   conformance::check_error("glOrthof and the vertex array");
 

@@ -79,12 +79,7 @@ void draw() {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   conformance::check_error("glTexImage2D GL_LUMINANCE 4x4");
 
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrthof(0.0f, static_cast<GLfloat>(conformance::kWidth), 0.0f, static_cast<GLfloat>(conformance::kHeight),
-           -1.0f, 1.0f);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  conformance::pixel_projection();
   glEnable(GL_TEXTURE_2D);
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_TEXTURE_COORD_ARRAY);
