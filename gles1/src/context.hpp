@@ -115,6 +115,16 @@ struct Context {
   GLenum front_face = GL_CCW;
   GLenum blend_src = GL_ONE, blend_dst = GL_ZERO;
   GLenum shade_model = GL_SMOOTH;
+  // State of refused capabilities, kept for glGet (stencil, logic op, coverage, point parameters).
+  GLenum stencil_func = GL_ALWAYS;
+  GLint stencil_ref = 0;
+  GLuint stencil_value_mask = 0xFFFFFFFFu, stencil_writemask = 0xFFFFFFFFu;
+  GLenum stencil_fail = GL_KEEP, stencil_depth_fail = GL_KEEP, stencil_depth_pass = GL_KEEP;
+  GLenum logic_op = GL_COPY;
+  float sample_coverage_value = 1.0f;
+  bool sample_coverage_invert = false;
+  float point_size_min = 0.0f, point_size_max = 1.0f, point_fade_threshold = 1.0f;
+  glm::vec3 point_distance_attenuation{1.0f, 0.0f, 0.0f};
   GLenum alpha_func = GL_ALWAYS;
   float alpha_ref = 0.0f;
   std::array<bool, 4> color_mask{true, true, true, true};

@@ -174,6 +174,44 @@ Answer query(Context& c, GLenum pname) {
       return of({c.fog_end});
     case GL_FOG_MODE:
       return of({e(c.fog_mode)});
+    case GL_STENCIL_FUNC:
+      return of({e(c.stencil_func)});
+    case GL_STENCIL_REF:
+      return of({static_cast<float>(c.stencil_ref)});
+    case GL_STENCIL_VALUE_MASK:
+      return of({static_cast<float>(c.stencil_value_mask)});
+    case GL_STENCIL_WRITEMASK:
+      return of({static_cast<float>(c.stencil_writemask)});
+    case GL_STENCIL_FAIL:
+      return of({e(c.stencil_fail)});
+    case GL_STENCIL_PASS_DEPTH_FAIL:
+      return of({e(c.stencil_depth_fail)});
+    case GL_STENCIL_PASS_DEPTH_PASS:
+      return of({e(c.stencil_depth_pass)});
+    case GL_LOGIC_OP_MODE:
+      return of({e(c.logic_op)});
+    case GL_SAMPLE_COVERAGE_VALUE:
+      return of({c.sample_coverage_value});
+    case GL_SAMPLE_COVERAGE_INVERT:
+      return of({c.sample_coverage_invert ? 1.0f : 0.0f});
+    case GL_SAMPLE_BUFFERS:
+    case GL_SAMPLES:
+      return of({0});
+    case GL_POINT_SIZE_MIN:
+      return of({c.point_size_min});
+    case GL_POINT_SIZE_MAX:
+      return of({c.point_size_max});
+    case GL_POINT_FADE_THRESHOLD_SIZE:
+      return of({c.point_fade_threshold});
+    case GL_POINT_DISTANCE_ATTENUATION:
+      return of(
+          {c.point_distance_attenuation.x, c.point_distance_attenuation.y, c.point_distance_attenuation.z});
+    case GL_POINT_SIZE_ARRAY_TYPE_OES:
+      return of({e(c.point_size_array.type)});
+    case GL_POINT_SIZE_ARRAY_STRIDE_OES:
+      return of({static_cast<float>(c.point_size_array.stride)});
+    case GL_POINT_SIZE_ARRAY_BUFFER_BINDING_OES:
+      return of({static_cast<float>(c.point_size_array.buffer)});
     case GL_POLYGON_OFFSET_FACTOR:
       return of({c.polygon_offset_factor});
     case GL_POLYGON_OFFSET_UNITS:

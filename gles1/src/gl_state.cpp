@@ -294,23 +294,48 @@ GL_API void GL_APIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboo
     return set_error(*c, GL_INVALID_OPERATION);
 }
 
-GL_API void GL_APIENTRY glStencilFunc(GLenum func, GLint /*ref*/, GLuint /*mask*/) {
+GL_API void GL_APIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask) {
   Context* c = current();
   if (c == nullptr) return;
-  if (!gazelight::gles1::valid_depth_func(func)) set_error(*c, GL_INVALID_ENUM);
+  if (!gazelight::gles1::valid_depth_func(func)) return set_error(*c, GL_INVALID_ENUM);
+  c->stencil_func = func;
+  c->stencil_ref = ref;
+  c->stencil_value_mask = mask;
 }
 
-GL_API void GL_APIENTRY glStencilMask(GLuint /*mask*/) {}
+GL_API void GL_APIENTRY glStencilMask(GLuint mask) {
+  Context* c = current();
+  if (c == nullptr) return;
+  c->stencil_writemask = mask;
+}
 
-GL_API void GL_APIENTRY glStencilOp(GLenum /*fail*/, GLenum /*zfail*/, GLenum /*zpass*/) {}
+GL_API void GL_APIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
+  Context* c = current();
+  if (c == nullptr) return;
+  for (const GLenum op : {fail, zfail, zpass}) {
+    if (op != GL_KEEP && op != GL_ZERO && op != GL_REPLACE && op != GL_INCR && op != GL_DECR &&
+        op != GL_INVERT) {
+      return set_error(*c, GL_INVALID_ENUM);
+    }
+  }
+  c->stencil_fail = fail;
+  c->stencil_depth_fail = zfail;
+  c->stencil_depth_pass = zpass;
+}
 
 GL_API void GL_APIENTRY glLogicOp(GLenum opcode) {
   Context* c = current();
   if (c == nullptr) return;
-  if (opcode < GL_CLEAR || opcode > GL_SET) set_error(*c, GL_INVALID_ENUM);
+  if (opcode < GL_CLEAR || opcode > GL_SET) return set_error(*c, GL_INVALID_ENUM);
+  c->logic_op = opcode;
 }
 
-GL_API void GL_APIENTRY glSampleCoverage(GLfloat /*value*/, GLboolean /*invert*/) {}
+GL_API void GL_APIENTRY glSampleCoverage(GLfloat value, GLboolean invert) {
+  Context* c = current();
+  if (c == nullptr) return;
+  c->sample_coverage_value = std::clamp(value, 0.0f, 1.0f);
+  c->sample_coverage_invert = invert != GL_FALSE;
+}
 
 GL_API void GL_APIENTRY glPolygonOffset(GLfloat factor, GLfloat units) {
   Context* c = current();
@@ -333,19 +358,33 @@ GL_API void GL_APIENTRY glLineWidth(GLfloat width) {
   c->line_width = width;
 }
 
-GL_API void GL_APIENTRY glPointParameterf(GLenum pname, GLfloat /*param*/) {
+GL_API void GL_APIENTRY glPointParameterf(GLenum pname, GLfloat param) {
   Context* c = current();
   if (c == nullptr) return;
-  if (pname != GL_POINT_SIZE_MIN && pname != GL_POINT_SIZE_MAX && pname != GL_POINT_FADE_THRESHOLD_SIZE) {
-    set_error(*c, GL_INVALID_ENUM);
+  if (param < 0.0f) return set_error(*c, GL_INVALID_VALUE);
+  switch (pname) {
+    case GL_POINT_SIZE_MIN:
+      c->point_size_min = param;
+      return;
+    case GL_POINT_SIZE_MAX:
+      c->point_size_max = param;
+      return;
+    case GL_POINT_FADE_THRESHOLD_SIZE:
+      c->point_fade_threshold = param;
+      return;
+    default:
+      set_error(*c, GL_INVALID_ENUM);
   }
 }
 
 GL_API void GL_APIENTRY glPointParameterfv(GLenum pname, const GLfloat* params) {
   Context* c = current();
-  if (c == nullptr) return;
-  if (pname == GL_POINT_DISTANCE_ATTENUATION) return;
-  glPointParameterf(pname, params != nullptr ? params[0] : 0.0f);
+  if (c == nullptr || params == nullptr) return;
+  if (pname == GL_POINT_DISTANCE_ATTENUATION) {
+    c->point_distance_attenuation = glm::vec3(params[0], params[1], params[2]);
+    return;
+  }
+  glPointParameterf(pname, params[0]);
 }
 
 GL_API void GL_APIENTRY glFogf(GLenum pname, GLfloat param) {

@@ -380,6 +380,14 @@ GL_API void GL_APIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat* p
 GL_API void GL_APIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint* params) {
   Context* c = current();
   if (c == nullptr || params == nullptr) return;
+  if (target == GL_TEXTURE_ENV && pname == GL_TEXTURE_ENV_COLOR) {
+    // Colours map [0, 1] onto the integer range, as glGetIntegerv does.
+    for (int i = 0; i < 4; ++i) {
+      params[i] =
+          static_cast<GLint>(std::clamp(static_cast<double>(c->tex_env_color[i]), 0.0, 1.0) * 2147483647.0);
+    }
+    return;
+  }
   if (target != GL_TEXTURE_ENV || pname != GL_TEXTURE_ENV_MODE) return set_error(*c, GL_INVALID_ENUM);
   params[0] = static_cast<GLint>(c->tex_env_mode);
 }

@@ -869,7 +869,6 @@ TEST(Gles1Conformance, MipmapsKnownGazelightBugs) {
 }
 
 TEST(Gles1Conformance, StateQueries) {
-  const char* const stencil = "glGet of the stencil state is GL_INVALID_ENUM";
   check_program(
       {"state_queries",
        {0.25, 0.3, 0.35, 1.0},
@@ -883,30 +882,7 @@ TEST(Gles1Conformance, StateQueries) {
         error_change("glActiveTexture(GL_TEXTURE1)", kInvalidEnum, "one texture unit"),
         {"get GL_ACTIVE_TEXTURE after glActiveTexture(GL_TEXTURE1): 0x84C1",
          "get GL_ACTIVE_TEXTURE after glActiveTexture(GL_TEXTURE1): 0x84C0", "unit 0 stays active"}},
-       {{"get GL_STENCIL_FUNC after glStencilFunc(GL_NOTEQUAL, 0, 0x0F): 0x0205",
-         "get GL_STENCIL_FUNC after glStencilFunc(GL_NOTEQUAL, 0, 0x0F): 0x0000", stencil},
-        {"get GL_STENCIL_VALUE_MASK: 15", "get GL_STENCIL_VALUE_MASK: 0", stencil},
-        {"get GL_STENCIL_FAIL after glStencilOp(GL_KEEP, GL_INCR, GL_ZERO): 0x1E00",
-         "get GL_STENCIL_FAIL after glStencilOp(GL_KEEP, GL_INCR, GL_ZERO): 0x0000", stencil},
-        {"get GL_STENCIL_PASS_DEPTH_FAIL: 0x1E02", "get GL_STENCIL_PASS_DEPTH_FAIL: 0x0000", stencil},
-        {"get GL_STENCIL_WRITEMASK after glStencilMask(0x33): 51",
-         "get GL_STENCIL_WRITEMASK after glStencilMask(0x33): 0", stencil},
-        error_change("the stencil state", kInvalidEnum, stencil),
-        {"get GL_LOGIC_OP_MODE after glLogicOp(GL_XOR): 0x1506",
-         "get GL_LOGIC_OP_MODE after glLogicOp(GL_XOR): 0x0000", "glGet GL_LOGIC_OP_MODE is GL_INVALID_ENUM"},
-        error_change("the logic op's state", kInvalidEnum, "glGet GL_LOGIC_OP_MODE is GL_INVALID_ENUM"),
-        {"get GL_SAMPLE_COVERAGE_VALUE after glSampleCoverage(0.5, GL_TRUE): 0.5000",
-         "get GL_SAMPLE_COVERAGE_VALUE after glSampleCoverage(0.5, GL_TRUE): 0.0000",
-         "glGet of the sample coverage state is GL_INVALID_ENUM"},
-        {"get GL_SAMPLE_COVERAGE_INVERT: yes", "get GL_SAMPLE_COVERAGE_INVERT: no",
-         "glGet of the sample coverage state is GL_INVALID_ENUM"},
-        error_change("the sample coverage state", kInvalidEnum,
-                     "glGet of the sample coverage state is GL_INVALID_ENUM"),
-        {"get GL_TEXTURE_ENV_COLOR by glGetTexEnviv, over 2^31 - 1: 1.0000 0.0000 0.5000 0.2500",
-         "get GL_TEXTURE_ENV_COLOR by glGetTexEnviv, over 2^31 - 1: 0.0000 0.0000 0.0000 0.0000",
-         "glGetTexEnviv GL_TEXTURE_ENV_COLOR is GL_INVALID_ENUM (glGetTexEnvfv answers)"},
-        error_change("glGetTexEnviv GL_TEXTURE_ENV_COLOR", kInvalidEnum,
-                     "glGetTexEnviv GL_TEXTURE_ENV_COLOR is GL_INVALID_ENUM (glGetTexEnvfv answers)")}});
+       {}});
 }
 
 // The last glClearColor of the errors program, after the calls that must change no state.

@@ -119,6 +119,13 @@ void draw() {
   get_floats("GL_CURRENT_TEXTURE_COORDS", GL_CURRENT_TEXTURE_COORDS, 4);
   get_floats("GL_POINT_SIZE", GL_POINT_SIZE, 1);
   get_floats("GL_LINE_WIDTH", GL_LINE_WIDTH, 1);
+  // Point parameters and multisample buffers of a single-sampled pbuffer (spec initial values).
+  get_floats("GL_POINT_SIZE_MIN", GL_POINT_SIZE_MIN, 1);
+  get_floats("GL_POINT_FADE_THRESHOLD_SIZE", GL_POINT_FADE_THRESHOLD_SIZE, 1);
+  get_floats("GL_POINT_DISTANCE_ATTENUATION", GL_POINT_DISTANCE_ATTENUATION, 3);
+  get_ints("GL_SAMPLE_BUFFERS", GL_SAMPLE_BUFFERS, 1);
+  get_ints("GL_SAMPLES", GL_SAMPLES, 1);
+  get_enum("GL_POINT_SIZE_ARRAY_TYPE_OES", GL_POINT_SIZE_ARRAY_TYPE_OES);
   get_enum("GL_ACTIVE_TEXTURE", GL_ACTIVE_TEXTURE);
   get_enum("GL_CLIENT_ACTIVE_TEXTURE", GL_CLIENT_ACTIVE_TEXTURE);
   yes_no("glIsEnabled GL_DITHER", glIsEnabled(GL_DITHER) == GL_TRUE);
