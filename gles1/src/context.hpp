@@ -192,4 +192,7 @@ void set_error(Context& context, GLenum code);
 /// origin is the bottom left.
 raster::PixelRect surface_rect(const Context& c, GLint x, GLint y, GLsizei w, GLsizei h);
 
+/// glColorMask's channels as raster::ColorWriteBits.
+uint8_t color_write_mask(const Context& c);
+
 }  // namespace gazelight::gles1

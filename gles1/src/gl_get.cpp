@@ -150,8 +150,10 @@ Answer query(Context& c, GLenum pname) {
       return of({e(c.alpha_func)});
     case GL_ALPHA_TEST_REF:
       return of({c.alpha_ref}, true);
-    case GL_COLOR_WRITEMASK:
-      return of({1, 1, 1, 1});
+    case GL_COLOR_WRITEMASK: {
+      auto on = [](bool b) { return b ? 1.0f : 0.0f; };
+      return of({on(c.color_mask[0]), on(c.color_mask[1]), on(c.color_mask[2]), on(c.color_mask[3])});
+    }
     case GL_UNPACK_ALIGNMENT:
       return of({static_cast<float>(c.unpack_alignment)});
     case GL_PACK_ALIGNMENT:

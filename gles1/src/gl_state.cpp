@@ -1,11 +1,11 @@
 // Fixed-function state: capabilities, clearing, viewport and scissor, depth, blending, culling and
 // the small setters, glGetError, glGetString, glFinish/glFlush and glReadPixels.
 //
-// What the rasterizer does not do is refused the GL way rather than drawn wrongly: enabling alpha
-// test, fog, stencil, logic op, polygon offset, user clip planes or point/line smoothing is
-// GL_INVALID_ENUM (the capability is unknown here); blend functions other than (ONE, ZERO),
-// (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) and (ONE, ONE) are GL_INVALID_ENUM; a colour mask other than
-// all-true is GL_INVALID_OPERATION.
+// What the rasterizer does not do is refused the GL way rather than drawn wrongly: enabling fog,
+// logic op, polygon offset, user clip planes or point/line smoothing is GL_INVALID_ENUM (the
+// capability is unknown here). The stencil test and the multisample coverage operations are
+// accepted and change nothing, as GL specifies for a surface without stencil or multisample buffers
+// (GL ES 1.1 sections 4.1.3 and 4.1.5).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -42,6 +42,14 @@ bool* capability(Context& c, GLenum cap) {
       return &c.multisample;
     case GL_SAMPLE_ALPHA_TO_ONE:
       return &c.sample_alpha_to_one;
+    case GL_ALPHA_TEST:
+      return &c.alpha_test;
+    case GL_STENCIL_TEST:  // no stencil buffer: the test passes (section 4.1.5)
+      return &c.stencil_test;
+    case GL_SAMPLE_COVERAGE:  // no multisample buffer: skipped (section 4.1.3)
+      return &c.sample_coverage;
+    case GL_SAMPLE_ALPHA_TO_COVERAGE:
+      return &c.sample_alpha_to_coverage;
     default:
       break;
   }
@@ -52,15 +60,11 @@ bool* capability(Context& c, GLenum cap) {
 /// Caps GL ES 1.1 has that stay false here (their only accepted value).
 bool unsupported_capability(GLenum cap) {
   switch (cap) {
-    case GL_ALPHA_TEST:
     case GL_FOG:
-    case GL_STENCIL_TEST:
     case GL_COLOR_LOGIC_OP:
     case GL_POLYGON_OFFSET_FILL:
     case GL_POINT_SMOOTH:
     case GL_LINE_SMOOTH:
-    case GL_SAMPLE_COVERAGE:
-    case GL_SAMPLE_ALPHA_TO_COVERAGE:
       return true;
     default:
       return cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + 6;
@@ -71,12 +75,53 @@ bool valid_depth_func(GLenum f) {
   return f >= GL_NEVER && f <= GL_ALWAYS;
 }
 
+/// GL ES 1.1 table 4.1: the source factors (SRC_COLOR and its inverse are destination-only).
+bool valid_source_factor(GLenum f) {
+  switch (f) {
+    case GL_ZERO:
+    case GL_ONE:
+    case GL_DST_COLOR:
+    case GL_ONE_MINUS_DST_COLOR:
+    case GL_SRC_ALPHA:
+    case GL_ONE_MINUS_SRC_ALPHA:
+    case GL_DST_ALPHA:
+    case GL_ONE_MINUS_DST_ALPHA:
+    case GL_SRC_ALPHA_SATURATE:
+      return true;
+    default:
+      return false;
+  }
+}
+
+/// GL ES 1.1 table 4.1: the destination factors.
+bool valid_destination_factor(GLenum f) {
+  switch (f) {
+    case GL_ZERO:
+    case GL_ONE:
+    case GL_SRC_COLOR:
+    case GL_ONE_MINUS_SRC_COLOR:
+    case GL_SRC_ALPHA:
+    case GL_ONE_MINUS_SRC_ALPHA:
+    case GL_DST_ALPHA:
+    case GL_ONE_MINUS_DST_ALPHA:
+      return true;
+    default:
+      return false;
+  }
+}
+
 }  // namespace
 
 /// The surface rectangle of GL window rectangle (x, y, w, h) — GL's origin is the bottom left.
 raster::PixelRect surface_rect(const Context& c, GLint x, GLint y, GLsizei w, GLsizei h) {
   const int height = c.draw != nullptr ? c.draw->height() : 0;
   return {x, height - y - h, w, h};
+}
+
+uint8_t color_write_mask(const Context& c) {
+  return static_cast<uint8_t>(
+      (c.color_mask[0] ? raster::kWriteRed : 0) | (c.color_mask[1] ? raster::kWriteGreen : 0) |
+      (c.color_mask[2] ? raster::kWriteBlue : 0) | (c.color_mask[3] ? raster::kWriteAlpha : 0));
 }
 
 }  // namespace gazelight::gles1
@@ -167,7 +212,7 @@ GL_API void GL_APIENTRY glClear(GLbitfield mask) {
     const auto byte = [](float v) { return static_cast<uint8_t>(std::lround(v * 255.0f)); };
     const raster::Rgba8 color{byte(c->clear_color.r), byte(c->clear_color.g), byte(c->clear_color.b),
                               byte(c->clear_color.a)};
-    raster::clear_color(target, color, &area);
+    raster::clear_color_masked(target, color, gazelight::gles1::color_write_mask(*c), &area);
   }
   if ((mask & GL_DEPTH_BUFFER_BIT) != 0 && c->depth_mask) raster::clear_depth(target, c->clear_depth, &area);
 }
@@ -212,10 +257,10 @@ GL_API void GL_APIENTRY glDepthRangef(GLfloat n, GLfloat f) {
 GL_API void GL_APIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor) {
   Context* c = current();
   if (c == nullptr) return;
-  const bool supported = (sfactor == GL_ONE && dfactor == GL_ZERO) ||
-                         (sfactor == GL_SRC_ALPHA && dfactor == GL_ONE_MINUS_SRC_ALPHA) ||
-                         (sfactor == GL_ONE && dfactor == GL_ONE);
-  if (!supported) return set_error(*c, GL_INVALID_ENUM);
+  if (!gazelight::gles1::valid_source_factor(sfactor) ||
+      !gazelight::gles1::valid_destination_factor(dfactor)) {
+    return set_error(*c, GL_INVALID_ENUM);
+  }
   c->blend_src = sfactor;
   c->blend_dst = dfactor;
 }
@@ -290,8 +335,7 @@ GL_API void GL_APIENTRY glAlphaFunc(GLenum func, GLfloat ref) {
 GL_API void GL_APIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
   Context* c = current();
   if (c == nullptr) return;
-  if (r == GL_FALSE || g == GL_FALSE || b == GL_FALSE || a == GL_FALSE)
-    return set_error(*c, GL_INVALID_OPERATION);
+  c->color_mask = {r != GL_FALSE, g != GL_FALSE, b != GL_FALSE, a != GL_FALSE};
 }
 
 GL_API void GL_APIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask) {

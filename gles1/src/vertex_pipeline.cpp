@@ -32,6 +32,49 @@ raster::DepthFunc depth_func(GLenum f) {
   }
 }
 
+raster::BlendFactor blend_factor(GLenum f) {
+  switch (f) {
+    case GL_ZERO:
+      return raster::BlendFactor::kZero;
+    case GL_SRC_COLOR:
+      return raster::BlendFactor::kSrcColor;
+    case GL_ONE_MINUS_SRC_COLOR:
+      return raster::BlendFactor::kOneMinusSrcColor;
+    case GL_DST_COLOR:
+      return raster::BlendFactor::kDstColor;
+    case GL_ONE_MINUS_DST_COLOR:
+      return raster::BlendFactor::kOneMinusDstColor;
+    case GL_SRC_ALPHA:
+      return raster::BlendFactor::kSrcAlpha;
+    case GL_ONE_MINUS_SRC_ALPHA:
+      return raster::BlendFactor::kOneMinusSrcAlpha;
+    case GL_DST_ALPHA:
+      return raster::BlendFactor::kDstAlpha;
+    case GL_ONE_MINUS_DST_ALPHA:
+      return raster::BlendFactor::kOneMinusDstAlpha;
+    case GL_SRC_ALPHA_SATURATE:
+      return raster::BlendFactor::kSrcAlphaSaturate;
+    default:
+      return raster::BlendFactor::kOne;
+  }
+}
+
+/// The blend mode of glBlendFunc's factors: the three pairs the block fill has kernels for by their
+/// own modes, every other pair as factors.
+void set_blending(const Context& c, raster::RenderState& state) {
+  state.blend = raster::BlendMode::kOff;
+  if (!c.blend || (c.blend_src == GL_ONE && c.blend_dst == GL_ZERO)) return;
+  if (c.blend_src == GL_SRC_ALPHA && c.blend_dst == GL_ONE_MINUS_SRC_ALPHA) {
+    state.blend = raster::BlendMode::kAlpha;
+  } else if (c.blend_src == GL_ONE && c.blend_dst == GL_ONE) {
+    state.blend = raster::BlendMode::kAdditive;
+  } else {
+    state.blend = raster::BlendMode::kFactors;
+    state.blend_source = blend_factor(c.blend_src);
+    state.blend_destination = blend_factor(c.blend_dst);
+  }
+}
+
 /// Triangles of `mode` over positions 0 … count − 1 of the index list, each as (a, b, provoking).
 void assemble(GLenum mode, size_t count, std::vector<uint32_t>& out) {
   out.clear();
@@ -213,9 +256,11 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices,
   state.depth_test = c.depth_test;
   state.depth_func = depth_func(c.depth_func);
   state.depth_write = c.depth_test && c.depth_mask;  // GL writes depth only when testing it
-  state.blend = !c.blend || c.blend_dst == GL_ZERO ? raster::BlendMode::kOff
-                : c.blend_dst == GL_ONE            ? raster::BlendMode::kAdditive
-                                                   : raster::BlendMode::kAlpha;
+  set_blending(c, state);
+  state.color_write_mask = color_write_mask(c);
+  state.alpha_test = c.alpha_test;
+  state.alpha_func = depth_func(c.alpha_func);
+  state.alpha_reference = raster::alpha_reference_from_unit(c.alpha_ref);
   if (texture != nullptr) {
     state.texture = &texture->image;
     state.sampler.filter =

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "gazelight/raster/fill_kernels.hpp"
 #include "gazelight/raster/fixed_point.hpp"
 #include "gazelight/raster/rasterizer.hpp"
 #include "triangle_setup.hpp"
@@ -64,17 +65,18 @@ inline int32_t texel_coordinate(int32_t plane, float texel_reciprocal) {
 void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, const RenderTarget& target,
                           DrawStats& stats);
 
-/// The block fill: any state and format, everything in the lanes. Returns false, having drawn
-/// nothing, for triangles whose edge values do not fit its 32-bit lanes (only huge guard-band
-/// triangles). `rect` is the writable rectangle the setup cut the bounding box to.
+/// The block fill: every state block_fill_covers() and any format, everything in the lanes. Returns
+/// false, having drawn nothing, for other states and for triangles whose edge values do not fit its
+/// 32-bit lanes (only huge guard-band triangles). `rect` is the writable rectangle the setup cut the bounding
+/// box to.
 bool fill_triangle_blocks(const RenderState& state, const TriangleSetup& t, const ClipRect& rect,
                           const RenderTarget& target, DrawStats& stats);
 
 /// Fills with the state's fill path: the scalar reference, or the block fill (falling back to the
-/// scalar one for huge triangles).
+/// scalar one for huge triangles and for states the block fill does not cover).
 inline void fill_triangle(const RenderState& state, const TriangleSetup& t, const ClipRect& rect,
                           const RenderTarget& target, DrawStats& stats) {
-  if (state.fill_path == FillPath::kVector) {
+  if (state.fill_path == FillPath::kVector && block_fill_covers(state)) {
     if (fill_triangle_blocks(state, t, rect, target, stats)) return;
   }
   fill_triangle_scalar(state, t, target, stats);

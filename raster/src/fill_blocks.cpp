@@ -73,7 +73,7 @@ FillKernelKey fill_kernel_key(const RenderState& state, const RenderTarget& targ
 }
 
 std::string fill_kernel_name(const FillKernelKey& key) {
-  static constexpr const char* kBlend[] = {"off", "alpha", "additive"};
+  static constexpr const char* kBlend[] = {"off", "alpha", "additive", "factors"};
   static constexpr const char* kDepth[] = {"off", "less", "lequal", "other"};
   static constexpr const char* kTexturing[] = {"none", "nearest", "bilinear", "bilinear-repeat"};
   char text[128];
@@ -88,6 +88,7 @@ namespace detail {
 
 bool fill_triangle_blocks(const RenderState& state, const TriangleSetup& t, const ClipRect& rect,
                           const RenderTarget& target, DrawStats& stats) {
+  if (!block_fill_covers(state)) return false;  // no kernel has the state
   lanes::FoldedEdge edges[3];
   // A band's last block reaches up to 3 columns past the box, and its rows one row past it.
   for (int i = 0; i < 3; ++i) {

@@ -8,7 +8,8 @@ namespace gazelight::raster::detail {
 // Fills one set-up triangle, one pixel at a time: the specification of every output bit (fill.hpp
 // has the arithmetic). At each covered pixel centre: depth from its plane, clamped, tested and
 // written; then the perspective reciprocal of the q plane, the colour and texel coordinates as
-// integers, the texture sample and environment, the secondary colour, blending and the store.
+// integers, the texture sample and environment, the secondary colour, the alpha test (which moves the
+// depth write after it), blending, the colour write mask and the store.
 void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, const RenderTarget& target,
                           DrawStats& stats) {
   const ColorView& color = target.color;
@@ -30,10 +31,12 @@ void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, cons
         const int x = t.x + column;
         auto at = [&](Interpolant i) { return plane_at(t.planes[i], t, x, y); };
         bool passes = true;
+        uint32_t fragment_depth = 0;
         if (use_depth) {
-          const uint32_t fragment_depth = stored_depth(at(kDepth));
+          fragment_depth = stored_depth(at(kDepth));
           passes = depth_passes(state.depth_func, fragment_depth, depth_row[x]);
-          if (passes && state.depth_write) depth_row[x] = fragment_depth;
+          // With the alpha test, depth is written only once the fragment's alpha has passed.
+          if (passes && state.depth_write && !state.alpha_test) depth_row[x] = fragment_depth;
         }
         if (passes) {
           const float reciprocal = perspective_reciprocal(at(kQ));
@@ -51,12 +54,26 @@ void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, cons
             fragment = add_secondary(fragment,
                                      {channel(kSecondaryR), channel(kSecondaryG), channel(kSecondaryB), 0});
           }
-          uint8_t* pixel = color_row + static_cast<ptrdiff_t>(x) * bytes_per_px;
-          if (state.blend != BlendMode::kOff) {
-            fragment = blend(state.blend, fragment, load_pixel(color.format, pixel));
+          const bool alpha_passed =
+              !state.alpha_test || alpha_passes(state.alpha_func, fragment.a, state.alpha_reference);
+          if (alpha_passed && state.alpha_test && use_depth && state.depth_write) {
+            depth_row[x] = fragment_depth;
           }
-          store_pixel(color.format, pixel, fragment);
-          ++stats.fragments_written;
+          if (alpha_passed) {
+            uint8_t* pixel = color_row + static_cast<ptrdiff_t>(x) * bytes_per_px;
+            const bool reads_target = state.blend != BlendMode::kOff || state.color_write_mask != kWriteAll;
+            const Rgba8 stored = reads_target ? load_pixel(color.format, pixel) : Rgba8{};
+            if (state.blend == BlendMode::kFactors) {
+              fragment = blend_factors(state.blend_source, state.blend_destination, fragment, stored);
+            } else if (state.blend != BlendMode::kOff) {
+              fragment = blend(state.blend, fragment, stored);
+            }
+            if (state.color_write_mask != kWriteAll) {
+              fragment = apply_color_write_mask(state.color_write_mask, fragment, stored);
+            }
+            store_pixel(color.format, pixel, fragment);
+            ++stats.fragments_written;
+          }
         }
       }
       e0 += t.edges[0].step_x;

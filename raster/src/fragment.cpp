@@ -43,8 +43,69 @@ Rgba8 blend(BlendMode mode, Rgba8 source, Rgba8 destination) {
       return {add(source.r, destination.r), add(source.g, destination.g), add(source.b, destination.b),
               add(source.a, destination.a)};
     }
+    case BlendMode::kFactors:
+      break;  // the factors are not part of the mode
   }
   return source;
+}
+
+namespace {
+
+/// A blend factor's four channels in [0, 255].
+Rgba8 factor_channels(BlendFactor factor, Rgba8 s, Rgba8 d) {
+  auto inverse = [](Rgba8 c) {
+    return Rgba8{static_cast<uint8_t>(255 - c.r), static_cast<uint8_t>(255 - c.g),
+                 static_cast<uint8_t>(255 - c.b), static_cast<uint8_t>(255 - c.a)};
+  };
+  auto all = [](uint8_t v) { return Rgba8{v, v, v, v}; };
+  switch (factor) {
+    case BlendFactor::kZero:
+      return all(0);
+    case BlendFactor::kOne:
+      return all(255);
+    case BlendFactor::kSrcColor:
+      return s;
+    case BlendFactor::kOneMinusSrcColor:
+      return inverse(s);
+    case BlendFactor::kDstColor:
+      return d;
+    case BlendFactor::kOneMinusDstColor:
+      return inverse(d);
+    case BlendFactor::kSrcAlpha:
+      return all(s.a);
+    case BlendFactor::kOneMinusSrcAlpha:
+      return all(static_cast<uint8_t>(255 - s.a));
+    case BlendFactor::kDstAlpha:
+      return all(d.a);
+    case BlendFactor::kOneMinusDstAlpha:
+      return all(static_cast<uint8_t>(255 - d.a));
+    case BlendFactor::kSrcAlphaSaturate: {
+      const auto f = static_cast<uint8_t>(std::min(s.a, static_cast<uint8_t>(255 - d.a)));
+      return {f, f, f, 255};
+    }
+  }
+  return all(0);
+}
+
+}  // namespace
+
+Rgba8 blend_factors(BlendFactor source_factor, BlendFactor destination_factor, Rgba8 source,
+                    Rgba8 destination) {
+  const Rgba8 fs = factor_channels(source_factor, source, destination);
+  const Rgba8 fd = factor_channels(destination_factor, source, destination);
+  // round(x / 255) by integer division: x / 255 is never an odd multiple of 1/2.
+  auto channel = [](uint32_t s, uint32_t f_s, uint32_t d, uint32_t f_d) {
+    return static_cast<uint8_t>(std::min(255u, (s * f_s + d * f_d + 127u) / 255u));
+  };
+  return {channel(source.r, fs.r, destination.r, fd.r), channel(source.g, fs.g, destination.g, fd.g),
+          channel(source.b, fs.b, destination.b, fd.b), channel(source.a, fs.a, destination.a, fd.a)};
+}
+
+Rgba8 apply_color_write_mask(uint8_t write_mask, Rgba8 result, Rgba8 stored) {
+  return {(write_mask & kWriteRed) != 0 ? result.r : stored.r,
+          (write_mask & kWriteGreen) != 0 ? result.g : stored.g,
+          (write_mask & kWriteBlue) != 0 ? result.b : stored.b,
+          (write_mask & kWriteAlpha) != 0 ? result.a : stored.a};
 }
 
 }  // namespace gazelight::raster::detail

@@ -27,8 +27,16 @@ Rgba8 apply_tex_env(TexEnv mode, Rgba8 fragment, Rgba8 texel);
 /// Adds the secondary colour (saturating), alpha unchanged.
 Rgba8 add_secondary(Rgba8 color, Rgba8 secondary);
 
-/// Blends `source` over `destination` with `mode` (kOff returns source).
+/// Blends `source` over `destination` with `mode` (kOff returns source; kFactors needs the
+/// factors, blend_factors()).
 Rgba8 blend(BlendMode mode, Rgba8 source, Rgba8 destination);
+
+/// GL blending with any pair of factors: each channel round((s · fs + d · fd) / 255), saturated.
+Rgba8 blend_factors(BlendFactor source_factor, BlendFactor destination_factor, Rgba8 source,
+                    Rgba8 destination);
+
+/// The channels of `result` that `write_mask` (ColorWriteBits) lets through, the others from `stored`.
+Rgba8 apply_color_write_mask(uint8_t write_mask, Rgba8 result, Rgba8 stored);
 
 /// GL depth comparison of an incoming fragment with the stored value, for one value (a bool) or for
 /// vector lanes (a lane mask): the one definition both fill paths use.
@@ -54,6 +62,11 @@ auto depth_passes(DepthFunc func, Depth fragment, Depth stored) {
       break;
   }
   return Mask(fragment == fragment);
+}
+
+/// GL's alpha test of an 8-bit fragment alpha against RenderState::alpha_reference, exactly.
+inline bool alpha_passes(AlphaFunc func, uint8_t alpha, uint16_t reference) {
+  return depth_passes(func, uint32_t{alpha} << 8, uint32_t{reference});
 }
 
 }  // namespace gazelight::raster::detail

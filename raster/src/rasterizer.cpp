@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "fill.hpp"
+#include "fragment.hpp"
 #include "gazelight/raster/fixed_point.hpp"
 #include "triangle_stream.hpp"
 
@@ -82,6 +83,22 @@ void clear_color(const RenderTarget& target, Rgba8 c, const PixelRect* rect) {
   const auto row_bytes = static_cast<size_t>(r.x1 - r.x0) * bpp;
   for (int y = r.y0 + 1; y < r.y1; ++y)
     std::memcpy(color.row(y) + static_cast<ptrdiff_t>(r.x0) * bpp, first, row_bytes);
+}
+
+void clear_color_masked(const RenderTarget& target, Rgba8 c, uint8_t write_mask, const PixelRect* rect) {
+  if ((write_mask & kWriteAll) == kWriteAll) return clear_color(target, c, rect);
+  const ColorView& color = target.color;
+  if (color.pixels == nullptr) return;
+  ClipRect r{0, 0, color.width, color.height};
+  if (rect != nullptr) r = detail::intersect(r, *rect);
+  const int bpp = bytes_per_pixel(color.format);
+  for (int y = r.y0; y < r.y1; ++y) {
+    for (int x = r.x0; x < r.x1; ++x) {
+      uint8_t* pixel = color.row(y) + static_cast<ptrdiff_t>(x) * bpp;
+      store_pixel(color.format, pixel,
+                  detail::apply_color_write_mask(write_mask, c, load_pixel(color.format, pixel)));
+    }
+  }
 }
 
 void clear_depth(const RenderTarget& target, double depth, const PixelRect* rect) {

@@ -1,7 +1,7 @@
 // Drawing through libGLESv1_CM: clears, GL's window coordinates (origin at the bottom left),
-// depth, blending, culling with either front face, flat shading, textures of every base format
-// with GL's environment results, and draws that reach beyond their arrays refused without a read
-// out of bounds.
+// the colour mask, the alpha test, depth, blending, culling with either front face, flat shading, textures of
+// every base format with GL's environment results, and draws that reach beyond their arrays refused without a
+// read out of bounds.
 #include <array>
 #include <cstdlib>
 
@@ -51,6 +51,52 @@ TEST(Gles1Draw, ClearsAndDrawsInGlWindowCoordinates) {
   quad(-1.0f, -1.0f, 1.0f, 1.0f);
   EXPECT_TRUE(near(gl.pixel(4, 28), 0, 255, 0));
   EXPECT_TRUE(near(gl.pixel(28, 28), 0, 0, 255));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST(Gles1Draw, TheColourMaskHoldsForClearsAndDraws) {
+  PbufferContext gl(kSize, kSize);
+  ASSERT_TRUE(gl.ready());
+  glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_TRUE);
+  glClearColor(1.0f, 1.0f, 1.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const std::array<uint8_t, 4> cleared = gl.pixel(3, 3);
+  EXPECT_TRUE(near(cleared, 255, 102, 153)) << "red from the second clear, green and blue from the first";
+  EXPECT_EQ(cleared[3], 0) << "alpha from the second clear";
+  ortho_unit();
+  glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_FALSE);
+  glColor4f(0.0f, 0.0f, 0.0f, 1.0f);
+  quad(-1.0f, -1.0f, 0.0f, 1.0f);  // the left half
+  EXPECT_TRUE(near(gl.pixel(4, 16), 255, 0, 153)) << "only green drawn";
+  EXPECT_EQ(gl.pixel(4, 16)[3], 0);
+  EXPECT_TRUE(near(gl.pixel(28, 16), 255, 102, 153)) << "outside the quad";
+  GLboolean mask[4] = {};
+  glGetBooleanv(GL_COLOR_WRITEMASK, mask);
+  EXPECT_EQ(mask[0], GL_FALSE);
+  EXPECT_EQ(mask[1], GL_TRUE);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST(Gles1Draw, TheAlphaTestDiscardsBeforeDepthIsWritten) {
+  PbufferContext gl(kSize, kSize);
+  ASSERT_TRUE(gl.ready());
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  ortho_unit();
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_ALPHA_TEST);
+  glAlphaFunc(GL_GEQUAL, 0.5f);
+  // glOrthof(-1, 1, -1, 1, -1, 1): larger z is nearer. A near, transparent quad is discarded ...
+  glColor4f(1.0f, 0.0f, 0.0f, 0.25f);
+  quad(-1.0f, -1.0f, 1.0f, 1.0f, 0.5f);
+  EXPECT_TRUE(near(gl.pixel(16, 16), 0, 0, 0));
+  // ... so a farther, opaque one is drawn.
+  glColor4f(0.0f, 1.0f, 0.0f, 1.0f);
+  quad(-1.0f, -1.0f, 1.0f, 1.0f, -0.5f);
+  EXPECT_TRUE(near(gl.pixel(16, 16), 0, 255, 0));
+  EXPECT_EQ(glIsEnabled(GL_ALPHA_TEST), GL_TRUE);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 

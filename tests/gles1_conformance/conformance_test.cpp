@@ -803,8 +803,7 @@ TEST(Gles1Conformance, FogAlphaFlat) {
   check_program({"fog_alpha_flat",
                  {0.12, 0.14, 0.25, 1.0},
                  Kind::kRefused,
-                 {error_change("glEnable GL_FOG", kInvalidEnum, "no fog"),
-                  error_change("glEnable GL_ALPHA_TEST", kInvalidEnum, "no alpha test")}});
+                 {error_change("glEnable GL_FOG", kInvalidEnum, "no fog")}});
 }
 
 TEST(Gles1Conformance, MultitextureCombine) {
@@ -827,32 +826,19 @@ TEST(Gles1Conformance, MultitextureCombine) {
 }
 
 TEST(Gles1Conformance, RefusedFeatures) {
-  const char* const blend =
-      "blend functions other than (ONE, ZERO), (SRC_ALPHA, ONE_MINUS_SRC_ALPHA), (ONE, ONE)";
   const char* const enable = "a capability gazelight does not implement";
   check_program(
       {"refused_features",
        {0.12, 0.12, 0.16, 1.0},
        Kind::kRefused,
-       {error_change("glBlendFunc GL_ZERO GL_SRC_COLOR", kInvalidEnum, blend),
-        error_change("glBlendFunc GL_DST_COLOR GL_ZERO", kInvalidEnum, blend),
-        error_change("glBlendFunc GL_SRC_ALPHA GL_ONE", kInvalidEnum, blend),
-        error_change("glBlendFunc GL_ONE GL_ONE_MINUS_SRC_ALPHA", kInvalidEnum, blend),
-        error_change("glColorMask GL_FALSE GL_TRUE GL_FALSE GL_TRUE", kInvalidOperation,
-                     "a colour mask other than all-true"),
-        error_change("glTexEnvf GL_TEXTURE_ENV_MODE GL_BLEND", kInvalidEnum, "no GL_BLEND environment"),
+       {error_change("glTexEnvf GL_TEXTURE_ENV_MODE GL_BLEND", kInvalidEnum, "no GL_BLEND environment"),
         error_change("glTexEnvf GL_TEXTURE_ENV_MODE GL_ADD", kInvalidEnum, "no GL_ADD environment"),
         error_change("glCompressedTexImage2D GL_PALETTE4_RGB8_OES", kInvalidEnum, "no compressed textures"),
         error_change("glEnable GL_COLOR_LOGIC_OP", kInvalidEnum, enable),
         error_change("glEnable GL_POLYGON_OFFSET_FILL", kInvalidEnum, enable),
         error_change("glEnable GL_CLIP_PLANE0", kInvalidEnum, enable),
-        error_change("glEnable GL_STENCIL_TEST", kInvalidEnum, enable),
         error_change("glEnable GL_POINT_SMOOTH", kInvalidEnum, enable),
-        error_change("glEnable GL_LINE_SMOOTH", kInvalidEnum, enable)},
-       {error_change("glEnable GL_SAMPLE_COVERAGE", kInvalidEnum,
-                     "refused like the capabilities docs/gles1.md lists, but not in that list"),
-        error_change("glEnable GL_SAMPLE_ALPHA_TO_COVERAGE", kInvalidEnum,
-                     "refused like the capabilities docs/gles1.md lists, but not in that list")}});
+        error_change("glEnable GL_LINE_SMOOTH", kInvalidEnum, enable)}});
 }
 
 TEST(Gles1Conformance, PointsLines) {
@@ -881,10 +867,6 @@ TEST(Gles1Conformance, StateQueries) {
        Kind::kQueries,
        {{"get GL_MAX_TEXTURE_UNITS: at least 2", "get GL_MAX_TEXTURE_UNITS: 1, less than 2",
          "one texture unit"},
-        error_change("glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE)", kInvalidOperation,
-                     "a colour mask other than all-true is refused"),
-        {"get GL_COLOR_WRITEMASK: 1 0 1 0", "get GL_COLOR_WRITEMASK: 1 1 1 1",
-         "the refused mask leaves it all-true"},
         error_change("glActiveTexture(GL_TEXTURE1)", kInvalidEnum, "one texture unit"),
         {"get GL_ACTIVE_TEXTURE after glActiveTexture(GL_TEXTURE1): 0x84C1",
          "get GL_ACTIVE_TEXTURE after glActiveTexture(GL_TEXTURE1): 0x84C0", "unit 0 stays active"}},

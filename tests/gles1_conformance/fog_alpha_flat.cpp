@@ -5,8 +5,8 @@
 // plane (|z| in eye coordinates), one of the two choices the spec allows; the floor's triangles are
 // small so that per-vertex and per-fragment fog agree to well within the tolerance.
 //
-// gazelight refuses enabling fog and the alpha test (GL_INVALID_ENUM, docs/gles1.md); those two
-// calls go through conformance::refused(), so that Mesa without them draws what gazelight must.
+// gazelight refuses enabling fog (GL_INVALID_ENUM, docs/gles1.md); that call goes through
+// conformance::refused(), so that Mesa without it draws what gazelight must.
 #include "conformance_program.hpp"
 
 #include <vector>
@@ -86,7 +86,7 @@ void draw() {
   // of the first, GL_LEQUAL 0.61 the right part of the second. At both cuts the nearest pixel
   // centres' alphas are more than 1/255 from the reference.
   conformance::check_error("the upper half's projection");
-  conformance::refused("glEnable GL_ALPHA_TEST", [] { glEnable(GL_ALPHA_TEST); });
+  glEnable(GL_ALPHA_TEST);
   const GLfloat alpha_quad[] = {4.25f, 60.25f, 60.25f, 60.25f, 4.25f, 74.25f, 60.25f, 74.25f};
   const GLfloat alpha_colours[] = {0.9f, 0.3f, 0.2f, 1.0f, 0.9f, 0.3f, 0.2f, 0.0f,
                                    0.9f, 0.3f, 0.2f, 1.0f, 0.9f, 0.3f, 0.2f, 0.0f};

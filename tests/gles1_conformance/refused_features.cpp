@@ -1,13 +1,12 @@
 // OpenGL ES 1.1 that gazelight refuses, each call through conformance::refused() and drawn where it
-// shows. By design (docs/gles1.md, "What is implemented"): blend functions other than
-// (GL_ONE, GL_ZERO), (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) and (GL_ONE, GL_ONE); a partial
-// glColorMask; the GL_BLEND and GL_ADD texture environments; a compressed (paletted) texture;
-// enabling the colour logic op, polygon offset and a user clip plane; and, without a draw (they
-// change nothing a triangle shows on this surface), enabling the stencil test and point and line
-// smoothing. Not in that list, and refused too: enabling the multisample coverage operations. Fog
-// and the alpha test are in fog_alpha_flat, the second texture unit and GL_COMBINE in
-// multitexture_combine, points and lines in points_lines. Pixel coordinates (glOrthof), corners a
-// quarter pixel off the pixel grid.
+// shows, beside fragment operations it does that sit next to them. Refused by design (docs/gles1.md,
+// "What is implemented"): the GL_BLEND and GL_ADD texture environments; a compressed (paletted)
+// texture; enabling the colour logic op, polygon offset and a user clip plane; and, without a draw,
+// point and line smoothing. Drawn: blend functions beyond the three common pairs, a partial
+// glColorMask, and a quad under the stencil test and multisample coverage, which this surface
+// (without stencil or multisample buffers) must ignore. Fog is in fog_alpha_flat, the second texture
+// unit and GL_COMBINE in multitexture_combine, points and lines in points_lines. Pixel coordinates
+// (glOrthof), corners a quarter pixel off the pixel grid.
 //
 // Mesa must accept every call; gazelight must refuse each with the error the test lists, and,
 // since a refused call changes nothing, draw what Mesa draws without them.
@@ -48,8 +47,7 @@ void draw() {
   glEnableClientState(GL_VERTEX_ARRAY);
   conformance::check_error("glOrthof and the vertex array");
 
-  // Top left: blend functions over a two-colour backdrop. Refused, each leaves the function before
-  // it, (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), in place.
+  // Top left: blend functions beyond the three common pairs, over a two-colour backdrop.
   glColor4f(0.8f, 0.55f, 0.25f, 0.6f);
   quad(4.25f, 50.25f, 58.25f, 71.25f);
   glColor4f(0.25f, 0.5f, 0.75f, 0.3f);
@@ -58,14 +56,13 @@ void draw() {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   conformance::check_error("the backdrop and GL_SRC_ALPHA GL_ONE_MINUS_SRC_ALPHA");
   glColor4f(0.9f, 0.7f, 0.5f, 0.4f);
-  conformance::refused("glBlendFunc GL_ZERO GL_SRC_COLOR", [] { glBlendFunc(GL_ZERO, GL_SRC_COLOR); });
+  glBlendFunc(GL_ZERO, GL_SRC_COLOR);
   quad(6.25f, 54.25f, 17.25f, 88.25f);
-  conformance::refused("glBlendFunc GL_DST_COLOR GL_ZERO", [] { glBlendFunc(GL_DST_COLOR, GL_ZERO); });
+  glBlendFunc(GL_DST_COLOR, GL_ZERO);
   quad(19.25f, 54.25f, 30.25f, 88.25f);
-  conformance::refused("glBlendFunc GL_SRC_ALPHA GL_ONE", [] { glBlendFunc(GL_SRC_ALPHA, GL_ONE); });
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE);
   quad(32.25f, 54.25f, 43.25f, 88.25f);
-  conformance::refused("glBlendFunc GL_ONE GL_ONE_MINUS_SRC_ALPHA",
-                       [] { glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); });
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   quad(45.25f, 54.25f, 56.25f, 88.25f);
   glBlendFunc(GL_ONE, GL_ZERO);
   glDisable(GL_BLEND);
@@ -73,8 +70,8 @@ void draw() {
 
   // Top middle: glColorMask writing green and alpha only, over the clear colour.
   glColor4f(1.0f, 0.75f, 1.0f, 0.3f);
-  conformance::refused("glColorMask GL_FALSE GL_TRUE GL_FALSE GL_TRUE",
-                       [] { glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE); });
+  glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE);
+  conformance::check_error("glColorMask GL_FALSE GL_TRUE GL_FALSE GL_TRUE");
   quad(62.25f, 50.25f, 74.25f, 92.25f);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   conformance::check_error("the masked quad and glColorMask back to GL_TRUE");
@@ -183,19 +180,29 @@ void draw() {
   glDisable(GL_CLIP_PLANE0);
   conformance::check_error("the clipped quad");
 
-  // Without a draw: the surface has no stencil buffer, smoothing applies to points and lines, the
-  // coverage operations to multisample buffers, which the surface does not have either.
-  conformance::refused("glEnable GL_STENCIL_TEST", [] { glEnable(GL_STENCIL_TEST); });
-  glDisable(GL_STENCIL_TEST);
+  // Without a draw: smoothing applies to points and lines.
   conformance::refused("glEnable GL_POINT_SMOOTH", [] { glEnable(GL_POINT_SMOOTH); });
   glDisable(GL_POINT_SMOOTH);
   conformance::refused("glEnable GL_LINE_SMOOTH", [] { glEnable(GL_LINE_SMOOTH); });
   glDisable(GL_LINE_SMOOTH);
-  conformance::refused("glEnable GL_SAMPLE_COVERAGE", [] { glEnable(GL_SAMPLE_COVERAGE); });
-  glDisable(GL_SAMPLE_COVERAGE);
-  conformance::refused("glEnable GL_SAMPLE_ALPHA_TO_COVERAGE", [] { glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE); });
-  glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
   conformance::check_error("glDisable of each");
+
+  // Accepted, and changing nothing on this surface: it has no stencil buffer (the stencil test
+  // passes, GL ES 1.1 section 4.1.5) and no multisample buffer (the coverage operations are
+  // skipped, section 4.1.3). A quad drawn with all three enabled must look as without them.
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_NEVER, 1, 0xFF);
+  glEnable(GL_SAMPLE_COVERAGE);
+  glSampleCoverage(0.0f, GL_FALSE);
+  glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  conformance::check_error("glEnable GL_STENCIL_TEST, GL_SAMPLE_COVERAGE, GL_SAMPLE_ALPHA_TO_COVERAGE");
+  glColor4f(0.55f, 0.85f, 0.35f, 0.5f);
+  quad(38.25f, 36.25f, 56.25f, 46.25f);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_SAMPLE_COVERAGE);
+  glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+  conformance::check_error("the quad under the stencil test and the coverage operations");
 }
 
 }  // namespace

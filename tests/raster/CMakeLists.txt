@@ -10,7 +10,7 @@ gazelight_configure_target(gazelight_raster_test_support)
 
 gazelight_add_test(raster_unit_tests
   SOURCES watertight_test.cpp fill_rule_test.cpp fill_path_test.cpp depth_test.cpp cull_test.cpp
-          attribute_test.cpp texture_test.cpp target_test.cpp hostile_test.cpp
+          attribute_test.cpp texture_test.cpp target_test.cpp hostile_test.cpp fragment_ops_test.cpp
           tile_renderer_test.cpp
   LIBS gazelight_raster_test_support gazelight_test_frames
   LABELS raster)

@@ -32,6 +32,13 @@ struct FillKernelKey {
   friend bool operator==(const FillKernelKey&, const FillKernelKey&) = default;
 };
 
+/// Whether the block fill draws `state` at all. It does not for the alpha test, BlendMode::kFactors
+/// or a partial colour write mask: those draws fill with the scalar path (the specification), as
+/// rarer states that do not pay for more compiled kernels.
+constexpr bool block_fill_covers(const RenderState& state) {
+  return !state.alpha_test && state.blend != BlendMode::kFactors && state.color_write_mask == kWriteAll;
+}
+
 /// Every kernel the block fill has, each once.
 std::span<const FillKernelKey> fill_kernel_keys();
 

@@ -64,6 +64,10 @@ bool validate_target(const RenderState& state, const RenderTarget& target);
 
 /// Fills the colour buffer (optionally only the scissor rect) with `c`, like glClear.
 void clear_color(const RenderTarget& target, Rgba8 c, const PixelRect* rect = nullptr);
+/// clear_color() writing only the channels of `write_mask` (ColorWriteBits), as glClear under
+/// glColorMask.
+void clear_color_masked(const RenderTarget& target, Rgba8 c, uint8_t write_mask,
+                        const PixelRect* rect = nullptr);
 /// Fills the depth buffer (optionally only the rect) with window depth `depth`.
 void clear_depth(const RenderTarget& target, double depth, const PixelRect* rect = nullptr);
 

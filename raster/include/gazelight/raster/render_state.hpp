@@ -1,6 +1,7 @@
 // Per-draw render state: the fixed-function choices a draw call makes, as GL 1.x names them.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "gazelight/raster/texture.hpp"
@@ -9,6 +10,9 @@ namespace gazelight::raster {
 
 /// GL's depth comparison functions; a fragment passes when `fragment FUNC stored` holds.
 enum class DepthFunc : uint8_t { kNever, kLess, kLequal, kEqual, kGreater, kGequal, kNotequal, kAlways };
+
+/// GL's comparison functions are the same for the alpha test as for the depth test.
+using AlphaFunc = DepthFunc;
 
 /// Which faces are discarded. Front faces are counter-clockwise on screen (GL's default glFrontFace).
 enum class CullMode : uint8_t { kNone, kBack, kFront };
@@ -20,6 +24,33 @@ enum class BlendMode : uint8_t {
   kAlpha,
   /// GL_ONE, GL_ONE (saturating).
   kAdditive,
+  /// Any other pair of GL blend factors: RenderState::blend_source and blend_destination.
+  kFactors,
+};
+
+/// GL's blend factors (GL ES 1.1 table 4.1). Destination alpha is 1 in formats without alpha.
+enum class BlendFactor : uint8_t {
+  kZero,
+  kOne,
+  kSrcColor,
+  kOneMinusSrcColor,
+  kDstColor,
+  kOneMinusDstColor,
+  kSrcAlpha,
+  kOneMinusSrcAlpha,
+  kDstAlpha,
+  kOneMinusDstAlpha,
+  /// min(As, 1 − Ad) for the colour, 1 for alpha.
+  kSrcAlphaSaturate,
+};
+
+/// Which channels glColorMask lets through: a bit per channel.
+enum ColorWriteBits : uint8_t {
+  kWriteRed = 1,
+  kWriteGreen = 2,
+  kWriteBlue = 4,
+  kWriteAlpha = 8,
+  kWriteAll = 15,
 };
 
 /// GL's texture environment modes for an RGBA texture (GL 1.5 table 3.22).
@@ -72,6 +103,20 @@ struct RenderState {
   DepthFunc depth_func = DepthFunc::kLess;
   bool depth_write = true;
   BlendMode blend = BlendMode::kOff;
+  /// The factors of BlendMode::kFactors: result = source · blend_source + destination ·
+  /// blend_destination, each channel rounded once and saturated.
+  BlendFactor blend_source = BlendFactor::kOne;
+  BlendFactor blend_destination = BlendFactor::kZero;
+  /// The channels written (ColorWriteBits); channels left out keep what the target holds.
+  uint8_t color_write_mask = kWriteAll;
+
+  /// GL_ALPHA_TEST: a fragment whose alpha fails `alpha_func` against `alpha_reference` is
+  /// discarded before it writes colour or depth.
+  bool alpha_test = false;
+  AlphaFunc alpha_func = AlphaFunc::kAlways;
+  /// GL's reference value clamped to [0, 1], in 1/255 with 8 fraction bits (round(ref · 255 · 256)),
+  /// so that an 8-bit alpha a is compared exactly as a · 256 against it.
+  uint16_t alpha_reference = 0;
 
   /// Null disables texturing.
   const Texture* texture = nullptr;
@@ -83,7 +128,16 @@ struct RenderState {
   /// Back-facing triangles take ClipVertex::back_color and back_secondary (two-sided lighting).
   bool two_sided = false;
 
+  /// The block fill covers the common states (gazelight/raster/fill_kernels.hpp); draws with the
+  /// alpha test, BlendMode::kFactors or a partial colour mask fill with the scalar path whatever
+  /// this says.
   FillPath fill_path = FillPath::kVector;
 };
+
+/// round(ref · 255 · 256) of GL's alpha reference `ref` (clamped to [0, 1]).
+inline uint16_t alpha_reference_from_unit(float ref) {
+  const float clamped = ref > 0.0f ? (ref < 1.0f ? ref : 1.0f) : 0.0f;  // NaN → 0
+  return static_cast<uint16_t>(std::lround(clamped * (255.0f * 256.0f)));
+}
 
 }  // namespace gazelight::raster

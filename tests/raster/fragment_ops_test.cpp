@@ -1,0 +1,309 @@
+// The per-fragment operations beyond the common ones: the alpha test (and its effect on depth),
+// blending with any pair of GL factors and the colour write mask — each against GL's equations
+// written out here in double precision.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "gazelight/raster/fill_kernels.hpp"
+#include "raster_test_support.hpp"
+
+namespace gazelight::raster::testing {
+namespace {
+
+constexpr int kOpsSize = 8;
+constexpr uint64_t kOpsPixels = uint64_t{kOpsSize} * kOpsSize;
+
+// A quad covering the whole target with one colour, at NDC depth `z_ndc`.
+std::vector<ClipVertex> covering_quad(glm::vec4 color, double z_ndc = 0.0) {
+  const auto v = [&](double x, double y) { return window_vertex(x, y, kOpsSize, kOpsSize, color, z_ndc); };
+  return {v(0, 0), v(kOpsSize, 0), v(kOpsSize, kOpsSize), v(0, 0), v(kOpsSize, kOpsSize), v(0, kOpsSize)};
+}
+
+glm::vec4 from_unorm8(Rgba8 c) {
+  return glm::vec4(c.r, c.g, c.b, c.a) / 255.0f;
+}
+
+bool gl_compare(AlphaFunc func, double fragment, double reference) {
+  switch (func) {
+    case AlphaFunc::kNever:
+      return false;
+    case AlphaFunc::kLess:
+      return fragment < reference;
+    case AlphaFunc::kLequal:
+      return fragment <= reference;
+    case AlphaFunc::kEqual:
+      return fragment == reference;
+    case AlphaFunc::kGreater:
+      return fragment > reference;
+    case AlphaFunc::kGequal:
+      return fragment >= reference;
+    case AlphaFunc::kNotequal:
+      return fragment != reference;
+    case AlphaFunc::kAlways:
+      return true;
+  }
+  return false;
+}
+
+constexpr AlphaFunc kAllFuncs[] = {AlphaFunc::kNever,    AlphaFunc::kLess,    AlphaFunc::kLequal,
+                                   AlphaFunc::kEqual,    AlphaFunc::kGreater, AlphaFunc::kGequal,
+                                   AlphaFunc::kNotequal, AlphaFunc::kAlways};
+
+TEST(AlphaTest, EveryFunctionComparesTheFragmentAlphaWithTheReference) {
+  // References on and between the 8-bit levels; fragment alphas around them.
+  const double references[] = {0.0, 100.0 / 255.0, 0.5, 0.9, 1.0};
+  const int alphas[] = {0, 99, 100, 101, 127, 128, 229, 230, 255};
+  for (const FillPath path : {FillPath::kScalar, FillPath::kVector}) {
+    for (const AlphaFunc func : kAllFuncs) {
+      for (const double reference : references) {
+        for (const int alpha : alphas) {
+          Canvas canvas(kOpsSize, kOpsSize);
+          canvas.clear({0, 0, 0, 0});
+          RenderState state = plain_state(kOpsSize, kOpsSize);
+          state.fill_path = path;
+          state.alpha_test = true;
+          state.alpha_func = func;
+          state.alpha_reference = alpha_reference_from_unit(static_cast<float>(reference));
+          const Rgba8 color{200, 40, 90, static_cast<uint8_t>(alpha)};
+          DrawStats stats;
+          draw_triangles(state, covering_quad(from_unorm8(color)), canvas.target(), &stats);
+          const bool expected = gl_compare(func, alpha / 255.0, reference);
+          SCOPED_TRACE("func " + std::to_string(static_cast<int>(func)) + ", reference " +
+                       std::to_string(reference) + ", alpha " + std::to_string(alpha));
+          EXPECT_EQ(stats.fragments_written, expected ? kOpsPixels : 0u);
+          EXPECT_EQ(canvas.pixel(3, 5).r, expected ? 200 : 0);
+          EXPECT_EQ(canvas.pixel(3, 5).a, expected ? alpha : 0);
+        }
+      }
+    }
+  }
+}
+
+TEST(AlphaTest, TheReferenceIsClampedAndRoundedToAFractionOfALevel) {
+  EXPECT_EQ(alpha_reference_from_unit(0.0f), 0);
+  EXPECT_EQ(alpha_reference_from_unit(-2.0f), 0);
+  EXPECT_EQ(alpha_reference_from_unit(std::nanf("")), 0);
+  EXPECT_EQ(alpha_reference_from_unit(1.0f), 255 * 256);
+  EXPECT_EQ(alpha_reference_from_unit(7.0f), 255 * 256);
+  EXPECT_EQ(alpha_reference_from_unit(0.5f), 32640) << "0.5 · 255 · 256";
+  EXPECT_EQ(alpha_reference_from_unit(100.0f / 255.0f), 100 * 256) << "exactly on level 100";
+}
+
+TEST(AlphaTest, DiscardedFragmentsWriteNeitherColourNorDepth) {
+  Canvas canvas(kOpsSize, kOpsSize);
+  canvas.clear({10, 20, 30, 40}, 1.0);
+  RenderState state = plain_state(kOpsSize, kOpsSize);
+  state.depth_test = true;
+  state.depth_write = true;
+  state.alpha_test = true;
+  state.alpha_func = AlphaFunc::kGreater;
+  state.alpha_reference = alpha_reference_from_unit(0.5f);
+  const RenderTarget target = canvas.target();
+  const uint32_t cleared_depth = canvas.depth(2, 2);
+
+  // Nearer, but transparent: discarded, so the depth buffer still holds the clear value.
+  draw_triangles(state, covering_quad({1, 1, 1, 0.25f}, -0.5), target);
+  EXPECT_EQ(canvas.depth(2, 2), cleared_depth);
+  EXPECT_EQ(canvas.pixel(2, 2).r, 10);
+
+  // Farther and opaque: drawn, since the discarded quad left no depth behind.
+  draw_triangles(state, covering_quad({0, 1, 0, 1}, 0.5), target);
+  EXPECT_EQ(canvas.pixel(2, 2).g, 255);
+  EXPECT_EQ(canvas.depth(2, 2), expected_stored_depth(window_depth(0.5)));
+
+  // Behind what is there now and opaque: the depth test still discards it.
+  draw_triangles(state, covering_quad({0, 0, 1, 1}, 0.75), target);
+  EXPECT_EQ(canvas.pixel(2, 2).b, 0);
+}
+
+double factor(BlendFactor f, int channel, const double s[4], const double d[4]) {
+  switch (f) {
+    case BlendFactor::kZero:
+      return 0;
+    case BlendFactor::kOne:
+      return 1;
+    case BlendFactor::kSrcColor:
+      return s[channel];
+    case BlendFactor::kOneMinusSrcColor:
+      return 1 - s[channel];
+    case BlendFactor::kDstColor:
+      return d[channel];
+    case BlendFactor::kOneMinusDstColor:
+      return 1 - d[channel];
+    case BlendFactor::kSrcAlpha:
+      return s[3];
+    case BlendFactor::kOneMinusSrcAlpha:
+      return 1 - s[3];
+    case BlendFactor::kDstAlpha:
+      return d[3];
+    case BlendFactor::kOneMinusDstAlpha:
+      return 1 - d[3];
+    case BlendFactor::kSrcAlphaSaturate:
+      return channel == 3 ? 1 : std::min(s[3], 1 - d[3]);
+  }
+  return 0;
+}
+
+TEST(BlendFactors, EveryPairFollowsGLsBlendEquation) {
+  const Rgba8 source{200, 64, 13, 96};
+  const Rgba8 destination{30, 180, 250, 170};
+  constexpr int kFactors = static_cast<int>(BlendFactor::kSrcAlphaSaturate) + 1;
+  for (const PixelFormat format : {PixelFormat::kRgba8888, PixelFormat::kXrgb8888}) {
+    for (int sf = 0; sf < kFactors; ++sf) {
+      for (int df = 0; df < kFactors; ++df) {
+        Canvas canvas(kOpsSize, kOpsSize, format);
+        canvas.clear(destination);
+        const Rgba8 stored = canvas.pixel(1, 1);  // XRGB8888 holds no alpha: it reads as 1
+        RenderState state = plain_state(kOpsSize, kOpsSize);
+        state.blend = BlendMode::kFactors;
+        state.blend_source = static_cast<BlendFactor>(sf);
+        state.blend_destination = static_cast<BlendFactor>(df);
+        draw_triangles(state, covering_quad(from_unorm8(source)), canvas.target());
+        const double s[4] = {source.r / 255.0, source.g / 255.0, source.b / 255.0, source.a / 255.0};
+        const double d[4] = {stored.r / 255.0, stored.g / 255.0, stored.b / 255.0, stored.a / 255.0};
+        const Rgba8 got = canvas.pixel(4, 4);
+        const int channels[4] = {got.r, got.g, got.b, got.a};
+        const int checked = format == PixelFormat::kRgba8888 ? 4 : 3;
+        for (int c = 0; c < checked; ++c) {
+          const double exact =
+              s[c] * factor(state.blend_source, c, s, d) + d[c] * factor(state.blend_destination, c, s, d);
+          const int expected = static_cast<int>(std::lround(std::min(1.0, exact) * 255.0));
+          EXPECT_EQ(channels[c], expected)
+              << pixel_format_name(format) << " factors " << sf << ", " << df << " channel " << c;
+        }
+      }
+    }
+  }
+}
+
+TEST(BlendFactors, TheCommonPairsDrawWhatTheirOwnModesDraw) {
+  // A Gouraud triangle sweeps many source values over a gradient of destination values.
+  const std::vector<ClipVertex> triangle = {
+      window_vertex(0, 0, kOpsSize, kOpsSize, {1, 0.2f, 0, 0.1f}),
+      window_vertex(kOpsSize, 0, kOpsSize, kOpsSize, {0, 1, 0.3f, 0.9f}),
+      window_vertex(0, kOpsSize, kOpsSize, kOpsSize, {0.4f, 0, 1, 0.6f})};
+  struct Pair {
+    BlendMode mode;
+    BlendFactor source;
+    BlendFactor destination;
+  };
+  for (const Pair pair : {Pair{BlendMode::kAlpha, BlendFactor::kSrcAlpha, BlendFactor::kOneMinusSrcAlpha},
+                          Pair{BlendMode::kAdditive, BlendFactor::kOne, BlendFactor::kOne},
+                          Pair{BlendMode::kOff, BlendFactor::kOne, BlendFactor::kZero}}) {
+    Canvas by_mode(kOpsSize, kOpsSize);
+    Canvas by_factors(kOpsSize, kOpsSize);
+    for (Canvas* canvas : {&by_mode, &by_factors}) {
+      canvas->clear({90, 160, 220, 128});
+      const std::vector<ClipVertex> backdrop = covering_quad({0.8f, 0.5f, 0.1f, 0.7f});
+      draw_triangles(plain_state(kOpsSize, kOpsSize), backdrop, canvas->target());
+    }
+    RenderState mode_state = plain_state(kOpsSize, kOpsSize);
+    mode_state.blend = pair.mode;
+    draw_triangles(mode_state, triangle, by_mode.target());
+    RenderState factor_state = plain_state(kOpsSize, kOpsSize);
+    factor_state.blend = BlendMode::kFactors;
+    factor_state.blend_source = pair.source;
+    factor_state.blend_destination = pair.destination;
+    draw_triangles(factor_state, triangle, by_factors.target());
+    for (int y = 0; y < kOpsSize; ++y) {
+      for (int x = 0; x < kOpsSize; ++x) {
+        const Rgba8 a = by_mode.pixel(x, y);
+        const Rgba8 b = by_factors.pixel(x, y);
+        EXPECT_TRUE(a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a)
+            << "mode " << static_cast<int>(pair.mode) << " at " << x << ", " << y;
+      }
+    }
+  }
+}
+
+TEST(ColorWriteMask, ChannelsLeftOutKeepWhatTheTargetHolds) {
+  const Rgba8 stored{11, 122, 233, 44};
+  const Rgba8 drawn{250, 5, 128, 201};
+  for (const PixelFormat format : {PixelFormat::kRgba8888, PixelFormat::kXrgb8888, PixelFormat::kRgb565}) {
+    for (int mask = 0; mask <= kWriteAll; ++mask) {
+      Canvas canvas(kOpsSize, kOpsSize, format);
+      canvas.clear(stored);
+      const Rgba8 before = canvas.pixel(2, 6);
+      Canvas unmasked(kOpsSize, kOpsSize, format);
+      unmasked.clear(drawn);
+      const Rgba8 all = unmasked.pixel(2, 6);  // `drawn` as the format stores it
+      RenderState state = plain_state(kOpsSize, kOpsSize);
+      state.color_write_mask = static_cast<uint8_t>(mask);
+      DrawStats stats;
+      draw_triangles(state, covering_quad(from_unorm8(drawn)), canvas.target(), &stats);
+      const Rgba8 got = canvas.pixel(2, 6);
+      SCOPED_TRACE(std::string(pixel_format_name(format)) + " mask " + std::to_string(mask));
+      EXPECT_EQ(got.r, (mask & kWriteRed) != 0 ? all.r : before.r);
+      EXPECT_EQ(got.g, (mask & kWriteGreen) != 0 ? all.g : before.g);
+      EXPECT_EQ(got.b, (mask & kWriteBlue) != 0 ? all.b : before.b);
+      if (format == PixelFormat::kRgba8888) {
+        EXPECT_EQ(got.a, (mask & kWriteAlpha) != 0 ? all.a : before.a);
+      }
+      EXPECT_EQ(stats.fragments_written, kOpsPixels);
+      EXPECT_TRUE(canvas.guards_intact());
+    }
+  }
+}
+
+TEST(FragmentOps, StatesBeyondTheBlockKernelsFillWithTheScalarPath) {
+  RenderState state = plain_state(kOpsSize, kOpsSize);
+  EXPECT_TRUE(block_fill_covers(state));
+  RenderState alpha_tested = state;
+  alpha_tested.alpha_test = true;
+  EXPECT_FALSE(block_fill_covers(alpha_tested));
+  RenderState factors = state;
+  factors.blend = BlendMode::kFactors;
+  EXPECT_FALSE(block_fill_covers(factors));
+  RenderState masked = state;
+  masked.color_write_mask = kWriteRed | kWriteAlpha;
+  EXPECT_FALSE(block_fill_covers(masked));
+
+  // A textured, blended, alpha-tested, depth-tested draw is the same image on both paths.
+  std::vector<Rgba8> texels(size_t{16} * 16);
+  for (int i = 0; i < 256; ++i) {
+    texels[static_cast<size_t>(i)] = {static_cast<uint8_t>(i), static_cast<uint8_t>(255 - i),
+                                      static_cast<uint8_t>(i * 7), static_cast<uint8_t>(i * 13)};
+  }
+  const Texture texture(16, 16, texels);
+  std::vector<ClipVertex> quad = covering_quad({0.9f, 0.8f, 0.7f, 0.9f}, -0.2);
+  const float uv[6][2] = {{0, 0}, {2, 0}, {2, 2}, {0, 0}, {2, 2}, {0, 2}};
+  for (size_t i = 0; i < quad.size(); ++i) quad[i].uv = {uv[i][0], uv[i][1]};
+  Canvas scalar(kOpsSize * 4, kOpsSize * 4);
+  Canvas vector(kOpsSize * 4, kOpsSize * 4);
+  for (const FillPath path : {FillPath::kScalar, FillPath::kVector}) {
+    Canvas& canvas = path == FillPath::kScalar ? scalar : vector;
+    canvas.clear({40, 50, 60, 255}, 0.6);
+    RenderState s = alpha_tested;
+    s.viewport = {0, 0, kOpsSize * 4, kOpsSize * 4};
+    s.fill_path = path;
+    s.depth_test = true;
+    s.depth_write = true;
+    s.alpha_func = AlphaFunc::kGequal;
+    s.alpha_reference = alpha_reference_from_unit(0.3f);
+    s.blend = BlendMode::kFactors;
+    s.blend_source = BlendFactor::kDstColor;
+    s.blend_destination = BlendFactor::kOneMinusSrcAlpha;
+    s.texture = &texture;
+    s.sampler.filter = TextureFilter::kBilinear;
+    draw_triangles(s, quad, canvas.target());  // the quad covers the whole viewport
+  }
+  int drawn = 0;
+  for (int y = 0; y < kOpsSize * 4; ++y) {
+    for (int x = 0; x < kOpsSize * 4; ++x) {
+      const Rgba8 a = scalar.pixel(x, y);
+      const Rgba8 b = vector.pixel(x, y);
+      ASSERT_TRUE(a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a) << x << ", " << y;
+      ASSERT_EQ(scalar.depth(x, y), vector.depth(x, y)) << x << ", " << y;
+      if (a.r != 40 || a.g != 50 || a.b != 60) ++drawn;
+    }
+  }
+  EXPECT_GT(drawn, 100) << "the draw must reach pixels for the comparison to mean anything";
+  EXPECT_LT(drawn, kOpsSize * kOpsSize * 16) << "the alpha test discards part of the quad";
+}
+
+}  // namespace
+}  // namespace gazelight::raster::testing
