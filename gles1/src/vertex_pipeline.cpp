@@ -1,6 +1,7 @@
 #include "vertex_pipeline.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -57,6 +58,25 @@ raster::BlendFactor blend_factor(GLenum f) {
     default:
       return raster::BlendFactor::kOne;
   }
+}
+
+/// GL ES 1.1's fog factor (section 3.8) at eye distance `distance`, clamped to [0, 1].
+float fog_factor(const Context& c, float distance) {
+  float f = 1.0f;
+  switch (c.fog_mode) {
+    case GL_LINEAR:
+      f = c.fog_end != c.fog_start ? (c.fog_end - distance) / (c.fog_end - c.fog_start) : 1.0f;
+      break;
+    case GL_EXP:
+      f = std::exp(-c.fog_density * distance);
+      break;
+    default: {  // GL_EXP2
+      const float d = c.fog_density * distance;
+      f = std::exp(-d * d);
+      break;
+    }
+  }
+  return std::clamp(f, 0.0f, 1.0f);
 }
 
 /// The blend mode of glBlendFunc's factors: the three pairs the block fill has kernels for by their
@@ -165,6 +185,8 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices,
                                  : c.normal;
     s.nx[k] = normal.x, s.ny[k] = normal.y, s.nz[k] = normal.z;
     v.color = glm::clamp(color, 0.0f, 1.0f);  // lighting, when on, replaces it
+    // The eye distance approximated by |z_e|, as the spec allows (and as Mesa does).
+    v.fog = c.fog ? fog_factor(c, std::fabs(s.z[k])) : 1.0f;
     v.back_color = v.color;
     if (texture != nullptr) {
       glm::vec4 st = c.tex_coord;
@@ -258,6 +280,9 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices,
   state.depth_write = c.depth_test && c.depth_mask;  // GL writes depth only when testing it
   set_blending(c, state);
   state.color_write_mask = color_write_mask(c);
+  state.fog = c.fog;
+  const auto byte = [](float v) { return static_cast<uint8_t>(std::lround(v * 255.0f)); };
+  state.fog_color = {byte(c.fog_color.r), byte(c.fog_color.g), byte(c.fog_color.b), 255};
   state.alpha_test = c.alpha_test;
   state.alpha_func = depth_func(c.alpha_func);
   state.alpha_reference = raster::alpha_reference_from_unit(c.alpha_ref);

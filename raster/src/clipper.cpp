@@ -84,6 +84,7 @@ ClipVertex intersect(int plane, const ClipVertex& inside, const ClipVertex& outs
   v.uv = mix(inside.uv, outside.uv, t);
   v.back_color = mix(inside.back_color, outside.back_color, t);
   v.back_secondary = mix(inside.back_secondary, outside.back_secondary, t);
+  v.fog = inside.fog + (outside.fog - inside.fog) * t;
   return v;
 }
 

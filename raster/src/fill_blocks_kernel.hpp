@@ -184,7 +184,8 @@ void fill_with(const BlockJob& job) {
     if (i == kColorA) return kNeedsAlpha;
     if (i >= kSecondaryR && i <= kSecondaryB) return kSecondary;
     if (i == kTexS || i == kTexT) return kTextured;
-    return true;  // q and the colour
+    if (i == kFog) return false;  // fogged draws fill with the scalar path
+    return true;                  // q and the colour
   };
   // Per used plane: the lanes' offsets inside a block, and the step from one block to the next.
   U32 plane_lane_offset[kInterpolantCount] = {};

@@ -8,7 +8,7 @@ namespace gazelight::raster::detail {
 // Fills one set-up triangle, one pixel at a time: the specification of every output bit (fill.hpp
 // has the arithmetic). At each covered pixel centre: depth from its plane, clamped, tested and
 // written; then the perspective reciprocal of the q plane, the colour and texel coordinates as
-// integers, the texture sample and environment, the secondary colour, the alpha test (which moves the
+// integers, the texture sample and environment, the secondary colour, fog, the alpha test (which moves the
 // depth write after it), blending, the colour write mask and the store.
 void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, const RenderTarget& target,
                           DrawStats& stats) {
@@ -54,6 +54,7 @@ void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, cons
             fragment = add_secondary(fragment,
                                      {channel(kSecondaryR), channel(kSecondaryG), channel(kSecondaryB), 0});
           }
+          if (state.fog) fragment = apply_fog(fragment, channel(kFog), state.fog_color);
           const bool alpha_passed =
               !state.alpha_test || alpha_passes(state.alpha_func, fragment.a, state.alpha_reference);
           if (alpha_passed && state.alpha_test && use_depth && state.depth_write) {

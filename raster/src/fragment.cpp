@@ -101,6 +101,12 @@ Rgba8 blend_factors(BlendFactor source_factor, BlendFactor destination_factor, R
           channel(source.b, fs.b, destination.b, fd.b), channel(source.a, fs.a, destination.a, fd.a)};
 }
 
+Rgba8 apply_fog(Rgba8 color, uint8_t f, Rgba8 fog) {
+  const uint32_t keep = 255u - f;
+  return {divide_by_255(color.r * f + fog.r * keep), divide_by_255(color.g * f + fog.g * keep),
+          divide_by_255(color.b * f + fog.b * keep), color.a};
+}
+
 Rgba8 apply_color_write_mask(uint8_t write_mask, Rgba8 result, Rgba8 stored) {
   return {(write_mask & kWriteRed) != 0 ? result.r : stored.r,
           (write_mask & kWriteGreen) != 0 ? result.g : stored.g,

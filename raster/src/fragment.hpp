@@ -31,6 +31,9 @@ Rgba8 add_secondary(Rgba8 color, Rgba8 secondary);
 /// factors, blend_factors()).
 Rgba8 blend(BlendMode mode, Rgba8 source, Rgba8 destination);
 
+/// GL fog: f · C + (1 − f) · fog for the colour, f an 8-bit level; alpha unchanged.
+Rgba8 apply_fog(Rgba8 color, uint8_t f, Rgba8 fog);
+
 /// GL blending with any pair of factors: each channel round((s · fs + d · fd) / 255), saturated.
 Rgba8 blend_factors(BlendFactor source_factor, BlendFactor destination_factor, Rgba8 source,
                     Rgba8 destination);

@@ -111,6 +111,7 @@ void vertex_values(const RenderState& state, const ClipVertex* const (&v)[3],
       const glm::vec3& secondary = back_colors ? v[i]->back_secondary : v[i]->secondary;
       for (int c = 0; c < 3; ++c) out.v[kSecondaryR + c][i] = color_steps(secondary[c]) * q[i];
     }
+    if (state.fog) out.v[kFog][i] = color_steps(v[i]->fog) * q[i];
   }
   if (state.texture != nullptr) {
     const Texture& texture = *state.texture;
@@ -239,6 +240,7 @@ SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const
   set_up_planes(kQ, kQ + 1, kQScale);
   set_up_planes(kColorR, kColorA + 1, kColorScale);
   if (state.secondary_color) set_up_planes(kSecondaryR, kSecondaryB + 1, kColorScale);
+  if (state.fog) set_up_planes(kFog, kFog + 1, kColorScale);
   if (state.texture != nullptr) {
     const int exponent = texture_exponent(values);
     set_up_planes(kTexS, kTexT + 1, static_cast<double>(uint64_t{1} << exponent));

@@ -49,6 +49,7 @@ struct IntPlane {
 ///   kColor*       (c · 255 + ½) · q' · 2^22 for a channel c clamped to [0, 1] at the vertex
 ///   kSecondary*   the same for the secondary colour
 ///   kTex*         u · q' · 2^tex_exponent, u the coordinate in texels with 8 fraction bits
+///   kFog          the fog factor as a colour channel
 /// Perspective-correct values are attribute planes over the q plane (fill.hpp).
 enum Interpolant : int {
   kDepth,
@@ -62,6 +63,7 @@ enum Interpolant : int {
   kSecondaryB,
   kTexS,
   kTexT,
+  kFog,
   kInterpolantCount
 };
 

@@ -800,10 +800,7 @@ TEST(Gles1Conformance, FixedPoint) {
 }
 
 TEST(Gles1Conformance, FogAlphaFlat) {
-  check_program({"fog_alpha_flat",
-                 {0.12, 0.14, 0.25, 1.0},
-                 Kind::kRefused,
-                 {error_change("glEnable GL_FOG", kInvalidEnum, "no fog")}});
+  check_program({"fog_alpha_flat", {0.12, 0.14, 0.25, 1.0}, Kind::kDraws});
 }
 
 TEST(Gles1Conformance, MultitextureCombine) {

@@ -3,10 +3,7 @@
 // glAlphaFunc reference, and GL_FLAT triangles from glDrawElements with GL_UNSIGNED_BYTE indices,
 // which take the colour of each triangle's last vertex. Mesa computes the fog distance from the eye
 // plane (|z| in eye coordinates), one of the two choices the spec allows; the floor's triangles are
-// small so that per-vertex and per-fragment fog agree to well within the tolerance.
-//
-// gazelight refuses enabling fog (GL_INVALID_ENUM, docs/gles1.md); that call goes through
-// conformance::refused(), so that Mesa without it draws what gazelight must.
+// small so that per-vertex fog (gazelight's) and per-fragment fog agree to well within the tolerance.
 #include "conformance_program.hpp"
 
 #include <vector>
@@ -59,7 +56,7 @@ void draw() {
   glLoadIdentity();
   glEnable(GL_DEPTH_TEST);
   conformance::check_error("the floor's projection and depth test");
-  conformance::refused("glEnable GL_FOG", [] { glEnable(GL_FOG); });
+  glEnable(GL_FOG);
   const GLfloat fog_colour[] = {0.85f, 0.7f, 0.55f, 1.0f};  // not the clear colour, so fog shows
   glFogfv(GL_FOG_COLOR, fog_colour);
   glFogf(GL_FOG_MODE, GL_LINEAR);

@@ -1,4 +1,4 @@
-// The per-fragment operations beyond the common ones: the alpha test (and its effect on depth),
+// The per-fragment operations beyond the common ones: fog, the alpha test (and its effect on depth),
 // blending with any pair of GL factors and the colour write mask — each against GL's equations
 // written out here in double precision.
 #include <gtest/gtest.h>
@@ -249,6 +249,49 @@ TEST(ColorWriteMask, ChannelsLeftOutKeepWhatTheTargetHolds) {
   }
 }
 
+TEST(Fog, TheColourMovesTowardsTheFogColourByTheFactor) {
+  const Rgba8 drawn{240, 120, 10, 77};
+  const Rgba8 fog{20, 200, 160, 255};
+  for (const float factor : {0.0f, 0.25f, 0.5f, 1.0f}) {
+    Canvas canvas(kOpsSize, kOpsSize);
+    canvas.clear({0, 0, 0, 0});
+    RenderState state = plain_state(kOpsSize, kOpsSize);
+    state.fog = true;
+    state.fog_color = fog;
+    std::vector<ClipVertex> quad = covering_quad(from_unorm8(drawn));
+    for (ClipVertex& v : quad) v.fog = factor;
+    draw_triangles(state, quad, canvas.target());
+    const double f = std::lround(factor * 255.0) / 255.0;  // the factor as an 8-bit level
+    auto expected = [&](int c, int fog_c) {
+      return static_cast<int>(std::lround(f * c + (1.0 - f) * fog_c));
+    };
+    const Rgba8 got = canvas.pixel(5, 2);
+    SCOPED_TRACE("factor " + std::to_string(factor));
+    EXPECT_EQ(got.r, expected(drawn.r, fog.r));
+    EXPECT_EQ(got.g, expected(drawn.g, fog.g));
+    EXPECT_EQ(got.b, expected(drawn.b, fog.b));
+    EXPECT_EQ(got.a, drawn.a) << "fog leaves alpha alone";
+  }
+}
+
+TEST(Fog, TheFactorIsInterpolatedAcrossTheTriangle) {
+  // Fog factor 1 on the left edge, 0 on the right: the colour runs from the fragment's to the fog's.
+  Canvas canvas(kOpsSize * 4, kOpsSize);
+  RenderState state = plain_state(kOpsSize * 4, kOpsSize);
+  state.fog = true;
+  state.fog_color = {0, 0, 255, 255};
+  std::vector<ClipVertex> quad = covering_quad({1, 0, 0, 1});
+  for (ClipVertex& v : quad) v.fog = v.clip.x < 0.0f ? 1.0f : 0.0f;
+  draw_triangles(state, quad, canvas.target());
+  int previous_red = 256;
+  for (int x = 0; x < kOpsSize * 4; ++x) {
+    const Rgba8 p = canvas.pixel(x, 3);
+    EXPECT_LT(p.r, previous_red) << "red falls from left to right, at " << x;
+    EXPECT_NEAR(p.r + p.b, 255, 1) << "the two colours share the pixel, at " << x;
+    previous_red = p.r;
+  }
+}
+
 TEST(FragmentOps, StatesBeyondTheBlockKernelsFillWithTheScalarPath) {
   RenderState state = plain_state(kOpsSize, kOpsSize);
   EXPECT_TRUE(block_fill_covers(state));
@@ -261,8 +304,11 @@ TEST(FragmentOps, StatesBeyondTheBlockKernelsFillWithTheScalarPath) {
   RenderState masked = state;
   masked.color_write_mask = kWriteRed | kWriteAlpha;
   EXPECT_FALSE(block_fill_covers(masked));
+  RenderState fogged = state;
+  fogged.fog = true;
+  EXPECT_FALSE(block_fill_covers(fogged));
 
-  // A textured, blended, alpha-tested, depth-tested draw is the same image on both paths.
+  // A textured, fogged, blended, alpha-tested, depth-tested draw is the same image on both paths.
   std::vector<Rgba8> texels(size_t{16} * 16);
   for (int i = 0; i < 256; ++i) {
     texels[static_cast<size_t>(i)] = {static_cast<uint8_t>(i), static_cast<uint8_t>(255 - i),
@@ -271,7 +317,10 @@ TEST(FragmentOps, StatesBeyondTheBlockKernelsFillWithTheScalarPath) {
   const Texture texture(16, 16, texels);
   std::vector<ClipVertex> quad = covering_quad({0.9f, 0.8f, 0.7f, 0.9f}, -0.2);
   const float uv[6][2] = {{0, 0}, {2, 0}, {2, 2}, {0, 0}, {2, 2}, {0, 2}};
-  for (size_t i = 0; i < quad.size(); ++i) quad[i].uv = {uv[i][0], uv[i][1]};
+  for (size_t i = 0; i < quad.size(); ++i) {
+    quad[i].uv = {uv[i][0], uv[i][1]};
+    quad[i].fog = uv[i][0] * 0.4f + 0.1f;
+  }
   Canvas scalar(kOpsSize * 4, kOpsSize * 4);
   Canvas vector(kOpsSize * 4, kOpsSize * 4);
   for (const FillPath path : {FillPath::kScalar, FillPath::kVector}) {
@@ -288,6 +337,8 @@ TEST(FragmentOps, StatesBeyondTheBlockKernelsFillWithTheScalarPath) {
     s.blend_source = BlendFactor::kDstColor;
     s.blend_destination = BlendFactor::kOneMinusSrcAlpha;
     s.texture = &texture;
+    s.fog = true;
+    s.fog_color = {250, 240, 30, 255};
     s.sampler.filter = TextureFilter::kBilinear;
     draw_triangles(s, quad, canvas.target());  // the quad covers the whole viewport
   }

@@ -32,11 +32,12 @@ struct FillKernelKey {
   friend bool operator==(const FillKernelKey&, const FillKernelKey&) = default;
 };
 
-/// Whether the block fill draws `state` at all. It does not for the alpha test, BlendMode::kFactors
-/// or a partial colour write mask: those draws fill with the scalar path (the specification), as
-/// rarer states that do not pay for more compiled kernels.
+/// Whether the block fill draws `state` at all. It does not for fog, the alpha test,
+/// BlendMode::kFactors or a partial colour write mask: those draws fill with the scalar path (the
+/// specification), as rarer states that do not pay for more compiled kernels.
 constexpr bool block_fill_covers(const RenderState& state) {
-  return !state.alpha_test && state.blend != BlendMode::kFactors && state.color_write_mask == kWriteAll;
+  return !state.fog && !state.alpha_test && state.blend != BlendMode::kFactors &&
+         state.color_write_mask == kWriteAll;
 }
 
 /// Every kernel the block fill has, each once.

@@ -125,11 +125,16 @@ struct RenderState {
 
   /// Adds the interpolated secondary colour after texturing (GL_SEPARATE_SPECULAR_COLOR).
   bool secondary_color = false;
+  /// GL_FOG: after the secondary colour, the colour becomes f · C + (1 − f) · fog_color with f the
+  /// interpolated ClipVertex::fog as an 8-bit level (GL's fog factor computed per vertex, which GL
+  /// allows); alpha is unchanged.
+  bool fog = false;
+  Rgba8 fog_color{};
   /// Back-facing triangles take ClipVertex::back_color and back_secondary (two-sided lighting).
   bool two_sided = false;
 
-  /// The block fill covers the common states (gazelight/raster/fill_kernels.hpp); draws with the
-  /// alpha test, BlendMode::kFactors or a partial colour mask fill with the scalar path whatever
+  /// The block fill covers the common states (gazelight/raster/fill_kernels.hpp); draws with fog,
+  /// the alpha test, BlendMode::kFactors or a partial colour mask fill with the scalar path whatever
   /// this says.
   FillPath fill_path = FillPath::kVector;
 };

@@ -20,6 +20,8 @@ struct ClipVertex {
   /// RenderState::two_sided is set (GL's LIGHT_MODEL_TWO_SIDE: the back material's result).
   glm::vec4 back_color{1.0f};
   glm::vec3 back_secondary{0.0f};
+  /// GL's fog factor f at the vertex, in [0, 1] (1: no fog), used when RenderState::fog is set.
+  float fog = 1.0f;
 };
 
 }  // namespace gazelight::raster
