@@ -73,6 +73,10 @@ struct LightState {
 
 /// What a draw call works in, sized by the context's largest draw so far (a context is current on
 /// one thread at a time, so its draws never share it).
+/// The largest aliased point size and line width (GL_ALIASED_POINT_SIZE_RANGE and
+/// GL_ALIASED_LINE_WIDTH_RANGE end there).
+inline constexpr float kMaxAliasedSize = 64.0f;
+
 struct DrawScratch {
   std::vector<float> x, y, z, nx, ny, nz, r, g, b, a;
   std::vector<float> out_r, out_g, out_b, out_a, back_r, back_g, back_b, back_a;
@@ -82,6 +86,10 @@ struct DrawScratch {
   std::vector<lighting::Light> eye_lights;
   /// The index list glDrawArrays and glDrawElements hand to the pipeline.
   std::vector<uint32_t> indices;
+  /// Points and lines: their vertices (relative to the draw's lowest), segments, sizes, triangles.
+  std::vector<uint32_t> primitive_vertices, segments;
+  std::vector<float> point_sizes;
+  std::vector<raster::ClipVertex> quads;
 };
 
 struct Context {
@@ -123,7 +131,7 @@ struct Context {
   GLenum logic_op = GL_COPY;
   float sample_coverage_value = 1.0f;
   bool sample_coverage_invert = false;
-  float point_size_min = 0.0f, point_size_max = 1.0f, point_fade_threshold = 1.0f;
+  float point_size_min = 0.0f, point_size_max = kMaxAliasedSize, point_fade_threshold = 1.0f;
   glm::vec3 point_distance_attenuation{1.0f, 0.0f, 0.0f};
   GLenum alpha_func = GL_ALWAYS;
   float alpha_ref = 0.0f;

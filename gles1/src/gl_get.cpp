@@ -94,8 +94,9 @@ Answer query(Context& c, GLenum pname) {
     case GL_IMPLEMENTATION_COLOR_READ_TYPE_OES:
       return of({e(GL_UNSIGNED_BYTE)});
     case GL_ALIASED_POINT_SIZE_RANGE:
-    case GL_SMOOTH_POINT_SIZE_RANGE:
     case GL_ALIASED_LINE_WIDTH_RANGE:
+      return of({1, kMaxAliasedSize});
+    case GL_SMOOTH_POINT_SIZE_RANGE:  // smoothing is refused
     case GL_SMOOTH_LINE_WIDTH_RANGE:
       return of({1, 1});
     case GL_MATRIX_MODE:

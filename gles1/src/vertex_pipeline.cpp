@@ -8,6 +8,7 @@
 
 #include "gazelight/lighting/transform.hpp"
 #include "gazelight/raster/rasterizer.hpp"
+#include "point_line_quads.hpp"
 
 namespace gazelight::gles1 {
 namespace {
@@ -140,11 +141,96 @@ raster::TexEnv tex_env(GLenum mode, GLenum format) {
   return raster::TexEnv::kReplace;
 }
 
+/// The rasterizer's state for the context's current fixed-function state.
+raster::RenderState render_state(const Context& c, const TextureObject* texture) {
+  raster::RenderState state;
+  const GLint* vp = c.viewport;
+  state.viewport = surface_rect(c, vp[0], vp[1], vp[2], vp[3]);
+  state.depth_near = c.depth_near;
+  state.depth_far = c.depth_far;
+  state.scissor_enabled = c.scissor_test;
+  state.scissor = surface_rect(c, c.scissor[0], c.scissor[1], c.scissor[2], c.scissor[3]);
+  state.cull = !c.cull_face              ? raster::CullMode::kNone
+               : c.cull_mode == GL_FRONT ? raster::CullMode::kFront
+                                         : raster::CullMode::kBack;
+  state.depth_test = c.depth_test;
+  state.depth_func = depth_func(c.depth_func);
+  state.depth_write = c.depth_test && c.depth_mask;  // GL writes depth only when testing it
+  set_blending(c, state);
+  state.color_write_mask = color_write_mask(c);
+  state.fog = c.fog;
+  const auto byte = [](float v) { return static_cast<uint8_t>(std::lround(v * 255.0f)); };
+  state.fog_color = {byte(c.fog_color.r), byte(c.fog_color.g), byte(c.fog_color.b), 255};
+  state.alpha_test = c.alpha_test;
+  state.alpha_func = depth_func(c.alpha_func);
+  state.alpha_reference = raster::alpha_reference_from_unit(c.alpha_ref);
+  if (texture != nullptr) {
+    state.texture = &texture->image;
+    state.sampler.filter =
+        texture->mag_filter == GL_LINEAR ? raster::TextureFilter::kBilinear : raster::TextureFilter::kNearest;
+    state.sampler.wrap_s =
+        texture->wrap_s == GL_REPEAT ? raster::TextureWrap::kRepeat : raster::TextureWrap::kClampToEdge;
+    state.sampler.wrap_t =
+        texture->wrap_t == GL_REPEAT ? raster::TextureWrap::kRepeat : raster::TextureWrap::kClampToEdge;
+    state.tex_env = tex_env(c.tex_env_mode, texture->format);
+  }
+  state.two_sided = c.lighting && c.light_model.two_side;
+  return state;
+}
+
+/// The size of each point of the draw (`positions` into the vertices): glPointSize or the point
+/// size array, attenuated with the eye distance (GL ES 1.1 section 3.3), clamped to
+/// [GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX] and the aliased range, rounded to whole pixels.
+void point_sizes(const Context& c, std::span<const uint32_t> positions, uint32_t lowest,
+                 std::vector<float>& out) {
+  const DrawScratch& s = c.scratch;
+  const ArrayReader array(c, c.point_size_array);
+  const glm::vec3 attenuation = c.point_distance_attenuation;
+  const bool attenuated = attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
+  out.resize(positions.size());
+  for (size_t k = 0; k < positions.size(); ++k) {
+    const uint32_t v = positions[k];
+    float size = c.point_size_array.enabled ? array.read(v + lowest, 0, c.point_size, false) : c.point_size;
+    if (attenuated) {
+      const float d = std::sqrt(s.x[v] * s.x[v] + s.y[v] * s.y[v] + s.z[v] * s.z[v]);
+      const float denominator = attenuation.x + attenuation.y * d + attenuation.z * d * d;
+      size = denominator > 0.0f ? size / std::sqrt(denominator) : kMaxAliasedSize;
+    }
+    size = std::clamp(size, c.point_size_min, c.point_size_max);
+    out[k] = std::clamp(std::round(size), 1.0f, kMaxAliasedSize);
+  }
+}
+
+/// GL_POINTS and the three line modes, as the rasterizer's triangles (point_line_quads.hpp): never
+/// culled, lit with the front colours.
+void draw_points_or_lines(Context& c, GLenum mode, std::span<const uint32_t> positions, uint32_t lowest,
+                          const TextureObject* texture) {
+  DrawScratch& s = c.scratch;
+  raster::RenderState state = render_state(c, texture);
+  state.cull = raster::CullMode::kNone;
+  state.two_sided = false;
+  const QuadViewport viewport{static_cast<float>(c.viewport[2]), static_cast<float>(c.viewport[3])};
+  if (viewport.width <= 0.0f || viewport.height <= 0.0f) return;
+  s.quads.clear();
+  if (mode == GL_POINTS) {
+    point_sizes(c, positions, lowest, s.point_sizes);
+    append_point_quads(s.vertices, positions, s.point_sizes, viewport, s.quads);
+  } else {
+    assemble_segments(mode, positions.size(), s.segments);
+    for (uint32_t& p : s.segments) p = positions[p];
+    const float width = std::clamp(std::round(c.line_width), 1.0f, kMaxAliasedSize);
+    append_line_quads(s.vertices, s.segments, width, c.shade_model == GL_FLAT, viewport, s.quads);
+  }
+  const raster::RenderTarget target{c.draw->color.view(), c.draw->depth.view()};
+  raster::draw_triangles(state, s.quads, target);
+}
+
 }  // namespace
 
 void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices, bool sequential) {
-  if (c.draw == nullptr || mode < GL_TRIANGLES) return;  // points and lines are not drawn
-  if (c.cull_face && c.cull_mode == GL_FRONT_AND_BACK) return;
+  if (c.draw == nullptr) return;
+  // Culling discards polygons only.
+  if (mode >= GL_TRIANGLES && c.cull_face && c.cull_mode == GL_FRONT_AND_BACK) return;
   DrawScratch& s = c.scratch;
   const uint32_t lowest = sequential ? indices.front() : *std::min_element(indices.begin(), indices.end());
   const uint32_t highest = sequential ? indices.back() : *std::max_element(indices.begin(), indices.end());
@@ -236,6 +322,13 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices,
     }
   }
 
+  if (mode < GL_TRIANGLES) {
+    s.primitive_vertices.resize(indices.size());
+    for (size_t i = 0; i < indices.size(); ++i) s.primitive_vertices[i] = indices[i] - lowest;
+    draw_points_or_lines(c, mode, s.primitive_vertices, lowest, texture);
+    return;
+  }
+
   // glDrawArrays(GL_TRIANGLES) drawn smooth with the default front face: the vertices are the
   // triangles, in order, with no index list.
   const bool in_order =
@@ -265,38 +358,7 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices,
     for (size_t t = 0; t < s.triangles.size(); t += 3) std::swap(s.triangles[t], s.triangles[t + 1]);
   }
 
-  raster::RenderState state;
-  const GLint* vp = c.viewport;
-  state.viewport = surface_rect(c, vp[0], vp[1], vp[2], vp[3]);
-  state.depth_near = c.depth_near;
-  state.depth_far = c.depth_far;
-  state.scissor_enabled = c.scissor_test;
-  state.scissor = surface_rect(c, c.scissor[0], c.scissor[1], c.scissor[2], c.scissor[3]);
-  state.cull = !c.cull_face              ? raster::CullMode::kNone
-               : c.cull_mode == GL_FRONT ? raster::CullMode::kFront
-                                         : raster::CullMode::kBack;
-  state.depth_test = c.depth_test;
-  state.depth_func = depth_func(c.depth_func);
-  state.depth_write = c.depth_test && c.depth_mask;  // GL writes depth only when testing it
-  set_blending(c, state);
-  state.color_write_mask = color_write_mask(c);
-  state.fog = c.fog;
-  const auto byte = [](float v) { return static_cast<uint8_t>(std::lround(v * 255.0f)); };
-  state.fog_color = {byte(c.fog_color.r), byte(c.fog_color.g), byte(c.fog_color.b), 255};
-  state.alpha_test = c.alpha_test;
-  state.alpha_func = depth_func(c.alpha_func);
-  state.alpha_reference = raster::alpha_reference_from_unit(c.alpha_ref);
-  if (texture != nullptr) {
-    state.texture = &texture->image;
-    state.sampler.filter =
-        texture->mag_filter == GL_LINEAR ? raster::TextureFilter::kBilinear : raster::TextureFilter::kNearest;
-    state.sampler.wrap_s =
-        texture->wrap_s == GL_REPEAT ? raster::TextureWrap::kRepeat : raster::TextureWrap::kClampToEdge;
-    state.sampler.wrap_t =
-        texture->wrap_t == GL_REPEAT ? raster::TextureWrap::kRepeat : raster::TextureWrap::kClampToEdge;
-    state.tex_env = tex_env(c.tex_env_mode, texture->format);
-  }
-  state.two_sided = c.lighting && c.light_model.two_side;
+  raster::RenderState state = render_state(c, texture);
   const raster::RenderTarget target{c.draw->color.view(), c.draw->depth.view()};
   if (in_order) {
     raster::draw_triangles(state, vertices.first(indices.size() / 3 * 3), target);

@@ -1,7 +1,7 @@
 // What glDrawArrays and glDrawElements do once their arguments are checked: fetch the enabled
 // arrays (or the current values), transform by the modelview and projection, light with
 // gazelight's GL lighting (lighting/batch.hpp), and rasterize the triangles with the context's
-// render state. Points and lines are not drawn.
+// render state; points and lines as triangles (point_line_quads.hpp).
 #pragma once
 
 #include <cstring>

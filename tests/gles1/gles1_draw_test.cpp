@@ -1,7 +1,7 @@
 // Drawing through libGLESv1_CM: clears, GL's window coordinates (origin at the bottom left),
-// the colour mask, the alpha test, depth, blending, culling with either front face, flat shading, textures of
-// every base format with GL's environment results, and draws that reach beyond their arrays refused without a
-// read out of bounds.
+// the colour mask, the alpha test, points and lines, depth, blending, culling with either front face, flat
+// shading, textures of every base format with GL's environment results, and draws that reach beyond their
+// arrays refused without a read out of bounds.
 #include <array>
 #include <cstdlib>
 
@@ -97,6 +97,69 @@ TEST(Gles1Draw, TheAlphaTestDiscardsBeforeDepthIsWritten) {
   quad(-1.0f, -1.0f, 1.0f, 1.0f, -0.5f);
   EXPECT_TRUE(near(gl.pixel(16, 16), 0, 255, 0));
   EXPECT_EQ(glIsEnabled(GL_ALPHA_TEST), GL_TRUE);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+int pixels_not_black(const PbufferContext& gl) {
+  int count = 0;
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      if (!near(gl.pixel(x, y), 0, 0, 0)) ++count;
+    }
+  }
+  return count;
+}
+
+TEST(Gles1Draw, PointsAndLinesCoverGlsPixelsUnculled) {
+  PbufferContext gl(kSize, kSize);
+  ASSERT_TRUE(gl.ready());
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrthof(0, kSize, 0, kSize, -1, 1);  // pixel coordinates
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_FRONT_AND_BACK);  // culls polygons only
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+
+  // A size-3 point on a pixel centre covers 3 × 3 pixels.
+  const GLfloat point[] = {8.5f, 8.5f};
+  glPointSize(3.0f);
+  glVertexPointer(2, GL_FLOAT, 0, point);
+  glDrawArrays(GL_POINTS, 0, 1);
+  EXPECT_EQ(pixels_not_black(gl), 9);
+  EXPECT_TRUE(near(gl.pixel(7, 9), 255, 255, 255)) << "GL (7, 9): the square's corner";
+
+  // A point whose vertex is outside the clip volume is dropped whole, however large.
+  const GLfloat outside[] = {-0.5f, 20.5f};
+  glPointSize(9.0f);
+  glVertexPointer(2, GL_FLOAT, 0, outside);
+  glDrawArrays(GL_POINTS, 0, 1);
+  EXPECT_EQ(pixels_not_black(gl), 9);
+
+  // A line loop along pixel rows and columns: each side's pixels from its start up to its end,
+  // every corner once — the perimeter of a 6 × 4 rectangle of pixel centres.
+  glClear(GL_COLOR_BUFFER_BIT);
+  const GLfloat loop[] = {10.5f, 10.5f, 16.5f, 10.5f, 16.5f, 14.5f, 10.5f, 14.5f};
+  glVertexPointer(2, GL_FLOAT, 0, loop);
+  glDrawArrays(GL_LINE_LOOP, 0, 4);
+  EXPECT_EQ(pixels_not_black(gl), 2 * 6 + 2 * 4);
+  EXPECT_TRUE(near(gl.pixel(10, 10), 255, 255, 255));
+  EXPECT_TRUE(near(gl.pixel(13, 12), 0, 0, 0)) << "inside the loop";
+
+  // A strip of three vertices is two segments; the same points as GL_LINES are one.
+  glClear(GL_COLOR_BUFFER_BIT);
+  const GLfloat strip[] = {2.5f, 2.5f, 12.5f, 2.5f, 12.5f, 7.5f};
+  glVertexPointer(2, GL_FLOAT, 0, strip);
+  glDrawArrays(GL_LINE_STRIP, 0, 3);
+  EXPECT_EQ(pixels_not_black(gl), 10 + 5);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDrawArrays(GL_LINES, 0, 3);
+  EXPECT_EQ(pixels_not_black(gl), 10);
+  glPointSize(1.0f);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 

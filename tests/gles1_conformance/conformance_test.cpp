@@ -10,10 +10,9 @@
 //
 // What gazelight refuses by design (docs/gles1.md, "What is implemented") is held to exactly that
 // (Kind): each refused call's error line is listed with the error gazelight gives, next to Mesa's
-// GL_NO_ERROR, and gazelight's image must be Mesa's without the refused calls; points and lines are
-// accepted and not drawn; the state queries that differ by design are listed with the reason. What
-// gazelight does differently and does not document is listed as a known bug, held to what it does,
-// so that a change shows. The images are written as PNG into
+// GL_NO_ERROR, and gazelight's image must be Mesa's without the refused calls; the state queries that differ
+// by design are listed with the reason. What gazelight does differently and does not document is listed as a
+// known bug, held to what it does, so that a change shows. The images are written as PNG into
 // build/test-output/gles1-conformance/<test>/.
 #include <gtest/gtest.h>
 
@@ -440,16 +439,15 @@ std::string with_changes(const std::string& text, const std::vector<LineChange>&
 
 /// What a program's runs are checked against.
 enum class Kind {
-  kDraws,     // no GL error from any call and an image mostly of other colours than the clear
-              // colour; gazelight prints Mesa's lines and draws Mesa's image
-  kRefused,   // Mesa as kDraws; gazelight prints Mesa's lines with the program's changes (its
-              // refusals) and draws what Mesa draws without the refused calls
-  kNotDrawn,  // Mesa as kDraws; gazelight prints Mesa's lines and draws nothing (points and lines)
-  kHalves,    // Mesa as kDraws, each band's left half beyond the tolerance from its right half;
-              // gazelight prints Mesa's lines, draws each band's left half as its right half
-              // exactly, and its right halves as Mesa's (mipmaps)
-  kErrors,    // spec_errors_output() and the clear colour only; gazelight as Mesa
-  kQueries,   // kSpecStateQueries and the clear colour only; gazelight with the program's changes
+  kDraws,    // no GL error from any call and an image mostly of other colours than the clear
+             // colour; gazelight prints Mesa's lines and draws Mesa's image
+  kRefused,  // Mesa as kDraws; gazelight prints Mesa's lines with the program's changes (its
+             // refusals) and draws what Mesa draws without the refused calls
+  kHalves,   // Mesa as kDraws, each band's left half beyond the tolerance from its right half;
+             // gazelight prints Mesa's lines, draws each band's left half as its right half
+             // exactly, and its right halves as Mesa's (mipmaps)
+  kErrors,   // spec_errors_output() and the clear colour only; gazelight as Mesa
+  kQueries,  // kSpecStateQueries and the clear colour only; gazelight with the program's changes
 };
 
 /// Rows of a kHalves image, from the top: image rows first … last, one case each.
@@ -669,18 +667,6 @@ void check_refused(const Program& program, const Run& mesa, const Run& gazelight
   EXPECT_GT(shown.pixels - shown.within, 0) << "the refused calls change nothing Mesa draws";
 }
 
-/// gazelight's run of a kNotDrawn program: Mesa's lines, and the clear colour where Mesa draws.
-void check_not_drawn(const Program& program, const Run& mesa, const Run& gazelight) {
-  if (!completed(mesa) || !expect_completed(program, gazelight)) return;
-  expect_lines(gazelight, mesa.process.out, "Mesa's");
-  const int64_t total = static_cast<int64_t>(gazelight.image->width) * gazelight.image->height;
-  const int64_t clear = pixels_near(*gazelight.image, program.clear, 1);
-  std::cout << program.name << ": gazelight draws nothing: " << total - clear << " of " << total
-            << " pixels away from the clear colour; Mesa draws "
-            << total - pixels_near(*mesa.image, program.clear, 1) << "\n";
-  EXPECT_EQ(clear, total) << "gazelight accepts points and lines and draws none of them";
-}
-
 /// gazelight's run of a kHalves program (mipmaps): each band's left half drawn as its right half,
 /// exactly, and the right halves as Mesa's — while Mesa's left halves differ from its right halves.
 void check_halves(const Program& program, const Run& mesa, const Run& gazelight, const fs::path& dir) {
@@ -760,9 +746,6 @@ void check_program(const Program& program) {
     case Kind::kRefused:
       check_refused(program, reference, other, *without, dir);
       break;
-    case Kind::kNotDrawn:
-      check_not_drawn(program, reference, other);
-      break;
     case Kind::kHalves:
       check_halves(program, reference, other, dir);
       break;
@@ -839,7 +822,7 @@ TEST(Gles1Conformance, RefusedFeatures) {
 }
 
 TEST(Gles1Conformance, PointsLines) {
-  check_program({"points_lines", {0.05, 0.05, 0.08, 1.0}, Kind::kNotDrawn});
+  check_program({"points_lines", {0.05, 0.05, 0.08, 1.0}, Kind::kDraws});
 }
 
 // gazelight samples level 0 only (as docs/gles1.md says, though not among what it refuses) and with
