@@ -24,10 +24,10 @@ target_link_libraries(gazelight PRIVATE gazelight_run_loop gazelight_display_win
                                         gazelight::platform gazelight::hmd CLI11::CLI11
                                         nlohmann_json::nlohmann_json)
 gazelight_configure_target(gazelight)
-# `gazelight bench`: the frame-latency harness. The Mesa rows need OSMesa (built without them
-# only where it is absent); allocations are counted by the replacement operator new of
+# `gazelight bench`: the frame-latency harness. Its Mesa rows run gazelight-bench-mesa (below), a
+# program next to it; allocations are counted by the replacement operator new of
 # core/allocation_counter (compiled out in sanitizer builds).
-target_sources(gazelight PRIVATE cmd_bench.cpp bench_frames.cpp bench_report.cpp bench_mesa.cpp)
+target_sources(gazelight PRIVATE cmd_bench.cpp bench_frames.cpp bench_report.cpp bench_mesa_process.cpp)
 # --soak S: the frame loop for a long time, with the process's memory, files and threads sampled.
 target_sources(gazelight PRIVATE bench_soak.cpp)
 # --latency measures a Flock of Birds on a pty too: the project's bird emulator runs in-process.
@@ -50,12 +50,27 @@ add_custom_command(TARGET gazelight POST_BUILD
 if(GAZELIGHT_WITH_OSMESA)
   pkg_check_modules(OSMESA_BENCH_APP QUIET IMPORTED_TARGET osmesa)
 endif()
+# The Mesa rows of `gazelight bench`: gazelight-bench-mesa, the only program that links OSMesa (and
+# through it LLVM), next to gazelight in the build tree and in the installed bin folder, where the
+# bench looks for it (bench_mesa_process.hpp). Built with the CLI. Without OSMesa the rows say so.
 if(GAZELIGHT_WITH_OSMESA AND OSMESA_BENCH_APP_FOUND)
-  target_link_libraries(gazelight PRIVATE PkgConfig::OSMESA_BENCH_APP gazelight_lighting_gl)
-  set_source_files_properties(bench_mesa.cpp PROPERTIES COMPILE_DEFINITIONS GAZELIGHT_HAS_OSMESA=1)
+  add_executable(gazelight-bench-mesa bench_mesa_main.cpp bench_mesa.cpp bench_frames.cpp)
+  target_link_libraries(gazelight-bench-mesa PRIVATE gazelight::engine gazelight::scene gazelight::hmd
+                                                     gazelight::platform gazelight_lighting_gl
+                                                     PkgConfig::OSMESA_BENCH_APP CLI11::CLI11)
+  gazelight_configure_target(gazelight-bench-mesa)
+  add_dependencies(gazelight gazelight-bench-mesa)
+  install(TARGETS gazelight-bench-mesa RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  set_source_files_properties(bench_mesa_process.cpp PROPERTIES COMPILE_DEFINITIONS GAZELIGHT_HAS_OSMESA=1)
 else()
   message(STATUS "gazelight bench: OSMesa not found, no Mesa rows (tools/install-deps.sh installs libosmesa6-dev)")
-  set_source_files_properties(bench_mesa.cpp PROPERTIES COMPILE_DEFINITIONS GAZELIGHT_HAS_OSMESA=0)
+  set_source_files_properties(bench_mesa_process.cpp PROPERTIES COMPILE_DEFINITIONS GAZELIGHT_HAS_OSMESA=0)
+endif()
+# The preview window (`--display window`) is a module loaded at run time (platform/CMakeLists.txt),
+# built with the CLI and put next to it, where a build tree's CLI finds it.
+if(TARGET gazelight_display_sdl)
+  set_target_properties(gazelight_display_sdl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(gazelight gazelight_display_sdl)
 endif()
 install(TARGETS gazelight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The shipped scenes with their meshes, textures and head paths, where the installed CLI looks up

@@ -1,6 +1,5 @@
 #include "bench_mesa.hpp"
 
-#if GAZELIGHT_HAS_OSMESA
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
@@ -22,21 +21,8 @@
 #include "gazelight/scene/object_draw.hpp"
 #include "gazelight/scene/scene_file.hpp"
 #include "gazelight/scene/scene_graph_desc.hpp"
-#endif
 
 namespace gazelight::apps {
-
-#if !GAZELIGHT_HAS_OSMESA
-
-bool mesa_available() {
-  return false;
-}
-
-Result<std::vector<double>> run_mesa_frames(const MesaRunRequest&) {
-  return Error{"this gazelight was built without OSMesa (install libosmesa6-dev: tools/install-deps.sh)"};
-}
-
-#else
 
 // libOSMesa keeps some state allocated after OSMesaDestroyContext (Mesa 22.3, Debian 12); in the
 // sanitizer build LeakSanitizer would fail every Mesa child on it. Only libOSMesa's are suppressed.
@@ -308,10 +294,6 @@ class MesaScene {
 
 }  // namespace
 
-bool mesa_available() {
-  return true;
-}
-
 Result<std::vector<double>> run_mesa_frames(const MesaRunRequest& request) {
   Result<scene::SceneFile> file = scene::load_scene_file(request.scene_path);
   if (!file.ok()) return file.error();
@@ -388,7 +370,5 @@ Result<std::vector<double>> run_mesa_frames(const MesaRunRequest& request) {
   }
   return times;
 }
-
-#endif
 
 }  // namespace gazelight::apps

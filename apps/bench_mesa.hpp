@@ -1,8 +1,9 @@
 // The Mesa side of `gazelight bench`: the same scene geometry, materials, textures, render states
 // and effective lights (after this frame's controllers) drawn through Mesa's fixed-function GL
 // (glLight/glMaterial, vertex arrays) with OSMesa, both eyes side by side in one 2W×H buffer.
-// Runs in a child process of the bench, because llvmpipe and softpipe read GALLIUM_DRIVER and
-// LP_NUM_THREADS when the context is created.
+// Part of gazelight-bench-mesa (bench_mesa_main.cpp), a child process of the bench: llvmpipe and
+// softpipe read GALLIUM_DRIVER and LP_NUM_THREADS when the context is created, and only that
+// program links OSMesa.
 #pragma once
 
 #include <string>
@@ -23,9 +24,6 @@ struct MesaRunRequest {
   /// When set, the last frame's side-by-side image is written there (to check what Mesa drew).
   std::string png_path;
 };
-
-/// True when this build has OSMesa.
-bool mesa_available();
 
 /// Renders the warm-up frames, then returns each measured stereo frame's milliseconds (from the
 /// first GL call to glFinish). Lighting state for every frame is computed before the clock runs.

@@ -377,9 +377,7 @@ void register_bench_command(CLI::App& app, int& exit_code) {
   bench->add_option("--latency-frames", options->latency_frames, "Measured frames per tracker source")
       ->check(whole_number(1, 100000))
       ->capture_default_str();
-  bench->add_option("--mesa-child", options->mesa_child)->group("");  // internal: a Mesa row's process
-  bench->add_option("--mesa-first-frame", options->mesa_first_frame)->group("");
-  bench->add_option("--image", options->image_path)->group("");  // a Mesa child's last frame as PNG
+  bench->add_option("--image", options->image_path)->group("");  // the last frame as PNG (accuracy tests)
   add_scene_memory_option(bench);
   bench->callback([options, &exit_code] { exit_code = run_bench(*options); });
 }

@@ -3,10 +3,9 @@
 // at the HMD's per-eye size, split into pose → controllers → lighting → raster → present, with heap
 // allocations per frame; in the same run the same frames through Mesa's fixed-function GL (llvmpipe
 // in the calling thread and with N threads, softpipe), in child processes, alternating with
-// gazelight round by round (A B A B), and the ratio gazelight/Mesa per row.
-#include <fcntl.h>
+// gazelight round by round (A B A B), and the ratio gazelight/Mesa per row. The Mesa processes run
+// gazelight-bench-mesa (bench_mesa_process.hpp), so that this program does not link Mesa.
 #include <sched.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
@@ -23,7 +22,7 @@
 #include "bench_foveation.hpp"
 #include "bench_frames.hpp"
 #include "bench_latency.hpp"
-#include "bench_mesa.hpp"
+#include "bench_mesa_process.hpp"
 #include "bench_report.hpp"
 #include "bench_soak.hpp"
 #include "bench_video.hpp"
@@ -39,8 +38,6 @@
 #include "gazelight/scene/scene_graph_desc.hpp"
 #include "gazelight/scene/scene_loader.hpp"
 #include "scene_lookup.hpp"
-
-extern char** environ;
 
 namespace gazelight::apps {
 namespace {
@@ -144,109 +141,6 @@ struct MesaRow {
   std::string failure;
 };
 
-/// Runs `gazelight bench --mesa-child` with the row's environment and collects its frame times.
-Result<std::vector<double>> run_mesa_child(const MesaRow& row, const BenchOptions& options,
-                                           const std::string& scene_path, int first, int count) {
-  std::vector<std::string> args{"gazelight",
-                                "bench",
-                                "--scene",
-                                scene_path,
-                                "--hmd",
-                                options.hmd,
-                                "--warmup",
-                                std::to_string(options.warmup),
-                                "--frames",
-                                std::to_string(count),
-                                "--mesa-child",
-                                row.driver,
-                                "--mesa-first-frame",
-                                std::to_string(first),
-                                "--max-scene-mb",
-                                std::to_string(scene::scene_memory_limit() >> 20)};
-  std::vector<std::string> env;
-  for (char** e = environ; *e != nullptr; ++e) {
-    const std::string entry = *e;
-    if (entry.starts_with("GALLIUM_DRIVER=") || entry.starts_with("LP_NUM_THREADS=") ||
-        entry.starts_with("MALLOC_TRIM_THRESHOLD_=")) {
-      continue;
-    }
-    env.push_back(entry);
-  }
-  env.push_back("GALLIUM_DRIVER=" + row.driver);
-  if (row.lp_threads >= 0) env.push_back("LP_NUM_THREADS=" + std::to_string(row.lp_threads));
-  // Mesa's best setting: no glibc heap trimming after each of llvmpipe's draws, which would otherwise
-  // dominate its frame time (docs/performance.md, "How to measure").
-  env.push_back("MALLOC_TRIM_THRESHOLD_=268435456");
-  std::vector<char*> argv, envp;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  for (std::string& e : env) envp.push_back(e.data());
-  envp.push_back(nullptr);
-
-  int fds[2];
-  if (pipe(fds) != 0)
-    return Error{std::string("cannot create a pipe to the Mesa child: ") + std::strerror(errno)};
-  const pid_t pid = fork();
-  if (pid < 0) {
-    close(fds[0]);
-    close(fds[1]);
-    return Error{std::string("cannot start the Mesa child: ") + std::strerror(errno)};
-  }
-  if (pid == 0) {  // only async-signal-safe calls until exec
-    dup2(fds[1], STDOUT_FILENO);
-    close(fds[0]);
-    close(fds[1]);
-    execve("/proc/self/exe", argv.data(), envp.data());
-    _exit(127);
-  }
-  close(fds[1]);
-  std::string output;
-  char buffer[4096];
-  for (;;) {
-    const ssize_t n = read(fds[0], buffer, sizeof buffer);
-    if (n > 0) {
-      output.append(buffer, static_cast<size_t>(n));
-    } else if (n == 0 || errno != EINTR) {
-      break;
-    }
-  }
-  close(fds[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    return Error{
-        "the Mesa child (" + row.name + ") failed" +
-        (WIFEXITED(status) ? " with exit code " + std::to_string(WEXITSTATUS(status)) : " on a signal")};
-  }
-  std::vector<double> times;
-  const char* p = output.c_str();
-  char* end = nullptr;
-  for (double v = std::strtod(p, &end); end != p; v = std::strtod(p, &end)) {
-    times.push_back(v);
-    p = end;
-  }
-  if (times.size() != static_cast<size_t>(count)) {
-    return Error{"the Mesa child (" + row.name + ") reported " + std::to_string(times.size()) +
-                 " frames, not " + std::to_string(count)};
-  }
-  return times;
-}
-
-int run_mesa_child_mode(const BenchOptions& options, const hmd::HmdProfile& profile,
-                        const std::string& scene) {
-  const MesaRunRequest request{scene,          profile,           options.warmup, options.mesa_first_frame,
-                               options.frames, options.image_path};
-  Result<std::vector<double>> times = run_mesa_frames(request);
-  if (!times.ok()) {
-    std::fprintf(stderr, "gazelight bench (Mesa %s): %s\n", options.mesa_child.c_str(),
-                 times.error().message.c_str());
-    return kExitFailure;
-  }
-  for (const double ms : times.value()) std::printf("%.6f\n", ms);
-  return kExitOk;
-}
-
 std::vector<StageRow> stage_rows(const GazelightSeries& s) {
   return {{"pose (head path, scene graph)", percentiles(s.pose)},
           {"controllers", percentiles(s.controllers)},
@@ -287,7 +181,6 @@ int run_bench(const BenchOptions& options) {
     return kExitBadInput;
   }
   const hmd::HmdProfile& hmd = profile.value();
-  if (!options.mesa_child.empty()) return run_mesa_child_mode(options, hmd, scene.value());
   if (options.soak_s > 0.0) {
     SoakRequest request;
     request.scene_path = scene.value();
@@ -364,6 +257,7 @@ int run_bench(const BenchOptions& options) {
   const raster::ColorView scanout_view = scanout.view();
 
   std::vector<MesaRow> mesa;
+  std::filesystem::path mesa_program;
   if (!options.skip_mesa) {
     mesa.push_back({"Mesa llvmpipe LP_NUM_THREADS=0", "llvmpipe", 0, 0, {}, {}});
     mesa.push_back({"Mesa llvmpipe LP_NUM_THREADS=" + std::to_string(options.threads),
@@ -373,9 +267,10 @@ int run_bench(const BenchOptions& options) {
                     {},
                     {}});
     mesa.push_back({"Mesa softpipe", "softpipe", -1, 0, {}, {}});
-    if (!mesa_available()) {
-      for (MesaRow& row : mesa)
-        row.failure = "built without OSMesa (tools/install-deps.sh installs libosmesa6-dev)";
+    if (Result<std::filesystem::path> found = find_mesa_program(); found.ok()) {
+      mesa_program = found.value();
+    } else {
+      for (MesaRow& row : mesa) row.failure = found.error().message;
     }
   }
 
@@ -395,7 +290,9 @@ int run_bench(const BenchOptions& options) {
     for (MesaRow& row : mesa) {
       if (!row.failure.empty()) continue;
       if (progress) std::fprintf(stderr, "\rround %d/%d: %s          ", round + 1, rounds, row.name.c_str());
-      Result<std::vector<double>> times = run_mesa_child(row, options, scene.value(), first, count);
+      const MesaProgramRun run{row.name,    row.driver,     row.lp_threads, scene.value(),
+                               options.hmd, options.warmup, first,          count};
+      Result<std::vector<double>> times = run_mesa_program(mesa_program, run);
       if (!times.ok()) {
         row.failure = times.error().message;
         continue;

@@ -33,14 +33,12 @@ struct BenchOptions {
   std::string video;
   /// --soak S: instead of the timed rows, the frame loop for S seconds (bench_soak.hpp).
   double soak_s = 0.0;
-  // Hidden: this process is a Mesa child measuring frames [first, first + frames).
-  std::string mesa_child;
-  int mesa_first_frame = 0;
-  /// Hidden: the Mesa child writes its last frame there; gazelight writes its own beside it.
+  /// Hidden: gazelight's last measured stereo frame as PNG (gazelight-bench-mesa's --image writes
+  /// Mesa's, to compare them).
   std::string image_path;
 };
 
-/// Runs the benchmark (or, with mesa_child set, one Mesa child's share); returns the exit code.
+/// Runs the benchmark; returns the exit code.
 int run_bench(const BenchOptions& options);
 
 }  // namespace gazelight::apps

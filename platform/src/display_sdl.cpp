@@ -1,12 +1,13 @@
-// The SDL2 preview window. Frames are kept in XRGB8888 (SDL's ARGB8888 in memory order B, G, R, X
-// on little-endian machines) and converted into the window surface's format on present.
+// The SDL2 preview window, the module gazelight-display-sdl.so (display_window_module.hpp). Frames
+// are kept in XRGB8888 (SDL's ARGB8888 in memory order B, G, R, X on little-endian machines) and
+// converted into the window surface's format on present.
 #include <SDL.h>
 
 #include <csignal>
 #include <string>
 
+#include "display_window_module.hpp"
 #include "gazelight/platform/display_pacer.hpp"
-#include "gazelight/platform/display_restore.hpp"
 #include "gazelight/platform/display_sdl.hpp"
 
 namespace gazelight::platform {
@@ -105,13 +106,7 @@ class SdlWindowDisplay final : public DisplayBackend, public WindowInput {
   WindowPointerMotion motion_;
 };
 
-}  // namespace
-
-bool window_display_available() {
-  return true;
-}
-
-Result<OpenedWindow> open_window_display(std::string_view spec, const DisplayRequest& request) {
+Result<OpenedWindow> open_sdl_window(std::string_view spec, const DisplayRequest& request) {
   const std::string quoted = "--display '" + std::string(spec) + "': ";
   if (spec != "window") return Error{quoted + "the window takes no options; use --display window"};
   if (request.width <= 0 || request.height <= 0 || request.width > raster::kMaxTargetSize ||
@@ -119,9 +114,9 @@ Result<OpenedWindow> open_window_display(std::string_view spec, const DisplayReq
     return Error{quoted + "frame size " + std::to_string(request.width) + "x" +
                  std::to_string(request.height) + " is outside 1.." + std::to_string(raster::kMaxTargetSize)};
   }
-  // gazelight's own SIGINT/SIGTERM handling (display_restore.hpp) stays in charge, not SDL's.
+  // gazelight's own SIGINT/SIGTERM handling (display_restore.hpp, installed by the CLI) stays in
+  // charge, not SDL's.
   SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
-  install_display_signal_handlers();
   if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
     return Error{quoted + "cannot start SDL video: " + sdl_error() +
                  " (is DISPLAY or WAYLAND_DISPLAY set to a running desktop or Xvfb?)"};
@@ -141,4 +136,12 @@ Result<OpenedWindow> open_window_display(std::string_view spec, const DisplayReq
   return opened;
 }
 
+}  // namespace
 }  // namespace gazelight::platform
+
+extern "C" __attribute__((visibility("default"))) const gazelight::platform::WindowModule*
+gazelight_window_module() {
+  static const gazelight::platform::WindowModule kModule{gazelight::platform::kWindowModuleVersion,
+                                                         gazelight::platform::open_sdl_window};
+  return &kModule;
+}

@@ -30,11 +30,14 @@ add_dependencies(run_window_test gazelight)
 gazelight_add_test(scene_lookup_test SOURCES scene_lookup_test.cpp LIBS gazelight_scene_lookup GTest::gmock
                    LABELS apps cli)
 # The installed CLI: `cmake --install` into a scratch prefix, then scenes by name from an unrelated
-# folder, GAZELIGHT_SCENE_PATH first, and an unknown name (tests/apps/install_cli.cmake). A cross
+# folder, GAZELIGHT_SCENE_PATH first, and an unknown name; the bench's Mesa program and the window
+# module found where they are installed (tests/apps/install_cli.cmake). A cross
 # build runs the installed binary under the emulator.
 add_test(NAME install.cli_scene_names
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DRUNNER=${GAZELIGHT_EMULATOR_SCRIPT}
                  -DBIN_DIR=${CMAKE_INSTALL_BINDIR} -DDATA_DIR=${CMAKE_INSTALL_DATADIR}
+                 -DLIB_DIR=${CMAKE_INSTALL_LIBDIR} -DHAS_MESA_PROGRAM=$<TARGET_EXISTS:gazelight-bench-mesa>
+                 -DHAS_WINDOW_MODULE=$<TARGET_EXISTS:gazelight_display_sdl>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_cli.cmake)
 set_tests_properties(install.cli_scene_names PROPERTIES LABELS "install;apps;run;cli" TIMEOUT 300)
 
@@ -82,8 +85,10 @@ add_dependencies(bench_cli_test gazelight)
 if(GAZELIGHT_WITH_OSMESA)
   gazelight_add_test(scene_accuracy_test SOURCES scene_accuracy_test.cpp
                      LIBS gazelight_test_cli gazelight_test_support LABELS bench mesa cli)
-  target_compile_definitions(scene_accuracy_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
-  add_dependencies(scene_accuracy_test gazelight)
+  gazelight_runnable_path(bench_mesa_for_tests gazelight-bench-mesa)
+  target_compile_definitions(scene_accuracy_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}"
+                                                         GAZELIGHT_BENCH_MESA="${bench_mesa_for_tests}")
+  add_dependencies(scene_accuracy_test gazelight gazelight-bench-mesa)
 endif()
 
 # Inputs and outputs of every subcommand: devices, FIFOs, directories, link loops, the memory budget.
@@ -91,3 +96,23 @@ gazelight_add_test(cli_io_test SOURCES cli_io_test.cpp LIBS gazelight_test_cli G
                    LABELS apps cli io)
 target_compile_definitions(cli_io_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}")
 add_dependencies(cli_io_test gazelight)
+
+# What the CLI links (its ELF dynamic section), and the Mesa program and window module it starts or
+# loads only when asked, named when they are missing (a copy of the CLI alone in a folder).
+gazelight_add_test(cli_dependencies_test SOURCES cli_dependencies_test.cpp elf_needed.cpp
+                   LIBS gazelight::core nlohmann_json::nlohmann_json gazelight_test_cli LABELS apps cli)
+target_compile_definitions(cli_dependencies_test PRIVATE GAZELIGHT_CLI="${GAZELIGHT_CLI_FOR_TESTS}"
+                           GAZELIGHT_CLI_FILE="$<TARGET_FILE:gazelight>" GAZELIGHT_RUNNER="${GAZELIGHT_EMULATOR_SCRIPT}")
+add_dependencies(cli_dependencies_test gazelight)
+if(TARGET gazelight-bench-mesa)
+  target_compile_definitions(cli_dependencies_test PRIVATE GAZELIGHT_TEST_HAS_MESA_PROGRAM=1
+                             GAZELIGHT_BENCH_MESA_FILE="$<TARGET_FILE:gazelight-bench-mesa>")
+else()
+  target_compile_definitions(cli_dependencies_test PRIVATE GAZELIGHT_TEST_HAS_MESA_PROGRAM=0)
+endif()
+if(TARGET gazelight_display_sdl)
+  target_compile_definitions(cli_dependencies_test PRIVATE GAZELIGHT_TEST_HAS_WINDOW_MODULE=1
+                             GAZELIGHT_WINDOW_MODULE_FILE="$<TARGET_FILE:gazelight_display_sdl>")
+else()
+  target_compile_definitions(cli_dependencies_test PRIVATE GAZELIGHT_TEST_HAS_WINDOW_MODULE=0)
+endif()

@@ -1,7 +1,9 @@
 # The installed CLI finds scenes by name: installs the build tree into a scratch prefix (outside the
 # build tree), then runs <prefix>/bin/gazelight from a fresh, unrelated folder. Invoked by ctest with
-# -DBUILD_DIR, -DBIN_DIR and -DDATA_DIR (the install's bin and data folders, relative to the prefix);
-# a cross build also passes -DRUNNER (runs the target binary under the emulator).
+# -DBUILD_DIR, -DBIN_DIR, -DDATA_DIR and -DLIB_DIR (the install's folders, relative to the prefix),
+# -DHAS_MESA_PROGRAM and -DHAS_WINDOW_MODULE (1 when the build has gazelight-bench-mesa and
+# gazelight-display-sdl.so); a cross build also passes -DRUNNER (runs the target binary under the
+# emulator).
 execute_process(COMMAND mktemp -d -t gazelight-install-cli.XXXXXX OUTPUT_VARIABLE root
                 OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE result)
 if(result)
@@ -84,6 +86,35 @@ file(WRITE ${root}/small-hmd.json
      [[{"name": "small", "eye_width": 64, "eye_height": 48, "fov_diagonal_deg": 40, "stereo": "side-by-side"}]])
 gazelight(0 ${scene_path} bench --scene copter --hmd ${root}/small-hmd.json --no-mesa --frames 2 --warmup 0
           --rounds 1)
+# The bench's Mesa rows run <prefix>/bin/gazelight-bench-mesa: measured, no row "not measured".
+if(HAS_MESA_PROGRAM)
+  if(NOT EXISTS ${prefix}/${BIN_DIR}/gazelight-bench-mesa)
+    message(FATAL_ERROR "cmake --install did not install ${prefix}/${BIN_DIR}/gazelight-bench-mesa")
+  endif()
+  gazelight(0 ${scene_path} bench --scene copter --hmd ${root}/small-hmd.json --frames 1 --warmup 0
+            --rounds 1 --json ${root}/bench.json)
+  file(READ ${root}/bench.json bench_json)
+  string(JSON renderer_count LENGTH "${bench_json}" renderers)
+  if(NOT renderer_count EQUAL 4)
+    message(FATAL_ERROR "the installed bench reported ${renderer_count} renderers, not 4:\n${bench_json}")
+  endif()
+  expect_in("${bench_json}" "Mesa softpipe")
+  string(FIND "${bench_json}" "\"failure\"" failure_at)
+  if(NOT failure_at EQUAL -1)
+    message(FATAL_ERROR "the installed bench did not measure every Mesa row:\n${bench_json}")
+  endif()
+endif()
+# `--display window` loads <prefix>/lib/gazelight/gazelight-display-sdl.so (SDL's dummy video driver
+# needs no desktop).
+if(HAS_WINDOW_MODULE)
+  if(NOT EXISTS ${prefix}/${LIB_DIR}/gazelight/gazelight-display-sdl.so)
+    message(FATAL_ERROR "cmake --install did not install ${prefix}/${LIB_DIR}/gazelight/gazelight-display-sdl.so")
+  endif()
+  set(ENV{SDL_VIDEODRIVER} dummy)
+  gazelight(0 - run helicopter --frames 1 --display window --out ${root}/window-run)
+  expect_in("${gazelight_err}" "SDL2 dummy window")
+  unset(ENV{SDL_VIDEODRIVER})
+endif()
 gazelight(2 ${scene_path} run helicopter --frames 1 --display png:${root}/hidden)
 expect_in("${gazelight_err}" "${root}/first/helicopter.json")
 

@@ -1,8 +1,8 @@
 // Accuracy against Mesa: every shipped scene at V8 size, two frames of its head path, rendered by
 // gazelight (`gazelight bench --image`, the stereo frame the bench measures) and by Mesa's llvmpipe
-// (the bench's Mesa child, the same geometry, lights after the frame's controllers, materials,
-// textures and render states). Each frame: at least 99% of pixels within 2/255 and PSNR >= 40 dB.
-// Prints one table row per frame and writes a diff image for each.
+// (gazelight-bench-mesa, the program of the bench's Mesa rows: the same geometry, lights after the
+// frame's controllers, materials, textures and render states). Each frame: at least 99% of pixels within
+// 2/255 and PSNR >= 40 dB. Prints one table row per frame and writes a diff image for each.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -45,8 +45,9 @@ TEST_P(SceneAccuracy, MatchesLlvmpipe) {
       std::string(GAZELIGHT_CLI) + common + " --no-mesa --image " + ours_path, dir);
   ASSERT_EQ(ours.exit_code, 0) << ours.err;
   const CliRun mesa = gazelight::test::run_shell(
-      "GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=0 " + std::string(GAZELIGHT_CLI) + common +
-          " --mesa-child llvmpipe --mesa-first-frame " + std::to_string(c.frame) + " --image " + mesa_path,
+      "GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=0 " + std::string(GAZELIGHT_BENCH_MESA) + " --scene " +
+          scene_path(c.scene) + " --hmd v8 --frames 1 --warmup " + std::to_string(c.frame) +
+          " --first-frame " + std::to_string(c.frame) + " --driver llvmpipe --image " + mesa_path,
       dir);
   ASSERT_EQ(mesa.exit_code, 0) << mesa.err;
 

@@ -2,8 +2,10 @@
 // side by side, or the frame-sequential eye of each refresh), paced by a CLOCK_MONOTONIC timer at the
 // requested refresh. Pointer drags are collected for mouse-look (hmd/tracking/mouse_look.hpp).
 //
-// Optional at build time: it lives in the gazelight_display_window library, which is built from
-// display_sdl.cpp when pkg-config finds sdl2 and otherwise from a stub whose open fails saying so.
+// Loaded at run time: the window is the module gazelight-display-sdl.so (display_sdl.cpp, built
+// when pkg-config finds sdl2), which open_window_display() loads from next to the executable or
+// from <prefix>/lib/gazelight the first time it is called; the CLI itself does not link SDL2. When
+// the module or SDL2 is missing, or the build has no SDL2, the open fails saying so.
 // Closing the window stops the run as Ctrl-C does.
 #pragma once
 
@@ -14,9 +16,6 @@
 #include "gazelight/platform/display.hpp"
 
 namespace gazelight::platform {
-
-/// True when this build has the SDL2 window.
-bool window_display_available();
 
 /// True when `spec` names the window backend ("window" or "window,...").
 bool is_window_display_spec(std::string_view spec);
@@ -42,7 +41,8 @@ struct OpenedWindow {
 };
 
 /// Opens a window of the requested size from a spec "window" (no options yet). Errors say why SDL
-/// could not open one (no DISPLAY, no X server) or that the build has no SDL2.
+/// could not open one (no DISPLAY, no X server), which module file was not found or did not load,
+/// or that the build has no SDL2.
 Result<OpenedWindow> open_window_display(std::string_view spec, const DisplayRequest& request);
 
 }  // namespace gazelight::platform
