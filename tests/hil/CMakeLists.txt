@@ -63,18 +63,16 @@ gazelight_add_hil_guest(hil_display_guest
   MODULES bochs vfb
   SUITES FbdevBochs FbdevVfb KmsBochs PresentersKms KmsTwoHeads RunCliKms RunCliKmsSigterm RunCliFbdev GearsFbdev
   KERNEL_ARGS video=Virtual-1:1600x600)
-# The display guest's run tests start the real CLI on its own scene: both go into the initramfs.
-# The CLI's OSMesa bench rows and SDL2 window are never used there; their libraries (libOSMesa
-# pulls in libLLVM, 117 MB) are replaced by an empty stand-in. A second bochs card (QEMU id eye2,
+# The display guest's run tests start the real CLI on its own scene: both go into the initramfs,
+# the CLI with the few libraries it links (Mesa and SDL2 are only in the bench's Mesa program and
+# the window module, which the guest does not use). A second bochs card (QEMU id eye2,
 # /dev/dri/card1) is the other eye's output for the two-head tests.
-add_library(hil_stub_library SHARED common/hil_stub_library.cpp)
 # GearsFbdev runs the GL ES demo (with gazelight's libEGL and libGLESv1_CM, found through its
 # RUNPATH like every build-tree library the harness copies).
-add_dependencies(hil_display_guest gazelight hil_stub_library gazelight-gears)
+add_dependencies(hil_display_guest gazelight gazelight-gears)
 set(HIL_EXTRA_ARGS --file hil/bin/gazelight=$<TARGET_FILE:gazelight>
     --file hil/bin/gazelight-gears=$<TARGET_FILE:gazelight-gears>
     --file hil/scenes/run_guest_scene.json=${CMAKE_CURRENT_SOURCE_DIR}/guest/run_guest_scene.json
-    --stub-library libOSMesa --stub-library libSDL2 --stub-file $<TARGET_FILE:hil_stub_library>
     --device bochs-display,id=eye2)
 gazelight_add_hil_guest(hil_video_guest
   SOURCES guest/video_guest_test.cpp

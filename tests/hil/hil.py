@@ -253,54 +253,11 @@ def shared_libraries(binary):
     return paths
 
 
-def needed_sonames(elf):
-    """The DT_NEEDED entries of an ELF file (readelf, binutils)."""
-    out = subprocess.run(["readelf", "-dW", elf], capture_output=True, text=True).stdout
-    return re.findall(r"\(NEEDED\)\s+Shared library: \[([^\]]+)\]", out)
-
-
-def binds_now(elf):
-    out = subprocess.run(["readelf", "-dW", elf], capture_output=True, text=True).stdout
-    return bool(re.search(r"\(BIND_NOW\)|\(FLAGS(?:_1)?\).*\bNOW\b", out))
-
-
-def libraries_with_stubs(binary, stub_prefixes):
-    """(libraries to copy, {path: soname} to replace by the empty stand-in) for a program whose
-    libraries named by `stub_prefixes` are never called in the guest. A stand-in's own dependencies
-    are left out (libOSMesa alone pulls in libLLVM, 117 MB). This relies on lazy binding: a call
-    into a stand-in would end the program with a symbol lookup error."""
-    resolved, loader = {}, []
-    for line in subprocess.run(["ldd", binary], capture_output=True, text=True).stdout.splitlines():
-        match = re.search(r"^\s*(\S+)\s+=>\s+(/\S+)\s+\(0x", line)
-        if match:
-            resolved[match.group(1)] = match.group(2)
-        elif re.search(r"^\s*(/\S+)\s+\(0x", line):
-            loader.append(line.split()[0])
-            resolved[os.path.basename(loader[-1])] = loader[-1]
-        elif "not found" in line:
-            fail(f"{binary} needs a library that is not installed: {line.strip()}")
-    keep, stubs, todo = set(loader), {}, [binary]
-    while todo:
-        for soname in needed_sonames(todo.pop()):
-            path = resolved.get(soname)
-            if path is None:
-                fail(f"{binary}: ldd did not resolve {soname}")
-            if any(soname.startswith(prefix) for prefix in stub_prefixes):
-                stubs[path] = soname
-            elif path not in keep:
-                keep.add(path)
-                todo.append(path)
-    if stubs and binds_now(binary):
-        fail(f"{binary} is linked with BIND_NOW: the stand-ins for {', '.join(sorted(stubs.values()))} "
-             "cannot work; link it without -z now")
-    return keep, stubs
-
-
 BUSYBOX_APPLETS = ["sh", "mount", "insmod", "poweroff", "cat", "sleep", "mkdir", "cut", "echo", "ls", "dmesg",
                    "uname", "kill"]
 
 
-def build_initramfs(path, guests, modules, index, env, files=(), stub_prefixes=(), stub_file=None):
+def build_initramfs(path, guests, modules, index, env, files=()):
     busybox = shutil.which("busybox") or "/bin/busybox"
     if not os.path.exists(busybox) or shared_libraries(busybox):
         fail("busybox-static is needed for the initramfs (apt-get install busybox-static)")
@@ -315,7 +272,7 @@ def build_initramfs(path, guests, modules, index, env, files=(), stub_prefixes=(
         cpio.add_file("hil/" + name, binary, 0o755)
         libraries.update(shared_libraries(binary))
     # Extra files (programs the guests start, their data): directories are copied whole; an ELF
-    # program brings its shared libraries, with the stand-in for those the guest never calls.
+    # program brings its shared libraries.
     for guest_path, source in files:
         sources = [(guest_path, source)]
         if os.path.isdir(source):
@@ -326,12 +283,7 @@ def build_initramfs(path, guests, modules, index, env, files=(), stub_prefixes=(
             with open(host_file, "rb") as f:
                 is_elf = f.read(4) == b"\x7fELF"
             if is_elf and os.access(host_file, os.X_OK):
-                keep, stubs = libraries_with_stubs(host_file, stub_prefixes)
-                libraries.update(keep)
-                for library, soname in stubs.items():
-                    if not stub_file:
-                        fail(f"--stub-library needs --stub-file (an empty shared library) for {soname}")
-                    cpio.add_file(os.path.join(os.path.dirname(library), soname), stub_file, 0o755)
+                libraries.update(shared_libraries(host_file))
     for library in sorted(libraries):
         real = os.path.realpath(library)
         cpio.add_file(library, real, 0o755)
@@ -456,8 +408,7 @@ def boot(args):
         if not guest_path or not os.path.exists(source):
             fail(f"--file {spec}: expected GUEST_PATH=HOST_PATH of an existing file or directory")
         files.append((guest_path, source))
-    build_initramfs(initrd, guests, modules, index, [e.split("=", 1) for e in args.env], files,
-                    args.stub_library, args.stub_file)
+    build_initramfs(initrd, guests, modules, index, [e.split("=", 1) for e in args.env], files)
     log(f"initramfs {os.path.getsize(initrd) / 1e6:.1f} MB built in {time.time() - started:.1f} s "
         f"({package}; modules: {' '.join(n for n, _ in modules)})")
 
@@ -546,9 +497,6 @@ def main():
     b.add_argument("--env", action="append", default=[], help="KEY=VALUE exported to the guests")
     b.add_argument("--file", action="append", default=[],
                    help="GUEST_PATH=HOST_PATH: a file or directory put into the initramfs (programs bring their libraries)")
-    b.add_argument("--stub-library", action="append", default=[],
-                   help="SONAME prefix of a library a --file program never calls in the guest: replaced by --stub-file")
-    b.add_argument("--stub-file", help="an empty shared library, the stand-in for --stub-library")
     b.add_argument("--device", action="append", default=[], help="an extra QEMU -device (e.g. bochs-display,id=NAME)")
     c = sub.add_parser("check")
     c.add_argument("--log", required=True)
