@@ -1,11 +1,10 @@
 // Fixed-function state: capabilities, clearing, viewport and scissor, depth, blending, culling and
 // the small setters, glGetError, glGetString, glFinish/glFlush and glReadPixels.
 //
-// What the rasterizer does not do is refused the GL way rather than drawn wrongly: enabling
-// logic op, polygon offset, user clip planes or point/line smoothing is GL_INVALID_ENUM (the
-// capability is unknown here). The stencil test and the multisample coverage operations are
-// accepted and change nothing, as GL specifies for a surface without stencil or multisample buffers
-// (GL ES 1.1 sections 4.1.3 and 4.1.5).
+// What the rasterizer does not do is refused the GL way rather than drawn wrongly: enabling user
+// clip planes or point/line smoothing is GL_INVALID_ENUM (the capability is unknown here). The
+// stencil test and the multisample coverage operations are accepted and change nothing, as GL
+// specifies for a surface without stencil or multisample buffers (GL ES 1.1 sections 4.1.3, 4.1.5).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -46,6 +45,10 @@ bool* capability(Context& c, GLenum cap) {
       return &c.alpha_test;
     case GL_FOG:
       return &c.fog;
+    case GL_COLOR_LOGIC_OP:
+      return &c.color_logic_op;
+    case GL_POLYGON_OFFSET_FILL:
+      return &c.polygon_offset_fill;
     case GL_STENCIL_TEST:  // no stencil buffer: the test passes (section 4.1.5)
       return &c.stencil_test;
     case GL_SAMPLE_COVERAGE:  // no multisample buffer: skipped (section 4.1.3)
@@ -62,8 +65,6 @@ bool* capability(Context& c, GLenum cap) {
 /// Caps GL ES 1.1 has that stay false here (their only accepted value).
 bool unsupported_capability(GLenum cap) {
   switch (cap) {
-    case GL_COLOR_LOGIC_OP:
-    case GL_POLYGON_OFFSET_FILL:
     case GL_POINT_SMOOTH:
     case GL_LINE_SMOOTH:
       return true;

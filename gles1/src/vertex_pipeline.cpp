@@ -157,6 +157,14 @@ raster::RenderState render_state(const Context& c, const TextureObject* texture)
   state.depth_func = depth_func(c.depth_func);
   state.depth_write = c.depth_test && c.depth_mask;  // GL writes depth only when testing it
   set_blending(c, state);
+  if (c.color_logic_op) {
+    // The logic op replaces blending (GL ES 1.1 section 4.1.10); GL's ops are in GL_CLEAR's order.
+    state.blend = raster::BlendMode::kOff;
+    state.logic_op = static_cast<raster::LogicOp>(c.logic_op - GL_CLEAR);
+  }
+  state.polygon_offset = c.polygon_offset_fill;
+  state.polygon_offset_factor = c.polygon_offset_factor;
+  state.polygon_offset_units = c.polygon_offset_units;
   state.color_write_mask = color_write_mask(c);
   state.fog = c.fog;
   const auto byte = [](float v) { return static_cast<uint8_t>(std::lround(v * 255.0f)); };
@@ -209,6 +217,7 @@ void draw_points_or_lines(Context& c, GLenum mode, std::span<const uint32_t> pos
   raster::RenderState state = render_state(c, texture);
   state.cull = raster::CullMode::kNone;
   state.two_sided = false;
+  state.polygon_offset = false;  // GL_POLYGON_OFFSET_FILL offsets polygons only
   const QuadViewport viewport{static_cast<float>(c.viewport[2]), static_cast<float>(c.viewport[3])};
   if (viewport.width <= 0.0f || viewport.height <= 0.0f) return;
   s.quads.clear();

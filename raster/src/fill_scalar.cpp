@@ -9,7 +9,7 @@ namespace gazelight::raster::detail {
 // has the arithmetic). At each covered pixel centre: depth from its plane, clamped, tested and
 // written; then the perspective reciprocal of the q plane, the colour and texel coordinates as
 // integers, the texture sample and environment, the secondary colour, fog, the alpha test (which moves the
-// depth write after it), blending, the colour write mask and the store.
+// depth write after it), blending or the logic op, the colour write mask and the store.
 void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, const RenderTarget& target,
                           DrawStats& stats) {
   const ColorView& color = target.color;
@@ -64,7 +64,9 @@ void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, cons
             uint8_t* pixel = color_row + static_cast<ptrdiff_t>(x) * bytes_per_px;
             const bool reads_target = state.blend != BlendMode::kOff || state.color_write_mask != kWriteAll;
             const Rgba8 stored = reads_target ? load_pixel(color.format, pixel) : Rgba8{};
-            if (state.blend == BlendMode::kFactors) {
+            if (state.logic_op != LogicOp::kCopy) {
+              fragment = apply_logic_op(state.logic_op, color.format, fragment, pixel);
+            } else if (state.blend == BlendMode::kFactors) {
               fragment = blend_factors(state.blend_source, state.blend_destination, fragment, stored);
             } else if (state.blend != BlendMode::kOff) {
               fragment = blend(state.blend, fragment, stored);

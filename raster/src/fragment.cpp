@@ -107,6 +107,57 @@ Rgba8 apply_fog(Rgba8 color, uint8_t f, Rgba8 fog) {
           divide_by_255(color.b * f + fog.b * keep), color.a};
 }
 
+namespace {
+
+uint8_t logic_op_byte(LogicOp op, uint8_t s, uint8_t d) {
+  auto byte = [](unsigned v) { return static_cast<uint8_t>(v & 0xFFu); };
+  switch (op) {
+    case LogicOp::kClear:
+      return 0;
+    case LogicOp::kAnd:
+      return byte(s & d);
+    case LogicOp::kAndReverse:
+      return byte(s & ~d);
+    case LogicOp::kCopy:
+      return s;
+    case LogicOp::kAndInverted:
+      return byte(~s & d);
+    case LogicOp::kNoop:
+      return d;
+    case LogicOp::kXor:
+      return byte(s ^ d);
+    case LogicOp::kOr:
+      return byte(s | d);
+    case LogicOp::kNor:
+      return byte(~(s | d));
+    case LogicOp::kEquiv:
+      return byte(~(s ^ d));
+    case LogicOp::kInvert:
+      return byte(~d);
+    case LogicOp::kOrReverse:
+      return byte(s | ~d);
+    case LogicOp::kCopyInverted:
+      return byte(~s);
+    case LogicOp::kOrInverted:
+      return byte(~s | d);
+    case LogicOp::kNand:
+      return byte(~(s & d));
+    case LogicOp::kSet:
+      return 0xFF;
+  }
+  return s;
+}
+
+}  // namespace
+
+Rgba8 apply_logic_op(LogicOp op, PixelFormat format, Rgba8 source, const uint8_t* stored_bytes) {
+  // On the stored bytes: for RGB565 that is the 5-6-5 bits, as GL's logic op specifies.
+  uint8_t bytes[4] = {};
+  store_pixel(format, bytes, source);
+  for (int i = 0; i < bytes_per_pixel(format); ++i) bytes[i] = logic_op_byte(op, bytes[i], stored_bytes[i]);
+  return load_pixel(format, bytes);
+}
+
 Rgba8 apply_color_write_mask(uint8_t write_mask, Rgba8 result, Rgba8 stored) {
   return {(write_mask & kWriteRed) != 0 ? result.r : stored.r,
           (write_mask & kWriteGreen) != 0 ? result.g : stored.g,

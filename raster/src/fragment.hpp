@@ -38,6 +38,10 @@ Rgba8 apply_fog(Rgba8 color, uint8_t f, Rgba8 fog);
 Rgba8 blend_factors(BlendFactor source_factor, BlendFactor destination_factor, Rgba8 source,
                     Rgba8 destination);
 
+/// GL's logic op of `source` with the target pixel `stored_bytes` of `format`, on the bits the format
+/// stores; returns the result as a colour.
+Rgba8 apply_logic_op(LogicOp op, PixelFormat format, Rgba8 source, const uint8_t* stored_bytes);
+
 /// The channels of `result` that `write_mask` (ColorWriteBits) lets through, the others from `stored`.
 Rgba8 apply_color_write_mask(uint8_t write_mask, Rgba8 result, Rgba8 stored);
 

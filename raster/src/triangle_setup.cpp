@@ -216,6 +216,19 @@ SetupResult setup_triangle(const RenderState& state, const ClipRect& rect, const
       out.planes[i].dy = to_plane_units(dfdy);
     }
   };
+  if (state.polygon_offset) {
+    // GL's polygon offset (section 3.5.5 of GL ES 1.1): the same shift for the whole triangle.
+    const double d1 = values.v[kDepth][1] - values.v[kDepth][0];
+    const double d2 = values.v[kDepth][2] - values.v[kDepth][0];
+    const double slope_x = std::fabs((d1 * y2 - d2 * y1) * inverse_determinant);
+    const double slope_y = std::fabs((d2 * x1 - d1 * x2) * inverse_determinant);
+    const double shift = state.polygon_offset_factor * std::max(slope_x, slope_y) +
+                         state.polygon_offset_units * kPolygonOffsetUnit;
+    // A shift of a whole depth range or more clamps every pixel to a depth plane anyway; the bound
+    // keeps the shifted plane inside int32_t (depth 2 would be 2^31).
+    const double bounded = std::isfinite(shift) ? std::clamp(shift, -1.0, 0.999) : 0.0;
+    for (double& depth : values.v[kDepth]) depth += bounded;
+  }
   // Covered pixels lie inside the triangle, where depth is between the vertices' values; the plane
   // adds at most ½ · (1 + |dx| + |dy|) for a pixel (dx, dy) from the origin, and a unit of slack
   // covers the double-precision evaluation.

@@ -148,7 +148,7 @@ void draw() {
   quad(62.25f, 4.25f, 84.25f, 44.25f);
   glLogicOp(GL_XOR);
   conformance::check_error("the logic op's backdrop and glLogicOp GL_XOR");
-  conformance::refused("glEnable GL_COLOR_LOGIC_OP", [] { glEnable(GL_COLOR_LOGIC_OP); });
+  glEnable(GL_COLOR_LOGIC_OP);
   glColor4f(0.9f, 0.4f, 0.85f, 1.0f);
   quad(68.25f, 10.25f, 90.25f, 38.25f);
   glDisable(GL_COLOR_LOGIC_OP);
@@ -162,7 +162,7 @@ void draw() {
   quad(94.25f, 4.25f, 124.25f, 24.25f);
   glPolygonOffset(0.0f, -8.0f);
   conformance::check_error("the first depth quad and glPolygonOffset");
-  conformance::refused("glEnable GL_POLYGON_OFFSET_FILL", [] { glEnable(GL_POLYGON_OFFSET_FILL); });
+  glEnable(GL_POLYGON_OFFSET_FILL);
   glColor4f(0.95f, 0.85f, 0.3f, 1.0f);
   quad(100.25f, 8.25f, 118.25f, 20.25f);
   glDisable(GL_POLYGON_OFFSET_FILL);

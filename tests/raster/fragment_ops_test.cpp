@@ -1,10 +1,11 @@
 // The per-fragment operations beyond the common ones: fog, the alpha test (and its effect on depth),
-// blending with any pair of GL factors and the colour write mask — each against GL's equations
-// written out here in double precision.
+// polygon offset, blending with any pair of GL factors, the logic op and the colour write mask — each against
+// GL's equations written out here in double precision.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -292,6 +293,86 @@ TEST(Fog, TheFactorIsInterpolatedAcrossTheTriangle) {
   }
 }
 
+uint8_t gl_logic_op(int op, uint8_t s, uint8_t d) {
+  const unsigned results[16] = {0u,       s & d,    s & ~d, s,      ~s & d, d,      s ^ d,    s | d,
+                                ~(s | d), ~(s ^ d), ~d,     s | ~d, ~s,     ~s | d, ~(s & d), 0xFFu};
+  return static_cast<uint8_t>(results[op] & 0xFFu);
+}
+
+TEST(LogicOp, EveryOpCombinesTheStoredBits) {
+  const Rgba8 stored{0x3C, 0xA5, 0x0F, 0x81};
+  const Rgba8 drawn{0x55, 0xF0, 0x99, 0x42};
+  for (int op = 0; op < 16; ++op) {
+    Canvas canvas(kOpsSize, kOpsSize);
+    canvas.clear(stored);
+    RenderState state = plain_state(kOpsSize, kOpsSize);
+    state.logic_op = static_cast<LogicOp>(op);
+    // The logic op replaces blending; kCopy is no logic op (GL ES turns blending off for it).
+    state.blend = state.logic_op == LogicOp::kCopy ? BlendMode::kOff : BlendMode::kAlpha;
+    draw_triangles(state, covering_quad(from_unorm8(drawn)), canvas.target());
+    const Rgba8 got = canvas.pixel(6, 1);
+    SCOPED_TRACE("op " + std::to_string(op));
+    EXPECT_EQ(got.r, gl_logic_op(op, drawn.r, stored.r));
+    EXPECT_EQ(got.g, gl_logic_op(op, drawn.g, stored.g));
+    EXPECT_EQ(got.b, gl_logic_op(op, drawn.b, stored.b));
+    EXPECT_EQ(got.a, gl_logic_op(op, drawn.a, stored.a));
+  }
+  // RGB565: on the packed 5-6-5 bits.
+  Canvas canvas(kOpsSize, kOpsSize, PixelFormat::kRgb565);
+  canvas.clear(stored);
+  uint16_t before = 0;
+  std::memcpy(&before, canvas.pixel_bytes(2, 2), 2);
+  Canvas drawn_alone(kOpsSize, kOpsSize, PixelFormat::kRgb565);
+  drawn_alone.clear(drawn);
+  uint16_t source = 0;
+  std::memcpy(&source, drawn_alone.pixel_bytes(2, 2), 2);
+  RenderState state = plain_state(kOpsSize, kOpsSize);
+  state.logic_op = LogicOp::kXor;
+  draw_triangles(state, covering_quad(from_unorm8(drawn)), canvas.target());
+  uint16_t after = 0;
+  std::memcpy(&after, canvas.pixel_bytes(2, 2), 2);
+  EXPECT_EQ(after, static_cast<uint16_t>(before ^ source));
+}
+
+TEST(PolygonOffset, UnitsAndTheSlopeMoveEveryPixelsDepth) {
+  Canvas flat(kOpsSize, kOpsSize);
+  flat.clear({0, 0, 0, 0}, 1.0);
+  RenderState state = plain_state(kOpsSize, kOpsSize);
+  state.depth_test = true;
+  state.depth_write = true;
+  state.depth_func = DepthFunc::kAlways;
+  state.polygon_offset = true;
+  state.polygon_offset_units = -8.0f;
+  draw_triangles(state, covering_quad({1, 1, 1, 1}, 0.0), flat.target());
+  EXPECT_EQ(flat.depth(3, 3), expected_stored_depth(window_depth(0.0) - 8.0 * kPolygonOffsetUnit));
+
+  // A quad whose depth rises along x: the factor multiplies that slope (window depth per pixel).
+  auto sloped = [](double z_left, double z_right) {
+    const auto v = [&](double x, double y, double z) {
+      return window_vertex(x, y, kOpsSize, kOpsSize, glm::vec4(1.0f), z);
+    };
+    return std::vector<ClipVertex>{
+        v(0, 0, z_left), v(kOpsSize, 0, z_right),        v(kOpsSize, kOpsSize, z_right),
+        v(0, 0, z_left), v(kOpsSize, kOpsSize, z_right), v(0, kOpsSize, z_left)};
+  };
+  Canvas plain(kOpsSize, kOpsSize);
+  Canvas offset(kOpsSize, kOpsSize);
+  for (Canvas* canvas : {&plain, &offset}) canvas->clear({0, 0, 0, 0}, 1.0);
+  RenderState no_offset = state;
+  no_offset.polygon_offset = false;
+  draw_triangles(no_offset, sloped(-0.5, 0.3), plain.target());
+  RenderState with_factor = state;
+  with_factor.polygon_offset_units = 0.0f;
+  with_factor.polygon_offset_factor = 2.0f;
+  draw_triangles(with_factor, sloped(-0.5, 0.3), offset.target());
+  // NDC 0.8 over the width is window depth 0.4 over kOpsSize pixels.
+  const double slope = 0.4 / kOpsSize;
+  for (int x = 0; x < kOpsSize; ++x) {
+    const double moved = static_cast<double>(offset.depth(x, 4)) - static_cast<double>(plain.depth(x, 4));
+    EXPECT_NEAR(moved, 2.0 * slope * kDepthMax, 64.0) << "at " << x << " (float vertex depths)";
+  }
+}
+
 TEST(FragmentOps, StatesBeyondTheBlockKernelsFillWithTheScalarPath) {
   RenderState state = plain_state(kOpsSize, kOpsSize);
   EXPECT_TRUE(block_fill_covers(state));
@@ -307,6 +388,9 @@ TEST(FragmentOps, StatesBeyondTheBlockKernelsFillWithTheScalarPath) {
   RenderState fogged = state;
   fogged.fog = true;
   EXPECT_FALSE(block_fill_covers(fogged));
+  RenderState logic = state;
+  logic.logic_op = LogicOp::kXor;
+  EXPECT_FALSE(block_fill_covers(logic));
 
   // A textured, fogged, blended, alpha-tested, depth-tested draw is the same image on both paths.
   std::vector<Rgba8> texels(size_t{16} * 16);

@@ -33,11 +33,11 @@ struct FillKernelKey {
 };
 
 /// Whether the block fill draws `state` at all. It does not for fog, the alpha test,
-/// BlendMode::kFactors or a partial colour write mask: those draws fill with the scalar path (the
+/// BlendMode::kFactors, a logic op or a partial colour write mask: those draws fill with the scalar path (the
 /// specification), as rarer states that do not pay for more compiled kernels.
 constexpr bool block_fill_covers(const RenderState& state) {
   return !state.fog && !state.alpha_test && state.blend != BlendMode::kFactors &&
-         state.color_write_mask == kWriteAll;
+         state.logic_op == LogicOp::kCopy && state.color_write_mask == kWriteAll;
 }
 
 /// Every kernel the block fill has, each once.

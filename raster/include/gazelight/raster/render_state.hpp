@@ -11,6 +11,10 @@ namespace gazelight::raster {
 /// GL's depth comparison functions; a fragment passes when `fragment FUNC stored` holds.
 enum class DepthFunc : uint8_t { kNever, kLess, kLequal, kEqual, kGreater, kGequal, kNotequal, kAlways };
 
+/// The depth step one unit of polygon offset moves: 2^−24, the resolution of a 24-bit depth buffer
+/// (what GL programs are told they have).
+inline constexpr double kPolygonOffsetUnit = 1.0 / 16777216.0;
+
 /// GL's comparison functions are the same for the alpha test as for the depth test.
 using AlphaFunc = DepthFunc;
 
@@ -42,6 +46,26 @@ enum class BlendFactor : uint8_t {
   kOneMinusDstAlpha,
   /// min(As, 1 − Ad) for the colour, 1 for alpha.
   kSrcAlphaSaturate,
+};
+
+/// GL's logic operations on the stored bits (s: the fragment, d: the target), in GL's order.
+enum class LogicOp : uint8_t {
+  kClear,         // 0
+  kAnd,           // s & d
+  kAndReverse,    // s & ~d
+  kCopy,          // s: no logic op
+  kAndInverted,   // ~s & d
+  kNoop,          // d
+  kXor,           // s ^ d
+  kOr,            // s | d
+  kNor,           // ~(s | d)
+  kEquiv,         // ~(s ^ d)
+  kInvert,        // ~d
+  kOrReverse,     // s | ~d
+  kCopyInverted,  // ~s
+  kOrInverted,    // ~s | d
+  kNand,          // ~(s & d)
+  kSet,           // all ones
 };
 
 /// Which channels glColorMask lets through: a bit per channel.
@@ -102,11 +126,19 @@ struct RenderState {
   bool depth_test = true;
   DepthFunc depth_func = DepthFunc::kLess;
   bool depth_write = true;
+  /// GL_POLYGON_OFFSET_FILL: each triangle's window depth moves by factor · m + units · r, with m
+  /// the larger of |∂z/∂x| and |∂z/∂y| over the triangle and r = kPolygonOffsetUnit.
+  bool polygon_offset = false;
+  float polygon_offset_factor = 0.0f;
+  float polygon_offset_units = 0.0f;
   BlendMode blend = BlendMode::kOff;
   /// The factors of BlendMode::kFactors: result = source · blend_source + destination ·
   /// blend_destination, each channel rounded once and saturated.
   BlendFactor blend_source = BlendFactor::kOne;
   BlendFactor blend_destination = BlendFactor::kZero;
+  /// GL_COLOR_LOGIC_OP: anything but kCopy combines the fragment with the target's bits in the
+  /// target's format, in place of blending.
+  LogicOp logic_op = LogicOp::kCopy;
   /// The channels written (ColorWriteBits); channels left out keep what the target holds.
   uint8_t color_write_mask = kWriteAll;
 
@@ -134,8 +166,8 @@ struct RenderState {
   bool two_sided = false;
 
   /// The block fill covers the common states (gazelight/raster/fill_kernels.hpp); draws with fog,
-  /// the alpha test, BlendMode::kFactors or a partial colour mask fill with the scalar path whatever
-  /// this says.
+  /// the alpha test, BlendMode::kFactors, a logic op or a partial colour mask fill with the scalar
+  /// path whatever this says.
   FillPath fill_path = FillPath::kVector;
 };
 
