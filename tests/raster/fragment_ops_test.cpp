@@ -1,6 +1,6 @@
-// The per-fragment operations beyond the common ones: fog, the alpha test (and its effect on depth),
-// polygon offset, blending with any pair of GL factors, the logic op and the colour write mask — each against
-// GL's equations written out here in double precision.
+// The per-fragment operations beyond the common ones: fog, the alpha test (and its effect on
+// depth), polygon offset, blending with any pair of GL factors, the logic op and the colour write
+// mask — each against GL's equations written out here.
 #include <gtest/gtest.h>
 
 #include <algorithm>
