@@ -17,7 +17,8 @@ add_library(gazelight_gles1 SHARED
             src/gl_arrays.cpp  # vertex arrays, buffer objects, draw calls
             src/gl_fixed.cpp  # the 16.16 fixed-point entry points
             src/vertex_pipeline.cpp  # transform, lighting, rasterization of a draw
-            src/point_line_quads.cpp)  # points and lines as triangles
+            src/point_line_quads.cpp  # points and lines as triangles
+            src/user_clip_planes.cpp)  # glClipPlane
 add_library(gazelight::gles1 ALIAS gazelight_gles1)
 set_target_properties(gazelight_gles1 PROPERTIES OUTPUT_NAME GLESv1_CM SOVERSION 1 VERSION 1.1.0)
 target_include_directories(gazelight_gles1 PUBLIC ${GAZELIGHT_GLES_INCLUDE_DIR} ${GAZELIGHT_EGL_INCLUDE_DIR})

@@ -90,6 +90,9 @@ struct DrawScratch {
   std::vector<uint32_t> primitive_vertices, segments;
   std::vector<float> point_sizes;
   std::vector<raster::ClipVertex> quads;
+  /// User clip planes in clip coordinates, and the vertices they leave.
+  std::vector<glm::vec4> planes_in_clip_space;
+  std::vector<raster::ClipVertex> clipped;
 };
 
 struct Context {

@@ -1,8 +1,8 @@
 // Fixed-function state: capabilities, clearing, viewport and scissor, depth, blending, culling and
 // the small setters, glGetError, glGetString, glFinish/glFlush and glReadPixels.
 //
-// What the rasterizer does not do is refused the GL way rather than drawn wrongly: enabling user
-// clip planes or point/line smoothing is GL_INVALID_ENUM (the capability is unknown here). The
+// What the rasterizer does not do is refused the GL way rather than drawn wrongly: enabling point
+// or line smoothing is GL_INVALID_ENUM (the capability is unknown here). The
 // stencil test and the multisample coverage operations are accepted and change nothing, as GL
 // specifies for a surface without stencil or multisample buffers (GL ES 1.1 sections 4.1.3, 4.1.5).
 #include <algorithm>
@@ -49,6 +49,13 @@ bool* capability(Context& c, GLenum cap) {
       return &c.color_logic_op;
     case GL_POLYGON_OFFSET_FILL:
       return &c.polygon_offset_fill;
+    case GL_CLIP_PLANE0:
+    case GL_CLIP_PLANE0 + 1:
+    case GL_CLIP_PLANE0 + 2:
+    case GL_CLIP_PLANE0 + 3:
+    case GL_CLIP_PLANE0 + 4:
+    case GL_CLIP_PLANE0 + 5:
+      return &c.clip_plane_enabled[cap - GL_CLIP_PLANE0];
     case GL_STENCIL_TEST:  // no stencil buffer: the test passes (section 4.1.5)
       return &c.stencil_test;
     case GL_SAMPLE_COVERAGE:  // no multisample buffer: skipped (section 4.1.3)
@@ -69,7 +76,7 @@ bool unsupported_capability(GLenum cap) {
     case GL_LINE_SMOOTH:
       return true;
     default:
-      return cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + 6;
+      return false;
   }
 }
 

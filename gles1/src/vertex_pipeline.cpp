@@ -9,6 +9,7 @@
 #include "gazelight/lighting/transform.hpp"
 #include "gazelight/raster/rasterizer.hpp"
 #include "point_line_quads.hpp"
+#include "user_clip_planes.hpp"
 
 namespace gazelight::gles1 {
 namespace {
@@ -186,6 +187,21 @@ raster::RenderState render_state(const Context& c, const TextureObject* texture)
   return state;
 }
 
+/// The enabled user clip planes in clip coordinates (p_eye · P⁻¹), into `out`; none when the
+/// projection cannot be inverted.
+void clip_space_planes(const Context& c, std::vector<glm::vec4>& out) {
+  out.clear();
+  if (std::none_of(c.clip_plane_enabled.begin(), c.clip_plane_enabled.end(), [](bool on) { return on; }))
+    return;
+  const glm::mat4 inverse_projection = glm::inverse(c.projection.back());
+  for (size_t i = 0; i < c.clip_planes.size(); ++i) {
+    if (!c.clip_plane_enabled[i]) continue;
+    const glm::vec4 plane = c.clip_planes[i] * inverse_projection;
+    if (!std::isfinite(plane.x + plane.y + plane.z + plane.w)) continue;
+    out.push_back(plane);
+  }
+}
+
 /// The size of each point of the draw (`positions` into the vertices): glPointSize or the point
 /// size array, attenuated with the eye distance (GL ES 1.1 section 3.3), clamped to
 /// [GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX] and the aliased range, rounded to whole pixels.
@@ -221,14 +237,39 @@ void draw_points_or_lines(Context& c, GLenum mode, std::span<const uint32_t> pos
   const QuadViewport viewport{static_cast<float>(c.viewport[2]), static_cast<float>(c.viewport[3])};
   if (viewport.width <= 0.0f || viewport.height <= 0.0f) return;
   s.quads.clear();
+  clip_space_planes(c, s.planes_in_clip_space);
+  const ClipPlanes planes{s.planes_in_clip_space};
+  const bool flat = c.shade_model == GL_FLAT;
   if (mode == GL_POINTS) {
-    point_sizes(c, positions, lowest, s.point_sizes);
-    append_point_quads(s.vertices, positions, s.point_sizes, viewport, s.quads);
+    s.segments.clear();  // the points the clip planes keep
+    for (const uint32_t p : positions) {
+      if (point_kept(s.vertices[p], planes)) s.segments.push_back(p);
+    }
+    point_sizes(c, s.segments, lowest, s.point_sizes);
+    append_point_quads(s.vertices, s.segments, s.point_sizes, viewport, s.quads);
   } else {
     assemble_segments(mode, positions.size(), s.segments);
     for (uint32_t& p : s.segments) p = positions[p];
     const float width = std::clamp(std::round(c.line_width), 1.0f, kMaxAliasedSize);
-    append_line_quads(s.vertices, s.segments, width, c.shade_model == GL_FLAT, viewport, s.quads);
+    if (planes.planes.empty()) {
+      append_line_quads(s.vertices, s.segments, width, flat, viewport, s.quads);
+    } else {
+      // Flat colours first, so that a cut end keeps its segment's provoking colour.
+      s.flat_vertices.clear();
+      for (size_t k = 0; k + 1 < s.segments.size(); k += 2) {
+        raster::ClipVertex a = s.vertices[s.segments[k]];
+        const raster::ClipVertex& b = s.vertices[s.segments[k + 1]];
+        if (flat) a.color = b.color;
+        s.flat_vertices.insert(s.flat_vertices.end(), {a, b});
+      }
+      s.segments.resize(s.flat_vertices.size());
+      for (size_t i = 0; i < s.segments.size(); ++i) s.segments[i] = static_cast<uint32_t>(i);
+      s.clipped.clear();
+      clip_segments(s.flat_vertices, s.segments, planes, s.clipped);
+      s.segments.resize(s.clipped.size());
+      for (size_t i = 0; i < s.segments.size(); ++i) s.segments[i] = static_cast<uint32_t>(i);
+      append_line_quads(s.clipped, s.segments, width, false, viewport, s.quads);
+    }
   }
   const raster::RenderTarget target{c.draw->color.view(), c.draw->depth.view()};
   raster::draw_triangles(state, s.quads, target);
@@ -340,8 +381,9 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices,
 
   // glDrawArrays(GL_TRIANGLES) drawn smooth with the default front face: the vertices are the
   // triangles, in order, with no index list.
-  const bool in_order =
-      sequential && mode == GL_TRIANGLES && c.shade_model == GL_SMOOTH && c.front_face == GL_CCW;
+  clip_space_planes(c, s.planes_in_clip_space);
+  const bool in_order = sequential && mode == GL_TRIANGLES && c.shade_model == GL_SMOOTH &&
+                        c.front_face == GL_CCW && s.planes_in_clip_space.empty();
   // Otherwise triangles: positions in the index list, then vertices relative to `lowest`.
   s.triangles.clear();
   if (!in_order) assemble(mode, indices.size(), s.triangles);
@@ -369,7 +411,11 @@ void draw_primitives(Context& c, GLenum mode, std::span<const uint32_t> indices,
 
   raster::RenderState state = render_state(c, texture);
   const raster::RenderTarget target{c.draw->color.view(), c.draw->depth.view()};
-  if (in_order) {
+  if (!s.planes_in_clip_space.empty()) {
+    s.clipped.clear();
+    clip_triangles(vertices, s.triangles, ClipPlanes{s.planes_in_clip_space}, s.clipped);
+    raster::draw_triangles(state, s.clipped, target);
+  } else if (in_order) {
     raster::draw_triangles(state, vertices.first(indices.size() / 3 * 3), target);
   } else {
     raster::draw_triangles(state, vertices, s.triangles, target);

@@ -163,6 +163,46 @@ TEST(Gles1Draw, PointsAndLinesCoverGlsPixelsUnculled) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+TEST(Gles1Draw, UserClipPlanesCutTrianglesLinesAndPoints) {
+  PbufferContext gl(kSize, kSize);
+  ASSERT_TRUE(gl.ready());
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrthof(0, kSize, 0, kSize, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  const GLfloat keep_left[] = {-1.0f, 0.0f, 0.0f, 12.0f};  // x ≤ 12, in eye coordinates
+  glClipPlanef(GL_CLIP_PLANE0 + 3, keep_left);
+  glEnable(GL_CLIP_PLANE0 + 3);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+  const GLfloat square[] = {0, 0, kSize, 0, kSize, kSize, 0, kSize};
+  glVertexPointer(2, GL_FLOAT, 0, square);
+  glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+  EXPECT_EQ(pixels_not_black(gl), 12 * kSize) << "columns 0 to 11";
+
+  glClear(GL_COLOR_BUFFER_BIT);
+  const GLfloat row[] = {0.2f, 5.5f, 30.2f, 5.5f};
+  glVertexPointer(2, GL_FLOAT, 0, row);
+  glDrawArrays(GL_LINES, 0, 2);
+  EXPECT_EQ(pixels_not_black(gl), 12) << "the row's pixels up to the plane";
+
+  glClear(GL_COLOR_BUFFER_BIT);
+  const GLfloat points[] = {4.5f, 4.5f, 20.5f, 4.5f};
+  glVertexPointer(2, GL_FLOAT, 0, points);
+  glDrawArrays(GL_POINTS, 0, 2);
+  EXPECT_EQ(pixels_not_black(gl), 1) << "the point past the plane is dropped";
+  EXPECT_TRUE(near(gl.pixel(4, 4), 255, 255, 255));
+
+  glDisable(GL_CLIP_PLANE0 + 3);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDrawArrays(GL_POINTS, 0, 2);
+  EXPECT_EQ(pixels_not_black(gl), 2);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 TEST(Gles1Draw, DepthBlendCullAndFlatShading) {
   PbufferContext gl(kSize, kSize);
   ASSERT_TRUE(gl.ready());

@@ -114,7 +114,9 @@ TEST(Gles1State, WrongEnumsAndValuesAreRefused) {
             static_cast<GLenum>(GL_INVALID_OPERATION))
       << "no buffer bound";
   // What the rasterizer does not do is refused, not drawn wrongly.
-  EXPECT_EQ(error_after([] { glEnable(GL_CLIP_PLANE0); }), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(error_after([] { glEnable(GL_POINT_SMOOTH); }), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(error_after([] { glEnable(GL_CLIP_PLANE0 + 5); }), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(error_after([] { glEnable(GL_CLIP_PLANE0 + 6); }), static_cast<GLenum>(GL_INVALID_ENUM));
   EXPECT_EQ(error_after([] { glEnable(GL_COLOR_LOGIC_OP); }), static_cast<GLenum>(GL_NO_ERROR));
   EXPECT_EQ(error_after([] { glEnable(GL_POLYGON_OFFSET_FILL); }), static_cast<GLenum>(GL_NO_ERROR));
   EXPECT_EQ(error_after([] { glEnable(GL_FOG); }), static_cast<GLenum>(GL_NO_ERROR));
@@ -127,7 +129,8 @@ TEST(Gles1State, WrongEnumsAndValuesAreRefused) {
   EXPECT_EQ(error_after([] { glBlendFunc(GL_DST_COLOR, GL_SRC_COLOR); }), static_cast<GLenum>(GL_NO_ERROR));
   EXPECT_EQ(error_after([] { glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD); }),
             static_cast<GLenum>(GL_INVALID_ENUM));
-  EXPECT_EQ(error_after([] { glDisable(GL_CLIP_PLANE0); }), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(error_after([] { glDisable(GL_POINT_SMOOTH); }), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(error_after([] { glDisable(GL_CLIP_PLANE0 + 5); }), static_cast<GLenum>(GL_NO_ERROR));
   EXPECT_EQ(error_after([] { glDisable(GL_COLOR_LOGIC_OP); }), static_cast<GLenum>(GL_NO_ERROR));
 }
 

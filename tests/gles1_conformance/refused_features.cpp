@@ -1,12 +1,12 @@
 // OpenGL ES 1.1 that gazelight refuses, each call through conformance::refused() and drawn where it
-// shows, beside fragment operations it does that sit next to them. Refused by design (docs/gles1.md,
-// "What is implemented"): the GL_BLEND and GL_ADD texture environments; a compressed (paletted)
-// texture; enabling the colour logic op, polygon offset and a user clip plane; and, without a draw,
-// point and line smoothing. Drawn: blend functions beyond the three common pairs, a partial
-// glColorMask, and a quad under the stencil test and multisample coverage, which this surface
-// (without stencil or multisample buffers) must ignore. Fog is in fog_alpha_flat, the second texture
-// unit and GL_COMBINE in multitexture_combine, points and lines in points_lines. Pixel coordinates
-// (glOrthof), corners a quarter pixel off the pixel grid.
+// shows, beside fragment operations it does that sit next to them. Refused by design
+// (docs/gles1.md, "What is implemented"): the GL_BLEND and GL_ADD texture environments; a
+// compressed (paletted) texture; and, without a draw, point and line smoothing. Drawn: blend
+// functions beyond the three common pairs, a partial glColorMask, GL_XOR, polygon offset, a user
+// clip plane, and a quad under the stencil test and multisample coverage, which this surface
+// (without stencil or multisample buffers) must ignore. Fog is in fog_alpha_flat, the second
+// texture unit and GL_COMBINE in multitexture_combine, points and lines in points_lines. Pixel
+// coordinates (glOrthof), corners a quarter pixel off the pixel grid.
 //
 // Mesa must accept every call; gazelight must refuse each with the error the test lists, and,
 // since a refused call changes nothing, draw what Mesa draws without them.
@@ -174,7 +174,7 @@ void draw() {
   const GLfloat plane[] = {-1.0f, 0.0f, 0.0f, 109.25f};
   glClipPlanef(GL_CLIP_PLANE0, plane);
   conformance::check_error("glClipPlanef");
-  conformance::refused("glEnable GL_CLIP_PLANE0", [] { glEnable(GL_CLIP_PLANE0); });
+  glEnable(GL_CLIP_PLANE0);
   glColor4f(0.85f, 0.3f, 0.3f, 1.0f);
   quad(94.25f, 28.25f, 124.25f, 44.25f);
   glDisable(GL_CLIP_PLANE0);
