@@ -81,6 +81,10 @@ GLint tex_env(raster::TexEnv env) {
       return GL_REPLACE;
     case raster::TexEnv::kDecal:
       return GL_DECAL;
+    case raster::TexEnv::kAdd:
+      return GL_ADD;
+    case raster::TexEnv::kBlend:
+      return GL_BLEND;
     case raster::TexEnv::kModulate:
       break;
   }

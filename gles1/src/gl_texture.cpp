@@ -1,10 +1,10 @@
 // Texture objects, images and parameters, and the texture environment (GL ES 1.1 section 3.7).
 // Images are kept as RGBA8 texels of level 0 (a LUMINANCE texel L as (L, L, L, 1), ALPHA A as
-// (1, 1, 1, A)); the environment is mapped per base format to the rasterizer's REPLACE, MODULATE or
-// DECAL so that the result is GL's (vertex_pipeline.cpp). Mipmap levels above 0 are accepted and
-// not sampled: a mipmapped minification filter samples level 0 with the magnification filter once
-// the texture is complete (every level given, or GL_GENERATE_MIPMAP). GL_BLEND,
-// GL_ADD and GL_COMBINE environments and compressed textures are GL_INVALID_ENUM here.
+// (1, 1, 1, A)); the environment is mapped per base format to the rasterizer's REPLACE, MODULATE,
+// DECAL, ADD or BLEND so that the result is GL's (vertex_pipeline.cpp). Mipmap levels above 0 are
+// accepted and not sampled: a mipmapped minification filter samples level 0 with the magnification
+// filter once the texture is complete (every level given, or GL_GENERATE_MIPMAP). The GL_COMBINE
+// environment and compressed textures are GL_INVALID_ENUM here.
 #include <algorithm>
 #include <cstring>
 
@@ -349,7 +349,9 @@ GL_API void GL_APIENTRY glTexEnvi(GLenum target, GLenum pname, GLint param) {
   if (target != GL_TEXTURE_ENV) return set_error(*c, GL_INVALID_ENUM);
   if (pname != GL_TEXTURE_ENV_MODE) return set_error(*c, GL_INVALID_ENUM);
   const auto mode = static_cast<GLenum>(param);
-  if (mode != GL_REPLACE && mode != GL_MODULATE && mode != GL_DECAL) return set_error(*c, GL_INVALID_ENUM);
+  if (mode != GL_REPLACE && mode != GL_MODULATE && mode != GL_DECAL && mode != GL_ADD && mode != GL_BLEND) {
+    return set_error(*c, GL_INVALID_ENUM);
+  }
   c->tex_env_mode = mode;
 }
 

@@ -136,6 +136,11 @@ bool texture_complete(const TextureObject& t) {
 raster::TexEnv tex_env(GLenum mode, GLenum format) {
   if (mode == GL_MODULATE) return raster::TexEnv::kModulate;
   if (mode == GL_DECAL) return raster::TexEnv::kDecal;
+  // ADD and BLEND of an ALPHA texture leave the colour alone and multiply alpha: MODULATE of its
+  // white texels. For the other formats the stored texel gives GL's result (L as (L, L, L), an
+  // opaque alpha for RGB and L).
+  if (mode == GL_ADD) return format == GL_ALPHA ? raster::TexEnv::kModulate : raster::TexEnv::kAdd;
+  if (mode == GL_BLEND) return format == GL_ALPHA ? raster::TexEnv::kModulate : raster::TexEnv::kBlend;
   // REPLACE: RGB and LUMINANCE keep the fragment's alpha — DECAL with an opaque texel does that.
   if (format == GL_RGB || format == GL_LUMINANCE) return raster::TexEnv::kDecal;
   if (format == GL_ALPHA) return raster::TexEnv::kModulate;  // C = Cf: exact for colour, A = Af·At
@@ -182,6 +187,9 @@ raster::RenderState render_state(const Context& c, const TextureObject* texture)
     state.sampler.wrap_t =
         texture->wrap_t == GL_REPEAT ? raster::TextureWrap::kRepeat : raster::TextureWrap::kClampToEdge;
     state.tex_env = tex_env(c.tex_env_mode, texture->format);
+    const glm::vec4 env = glm::clamp(c.tex_env_color, 0.0f, 1.0f);
+    auto byte = [](float v) { return static_cast<uint8_t>(std::lround(v * 255.0f)); };
+    state.tex_env_color = {byte(env.r), byte(env.g), byte(env.b), byte(env.a)};
   }
   state.two_sided = c.lighting && c.light_model.two_side;
   return state;

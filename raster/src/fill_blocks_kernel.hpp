@@ -363,6 +363,9 @@ void fill_with(const BlockJob& job) {
           if constexpr (kNeedsAlpha) a = primary(kColorA);
           break;
         }
+        case TexEnv::kAdd:
+        case TexEnv::kBlend:
+          break;  // filled by the scalar path (block_fill_covers())
       }
     } else {
       r = primary(kColorR);

@@ -47,8 +47,8 @@ void fill_triangle_scalar(const RenderState& state, const TriangleSetup& t, cons
             const float texel_reciprocal = reciprocal * t.tex_scale;
             const int32_t u = texel_coordinate(at(kTexS), texel_reciprocal);
             const int32_t v = texel_coordinate(at(kTexT), texel_reciprocal);
-            fragment =
-                apply_tex_env(state.tex_env, fragment, sample_fixed(*state.texture, state.sampler, u, v));
+            fragment = apply_tex_env(state.tex_env, fragment,
+                                     sample_fixed(*state.texture, state.sampler, u, v), state.tex_env_color);
           }
           if (state.secondary_color) {
             fragment = add_secondary(fragment,

@@ -4,7 +4,7 @@
 
 namespace gazelight::raster::detail {
 
-Rgba8 apply_tex_env(TexEnv mode, Rgba8 fragment, Rgba8 texel) {
+Rgba8 apply_tex_env(TexEnv mode, Rgba8 fragment, Rgba8 texel, Rgba8 env_color) {
   switch (mode) {
     case TexEnv::kReplace:
       return texel;
@@ -16,6 +16,16 @@ Rgba8 apply_tex_env(TexEnv mode, Rgba8 fragment, Rgba8 texel) {
       return {divide_by_255(fragment.r * keep + texel.r * texel.a),
               divide_by_255(fragment.g * keep + texel.g * texel.a),
               divide_by_255(fragment.b * keep + texel.b * texel.a), fragment.a};
+    }
+    case TexEnv::kAdd: {
+      auto add = [](uint8_t a, uint8_t b) { return static_cast<uint8_t>(std::min(255, a + b)); };
+      return {add(fragment.r, texel.r), add(fragment.g, texel.g), add(fragment.b, texel.b),
+              multiply_unorm8(fragment.a, texel.a)};
+    }
+    case TexEnv::kBlend: {
+      auto mix = [](uint32_t f, uint32_t t, uint32_t c) { return divide_by_255(f * (255u - t) + c * t); };
+      return {mix(fragment.r, texel.r, env_color.r), mix(fragment.g, texel.g, env_color.g),
+              mix(fragment.b, texel.b, env_color.b), multiply_unorm8(fragment.a, texel.a)};
     }
   }
   return fragment;

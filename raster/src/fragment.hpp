@@ -21,8 +21,9 @@ constexpr uint8_t divide_by_255(uint32_t x) {
   return static_cast<uint8_t>((biased + (biased >> 8)) >> 8);
 }
 
-/// GL's texture environment for an RGBA texture; `fragment` is the interpolated primary colour.
-Rgba8 apply_tex_env(TexEnv mode, Rgba8 fragment, Rgba8 texel);
+/// GL's texture environment for an RGBA texture; `fragment` is the interpolated primary colour,
+/// `env_color` GL_TEXTURE_ENV_COLOR (read by kBlend only).
+Rgba8 apply_tex_env(TexEnv mode, Rgba8 fragment, Rgba8 texel, Rgba8 env_color = {});
 
 /// Adds the secondary colour (saturating), alpha unchanged.
 Rgba8 add_secondary(Rgba8 color, Rgba8 secondary);

@@ -127,8 +127,10 @@ TEST(Gles1State, WrongEnumsAndValuesAreRefused) {
   EXPECT_EQ(error_after([] { glBlendFunc(GL_ONE, GL_SRC_ALPHA_SATURATE); }),
             static_cast<GLenum>(GL_INVALID_ENUM));
   EXPECT_EQ(error_after([] { glBlendFunc(GL_DST_COLOR, GL_SRC_COLOR); }), static_cast<GLenum>(GL_NO_ERROR));
-  EXPECT_EQ(error_after([] { glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD); }),
+  EXPECT_EQ(error_after([] { glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE); }),
             static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(error_after([] { glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD); }),
+            static_cast<GLenum>(GL_NO_ERROR));
   EXPECT_EQ(error_after([] { glDisable(GL_POINT_SMOOTH); }), static_cast<GLenum>(GL_NO_ERROR));
   EXPECT_EQ(error_after([] { glDisable(GL_CLIP_PLANE0 + 5); }), static_cast<GLenum>(GL_NO_ERROR));
   EXPECT_EQ(error_after([] { glDisable(GL_COLOR_LOGIC_OP); }), static_cast<GLenum>(GL_NO_ERROR));

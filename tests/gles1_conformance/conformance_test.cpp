@@ -811,9 +811,7 @@ TEST(Gles1Conformance, RefusedFeatures) {
       {"refused_features",
        {0.12, 0.12, 0.16, 1.0},
        Kind::kRefused,
-       {error_change("glTexEnvf GL_TEXTURE_ENV_MODE GL_BLEND", kInvalidEnum, "no GL_BLEND environment"),
-        error_change("glTexEnvf GL_TEXTURE_ENV_MODE GL_ADD", kInvalidEnum, "no GL_ADD environment"),
-        error_change("glCompressedTexImage2D GL_PALETTE4_RGB8_OES", kInvalidEnum, "no compressed textures"),
+       {error_change("glCompressedTexImage2D GL_PALETTE4_RGB8_OES", kInvalidEnum, "no compressed textures"),
         error_change("glEnable GL_POINT_SMOOTH", kInvalidEnum, enable),
         error_change("glEnable GL_LINE_SMOOTH", kInvalidEnum, enable)}});
 }

@@ -104,8 +104,7 @@ void draw() {
   glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env_colour);
   glColor4f(0.95f, 0.55f, 0.1f, 1.0f);
   conformance::check_error("GL_TEXTURE_ENV_COLOR");
-  conformance::refused("glTexEnvf GL_TEXTURE_ENV_MODE GL_BLEND",
-                       [] { glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_BLEND); });
+  glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_BLEND);
   textured_quad(78.25f, 50.25f, 124.25f, 92.25f, -0.25f, 1.25f);
   conformance::check_error("the GL_BLEND quad");
 
@@ -113,8 +112,7 @@ void draw() {
   glBindTexture(GL_TEXTURE_2D, textures[1]);
   set_filter(GL_LINEAR, GL_CLAMP_TO_EDGE);
   glColor4f(0.35f, 0.2f, 0.3f, 1.0f);
-  conformance::refused("glTexEnvf GL_TEXTURE_ENV_MODE GL_ADD",
-                       [] { glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD); });
+  glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
   textured_quad(4.25f, 4.25f, 30.25f, 44.25f, 0.0f, 1.0f);
   glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   conformance::check_error("the GL_ADD quad");

@@ -373,6 +373,36 @@ TEST(PolygonOffset, UnitsAndTheSlopeMoveEveryPixelsDepth) {
   }
 }
 
+TEST(TexEnv, AddAndBlendFollowGlsEquations) {
+  const Rgba8 texel{200, 30, 128, 100};
+  const Texture texture(1, 1, {texel});
+  const Rgba8 fragment{90, 240, 64, 200};
+  const Rgba8 env{10, 250, 160, 0};
+  for (const TexEnv mode : {TexEnv::kAdd, TexEnv::kBlend}) {
+    Canvas canvas(kOpsSize, kOpsSize);
+    canvas.clear({0, 0, 0, 0});
+    RenderState state = plain_state(kOpsSize, kOpsSize);
+    state.texture = &texture;
+    state.tex_env = mode;
+    state.tex_env_color = env;
+    draw_triangles(state, covering_quad(from_unorm8(fragment)), canvas.target());
+    const Rgba8 got = canvas.pixel(4, 4);
+    auto blend = [](double f, double t, double c) { return std::lround((f * (255 - t) + c * t) / 255.0); };
+    auto add = [](int f, int t) { return std::min(255, f + t); };
+    const long alpha = std::lround(fragment.a * texel.a / 255.0);
+    if (mode == TexEnv::kAdd) {
+      EXPECT_EQ(got.r, add(fragment.r, texel.r));
+      EXPECT_EQ(got.g, add(fragment.g, texel.g));
+      EXPECT_EQ(got.b, add(fragment.b, texel.b));
+    } else {
+      EXPECT_EQ(got.r, blend(fragment.r, texel.r, env.r));
+      EXPECT_EQ(got.g, blend(fragment.g, texel.g, env.g));
+      EXPECT_EQ(got.b, blend(fragment.b, texel.b, env.b));
+    }
+    EXPECT_EQ(got.a, alpha) << "both multiply alpha";
+  }
+}
+
 TEST(FragmentOps, StatesBeyondTheBlockKernelsFillWithTheScalarPath) {
   RenderState state = plain_state(kOpsSize, kOpsSize);
   EXPECT_TRUE(block_fill_covers(state));
@@ -391,6 +421,13 @@ TEST(FragmentOps, StatesBeyondTheBlockKernelsFillWithTheScalarPath) {
   RenderState logic = state;
   logic.logic_op = LogicOp::kXor;
   EXPECT_FALSE(block_fill_covers(logic));
+  const Texture white(1, 1, {Rgba8{255, 255, 255, 255}});
+  RenderState added = state;
+  added.texture = &white;
+  added.tex_env = TexEnv::kAdd;
+  EXPECT_FALSE(block_fill_covers(added));
+  added.texture = nullptr;
+  EXPECT_TRUE(block_fill_covers(added)) << "the environment matters only with a texture";
 
   // A textured, fogged, blended, alpha-tested, depth-tested draw is the same image on both paths.
   std::vector<Rgba8> texels(size_t{16} * 16);

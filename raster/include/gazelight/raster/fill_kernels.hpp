@@ -33,11 +33,13 @@ struct FillKernelKey {
 };
 
 /// Whether the block fill draws `state` at all. It does not for fog, the alpha test,
-/// BlendMode::kFactors, a logic op or a partial colour write mask: those draws fill with the scalar path (the
+/// BlendMode::kFactors, a logic op, the ADD or BLEND texture environment or a partial colour write
+/// mask: those draws fill with the scalar path (the
 /// specification), as rarer states that do not pay for more compiled kernels.
 constexpr bool block_fill_covers(const RenderState& state) {
   return !state.fog && !state.alpha_test && state.blend != BlendMode::kFactors &&
-         state.logic_op == LogicOp::kCopy && state.color_write_mask == kWriteAll;
+         state.logic_op == LogicOp::kCopy && state.color_write_mask == kWriteAll &&
+         (state.texture == nullptr || (state.tex_env != TexEnv::kAdd && state.tex_env != TexEnv::kBlend));
 }
 
 /// Every kernel the block fill has, each once.

@@ -85,6 +85,10 @@ enum class TexEnv : uint8_t {
   kModulate,
   /// C = Cf·(1 − At) + Ct·At, A = Af.
   kDecal,
+  /// C = Cf + Ct (saturated), A = Af·At.
+  kAdd,
+  /// C = Cf·(1 − Ct) + Cc·Ct with Cc RenderState::tex_env_color, A = Af·At.
+  kBlend,
 };
 
 /// Which implementation fills pixels. Both produce identical bits; the scalar one is the
@@ -154,6 +158,8 @@ struct RenderState {
   const Texture* texture = nullptr;
   Sampler sampler;
   TexEnv tex_env = TexEnv::kModulate;
+  /// GL_TEXTURE_ENV_COLOR, for TexEnv::kBlend.
+  Rgba8 tex_env_color{};
 
   /// Adds the interpolated secondary colour after texturing (GL_SEPARATE_SPECULAR_COLOR).
   bool secondary_color = false;
@@ -166,8 +172,8 @@ struct RenderState {
   bool two_sided = false;
 
   /// The block fill covers the common states (gazelight/raster/fill_kernels.hpp); draws with fog,
-  /// the alpha test, BlendMode::kFactors, a logic op or a partial colour mask fill with the scalar
-  /// path whatever this says.
+  /// the alpha test, BlendMode::kFactors, a logic op, TexEnv::kAdd or kBlend, or a partial colour
+  /// mask fill with the scalar path whatever this says.
   FillPath fill_path = FillPath::kVector;
 };
 
