@@ -12,6 +12,15 @@ namespace {
 
 constexpr int kSize = 32;
 
+/// glOrthof over the surface's pixels: a vertex at (x, y) lands at window point (x, y).
+void ortho_pixels() {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrthof(0, kSize, 0, kSize, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+}
+
 void ortho_unit() {
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -115,11 +124,7 @@ TEST(Gles1Draw, PointsAndLinesCoverGlsPixelsUnculled) {
   ASSERT_TRUE(gl.ready());
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrthof(0, kSize, 0, kSize, -1, 1);  // pixel coordinates
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  ortho_pixels();
   glEnable(GL_CULL_FACE);
   glCullFace(GL_FRONT_AND_BACK);  // culls polygons only
   glEnableClientState(GL_VERTEX_ARRAY);
@@ -168,11 +173,7 @@ TEST(Gles1Draw, UserClipPlanesCutTrianglesLinesAndPoints) {
   ASSERT_TRUE(gl.ready());
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrthof(0, kSize, 0, kSize, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  ortho_pixels();
   const GLfloat keep_left[] = {-1.0f, 0.0f, 0.0f, 12.0f};  // x ≤ 12, in eye coordinates
   glClipPlanef(GL_CLIP_PLANE0 + 3, keep_left);
   glEnable(GL_CLIP_PLANE0 + 3);

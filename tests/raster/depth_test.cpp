@@ -28,28 +28,6 @@ RenderState depth_state() {
   return state;
 }
 
-bool gl_depth_passes(DepthFunc func, uint32_t fragment, uint32_t stored) {
-  switch (func) {
-    case DepthFunc::kNever:
-      return false;
-    case DepthFunc::kLess:
-      return fragment < stored;
-    case DepthFunc::kLequal:
-      return fragment <= stored;
-    case DepthFunc::kEqual:
-      return fragment == stored;
-    case DepthFunc::kGreater:
-      return fragment > stored;
-    case DepthFunc::kGequal:
-      return fragment >= stored;
-    case DepthFunc::kNotequal:
-      return fragment != stored;
-    case DepthFunc::kAlways:
-      return true;
-  }
-  return false;
-}
-
 const char* name(DepthFunc func) {
   static const char* names[] = {"NEVER",   "LESS",   "LEQUAL",   "EQUAL",
                                 "GREATER", "GEQUAL", "NOTEQUAL", "ALWAYS"};
@@ -196,7 +174,7 @@ TEST(Depth, EveryFunctionComparesLikeGl) {
       DrawStats stats;
       draw_triangles(state, full_quad(z_ndc, green), canvas.target(), &stats);
       const uint32_t fragment = expected_stored_depth(window_depth(z_ndc));
-      const bool pass = gl_depth_passes(func, fragment, depth_to_fixed(0.5));
+      const bool pass = gl_compare(func, fragment, depth_to_fixed(0.5));
       const std::string what =
           std::string(name(func)) + " with window depth " + std::to_string(window_depth(z_ndc));
       EXPECT_EQ(canvas.count_pixels_not(Rgba8{0, 255, 0, 255}), pass ? 0 : kDepthSize * kDepthSize) << what;

@@ -28,28 +28,6 @@ glm::vec4 from_unorm8(Rgba8 c) {
   return glm::vec4(c.r, c.g, c.b, c.a) / 255.0f;
 }
 
-bool gl_compare(AlphaFunc func, double fragment, double reference) {
-  switch (func) {
-    case AlphaFunc::kNever:
-      return false;
-    case AlphaFunc::kLess:
-      return fragment < reference;
-    case AlphaFunc::kLequal:
-      return fragment <= reference;
-    case AlphaFunc::kEqual:
-      return fragment == reference;
-    case AlphaFunc::kGreater:
-      return fragment > reference;
-    case AlphaFunc::kGequal:
-      return fragment >= reference;
-    case AlphaFunc::kNotequal:
-      return fragment != reference;
-    case AlphaFunc::kAlways:
-      return true;
-  }
-  return false;
-}
-
 constexpr AlphaFunc kAllFuncs[] = {AlphaFunc::kNever,    AlphaFunc::kLess,    AlphaFunc::kLequal,
                                    AlphaFunc::kEqual,    AlphaFunc::kGreater, AlphaFunc::kGequal,
                                    AlphaFunc::kNotequal, AlphaFunc::kAlways};

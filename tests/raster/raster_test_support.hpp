@@ -96,6 +96,31 @@ int to_unorm8(double c);
 /// Rounds `v` to the 28.8 subpixel grid (1/256 pixel), as snapping does.
 double snap_to_subpixel(double v);
 
+/// GL's comparison `fragment FUNC reference`, written out independently of the rasterizer's (the
+/// depth and the alpha tests share GL's functions).
+template <typename T>
+bool gl_compare(DepthFunc func, T fragment, T reference) {
+  switch (func) {
+    case DepthFunc::kNever:
+      return false;
+    case DepthFunc::kLess:
+      return fragment < reference;
+    case DepthFunc::kLequal:
+      return fragment <= reference;
+    case DepthFunc::kEqual:
+      return fragment == reference;
+    case DepthFunc::kGreater:
+      return fragment > reference;
+    case DepthFunc::kGequal:
+      return fragment >= reference;
+    case DepthFunc::kNotequal:
+      return fragment != reference;
+    case DepthFunc::kAlways:
+      return true;
+  }
+  return false;
+}
+
 /// Renders a map of `values` (one char per pixel) for failure messages, e.g. "..#.." rows.
 std::string ascii_map(const std::vector<int>& values, int width, int height);
 
