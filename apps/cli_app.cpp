@@ -378,6 +378,7 @@ void register_bench_command(CLI::App& app, int& exit_code) {
       ->check(whole_number(1, 100000))
       ->capture_default_str();
   bench->add_option("--image", options->image_path)->group("");  // the last frame as PNG (accuracy tests)
+  bench->add_flag("--standard-lighting", options->standard_lighting)->group("");  // accuracy tests
   add_scene_memory_option(bench);
   bench->callback([options, &exit_code] { exit_code = run_bench(*options); });
 }

@@ -234,8 +234,10 @@ int run_bench(const BenchOptions& options) {
       return kExitBadInput;
     }
     series[i].workers = std::move(workers.value());
-    if (!options.level_of_detail) {
-      for (int eye = 0; eye < 2; ++eye) series[i].workers->loop(eye).set_level_of_detail(false);
+    for (int eye = 0; eye < 2; ++eye) {
+      engine::FrameLoop& loop = series[i].workers->loop(eye);
+      if (!options.level_of_detail) loop.set_level_of_detail(false);
+      if (options.standard_lighting) loop.set_view_dependent(false);
     }
     if (Status s = apply_eye_rendering(*series[i].workers, *rendering); !s) {
       std::fprintf(stderr, "gazelight bench: --hmd %s: %s\n", options.hmd.c_str(), s.error().message.c_str());

@@ -36,6 +36,9 @@ struct BenchOptions {
   /// Hidden: gazelight's last measured stereo frame as PNG (gazelight-bench-mesa's --image writes
   /// Mesa's, to compare them).
   std::string image_path;
+  /// Hidden: gazelight's rows with standard GL lighting (every controller intensity 1, no head
+  /// lamp), so that a test can find the pixels view-dependent lighting changes.
+  bool standard_lighting = false;
 };
 
 /// Runs the benchmark; returns the exit code.
