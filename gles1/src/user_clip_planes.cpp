@@ -7,7 +7,7 @@
 namespace gazelight::gles1 {
 namespace {
 
-raster::ClipVertex mix(const raster::ClipVertex& a, const raster::ClipVertex& b, float t) {
+raster::ClipVertex interpolated(const raster::ClipVertex& a, const raster::ClipVertex& b, float t) {
   raster::ClipVertex v;
   v.clip = a.clip + (b.clip - a.clip) * t;
   v.color = a.color + (b.color - a.color) * t;
@@ -37,7 +37,7 @@ void cut(const Polygon& in, const glm::vec4& plane, Polygon& out) {
     const float db = glm::dot(plane, b.clip);
     if (da >= 0.0f && out.count < kMaxPolygon) out.vertices[out.count++] = a;
     if ((da >= 0.0f) != (db >= 0.0f) && out.count < kMaxPolygon) {
-      out.vertices[out.count++] = mix(a, b, da / (da - db));
+      out.vertices[out.count++] = interpolated(a, b, da / (da - db));
     }
   }
 }
@@ -75,8 +75,8 @@ void clip_segments(std::span<const raster::ClipVertex> vertices, std::span<const
         kept = false;
         break;
       }
-      if (da < 0.0f) a = mix(a, b, da / (da - db));
-      if (db < 0.0f) b = mix(b, a, db / (db - da));
+      if (da < 0.0f) a = interpolated(a, b, da / (da - db));
+      if (db < 0.0f) b = interpolated(b, a, db / (db - da));
     }
     if (kept) out.insert(out.end(), {a, b});
   }
