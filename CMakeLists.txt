@@ -34,7 +34,8 @@ if(GAZELIGHT_FUZZ)
   # 2.27), and an empty first PNG IDAT chunk makes it memcpy 0 bytes to a null buffer.
   target_compile_options(gazelight_stb_instrumented PRIVATE -fno-sanitize=shift,nonnull-attribute)
   # In the export set only because the platform library links it; a fuzz build is not installed.
-  install(TARGETS gazelight_stb_instrumented EXPORT gazelightTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS gazelight_stb_instrumented EXPORT gazelightTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          COMPONENT dev)
   set(GAZELIGHT_STB gazelight_stb_instrumented)
 else()
   set(GAZELIGHT_STB PkgConfig::STB)
@@ -48,7 +49,14 @@ add_subdirectory(hmd)
 add_subdirectory(platform)
 add_subdirectory(scene)
 add_subdirectory(engine)
+# gles1/'s install rules name no component: its libraries, with the helper headers it installs
+# beside them, make the gazelight-gles package (cmake/GazelightPackaging.cmake).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME gles)
 add_subdirectory(gles1)
+unset(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME)
+# Installed, libEGL finds the libGLESv1_CM beside it (not a GPU driver's of the same soname), also
+# when a program loads it by path.
+set_target_properties(gazelight_egl PROPERTIES INSTALL_RPATH "$ORIGIN")
 add_subdirectory(apps)
 add_subdirectory(tools/make-textures)
 add_subdirectory(tools/bird-emulator)
@@ -67,3 +75,4 @@ if(GAZELIGHT_BUILD_BENCH)
 endif()
 
 include(cmake/GazelightInstall.cmake)
+include(cmake/GazelightPackaging.cmake)

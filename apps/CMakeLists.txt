@@ -60,7 +60,7 @@ if(GAZELIGHT_WITH_OSMESA AND OSMESA_BENCH_APP_FOUND)
                                                      PkgConfig::OSMESA_BENCH_APP CLI11::CLI11)
   gazelight_configure_target(gazelight-bench-mesa)
   add_dependencies(gazelight gazelight-bench-mesa)
-  install(TARGETS gazelight-bench-mesa RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS gazelight-bench-mesa RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT bench)
   set_source_files_properties(bench_mesa_process.cpp PROPERTIES COMPILE_DEFINITIONS GAZELIGHT_HAS_OSMESA=1)
 else()
   message(STATUS "gazelight bench: OSMesa not found, no Mesa rows (tools/install-deps.sh installs libosmesa6-dev)")
@@ -72,11 +72,11 @@ if(TARGET gazelight_display_sdl)
   set_target_properties(gazelight_display_sdl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   add_dependencies(gazelight gazelight_display_sdl)
 endif()
-install(TARGETS gazelight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS gazelight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 # The shipped scenes with their meshes, textures and head paths, where the installed CLI looks up
 # scene names: <prefix>/share/gazelight/scenes (the Python generator scripts stay in the source tree).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gazelight/scenes
-        PATTERN "*.py" EXCLUDE PATTERN "__pycache__" EXCLUDE)
+        COMPONENT runtime PATTERN "*.py" EXCLUDE PATTERN "__pycache__" EXCLUDE)
 
 # A GL ES 1.1 demo program on the gles1 libraries (apps/gles1_gears).
 add_subdirectory(gles1_gears)

@@ -7,7 +7,7 @@ target_include_directories(gazelight_core INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(gazelight_core INTERFACE cxx_std_20)
-install(TARGETS gazelight_core EXPORT gazelightTargets)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS gazelight_core EXPORT gazelightTargets COMPONENT dev)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
 
 add_subdirectory(allocation_counter)

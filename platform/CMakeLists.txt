@@ -25,7 +25,7 @@ if(SDL2_FOUND)
   target_link_libraries(gazelight_display_sdl PRIVATE gazelight::platform PkgConfig::SDL2)
   target_link_options(gazelight_display_sdl PRIVATE LINKER:--exclude-libs,ALL LINKER:--as-needed)
   gazelight_configure_target(gazelight_display_sdl)
-  install(TARGETS gazelight_display_sdl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/gazelight)
+  install(TARGETS gazelight_display_sdl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/gazelight COMPONENT window)
   # Where the installed CLI finds it: <prefix>/lib/gazelight relative to <prefix>/bin.
   file(RELATIVE_PATH installed_window_module_from_bindir ${CMAKE_INSTALL_FULL_BINDIR}
        ${CMAKE_INSTALL_FULL_LIBDIR}/gazelight)

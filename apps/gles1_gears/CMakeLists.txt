@@ -3,7 +3,10 @@ add_executable(gazelight-gears gears.cpp)
 target_compile_definitions(gazelight-gears PRIVATE GEARS_GAZELIGHT_WINDOW)
 target_link_libraries(gazelight-gears PRIVATE gazelight::egl gazelight::gles1 gazelight::gles1_stereo)
 gazelight_configure_target(gazelight-gears)
-install(TARGETS gazelight-gears RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Installed, it finds gazelight's libGLESv1_CM and libEGL in <prefix>/lib/gazelight, never Mesa's.
+file(RELATIVE_PATH gears_gles_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/gazelight)
+set_target_properties(gazelight-gears PROPERTIES INSTALL_RPATH "$ORIGIN/${gears_gles_from_bindir}")
+install(TARGETS gazelight-gears RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT gles)
 
 # The same program on Mesa's GL ES 1.1 (pbuffer, EGL_PLATFORM=surfaceless), for the benchmark's
 # comparison: Mesa's libraries by full path from the system's library directory, so that the build
