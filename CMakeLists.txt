@@ -61,6 +61,9 @@ add_subdirectory(apps)
 add_subdirectory(tools/make-textures)
 add_subdirectory(tools/bird-emulator)
 
+include(cmake/GazelightInstall.cmake)
+include(cmake/GazelightPackaging.cmake)  # after the installed targets, before the tests of its packages
+
 if(GAZELIGHT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -74,5 +77,3 @@ if(GAZELIGHT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-include(cmake/GazelightInstall.cmake)
-include(cmake/GazelightPackaging.cmake)

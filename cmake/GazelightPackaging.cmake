@@ -44,7 +44,6 @@ set(CPACK_PACKAGE_NAME gazelight)
 set(CPACK_PACKAGE_VENDOR "gazelight")
 set(CPACK_PACKAGE_CONTACT "gazelight maintainers <maintainers@gazelight.invalid>")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_PACKAGE_DIRECTORY ${PROJECT_BINARY_DIR}/packages)
 set(CPACK_STRIP_FILES ON)
@@ -70,10 +69,11 @@ if(NOT TARGET gazelight-bench-mesa)
 endif()
 
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME gazelight)
-set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
-    "Software rasterizer for head-mounted displays: the gazelight CLI\n"
-    "The gazelight command-line tool renders scenes for an HMD on fbdev, KMS or PNG files, with the\n"
-    "built-in HMD profiles and the shipped scenes (demo, lit-demo, helicopter, tv-room).")
+string(JOIN "\n" CPACK_COMPONENT_RUNTIME_DESCRIPTION
+       "gazelight's command-line tool for head-mounted displays"
+       "The gazelight CLI renders scenes for an HMD with a fixed-point software"
+       "rasterizer, on fbdev, KMS or into PNG files, with the built-in HMD profiles"
+       "and the shipped scenes (demo, lit-demo, helicopter, tv-room).")
 set(runtime_suggests gazelight-gles)
 if(TARGET gazelight_display_sdl)
   list(APPEND runtime_suggests gazelight-window)
@@ -85,24 +85,24 @@ list(JOIN runtime_suggests ", " CPACK_DEBIAN_RUNTIME_PACKAGE_SUGGESTS)
 
 set(CPACK_DEBIAN_WINDOW_PACKAGE_NAME gazelight-window)
 set(CPACK_DEBIAN_WINDOW_PACKAGE_DEPENDS "${gazelight_same_version}")
-set(CPACK_COMPONENT_WINDOW_DESCRIPTION
-    "gazelight's desktop preview window (--display window)\n"
-    "The SDL2 module the gazelight CLI loads for --display window and --tracker window; the only\n"
-    "gazelight file that needs SDL2.")
+string(JOIN "\n" CPACK_COMPONENT_WINDOW_DESCRIPTION
+       "gazelight's desktop preview window (--display window)"
+       "The SDL2 module the gazelight CLI loads for --display window and"
+       "--tracker window: the only gazelight file that needs SDL2.")
 
 set(CPACK_DEBIAN_GLES_PACKAGE_NAME gazelight-gles)
-set(CPACK_COMPONENT_GLES_DESCRIPTION
-    "OpenGL ES 1.1 and EGL on gazelight's rasterizer\n"
-    "libGLESv1_CM.so.1 and libEGL.so.1 in /usr/lib/gazelight (off the loader's default path, so they\n"
-    "never shadow a GPU driver's), the gazelight-gears demo, and the gazelight/gles1 stereo helper\n"
-    "headers.")
+string(JOIN "\n" CPACK_COMPONENT_GLES_DESCRIPTION
+       "OpenGL ES 1.1 and EGL on gazelight's rasterizer"
+       "libGLESv1_CM.so.1 and libEGL.so.1 in /usr/lib/gazelight, off the loader's"
+       "default path so that they never shadow a GPU driver's; the gazelight-gears"
+       "demo; the gazelight/gles1 stereo helper headers.")
 
 set(CPACK_DEBIAN_BENCH_PACKAGE_NAME gazelight-bench)
 set(CPACK_DEBIAN_BENCH_PACKAGE_DEPENDS "${gazelight_same_version}")
-set(CPACK_COMPONENT_BENCH_DESCRIPTION
-    "Mesa reference rows of gazelight bench\n"
-    "gazelight-bench-mesa renders the bench's frames with Mesa's OSMesa (llvmpipe), which\n"
-    "gazelight bench compares its own frame times with.")
+string(JOIN "\n" CPACK_COMPONENT_BENCH_DESCRIPTION
+       "Mesa reference rows of gazelight bench"
+       "gazelight-bench-mesa renders the bench's frames with Mesa's OSMesa"
+       "(llvmpipe), which gazelight bench compares its own frame times with.")
 
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME gazelight-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
@@ -111,10 +111,10 @@ set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_SHLIBDEPS OFF)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
     "${gazelight_same_version}, libglm-dev, nlohmann-json3-dev (>= 3.10), libtinyobjloader-dev, libmeshoptimizer-dev, libstb-dev, libdrm-dev, libusb-1.0-0-dev, pkg-config")
-set(CPACK_COMPONENT_DEV_DESCRIPTION
-    "gazelight's headers, static libraries and CMake package\n"
-    "find_package(gazelight) gives gazelight::raster, gazelight::lighting, gazelight::hmd,\n"
-    "gazelight::platform, gazelight::scene and gazelight::engine.")
+string(JOIN "\n" CPACK_COMPONENT_DEV_DESCRIPTION
+       "gazelight's headers, static libraries and CMake package"
+       "find_package(gazelight) gives gazelight::raster, gazelight::lighting,"
+       "gazelight::hmd, gazelight::platform, gazelight::scene and gazelight::engine.")
 
 # cpack runs dpkg-shlibdeps for the target architecture: DEB_HOST_ARCH in its environment.
 set(CPACK_PROJECT_CONFIG_FILE ${PROJECT_BINARY_DIR}/CPackProjectConfig.cmake)

@@ -53,6 +53,7 @@ add_subdirectory(gles1)
 add_subdirectory(apps)
 add_subdirectory(gles1_conformance)  # OpenGL ES 1.1 programs run on Mesa and on gazelight's library
 add_subdirectory(hil)
+add_subdirectory(package)  # the Debian packages: contents and Depends (cmake/GazelightPackaging.cmake)
 add_subdirectory(fuzz)  # the fuzz targets' corpora and regression inputs (fuzz/)
 
 # find_package(gazelight) from an installed tree, as a user's own project does. Sanitizer builds

@@ -4,6 +4,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git
+  file                      # cpack's dpkg-shlibdeps step (the Debian packages, tools/package.sh)
   libglm-dev libstb-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
   libmeshoptimizer-dev      # levels of detail: mesh simplification at scene load (scene/src/mesh_levels.cpp)
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -8,7 +8,8 @@
 #   2. gazelight hmd list, and gazelight run helicopter --frames 5 --display png:DIR writes PNGs;
 #   3. apt-get install ./gazelight-gles_*.deb, and gazelight-gears draws into PNGs through the
 #      installed libGLESv1_CM and libEGL.
-# Usage (as root): tools/test-packages.sh [amd64|arm64|armhf|all ...]   (default: all)
+# Usage (as root): tools/test-packages.sh [--roots-only] [amd64|arm64|armhf|all ...]   (default: all)
+#   --roots-only: only make the cached roots (no packages needed)
 # The .deb files come from build/packages/<arch>/ (tools/package.sh release|aarch64|armhf). The
 # debootstrapped roots are cached in build/package-roots/<arch>/base and copied afresh to
 # build/package-roots/<arch>/run for each test, which is left there to look at. The mirror is the
@@ -17,15 +18,18 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+roots_only=0
+if [[ ${1:-} == --roots-only ]]; then roots_only=1; shift; fi
 archs=("$@")
 ((${#archs[@]})) || archs=(all)
 if [[ " ${archs[*]} " == *" all "* ]]; then archs=(amd64 arm64 armhf); fi
 
 fail() { echo "test-packages: $*" >&2; exit 1; }
 ((EUID == 0)) || fail "needs root (debootstrap, chroot)"
-for tool in debootstrap chroot; do
-  command -v "$tool" >/dev/null || fail "$tool is missing: apt-get install debootstrap qemu-user-static"
-done
+# debootstrap, and qemu-user-static for the ARM roots (beside tools/install-cross-deps.sh's
+# dynamically linked qemu-user, which cannot start programs inside a chroot).
+source tools/install-missing-packages.sh
+install_missing_packages "package test tools" debootstrap qemu-user-static file
 
 # The mirror this machine's apt uses (deb822 sources, or a one-line sources.list).
 mirror=$(sed -n 's/^URIs:[[:space:]]*\([^[:space:]]*\).*/\1/p' /etc/apt/sources.list.d/*.sources 2>/dev/null |
@@ -75,7 +79,7 @@ for arch in "${archs[@]}"; do
   debs=build/packages/$arch
   cli_deb=$(ls "$debs"/gazelight_*_"$arch".deb 2>/dev/null | head -n1 || true)
   gles_deb=$(ls "$debs"/gazelight-gles_*_"$arch".deb 2>/dev/null | head -n1 || true)
-  [[ -n $cli_deb && -n $gles_deb ]] ||
+  ((roots_only)) || [[ -n $cli_deb && -n $gles_deb ]] ||
     fail "no gazelight and gazelight-gles packages in $debs: run tools/package.sh first"
   [[ -z $binfmt ]] || ensure_binfmt "$binfmt"
 
@@ -100,6 +104,10 @@ for arch in "${archs[@]}"; do
     echo "=== gazelight: $arch root made in $((SECONDS - arch_start)) s"
   fi
   made=$((SECONDS - arch_start))
+  if ((roots_only)); then
+    results+=("$arch: root $( ((made > 0)) && echo "made in ${made} s" || echo cached) in $base")
+    continue
+  fi
 
   test_start=$SECONDS
   rm -rf "$run"
@@ -113,7 +121,7 @@ for arch in "${archs[@]}"; do
   echo "=== gazelight: $arch: apt-get install ./$(basename "$cli_deb")"
   in_root "$run" apt-get install -y --no-install-recommends "./tmp/debs/$(basename "$cli_deb")" \
     >"$dir/install.log" 2>&1 || { tail -n 30 "$dir/install.log" >&2; fail "$arch: installing gazelight failed"; }
-  grep -E '^(Setting up|The following NEW)' -A0 "$dir/install.log" | sed 's/^/  /' | head -n 40
+  sed -n '/^The following NEW packages/,/^[0-9]* upgraded/p' "$dir/install.log" | sed 's/^/  /'
   # What the CLI pulled in: none of the bench's or the window's libraries.
   unwanted=$(in_root "$run" dpkg-query -W -f '${Package}\n' | grep -E '^(libosmesa|libllvm|libsdl2|libgl1|libegl|libgles)' || true)
   [[ -z $unwanted ]] || fail "$arch: installing gazelight pulled in: $unwanted"
