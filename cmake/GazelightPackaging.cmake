@@ -1,4 +1,4 @@
-# Debian packages of a build (tools/package.sh, docs/hmd-setup.md "Installing from the packages"):
+# Debian packages of a build (tools/package.sh, docs/hmd-setup.md, "Installing on the board from the packages"):
 # one .deb per install component, for the build's own architecture (amd64, or arm64 / armhf from
 # the cross presets), with the run-time Depends read off the binaries by dpkg-shlibdeps.
 #
