@@ -7,7 +7,9 @@
 #      (no Mesa, LLVM or SDL2 appears in the root);
 #   2. gazelight hmd list, and gazelight run helicopter --frames 5 --display png:DIR writes PNGs;
 #   3. apt-get install ./gazelight-gles_*.deb, and gazelight-gears draws into PNGs through the
-#      installed libGLESv1_CM and libEGL.
+#      installed libGLESv1_CM and libEGL;
+#   4. where they are made (amd64): gazelight-bench, and gazelight bench prints its Mesa rows;
+#      gazelight-window, and --display window presents frames (SDL2's offscreen driver).
 # Usage (as root): tools/test-packages.sh [--roots-only] [amd64|arm64|armhf|all ...]   (default: all)
 #   --roots-only: only make the cached roots (no packages needed)
 # The .deb files come from build/packages/<arch>/ (tools/package.sh release|aarch64|armhf). The
@@ -148,6 +150,30 @@ for arch in "${archs[@]}"; do
   gears=$(find "$run/tmp/gears" -name '*.png' -size +0 | wc -l)
   ((gears > 0)) || fail "$arch: gazelight-gears wrote no PNG into /tmp/gears"
   echo "  gazelight-gears --frames 2: $gears PNG files"
+
+  # The packages made for amd64 only: the Mesa rows of the bench, and the preview window (SDL2's
+  # offscreen driver: no display server in the root).
+  bench_deb=$(ls "$debs"/gazelight-bench_*_"$arch".deb 2>/dev/null | head -n1 || true)
+  if [[ -n $bench_deb ]]; then
+    echo "=== gazelight: $arch: apt-get install ./$(basename "$bench_deb")"
+    in_root "$run" apt-get install -y --no-install-recommends "./tmp/debs/$(basename "$bench_deb")" \
+      >"$dir/install-bench.log" 2>&1 || { tail -n 30 "$dir/install-bench.log" >&2; fail "$arch: installing gazelight-bench failed"; }
+    in_root "$run" sh -c 'cd /tmp && gazelight bench --frames 3 --warmup 1 --rounds 1' >"$dir/bench.log" 2>&1 ||
+      { tail -n 20 "$dir/bench.log" >&2; fail "$arch: gazelight bench failed"; }
+    mesa_rows=$(grep -cE '^ *Mesa (llvmpipe|softpipe)( [^ ]+)? +[0-9]+\.[0-9]+ ' "$dir/bench.log" || true)
+    ((mesa_rows > 0)) || { tail -n 20 "$dir/bench.log" >&2; fail "$arch: gazelight bench printed no Mesa row"; }
+    echo "  gazelight bench --frames 3: $mesa_rows Mesa rows"
+  fi
+  window_deb=$(ls "$debs"/gazelight-window_*_"$arch".deb 2>/dev/null | head -n1 || true)
+  if [[ -n $window_deb ]]; then
+    echo "=== gazelight: $arch: apt-get install ./$(basename "$window_deb")"
+    in_root "$run" apt-get install -y --no-install-recommends "./tmp/debs/$(basename "$window_deb")" \
+      >"$dir/install-window.log" 2>&1 || { tail -n 30 "$dir/install-window.log" >&2; fail "$arch: installing gazelight-window failed"; }
+    in_root "$run" sh -c 'cd /tmp && SDL_VIDEODRIVER=offscreen gazelight run helicopter --frames 2 --display window' \
+      >"$dir/window.log" 2>&1 || { tail -n 20 "$dir/window.log" >&2; fail "$arch: gazelight run --display window failed"; }
+    grep -q '^frames presented: 2;' "$dir/window.log" || { tail -n 20 "$dir/window.log" >&2; fail "$arch: the window presented no frames"; }
+    echo "  gazelight run --display window (SDL offscreen): 2 frames presented"
+  fi
 
   umount -l "$PWD/$run/proc"
   unset 'mounted[-1]'
