@@ -44,6 +44,9 @@ set(CPACK_PACKAGE_NAME gazelight)
 set(CPACK_PACKAGE_VENDOR "gazelight")
 set(CPACK_PACKAGE_CONTACT "gazelight maintainers <maintainers@gazelight.invalid>")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+# Each package's first description line is its own synopsis: CPack puts the package summary in
+# front of a component's description unless the summary is CPack's default, so it is that.
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${CMAKE_PROJECT_NAME} built using CMake")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_PACKAGE_DIRECTORY ${PROJECT_BINARY_DIR}/packages)
 set(CPACK_STRIP_FILES ON)
