@@ -44,18 +44,33 @@ fi
 
 mounted=()
 registered=()
+binfmt_mounted=0
 cleanup() {
   local m
   for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -l "${mounted[i]}" 2>/dev/null || true; done
   for m in "${registered[@]}"; do echo -1 >"/proc/sys/fs/binfmt_misc/$m" 2>/dev/null || true; done
+  ((binfmt_mounted == 0)) || umount /proc/sys/fs/binfmt_misc 2>/dev/null || true
 }
 trap cleanup EXIT
+
+# Deletes a root, first unmounting whatever is mounted inside it (debootstrap mounts /proc and /sys
+# in the root it makes; one it left behind must not be walked by rm).
+remove_root() {
+  local root m
+  [[ -e $1 ]] || return 0
+  root=$(realpath "$1")
+  while read -r m; do umount -l "$m" 2>/dev/null || true; done < <(awk -v r="$root/" 'index($2, r) == 1 { print $2 }' /proc/mounts | sort -r)
+  rm -rf --one-file-system "$root"
+}
 
 # arm64/armhf programs start through qemu-user-static: a binfmt_misc entry with the F flag (the
 # interpreter is opened when registered, so it also runs inside the chroot).
 ensure_binfmt() {
   local name=$1
-  [[ -e /proc/sys/fs/binfmt_misc/register ]] || mount -t binfmt_misc binfmt_misc /proc/sys/fs/binfmt_misc
+  if [[ ! -e /proc/sys/fs/binfmt_misc/register ]]; then
+    mount -t binfmt_misc binfmt_misc /proc/sys/fs/binfmt_misc
+    binfmt_mounted=1
+  fi
   [[ -e /proc/sys/fs/binfmt_misc/$name ]] && return 0
   local conf=/usr/lib/binfmt.d/$name.conf
   [[ -f $conf ]] || fail "$conf is missing: apt-get install qemu-user-static"
@@ -91,7 +106,7 @@ for arch in "${archs[@]}"; do
   arch_start=$SECONDS
   if [[ ! -f $base/.gazelight-root-ready ]]; then
     echo "=== gazelight: debootstrap of a Debian 12 $arch root into $base (from $mirror)"
-    rm -rf "$base"
+    remove_root "$base"
     mkdir -p "$dir"
     debootstrap --arch="$arch" --variant=minbase bookworm "$base" "$mirror" >"$dir/debootstrap.log" 2>&1 ||
       { tail -n 20 "$dir/debootstrap.log" >&2; fail "debootstrap $arch failed (log: $dir/debootstrap.log)"; }
@@ -112,7 +127,7 @@ for arch in "${archs[@]}"; do
   fi
 
   test_start=$SECONDS
-  rm -rf "$run"
+  remove_root "$run"
   cp -a "$base" "$run"
   cp /etc/resolv.conf "$run"/etc/resolv.conf
   mount -t proc proc "$run/proc"

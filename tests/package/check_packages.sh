@@ -29,11 +29,20 @@ want=$(for p in "${expected[@]}"; do echo "${p}_${version}-1_${arch}.deb"; done 
 [[ $made == "$want" ]] || fail "cpack made [$made], expected [$want]"
 
 deb() { echo "$work/${1}_${version}-1_${arch}.deb"; }
-depends() { dpkg-deb -f "$(deb "$1")" Depends; }
-contents() { dpkg-deb -c "$(deb "$1")" | awk '{print $6}' | sed 's|^\./|/|'; }
-has_file() { contents "$1" | grep -qx -- "$2" || fail "$1 lacks $2"; }
-lacks_match() { ! contents "$1" | grep -qE -- "$2" || fail "$1 holds files matching $2: $(contents "$1" | grep -E -- "$2" | head -n3 | tr '\n' ' ')"; }
-depends_on() { depends "$1" | tr ',' '\n' | sed 's/^ *//' | grep -qxF -- "$2" || depends "$1" | tr ',' '\n' | sed 's/^ *//; s/ (.*//' | grep -qxF -- "$2" || fail "$1 Depends lacks '$2': $(depends "$1")"; }
+# Each package's file list and Depends, read once into files (grep -q on a pipe would end the
+# pipe's writer early, which pipefail reports as a failure).
+for p in "${expected[@]}"; do
+  [[ -f $(deb "$p") ]] || continue
+  dpkg-deb -c "$(deb "$p")" | awk '{print $6}' | sed 's|^\./|/|' >"$work/$p.files"
+  dpkg-deb -f "$(deb "$p")" Depends | tr ',' '\n' | sed 's/^ *//' >"$work/$p.depends"
+done
+depends() { paste -sd, "$work/$1.depends" | sed 's/,/, /g'; }
+has_file() { grep -qx -- "$2" "$work/$1.files" || fail "$1 lacks $2"; }
+lacks_match() { ! grep -qE -- "$2" "$work/$1.files" || fail "$1 holds files matching $2: $(grep -E -- "$2" "$work/$1.files" | head -n3 | tr '\n' ' ')"; }
+depends_on() {   # the exact entry ("gazelight (= 0.1.0-1)") or a package name with any version
+  grep -qxF -- "$2" "$work/$1.depends" || grep -qxF -- "$2" < <(sed 's/ (.*//' "$work/$1.depends") ||
+    fail "$1 Depends lacks '$2': $(depends "$1")"
+}
 same_version="gazelight (= ${version}-1)"
 
 for p in "${expected[@]}"; do
@@ -52,8 +61,10 @@ if [[ -f $(deb gazelight) ]]; then
   dpkg-deb -x "$(deb gazelight)" "$work/cli"
   cli_depends=$(depends gazelight)
   echo "gazelight Depends: $cli_depends"
-  grep -qiE 'osmesa|llvm|sdl|libgl|libegl|libgles' <<<"$cli_depends" && fail "gazelight Depends names Mesa, LLVM or SDL2: $cli_depends"
-  file -b "$work/cli/usr/bin/gazelight" | grep -q ELF || fail "/usr/bin/gazelight is no ELF file"
+  if grep -qiE 'osmesa|llvm|sdl|libgl|libegl|libgles' <<<"$cli_depends"; then
+    fail "gazelight Depends names Mesa, LLVM or SDL2: $cli_depends"
+  fi
+  grep -q ELF <<<"$(file -b "$work/cli/usr/bin/gazelight")" || fail "/usr/bin/gazelight is no ELF file"
   needed=$(readelf -d "$work/cli/usr/bin/gazelight" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')
   [[ -n $needed ]] || fail "/usr/bin/gazelight lists no NEEDED libraries"
   for soname in $needed; do
@@ -72,8 +83,9 @@ if [[ -f $(deb gazelight-gles) ]]; then
   has_file gazelight-gles /usr/lib/gazelight/libEGL.so.1
   has_file gazelight-gles /usr/bin/gazelight-gears
   # gazelight's own libGLESv1_CM and libEGL, never Mesa's (libgles1, libegl1).
-  grep -qE '(^|, )(libgles1|libegl1)( |,|$)' <<<"$(depends gazelight-gles)" &&
+  if grep -qE '^(libgles1|libegl1)( |$)' "$work/gazelight-gles.depends"; then
     fail "gazelight-gles Depends names Mesa's GL ES: $(depends gazelight-gles)"
+  fi
 fi
 
 if [[ -f $(deb gazelight-dev) ]]; then
