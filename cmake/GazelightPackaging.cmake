@@ -6,7 +6,7 @@
 # runtime    gazelight         the CLI and the shipped scenes (the HMD profiles are built in)
 # window     gazelight-window  the SDL2 preview module, lib/gazelight/gazelight-display-sdl.so
 # gles       gazelight-gles    libGLESv1_CM.so.1 and libEGL.so.1 in lib/gazelight, gazelight-gears,
-#                              and the gazelight/gles1 helper headers gles1/ installs with them
+#                              and the gazelight/gles1 headers gles1/ installs with them
 # bench      gazelight-bench   gazelight-bench-mesa, the Mesa (OSMesa) rows of `gazelight bench`
 # dev        gazelight-dev     headers, static libraries, the CMake package (find_package)
 #
@@ -98,7 +98,7 @@ string(JOIN "\n" CPACK_COMPONENT_GLES_DESCRIPTION
        "OpenGL ES 1.1 and EGL on gazelight's rasterizer"
        "libGLESv1_CM.so.1 and libEGL.so.1 in /usr/lib/gazelight, off the loader's"
        "default path so that they never shadow a GPU driver's; the gazelight-gears"
-       "demo; the gazelight/gles1 stereo helper headers.")
+       "demo; the gazelight/gles1 stereo and EGL window headers.")
 
 set(CPACK_DEBIAN_BENCH_PACKAGE_NAME gazelight-bench)
 set(CPACK_DEBIAN_BENCH_PACKAGE_DEPENDS "${gazelight_same_version}")
