@@ -30,8 +30,10 @@ fail() { echo "test-packages: $*" >&2; exit 1; }
 ((EUID == 0)) || fail "needs root (debootstrap, chroot)"
 # debootstrap, and qemu-user-static for the ARM roots (beside tools/install-cross-deps.sh's
 # dynamically linked qemu-user, which cannot start programs inside a chroot).
+tools=(debootstrap file)
+[[ " ${archs[*]} " == *" arm"* ]] && tools+=(qemu-user-static)
 source tools/install-missing-packages.sh
-install_missing_packages "package test tools" debootstrap qemu-user-static file
+install_missing_packages "package test tools" "${tools[@]}"
 
 # The mirror this machine's apt uses (deb822 sources, or a one-line sources.list).
 mirror=$(sed -n 's/^URIs:[[:space:]]*\([^[:space:]]*\).*/\1/p' /etc/apt/sources.list.d/*.sources 2>/dev/null |

@@ -3,6 +3,8 @@
 # builds (aarch64 Cortex-A53, armhf Cortex-A7) under qemu-user.
 # Usage: tools/test.sh [release|asan|debug|fuzz|aarch64|armhf ...]
 #        (default: release asan fuzz aarch64 armhf)
+# With release in the list, its Debian packages are also made and installed in a debootstrapped
+# Debian 12 amd64 root (tools/package.sh, tools/test-packages.sh amd64).
 # The fuzz preset (clang-14, libFuzzer) builds the fuzz targets, replays their seeds and regression
 # inputs, then fuzzes every target for GAZELIGHT_CI_FUZZ_SECONDS each (default 20: 14 targets, under
 # 5 minutes of fuzzing; docs/reliability.md).
@@ -56,6 +58,14 @@ for preset in "${x86_presets[@]}"; do
     GAZELIGHT_FUZZ_NO_BUILD=1 tools/fuzz.sh all "${GAZELIGHT_CI_FUZZ_SECONDS:-20}" -seed=1
   fi
 done
+# The release build's Debian packages installed with apt in a fresh Debian 12 amd64 root, as a user
+# would (about a minute; the arm64 and armhf roots take minutes more under qemu-user, so they stay
+# with tools/test-packages.sh: docs/hmd-setup.md, "Checking the packages").
+if [[ " ${x86_presets[*]} " == *" release "* ]]; then
+  echo "=== gazelight: installing the release build's Debian packages in a Debian 12 amd64 root"
+  GAZELIGHT_PACKAGE_JOBS=$jobs tools/package.sh release
+  tools/test-packages.sh amd64
+fi
 if ((${#arm_presets[@]})); then
   GAZELIGHT_X86_BUILD=${GAZELIGHT_X86_BUILD:-build/release} tools/test-arm.sh "${arm_presets[@]}"
 fi
