@@ -59,8 +59,8 @@ for preset in "${x86_presets[@]}"; do
   fi
 done
 # The release build's Debian packages installed with apt in a fresh Debian 12 amd64 root, as a user
-# would (about a minute; the arm64 and armhf roots take minutes more under qemu-user, so they stay
-# with tools/test-packages.sh: docs/hmd-setup.md, "Checking the packages").
+# would (one to two minutes; the arm64 and armhf roots take minutes more under qemu-user, so they
+# stay with tools/test-packages.sh: docs/hmd-setup.md, "Checking the packages").
 if [[ " ${x86_presets[*]} " == *" release "* ]]; then
   echo "=== gazelight: installing the release build's Debian packages in a Debian 12 amd64 root"
   GAZELIGHT_PACKAGE_JOBS=$jobs tools/package.sh release
