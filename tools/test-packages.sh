@@ -90,7 +90,7 @@ in_root() {   # in_root ROOT COMMAND...: runs COMMAND in the chroot with a plain
 results=()
 for arch in "${archs[@]}"; do
   case "$arch" in
-    amd64) binfmt= qemu_cpu= ;;
+    amd64) binfmt='' qemu_cpu='' ;;
     arm64) binfmt=qemu-aarch64 qemu_cpu=cortex-a53 ;;
     armhf) binfmt=qemu-arm qemu_cpu=cortex-a7 ;;
     *) fail "unknown architecture '$arch' (expected amd64, arm64, armhf or all)" ;;
