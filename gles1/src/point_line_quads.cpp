@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "vertex_interpolation.hpp"
+
 namespace gazelight::gles1 {
 namespace {
 
@@ -27,17 +29,6 @@ void append_quad(const raster::ClipVertex (&corners)[4], std::vector<raster::Cli
 
 bool inside_clip_volume(const glm::vec4& c) {
   return c.w > 0.0f && std::fabs(c.x) <= c.w && std::fabs(c.y) <= c.w && std::fabs(c.z) <= c.w;
-}
-
-/// The vertex at clip parameter `t` from `a` to `b` (t outside [0, 1] extends the segment).
-raster::ClipVertex extended(const raster::ClipVertex& a, const raster::ClipVertex& b, float t) {
-  raster::ClipVertex v = a;
-  v.clip = a.clip + (b.clip - a.clip) * t;
-  v.color = a.color + (b.color - a.color) * t;
-  v.back_color = v.color;
-  v.uv = a.uv + (b.uv - a.uv) * t;
-  v.fog = a.fog + (b.fog - a.fog) * t;
-  return v;
 }
 
 }  // namespace
@@ -67,8 +58,8 @@ void append_line_quads(std::span<const raster::ClipVertex> vertices, std::span<c
     const float da = a.clip.z + a.clip.w;
     const float db = b.clip.z + b.clip.w;
     if (da < 0.0f && db < 0.0f) continue;
-    if (da < 0.0f) a = extended(a, b, da / (da - db));
-    if (db < 0.0f) b = extended(b, a, db / (db - da));
+    if (da < 0.0f) a = interpolated_vertex(a, b, da / (da - db));
+    if (db < 0.0f) b = interpolated_vertex(b, a, db / (db - da));
     if (a.clip.w <= 0.0f || b.clip.w <= 0.0f) continue;
     // The segment in window pixels.
     const float ax = a.clip.x / a.clip.w * 0.5f * viewport.width;
@@ -86,8 +77,8 @@ void append_line_quads(std::span<const raster::ClipVertex> vertices, std::span<c
       const float denominator = (1.0f - s) * b.clip.w + s * a.clip.w;
       return denominator > 0.0f ? s * a.clip.w / denominator : s;
     };
-    const raster::ClipVertex start = extended(a, b, clip_parameter(-back));
-    const raster::ClipVertex end = extended(a, b, clip_parameter(1.0f - back));
+    const raster::ClipVertex start = interpolated_vertex(a, b, clip_parameter(-back));
+    const raster::ClipVertex end = interpolated_vertex(a, b, clip_parameter(1.0f - back));
     // The column of an x-major segment is vertical, of a y-major one horizontal.
     const float side_x = x_major ? 0.0f : half;
     const float side_y = x_major ? half : 0.0f;

@@ -4,20 +4,10 @@
 
 #include <glm/geometric.hpp>
 
+#include "vertex_interpolation.hpp"
+
 namespace gazelight::gles1 {
 namespace {
-
-raster::ClipVertex interpolated(const raster::ClipVertex& a, const raster::ClipVertex& b, float t) {
-  raster::ClipVertex v;
-  v.clip = a.clip + (b.clip - a.clip) * t;
-  v.color = a.color + (b.color - a.color) * t;
-  v.secondary = a.secondary + (b.secondary - a.secondary) * t;
-  v.uv = a.uv + (b.uv - a.uv) * t;
-  v.back_color = a.back_color + (b.back_color - a.back_color) * t;
-  v.back_secondary = a.back_secondary + (b.back_secondary - a.back_secondary) * t;
-  v.fog = a.fog + (b.fog - a.fog) * t;
-  return v;
-}
 
 /// A triangle cut by up to six planes has at most 3 + 6 vertices.
 constexpr size_t kMaxPolygon = 9;
@@ -37,7 +27,7 @@ void cut(const Polygon& in, const glm::vec4& plane, Polygon& out) {
     const float db = glm::dot(plane, b.clip);
     if (da >= 0.0f && out.count < kMaxPolygon) out.vertices[out.count++] = a;
     if ((da >= 0.0f) != (db >= 0.0f) && out.count < kMaxPolygon) {
-      out.vertices[out.count++] = interpolated(a, b, da / (da - db));
+      out.vertices[out.count++] = interpolated_vertex(a, b, da / (da - db));
     }
   }
 }
@@ -75,8 +65,8 @@ void clip_segments(std::span<const raster::ClipVertex> vertices, std::span<const
         kept = false;
         break;
       }
-      if (da < 0.0f) a = interpolated(a, b, da / (da - db));
-      if (db < 0.0f) b = interpolated(b, a, db / (db - da));
+      if (da < 0.0f) a = interpolated_vertex(a, b, da / (da - db));
+      if (db < 0.0f) b = interpolated_vertex(b, a, db / (db - da));
     }
     if (kept) out.insert(out.end(), {a, b});
   }
